@@ -1,0 +1,15 @@
+#pragma once
+// Built-in cases, as case JSON (the same a user would POST or pass to `dambreak run`).
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace dambreak::api {
+
+std::vector<std::string> preset_names();
+// The preset's case JSON; throws CaseError("/preset", ...) if there is no such preset.
+nlohmann::json preset(const std::string& name);
+// Applies "a.b.c" = value overrides (value parsed as JSON, else taken as a string).
+void apply_override(nlohmann::json& body, const std::string& dotted_key, const std::string& value);
+
+}  // namespace dambreak::api

@@ -1,0 +1,96 @@
+#include "api/result_json.hpp"
+
+#include <algorithm>
+
+#include "engine/scene/scheme_names.hpp"
+
+namespace dambreak::api {
+
+using nlohmann::json;
+
+json stats_json(const RunStats& s) {
+  return {{"fluid_particles", s.fluid_particles},
+          {"wall_particles", s.wall_particles},
+          {"steps", s.steps},
+          {"rate_evaluations", s.rate_evaluations},
+          {"simulated_time", s.simulated_time},
+          {"wall_seconds", s.wall_seconds},
+          {"particle_steps_per_second", s.particle_steps_per_second},
+          {"dt_min", s.dt_min},
+          {"dt_max", s.dt_max},
+          {"max_density_deviation", s.max_density_deviation},
+          {"particles_lost", s.particles_lost}};
+}
+
+json front_json(const FrontSeries& f) { return {{"t", f.t}, {"x", f.x}}; }
+
+json gauges_json(const GaugeSeries& g) { return {{"x", g.x}, {"t", g.t}, {"depth", g.depth}}; }
+
+json probes_json(const ProbeSeries& p) {
+  json points = json::array(), rows = json::array();
+  for (const auto& pt : p.points) points.push_back({{"x", pt.x}, {"y", pt.y}});
+  for (const auto& row : p.pressure) {
+    json r = json::array();
+    for (const auto& v : row) r.push_back(v ? json(*v) : json(nullptr));  // null: dry probe
+    rows.push_back(r);
+  }
+  return {{"points", points}, {"t", p.t}, {"pressure", rows}};
+}
+
+json energy_json(const EnergySeries& e) {
+  json j{{"initial_total", e.initial_total}};
+  std::vector<double> t, k, p, i, total, lost;
+  for (const auto& s : e.samples) {
+    t.push_back(s.t), k.push_back(s.kinetic), p.push_back(s.potential), i.push_back(s.internal);
+    total.push_back(s.total()), lost.push_back(e.initial_total - s.total());
+  }
+  j["t"] = t, j["kinetic"] = k, j["potential"] = p, j["internal"] = i, j["total"] = total, j["dissipated"] = lost;
+  // Mechanical energy above the final rest state is not known in advance, so the fraction
+  // reported is of the initial total (potential measured from the floor).
+  j["fraction_remaining"] = e.samples.empty() || e.initial_total == 0 ? json(nullptr) : json(total.back() / e.initial_total);
+  return j;
+}
+
+json frame_json(const Frame& f, const std::vector<std::string>& fields) {
+  json values = json::object();
+  for (std::size_t k = 0; k < f.fields.size(); ++k)
+    if (fields.empty() || std::find(fields.begin(), fields.end(), f.fields[k]) != fields.end()) values[f.fields[k]] = f.values[k];
+  return {{"t", f.t}, {"particles", f.values.empty() ? 0 : f.values.front().size()}, {"fields", values}};
+}
+
+json validation_json(const ValidationResult& v, const RunStats& s, double dx) {
+  json j{{"reference", to_name(kReferenceNames, v.reference)},
+         {"cost", {{"wall_seconds", s.wall_seconds}, {"particles", s.fluid_particles + s.wall_particles}, {"steps", s.steps}, {"dx", dx}}}};
+  if (v.reference == ReferenceKind::MartinMoyce) {
+    j["column_width"] = v.h0;
+    json pts = json::array();
+    for (const auto& p : v.front) pts.push_back({p.t_star, p.z_star});
+    j["front_T_Z"] = pts;
+    if (v.clock_fit) j["clock_fit"] = {{"shift_T", v.clock_fit->shift}, {"rms_dZ", v.clock_fit->rms_dz}, {"points", v.clock_fit->points}};
+    return j;
+  }
+  j["h0"] = v.h0;
+  json profiles = json::array();
+  for (const auto& p : v.profiles)
+    profiles.push_back({{"t", p.t}, {"l1", p.l1}, {"linf", p.linf}, {"front_sim", p.front_sim}, {"front_exact", p.front_exact},
+                        {"front_error", p.front_error}, {"x", p.x}, {"depth_sim", p.depth_sim}, {"depth_exact", p.depth_exact}});
+  j["profiles"] = profiles;
+  return j;
+}
+
+json result_json(const RunResult& r, double dx) {
+  json j{{"status", status_name(r.status)}, {"message", r.message}, {"stats", stats_json(r.stats)}};
+  if (r.front) j["front"] = front_json(*r.front);
+  if (r.gauges) j["gauges"] = gauges_json(*r.gauges);
+  if (r.probes) j["probes"] = probes_json(*r.probes);
+  if (!r.frames.empty()) {
+    json frames = json::array();
+    for (const auto& f : r.frames) frames.push_back(frame_json(f));
+    j["frames"] = frames;
+  }
+  if (r.energy) j["energy"] = energy_json(*r.energy);
+  if (r.validation) j["validation"] = validation_json(*r.validation, r.stats, dx);
+  return j;
+}
+
+}  // namespace dambreak::api

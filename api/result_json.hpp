@@ -1,0 +1,19 @@
+#pragma once
+// RunResult -> JSON. Each part appears only if the case asked for it.
+#include <nlohmann/json.hpp>
+
+#include "engine/sim/run_result.hpp"
+
+namespace dambreak::api {
+
+nlohmann::json stats_json(const RunStats& stats);
+nlohmann::json front_json(const FrontSeries& front);
+nlohmann::json gauges_json(const GaugeSeries& gauges);
+nlohmann::json probes_json(const ProbeSeries& probes);
+nlohmann::json energy_json(const EnergySeries& energy);
+nlohmann::json frame_json(const Frame& frame, const std::vector<std::string>& fields = {});
+// Errors against the reference beside what the run cost (wall time, particles, steps, dx).
+nlohmann::json validation_json(const ValidationResult& v, const RunStats& stats, double dx);
+nlohmann::json result_json(const RunResult& result, double dx);
+
+}  // namespace dambreak::api

@@ -1,0 +1,19 @@
+add_library(dambreak_engine
+  particles/particle_store.cpp
+  neighbours/cell_list.cpp
+  scene/case_config.cpp
+  scene/scene_builder.cpp
+  physics/tait_eos.cpp
+  physics/sph_rates.cpp
+  integrators/beeman.cpp
+  integrators/symplectic.cpp
+  integrators/make_integrator.cpp
+  reference/shallow_water.cpp
+  reference/martin_moyce.cpp
+  observe/free_surface.cpp
+  observe/field_samplers.cpp
+  observe/recorders.cpp
+  sim/stability_guard.cpp
+  sim/simulation.cpp)
+target_include_directories(dambreak_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(dambreak_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -1,0 +1,33 @@
+#pragma once
+// Cubic B-spline kernel in 2D (Monaghan & Lattanzio 1985), alpha_D = 10 / (7 pi h^2), support 2h.
+#include <cmath>
+#include <numbers>
+
+namespace dambreak {
+
+struct CubicSpline {
+  double h;
+  double alpha_d = 10.0 / (7.0 * std::numbers::pi * h * h);
+  double support = 2.0 * h;
+
+  explicit CubicSpline(double smoothing_length) : h(smoothing_length) {}
+
+  double w(double r) const {
+    const double q = r / h;
+    if (q >= 2.0) return 0.0;
+    if (q < 1.0) return alpha_d * (1.0 - 1.5 * q * q + 0.75 * q * q * q);
+    const double s = 2.0 - q;
+    return alpha_d * 0.25 * s * s * s;
+  }
+  // grad_i W_ij = factor(r^2) * (x_i - x_j) = (dW/dq) / (h r) * (x_i - x_j); finite as r -> 0.
+  double grad_factor(double r2) const {
+    const double r = std::sqrt(r2);
+    const double q = r / h;
+    const double near = -3.0 + 2.25 * q;                              // (dW/dq)/q for q < 1
+    const double s = 2.0 - q;
+    const double far = -0.75 * s * s / (q > 1e-12 ? q : 1e-12);      // (dW/dq)/q for 1 <= q < 2
+    return alpha_d / (h * h) * (q < 1.0 ? near : far);
+  }
+};
+
+}  // namespace dambreak

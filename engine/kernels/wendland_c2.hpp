@@ -1,0 +1,30 @@
+#pragma once
+// Wendland C2 kernel in 2D, the paper's "quintic" (LIU & ZHANG 2017, eqs. 9-10):
+//   W(q) = alpha_D (1 - q/2)^4 (2q + 1),  q = r/h in [0, 2],  alpha_D = 7 / (4 pi h^2).
+#include <cmath>
+#include <numbers>
+
+namespace dambreak {
+
+struct WendlandC2 {
+  double h;
+  double alpha_d = 7.0 / (4.0 * std::numbers::pi * h * h);
+  double support = 2.0 * h;
+
+  explicit WendlandC2(double smoothing_length) : h(smoothing_length) {}
+
+  double w(double r) const {
+    const double q = r / h;
+    if (q >= 2.0) return 0.0;
+    const double s = 1.0 - 0.5 * q;
+    return alpha_d * s * s * s * s * (2.0 * q + 1.0);
+  }
+  // grad_i W_ij = factor(r^2) * (x_i - x_j): dW/dq = -5 q (1 - q/2)^3, so dW/dr / r = -5 alpha_D (1-q/2)^3 / h^2
+  // needs no division by r. Branch-free for r < 2h; the caller masks r >= 2h.
+  double grad_factor(double r2) const {
+    const double s = 1.0 - 0.5 * std::sqrt(r2) / h;
+    return -5.0 * alpha_d / (h * h) * s * s * s;
+  }
+};
+
+}  // namespace dambreak

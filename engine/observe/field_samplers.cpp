@@ -1,0 +1,45 @@
+#include "engine/observe/field_samplers.hpp"
+
+#include <cmath>
+
+namespace dambreak {
+
+std::optional<double> probe_pressure(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells,
+                                     double x, double y, double min_coverage) {
+  double num = 0, den = 0;
+  with_kernel(kernel, h, [&](const auto& k) {
+    cells.for_each_neighbour_range(x, y, [&](IndexRange r) {
+      for (std::int32_t j = r.begin; j < r.end; ++j) {
+        const double wv = k.w(std::hypot(x - fluid.x[j], y - fluid.y[j])) * fluid.mass[j] / fluid.rho[j];
+        num += fluid.p[j] * wv;
+        den += wv;
+      }
+    });
+  });
+  if (den < min_coverage) return std::nullopt;
+  return num / den;
+}
+
+EnergySample fluid_energy(const ParticleStore& f, const TaitEos& eos, double gravity, double t) {
+  EnergySample e;
+  e.t = t;
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(f.size()); ++i) {
+    e.kinetic += 0.5 * f.mass[i] * (f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i]);
+    e.potential += f.mass[i] * gravity * f.y[i];
+    e.internal += f.mass[i] * eos.internal_energy(f.rho[i]);
+  }
+  return e;
+}
+
+Frame capture_frame(const ParticleStore& f, const std::vector<std::string>& fields, double t) {
+  Frame frame{t, fields, {}};
+  for (const std::string& name : fields) {
+    const Field& src = name == "x" ? f.x : name == "y" ? f.y : name == "vx" ? f.vx : name == "vy" ? f.vy : name == "p" ? f.p : f.rho;
+    std::vector<double> column(f.size());
+    for (std::size_t i = 0; i < f.size(); ++i) column[static_cast<std::size_t>(f.id[i])] = src[static_cast<Eigen::Index>(i)];
+    frame.values.push_back(std::move(column));
+  }
+  return frame;
+}
+
+}  // namespace dambreak

@@ -1,0 +1,35 @@
+#pragma once
+// Samplers that read the particle state without changing it: kernel-interpolated pressure at
+// probe points, the fluid's energy, and particle frames.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/neighbours/cell_list.hpp"
+#include "engine/particles/particle_store.hpp"
+#include "engine/physics/tait_eos.hpp"
+#include "engine/scene/case_config.hpp"
+
+namespace dambreak {
+
+// Pressure at a point, p = sum_j p_j W_j V_j / sum_j W_j V_j over the fluid (Shepard-normalised
+// interpolation). Dry (nullopt) when the water covers less than `min_coverage` of the kernel:
+// sum_j W_j V_j < min_coverage (1 inside the water, about 1/2 at a wall or the free surface).
+std::optional<double> probe_pressure(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells,
+                                     double x, double y, double min_coverage = 0.2);
+
+struct EnergySample {
+  double t = 0, kinetic = 0, potential = 0, internal = 0;
+  double total() const { return kinetic + potential + internal; }
+};
+// Kinetic sum m v^2/2, potential sum m g y, internal sum m e(rho) (Tait, zero at rho0).
+EnergySample fluid_energy(const ParticleStore& fluid, const TaitEos& eos, double gravity, double t);
+
+struct Frame {
+  double t = 0;
+  std::vector<std::string> fields;
+  std::vector<std::vector<double>> values;  // values[f][particle], particles in creation order
+};
+Frame capture_frame(const ParticleStore& fluid, const std::vector<std::string>& fields, double t);
+
+}  // namespace dambreak

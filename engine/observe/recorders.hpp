@@ -1,0 +1,56 @@
+#pragma once
+// Samples each observable the case asks for, at its own times, and nothing else.
+#include <limits>
+#include <optional>
+
+#include "engine/neighbours/cell_list.hpp"
+#include "engine/observe/free_surface.hpp"
+#include "engine/physics/sph_rates.hpp"
+#include "engine/reference/shallow_water.hpp"
+#include "engine/sim/run_result.hpp"
+
+namespace dambreak {
+
+class ScheduleCursor {  // walks through the sample times of one Schedule
+ public:
+  explicit ScheduleCursor(Schedule s);
+  double next() const;
+  bool due(double t) const { return t >= next() - 1e-9 * std::max(1.0, t); }
+  void advance() { ++k_; }
+
+ private:
+  Schedule s_;
+  std::size_t k_ = 0;
+};
+
+struct StateView {
+  ParticleStore& fluid;  // may be re-sorted into cell order before interpolating
+  CellList& cells;
+  const SphRates& rates;
+  double t;
+};
+
+class Recorders {
+ public:
+  explicit Recorders(const CaseConfig& config);
+  double next_due() const;         // the earliest upcoming sample time; +inf if none
+  void record_due(const StateView& view);
+  void fill(RunResult& out) const;  // copies what was recorded so far
+
+ private:
+  void compare_profile(const StateView& view);
+
+  const CaseConfig& cfg_;
+  FreeSurface surface_;
+  double x_dam_ = 0;
+  std::optional<ScheduleCursor> front_at_, gauges_at_, probes_at_, frames_at_, energy_at_, validation_at_;
+  std::optional<FrontSeries> front_;
+  std::optional<GaugeSeries> gauges_;
+  std::optional<ProbeSeries> probes_;
+  std::vector<Frame> frames_;
+  std::optional<EnergySeries> energy_;
+  std::optional<ValidationResult> validation_;
+  std::optional<DamBreakSolution> exact_;
+};
+
+}  // namespace dambreak

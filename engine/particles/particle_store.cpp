@@ -1,0 +1,50 @@
+#include "engine/particles/particle_store.hpp"
+
+#include <utility>
+
+namespace dambreak {
+
+namespace {
+template <class F>
+void for_each_field(ParticleStore& s, F&& f) {
+  for (Field* a : {&s.x, &s.y, &s.vx, &s.vy, &s.rho, &s.p, &s.c, &s.mass, &s.ax, &s.ay, &s.drho,
+                   &s.nx, &s.ny})
+    f(*a);
+  for (Field& a : s.extra) f(a);
+}
+}  // namespace
+
+void ParticleStore::resize(std::size_t n) {
+  for_each_field(*this, [n](Field& a) { a.conservativeResize(static_cast<Eigen::Index>(n)); });
+  id.resize(n);
+}
+
+std::size_t ParticleStore::add(double px, double py, double density, double particle_mass) {
+  const std::size_t k = size();
+  resize(k + 1);
+  const auto i = static_cast<Eigen::Index>(k);
+  x[i] = px, y[i] = py, vx[i] = 0, vy[i] = 0, rho[i] = density, p[i] = 0, c[i] = 0;
+  mass[i] = particle_mass, ax[i] = 0, ay[i] = 0, drho[i] = 0, nx[i] = 0, ny[i] = 0;
+  for (Field& a : extra) a[i] = 0;
+  id[k] = static_cast<std::int32_t>(k);
+  return k;
+}
+
+std::size_t ParticleStore::add_field() {
+  extra.emplace_back(Field::Zero(static_cast<Eigen::Index>(size())));
+  return extra.size() - 1;
+}
+
+void ParticleStore::permute(const std::vector<std::int32_t>& order) {
+  const auto n = static_cast<Eigen::Index>(order.size());
+  if (scratch_.size() != n) scratch_.resize(n);
+  for_each_field(*this, [&](Field& a) {
+    for (Eigen::Index k = 0; k < n; ++k) scratch_[k] = a[order[k]];
+    a.swap(scratch_);
+  });
+  scratch_id_.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) scratch_id_[k] = id[order[k]];
+  id.swap(scratch_id_);
+}
+
+}  // namespace dambreak

@@ -1,0 +1,41 @@
+#pragma once
+// One set of 2D particles, one array per field (structure of arrays).
+// A simulation holds two: the fluid and the walls. Integrators may add fields of their own
+// (saved states, previous rates) with add_field(); permute() keeps every field in step
+// when the neighbour search re-sorts particles into cell order.
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+namespace dambreak {
+
+using Field = Eigen::ArrayXd;
+
+struct ParticleStore {
+  Field x, y;        // position [m]
+  Field vx, vy;      // velocity [m/s]
+  Field rho;         // density [kg/m^3]
+  Field p;           // pressure [Pa], from the equation of state
+  Field c;           // local sound speed [m/s]
+  Field mass;        // [kg] (per unit width: 2D)
+  Field ax, ay;      // acceleration [m/s^2]
+  Field drho;        // density rate [kg/m^3/s]
+  Field nx, ny;      // outward wall normal (repulsive walls only; zero otherwise)
+  std::vector<std::int32_t> id;  // index at creation: stable across re-sorting
+  std::vector<Field> extra;      // integrator-owned fields
+
+  std::size_t size() const { return id.size(); }
+  void resize(std::size_t n);
+  // Appends one particle at rest; returns its index.
+  std::size_t add(double px, double py, double density, double particle_mass);
+  // Adds an integrator-owned field of the current size; returns its index into extra.
+  std::size_t add_field();
+  // Reorders every field so that new index k holds old index order[k].
+  void permute(const std::vector<std::int32_t>& order);
+
+ private:
+  Field scratch_;
+  std::vector<std::int32_t> scratch_id_;
+};
+
+}  // namespace dambreak

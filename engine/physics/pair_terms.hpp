@@ -1,0 +1,129 @@
+#pragma once
+// The SPH pair sums of the continuity and momentum equations over one contiguous range of
+// neighbours j (one row of cells). Written branch-free so the compiler vectorises them:
+// a pair beyond the support 2h gets a zero kernel gradient and contributes nothing; the
+// self pair has r_ij = 0 and contributes nothing either.
+#include <algorithm>
+#include <cmath>
+
+#include "engine/neighbours/cell_list.hpp"
+#include "engine/particles/particle_store.hpp"
+
+namespace dambreak {
+
+struct PairConstants {
+  double h, support2, eta2;   // smoothing length, (2h)^2, eta^2 = (0.1 h)^2 (paper eq. 6: phi = 0.1 h)
+  double alpha, beta;         // Monaghan (1989) artificial viscosity (paper eq. 6)
+  double delta_h_c0 = 0;      // density diffusion coefficient delta h c0
+  double hydrostatic_drho = 0;  // rho0 g / c0^2 (Fourtakas et al. 2019), per metre of height
+};
+
+struct ParticleI {  // the particle whose rates are summed
+  double x, y, vx, vy, rho, p_over_rho2, c;
+};
+
+struct PairSums {
+  double ax = 0, ay = 0, drho = 0, mu_max = 0;
+};
+
+enum class Diffusion { Off, Plain, Hydrostatic };
+
+// Fluid i with neighbours j (fluid, or dynamic wall particles):
+//  continuity (paper eq. 7):  drho_i = rho_i sum_j V_j v_ij . grad_i W_ij
+//  momentum (paper eq. 8):    a_i   = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij
+//  viscosity (paper eq. 6):   Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij when v_ij . x_ij < 0
+//  diffusion (Molteni & Colagrossi 2009; Fourtakas et al. 2019 subtracts the hydrostatic part):
+//    drho_i += delta h c0 sum_j 2 (rho_j - rho_i - rho^H_ji) (x_ji . grad_i W_ij) / (r^2 + eta^2) V_j
+template <Diffusion kDiffusion, class Kernel>
+inline void add_pair_terms(const Kernel& k, const PairConstants& pc, const ParticleI& pi,
+                           const ParticleStore& s, IndexRange r, PairSums& out) {
+  const double* __restrict x = s.x.data();
+  const double* __restrict y = s.y.data();
+  const double* __restrict vx = s.vx.data();
+  const double* __restrict vy = s.vy.data();
+  const double* __restrict rho = s.rho.data();
+  const double* __restrict p = s.p.data();
+  const double* __restrict c = s.c.data();
+  const double* __restrict m = s.mass.data();
+  double ax = 0, ay = 0, drho = 0, mu_max = 0;
+#pragma omp simd reduction(+ : ax, ay, drho) reduction(max : mu_max)
+  for (std::int32_t j = r.begin; j < r.end; ++j) {
+    const double dx = pi.x - x[j], dy = pi.y - y[j], r2 = dx * dx + dy * dy;
+    const double inside = r2 < pc.support2 ? 1.0 : 0.0;
+    const double f = inside * k.grad_factor(std::min(r2, pc.support2));  // grad_i W_ij = f (x_i - x_j)
+    const double dvx = pi.vx - vx[j], dvy = pi.vy - vy[j], vr = dvx * dx + dvy * dy;
+    const double vol_j = m[j] / rho[j];
+    const double mu = pc.h * vr / (r2 + pc.eta2);
+    const double visc = vr < 0.0 ? (-pc.alpha * 0.5 * (pi.c + c[j]) * mu + pc.beta * mu * mu) / (0.5 * (pi.rho + rho[j])) : 0.0;
+    const double coef = m[j] * (pi.p_over_rho2 + p[j] / (rho[j] * rho[j]) + visc) * f;
+    ax -= coef * dx;
+    ay -= coef * dy;
+    drho += pi.rho * vol_j * f * vr;
+    mu_max = std::max(mu_max, inside * std::abs(mu));
+    if constexpr (kDiffusion != Diffusion::Off) {
+      double drho_ji = rho[j] - pi.rho;
+      if constexpr (kDiffusion == Diffusion::Hydrostatic) drho_ji -= pc.hydrostatic_drho * dy;
+      drho += pc.delta_h_c0 * 2.0 * drho_ji * (-f * r2) / (r2 + pc.eta2) * vol_j;
+    }
+  }
+  out.ax += ax, out.ay += ay, out.drho += drho, out.mu_max = std::max(out.mu_max, mu_max);
+}
+
+// A dynamic wall particle i only evolves its density, from its fluid neighbours (paper eq. 7).
+template <class Kernel>
+inline double wall_continuity(const Kernel& k, double support2, const ParticleI& wi, const ParticleStore& fluid, IndexRange r) {
+  const double* __restrict x = fluid.x.data();
+  const double* __restrict y = fluid.y.data();
+  const double* __restrict vx = fluid.vx.data();
+  const double* __restrict vy = fluid.vy.data();
+  const double* __restrict rho = fluid.rho.data();
+  const double* __restrict m = fluid.mass.data();
+  double drho = 0;
+#pragma omp simd reduction(+ : drho)
+  for (std::int32_t j = r.begin; j < r.end; ++j) {
+    const double dx = wi.x - x[j], dy = wi.y - y[j], r2 = dx * dx + dy * dy;
+    const double f = (r2 < support2 ? 1.0 : 0.0) * k.grad_factor(std::min(r2, support2));
+    drho += wi.rho * m[j] / rho[j] * f * ((wi.vx - vx[j]) * dx + (wi.vy - vy[j]) * dy);
+  }
+  return drho;
+}
+
+// Monaghan & Kos (1999) repulsive force of wall particles on fluid particle i, per unit mass:
+//   f = n_k R(psi) P(xi) eps,  R = A (1 - q) / sqrt(q), q = psi / 2h, A = 0.01 c_i^2 / h,
+//   P = (1 + cos(pi xi / db)) / 2 (a partition of unity along the wall for particle spacing db),
+//   eps = eps(z) + eps(u_perp): stronger deep under the still-water level and for fast approach.
+struct RepulsiveConstants {
+  double h, wall_spacing, c0;
+  double still_level;  // highest initial water level [m]
+};
+
+inline void add_repulsive_force(const RepulsiveConstants& rc, const ParticleI& pi, const ParticleStore& w,
+                                IndexRange r, PairSums& out) {
+  const double* __restrict x = w.x.data();
+  const double* __restrict y = w.y.data();
+  const double* __restrict vx = w.vx.data();
+  const double* __restrict vy = w.vy.data();
+  const double* __restrict nx = w.nx.data();
+  const double* __restrict ny = w.ny.data();
+  const double two_h = 2.0 * rc.h, a = 0.01 * pi.c * pi.c / rc.h;
+  const double z = pi.y - rc.still_level;  // elevation above the still-water level
+  const double eps_z = z >= 0 ? 0.02 : (-z < rc.still_level ? -z / rc.still_level + 0.02 : 1.0);
+  const double pi_over_db = M_PI / rc.wall_spacing;
+  double ax = 0, ay = 0;
+#pragma omp simd reduction(+ : ax, ay)
+  for (std::int32_t j = r.begin; j < r.end; ++j) {
+    const double dx = pi.x - x[j], dy = pi.y - y[j];
+    const double psi = dx * nx[j] + dy * ny[j];               // distance off the wall
+    const double xi = std::abs(dy * nx[j] - dx * ny[j]);      // distance along the wall
+    const bool near = psi > 0.0 && psi < two_h && xi < rc.wall_spacing;
+    const double q = std::clamp(psi / two_h, 1e-6, 1.0);
+    const double u_perp = (pi.vx - vx[j]) * nx[j] + (pi.vy - vy[j]) * ny[j];
+    const double eps_u = u_perp > 0.0 ? 0.0 : std::min(1.0, 20.0 * std::abs(u_perp) / rc.c0);
+    const double force = near ? a * (1.0 - q) / std::sqrt(q) * 0.5 * (1.0 + std::cos(pi_over_db * xi)) * (eps_z + eps_u) : 0.0;
+    ax += force * nx[j];
+    ay += force * ny[j];
+  }
+  out.ax += ax, out.ay += ay;
+}
+
+}  // namespace dambreak

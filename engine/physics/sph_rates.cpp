@@ -1,0 +1,96 @@
+#include "engine/physics/sph_rates.hpp"
+
+#include <cmath>
+
+namespace dambreak {
+
+SphRates::SphRates(const CaseConfig& cfg, double wall_spacing)
+    : kernel_(cfg.schemes.kernel),
+      boundary_(cfg.schemes.boundary),
+      diffusion_(cfg.schemes.delta > 0 ? cfg.schemes.diffusion : DiffusionKind::None),
+      eos_{cfg.physics.rho0, sound_speed(cfg), cfg.physics.gamma},
+      gravity_(cfg.physics.gravity) {
+  const double h = smoothing_length(cfg), c0 = sound_speed(cfg);
+  pair_ = PairConstants{h, 4 * h * h, 0.01 * h * h, cfg.physics.alpha, cfg.physics.beta,
+                        cfg.schemes.delta * h * c0, cfg.physics.rho0 * cfg.physics.gravity / (c0 * c0)};
+  repulsive_ = RepulsiveConstants{h, wall_spacing, c0, highest_water_level(cfg)};
+}
+
+template <class Kernel, Diffusion kDiffusion, BoundaryKind kBoundary>
+RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
+                                   const CellList& wall_cells) const {
+  const auto nf = static_cast<std::int64_t>(fluid.size());
+  double max_accel2 = 0, max_mu = 0, max_c = 0;
+#pragma omp parallel for schedule(static) reduction(max : max_accel2, max_mu, max_c)
+  for (std::int64_t i = 0; i < nf; ++i) {
+    const ParticleI pi{fluid.x[i], fluid.y[i], fluid.vx[i], fluid.vy[i], fluid.rho[i],
+                       fluid.p[i] / (fluid.rho[i] * fluid.rho[i]), fluid.c[i]};
+    PairSums sums;
+    fluid_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) { add_pair_terms<kDiffusion>(k, pair_, pi, fluid, r, sums); });
+    if constexpr (kBoundary == BoundaryKind::Dynamic)
+      wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) { add_pair_terms<Diffusion::Off>(k, pair_, pi, walls, r, sums); });
+    else
+      wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) { add_repulsive_force(repulsive_, pi, walls, r, sums); });
+    fluid.ax[i] = sums.ax;
+    fluid.ay[i] = sums.ay - gravity_;
+    fluid.drho[i] = sums.drho;
+    max_accel2 = std::max(max_accel2, sums.ax * sums.ax + fluid.ay[i] * fluid.ay[i]);
+    max_mu = std::max(max_mu, sums.mu_max);
+    max_c = std::max(max_c, pi.c);
+  }
+  if constexpr (kBoundary == BoundaryKind::Dynamic) {
+    const auto nw = static_cast<std::int64_t>(walls.size());
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < nw; ++i) {
+      const ParticleI wi{walls.x[i], walls.y[i], walls.vx[i], walls.vy[i], walls.rho[i], 0, 0};
+      double drho = 0;
+      fluid_cells.for_each_neighbour_range(wi.x, wi.y, [&](IndexRange r) { drho += wall_continuity(k, pair_.support2, wi, fluid, r); });
+      walls.drho[i] = drho;
+    }
+  }
+  return {std::sqrt(max_accel2), max_mu, max_c};
+}
+
+RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, ParticleStore& walls, CellList& wall_cells,
+                              bool walls_move) const {
+  fluid_cells.rebuild(fluid);
+  if (walls_move) wall_cells.rebuild(walls);
+  eos_.update(fluid);
+  if (boundary_ == BoundaryKind::Dynamic) eos_.update(walls);
+  return with_kernel(kernel_, pair_.h, [&](const auto& k) {
+    auto by_boundary = [&]<Diffusion kD>() {
+      return boundary_ == BoundaryKind::Dynamic
+                 ? compute_with<std::decay_t<decltype(k)>, kD, BoundaryKind::Dynamic>(k, fluid, fluid_cells, walls, wall_cells)
+                 : compute_with<std::decay_t<decltype(k)>, kD, BoundaryKind::Repulsive>(k, fluid, fluid_cells, walls, wall_cells);
+    };
+    switch (diffusion_) {
+      case DiffusionKind::Molteni: return by_boundary.template operator()<Diffusion::Plain>();
+      case DiffusionKind::Fourtakas: return by_boundary.template operator()<Diffusion::Hydrostatic>();
+      case DiffusionKind::None: break;
+    }
+    return by_boundary.template operator()<Diffusion::Off>();
+  });
+}
+
+void SphRates::shepard(ParticleStore& fluid, CellList& fluid_cells, Field& scratch) const {
+  fluid_cells.rebuild(fluid);
+  const auto n = static_cast<std::int64_t>(fluid.size());
+  if (scratch.size() != fluid.rho.size()) scratch.resize(fluid.rho.size());
+  with_kernel(kernel_, pair_.h, [&](const auto& k) {
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
+      double num = 0, den = 0;
+      fluid_cells.for_each_neighbour_range(fluid.x[i], fluid.y[i], [&](IndexRange r) {
+        for (std::int32_t j = r.begin; j < r.end; ++j) {
+          const double w = k.w(std::hypot(fluid.x[i] - fluid.x[j], fluid.y[i] - fluid.y[j]));
+          num += fluid.mass[j] * w;
+          den += fluid.mass[j] / fluid.rho[j] * w;
+        }
+      });
+      scratch[i] = num / den;  // den > 0: the self term W(0) V_i is always in the sum
+    }
+  });
+  fluid.rho.swap(scratch);
+}
+
+}  // namespace dambreak

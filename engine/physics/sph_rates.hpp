@@ -1,0 +1,46 @@
+#pragma once
+// Right-hand side of the SPH equations for the whole particle system: re-sorts particles into
+// cell order, applies the equation of state, then sums the pair terms (fluid-fluid, and
+// fluid-wall by the chosen boundary treatment) into accelerations and density rates.
+#include "engine/neighbours/cell_list.hpp"
+#include "engine/particles/particle_store.hpp"
+#include "engine/physics/pair_terms.hpp"
+#include "engine/physics/tait_eos.hpp"
+#include "engine/scene/case_config.hpp"
+
+namespace dambreak {
+
+struct RateSummary {
+  double max_accel = 0;  // max |a_i| over the fluid [m/s^2]
+  double max_mu = 0;     // max |h v_ij . x_ij / (r^2 + eta^2)| [m/s] (Monaghan & Kos 1999 step limit)
+  double max_c = 0;      // max local sound speed [m/s]
+};
+
+class SphRates {
+ public:
+  SphRates(const CaseConfig& config, double wall_spacing);
+
+  RateSummary compute(ParticleStore& fluid, CellList& fluid_cells, ParticleStore& walls, CellList& wall_cells,
+                      bool walls_move) const;
+  // Shepard filter (density re-initialisation): rho_i = sum_j m_j W_ij / sum_j V_j W_ij over the fluid.
+  void shepard(ParticleStore& fluid, CellList& fluid_cells, Field& scratch) const;
+
+  const TaitEos& eos() const { return eos_; }
+  double h() const { return pair_.h; }
+  KernelKind kernel() const { return kernel_; }
+
+ private:
+  template <class Kernel, Diffusion kDiffusion, BoundaryKind kBoundary>
+  RateSummary compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
+                           const CellList& wall_cells) const;
+
+  KernelKind kernel_;
+  BoundaryKind boundary_;
+  DiffusionKind diffusion_;
+  TaitEos eos_;
+  PairConstants pair_;
+  RepulsiveConstants repulsive_;
+  double gravity_;
+};
+
+}  // namespace dambreak

@@ -1,0 +1,27 @@
+#include "engine/physics/tait_eos.hpp"
+
+namespace dambreak {
+
+void TaitEos::update(ParticleStore& s) const {
+  const auto n = static_cast<Eigen::Index>(s.size());
+  const double bb = b(), inv_rho0 = 1.0 / rho0;
+  double* __restrict p = s.p.data();
+  double* __restrict c = s.c.data();
+  const double* __restrict rho = s.rho.data();
+  if (gamma == 7.0) {
+#pragma omp simd
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double r = rho[i] * inv_rho0, r2 = r * r, r3 = r2 * r;
+      p[i] = bb * (r3 * r3 * r - 1.0);
+      c[i] = c0 * r3;
+    }
+  } else {
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double r = rho[i] * inv_rho0;
+      p[i] = bb * (std::pow(r, gamma) - 1.0);
+      c[i] = c0 * std::pow(r, 0.5 * (gamma - 1.0));
+    }
+  }
+}
+
+}  // namespace dambreak

@@ -1,0 +1,24 @@
+#pragma once
+// Tait equation of state (paper eqs. 11-12): p = B ((rho/rho0)^gamma - 1), B = rho0 c0^2 / gamma,
+// local sound speed c = c0 (rho/rho0)^((gamma-1)/2).
+#include <cmath>
+
+#include "engine/particles/particle_store.hpp"
+
+namespace dambreak {
+
+struct TaitEos {
+  double rho0, c0, gamma;
+  double b() const { return rho0 * c0 * c0 / gamma; }
+
+  double pressure(double rho) const { return b() * (std::pow(rho / rho0, gamma) - 1.0); }
+  // Internal energy per unit mass, e = integral of p / rho^2 d rho from rho0 (zero at rest density).
+  double internal_energy(double rho) const {
+    const double bb = b();
+    return bb / rho0 * (std::pow(rho / rho0, gamma - 1.0) / (gamma - 1.0) + rho0 / rho) - bb / rho0 * (1.0 / (gamma - 1.0) + 1.0);
+  }
+  // Fills p and c for every particle; gamma = 7 (the paper's) takes a pow-free path.
+  void update(ParticleStore& s) const;
+};
+
+}  // namespace dambreak

@@ -1,0 +1,141 @@
+#include "engine/scene/case_config.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace dambreak {
+
+namespace {
+std::string idx(const char* list, std::size_t i) { return std::string("/") + list + "/" + std::to_string(i); }
+void require(bool ok, const std::string& field, const std::string& message) {
+  if (!ok) throw CaseError(field, message);
+}
+void check_schedule(const Schedule& s, const std::string& at, double t_end) {
+  require(std::isfinite(s.every) && s.every >= 0, at + "/every", "sampling interval must be >= 0");
+  require(s.every > 0 || !s.times.empty(), at, "give either 'every' > 0 or a list of 'times'");
+  for (std::size_t i = 0; i < s.times.size(); ++i)
+    require(std::isfinite(s.times[i]) && s.times[i] >= 0 && s.times[i] <= t_end,
+            at + "/times/" + std::to_string(i), "sample time must lie in [0, time.end]");
+}
+}  // namespace
+
+double smoothing_length(const CaseConfig& c) { return c.resolution.h_over_dx * c.resolution.dx; }
+
+double highest_water_level(const CaseConfig& c) {
+  double h = 0;
+  for (const auto& w : c.water) h = std::max(h, w.depth);
+  return h;
+}
+
+double sound_speed(const CaseConfig& c) {
+  return c.physics.c0 ? *c.physics.c0 : std::sqrt(200.0 * c.physics.gravity * highest_water_level(c));
+}
+
+const WaterBlock& reservoir(const CaseConfig& c) {
+  if (c.water.empty()) throw CaseError("/water", "the case has no water");
+  return *std::max_element(c.water.begin(), c.water.end(),
+                           [](const WaterBlock& a, const WaterBlock& b) { return a.depth < b.depth; });
+}
+
+void validate_case(const CaseConfig& c) {
+  const double dx = c.resolution.dx;
+  require(std::isfinite(c.tank.length) && c.tank.length > 0, "/tank/length", "must be > 0");
+  require(std::isfinite(c.tank.height) && c.tank.height > 0, "/tank/height", "must be > 0");
+  require(std::isfinite(dx) && dx > 0, "/resolution/dx", "particle spacing must be > 0");
+  require(dx <= c.tank.length / 4, "/resolution/dx", "spacing must resolve the tank (dx <= length / 4)");
+  require(std::isfinite(c.resolution.h_over_dx) && c.resolution.h_over_dx >= 1.0 && c.resolution.h_over_dx <= 3.0,
+          "/resolution/h_over_dx", "must lie in [1, 3]");
+  require(!c.water.empty(), "/water", "the case needs at least one water block");
+  for (std::size_t i = 0; i < c.water.size(); ++i) {
+    const auto& w = c.water[i];
+    const auto at = idx("water", i);
+    require(std::isfinite(w.x_min) && w.x_min >= 0, at + "/x_min", "water must lie inside the tank (x_min >= 0)");
+    require(std::isfinite(w.x_max) && w.x_max <= c.tank.length, at + "/x_max", "water must lie inside the tank (x_max <= tank.length)");
+    require(w.x_max - w.x_min >= dx, at + "/x_max", "block must be at least one spacing wide");
+    require(std::isfinite(w.depth) && w.depth >= dx, at + "/depth", "depth must be at least one spacing");
+    require(w.depth <= c.tank.height, at + "/depth", "water must not stand above the tank walls");
+    for (std::size_t j = 0; j < i; ++j)
+      require(w.x_min >= c.water[j].x_max - 1e-12 || w.x_max <= c.water[j].x_min + 1e-12, at,
+              "water blocks must not overlap (block " + std::to_string(j) + ")");
+  }
+  for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
+    const auto& o = c.obstacles[i];
+    const auto at = idx("obstacles", i);
+    require(std::isfinite(o.width) && o.width >= dx, at + "/width", "obstacle must be at least one spacing wide");
+    require(std::isfinite(o.height) && o.height >= dx, at + "/height", "obstacle must be at least one spacing high");
+    require(o.height <= c.tank.height, at + "/height", "obstacle must not stand above the tank walls");
+    require(std::isfinite(o.x_min) && o.x_min >= 2 * dx && o.x_min + o.width <= c.tank.length - 2 * dx, at + "/x_min",
+            "obstacle must stand inside the tank, clear of the walls by two spacings");
+    double below = 0;
+    for (std::size_t k = 0; k < o.slots.size(); ++k) {
+      const auto& s = o.slots[k];
+      const auto sat = at + "/slots/" + std::to_string(k);
+      require(std::isfinite(s.y_min) && s.y_min >= below, sat + "/y_min", "slots must be sorted, apart, and above the floor");
+      require(std::isfinite(s.y_max) && s.y_max - s.y_min >= dx, sat + "/y_max", "slot must be at least one spacing high");
+      require(s.y_max <= o.height, sat + "/y_max", "slot must lie inside the obstacle");
+      below = s.y_max;
+    }
+  }
+  if (c.gate) require(std::isfinite(c.gate->lift_speed) && c.gate->lift_speed > 0, "/gate/lift_speed", "must be > 0 (omit the gate to remove it at t = 0)");
+  const auto& ph = c.physics;
+  require(std::isfinite(ph.rho0) && ph.rho0 > 0, "/physics/rho0", "must be > 0");
+  require(std::isfinite(ph.gravity) && ph.gravity > 0, "/physics/gravity", "must be > 0");
+  if (ph.c0) require(std::isfinite(*ph.c0) && *ph.c0 > 0, "/physics/c0", "must be > 0");
+  require(std::isfinite(ph.gamma) && ph.gamma >= 1, "/physics/gamma", "must be >= 1");
+  require(std::isfinite(ph.alpha) && ph.alpha >= 0, "/physics/alpha", "must be >= 0");
+  require(std::isfinite(ph.beta) && ph.beta >= 0, "/physics/beta", "must be >= 0");
+  require(c.schemes.shepard_every >= 0, "/schemes/shepard_every", "must be >= 0 (0: never)");
+  require(std::isfinite(c.schemes.delta) && c.schemes.delta >= 0 && c.schemes.delta <= 1, "/schemes/delta", "must lie in [0, 1]");
+  require(std::isfinite(c.time.end) && c.time.end > 0, "/time/end", "must be > 0");
+  require(std::isfinite(c.time.cfl) && c.time.cfl > 0 && c.time.cfl <= 1, "/time/cfl", "must lie in (0, 1]");
+  const auto& o = c.outputs;
+  if (o.front) check_schedule(o.front->when, "/outputs/front", c.time.end);
+  if (o.gauges) {
+    check_schedule(o.gauges->when, "/outputs/gauges", c.time.end);
+    require(!o.gauges->x.empty(), "/outputs/gauges/x", "give at least one gauge position");
+    for (std::size_t i = 0; i < o.gauges->x.size(); ++i)
+      require(o.gauges->x[i] >= 0 && o.gauges->x[i] <= c.tank.length, "/outputs/gauges/x/" + std::to_string(i), "gauge must lie inside the tank");
+  }
+  if (o.probes) {
+    check_schedule(o.probes->when, "/outputs/probes", c.time.end);
+    require(!o.probes->points.empty(), "/outputs/probes/points", "give at least one probe point");
+    for (std::size_t i = 0; i < o.probes->points.size(); ++i) {
+      const auto& pt = o.probes->points[i];
+      require(pt.x >= 0 && pt.x <= c.tank.length && pt.y >= 0 && pt.y <= c.tank.height,
+              "/outputs/probes/points/" + std::to_string(i), "probe must lie inside the tank");
+    }
+  }
+  if (o.frames) {
+    check_schedule(o.frames->when, "/outputs/frames", c.time.end);
+    static const char* known[] = {"x", "y", "vx", "vy", "p", "rho"};
+    for (std::size_t i = 0; i < o.frames->fields.size(); ++i)
+      require(std::find_if(std::begin(known), std::end(known), [&](const char* k) { return o.frames->fields[i] == k; }) != std::end(known),
+              "/outputs/frames/fields/" + std::to_string(i), "unknown field '" + o.frames->fields[i] + "' (x, y, vx, vy, p, rho)");
+  }
+  if (o.energy) check_schedule(o.energy->when, "/outputs/energy", c.time.end);
+  if (c.validation) {
+    const auto& v = *c.validation;
+    if (v.reference != ReferenceKind::MartinMoyce) {
+      require(!v.times.empty(), "/validation/times", "give the times at which to compare depth profiles");
+      for (std::size_t i = 0; i < v.times.size(); ++i)
+        require(v.times[i] > 0 && v.times[i] <= c.time.end, "/validation/times/" + std::to_string(i), "must lie in (0, time.end]");
+      require(v.x_min < v.x_max && v.x_min >= 0 && v.x_max <= c.tank.length, "/validation/x_range", "must be an interval inside the tank");
+      require(c.obstacles.empty() && !c.gate, "/validation/reference", "the shallow-water closed forms hold only without obstacles or gate");
+      const auto& res = reservoir(c);
+      require(res.x_min <= 1e-12, "/validation/reference", "the closed forms need the reservoir against the left wall");
+      const bool wet = c.water.size() > 1;
+      if (v.reference == ReferenceKind::Ritter)
+        require(!wet, "/validation/reference", "Ritter's solution is for a dry bed; this case has tailwater (use 'stoker')");
+      else
+        require(wet && c.water.size() == 2, "/validation/reference", "Stoker's solution needs one tailwater block beside the reservoir");
+    } else {
+      require(c.water.size() == 1 && c.obstacles.empty() && c.water[0].x_min <= 1e-12, "/validation/reference",
+              "Martin & Moyce is a single column against the left wall on a dry floor");
+    }
+  }
+  require(c.guard.density_min > 0 && c.guard.density_min < 1 && c.guard.density_max > 1, "/guard", "density band must bracket 1");
+  require(c.guard.dt_floor_ratio > 0 && c.guard.dt_floor_ratio < 1, "/guard/dt_floor_ratio", "must lie in (0, 1)");
+}
+
+}  // namespace dambreak

@@ -1,0 +1,131 @@
+#pragma once
+// Everything a dam-break case says, as plain values. Field names follow the case JSON
+// (api/case_json.cpp maps one onto the other); CaseError::field is that JSON pointer.
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "engine/kernels/kernel_kind.hpp"
+
+namespace dambreak {
+
+enum class IntegratorKind { Beeman, Symplectic };
+enum class BoundaryKind { Dynamic, Repulsive };
+enum class DiffusionKind { None, Molteni, Fourtakas };
+enum class ReferenceKind { Ritter, Stoker, MartinMoyce };
+
+struct Tank {
+  double length = 1.0;  // inner length [m]; walls at x = 0 and x = length, floor at y = 0
+  double height = 1.0;  // wall height [m]
+};
+
+struct WaterBlock {  // a rectangle of water at rest on the floor
+  double x_min = 0, x_max = 0, depth = 0;
+};
+
+struct Slot {  // a horizontal hole through an obstacle, from face to face
+  double y_min = 0, y_max = 0;
+};
+
+struct Obstacle {  // a rectangle standing on the floor
+  double x_min = 0, width = 0, height = 0;
+  std::vector<Slot> slots;  // empty: solid
+};
+
+struct Gate {  // lifted at constant speed from the reservoir's downstream edge (absent: removed at t = 0)
+  double lift_speed = 0;  // [m/s]
+};
+
+struct Resolution {
+  double dx = 0.01;        // particle spacing [m]
+  double h_over_dx = 1.4;  // smoothing length h = h_over_dx * dx (paper's Table 1: 0.007 / 0.005)
+};
+
+struct Physics {
+  double rho0 = 1000;            // reference density [kg/m^3]
+  double gravity = 9.81;         // [m/s^2], pointing -y
+  std::optional<double> c0;      // sound speed [m/s]; default sqrt(200 g H) (paper, sec. 2.4)
+  double gamma = 7;              // Tait exponent (paper eq. 11)
+  double alpha = 0.1;            // Monaghan viscosity (paper eq. 6)
+  double beta = 0.0;
+};
+
+struct Schemes {
+  KernelKind kernel = KernelKind::WendlandC2;
+  IntegratorKind integrator = IntegratorKind::Beeman;
+  BoundaryKind boundary = BoundaryKind::Dynamic;
+  int shepard_every = 30;  // 0: never
+  DiffusionKind diffusion = DiffusionKind::None;
+  double delta = 0.1;      // density-diffusion coefficient
+};
+
+struct TimeControl {
+  double end = 1.0;  // simulated time [s]
+  double cfl = 0.2;  // Courant number on the Monaghan & Kos (1999) step limits
+};
+
+struct Schedule {  // when an observable is sampled: every `every` seconds, or at listed times
+  double every = 0;
+  std::vector<double> times;
+};
+
+struct FrontOutput { Schedule when; };
+struct GaugeOutput { std::vector<double> x; Schedule when; };
+struct ProbePoint { double x = 0, y = 0; };
+struct ProbeOutput { std::vector<ProbePoint> points; Schedule when; };
+struct FrameOutput { Schedule when; std::vector<std::string> fields; };
+struct EnergyOutput { Schedule when; };
+
+struct Outputs {
+  std::optional<FrontOutput> front;
+  std::optional<GaugeOutput> gauges;
+  std::optional<ProbeOutput> probes;
+  std::optional<FrameOutput> frames;
+  std::optional<EnergyOutput> energy;
+};
+
+struct Validation {  // compare against a closed form or an experiment
+  ReferenceKind reference = ReferenceKind::Ritter;
+  std::vector<double> times;      // closed forms: depth profiles compared at these times
+  double x_min = 0, x_max = 0;    // closed forms: compared region
+};
+
+struct Guard {
+  double density_min = 0.7, density_max = 1.3;  // band, as a multiple of rho0
+  double dt_floor_ratio = 1e-3;                 // stop if dt < ratio * the initial acoustic step
+};
+
+struct CaseConfig {
+  std::string name = "case";
+  Tank tank;
+  std::vector<WaterBlock> water;
+  std::vector<Obstacle> obstacles;
+  std::optional<Gate> gate;
+  Resolution resolution;
+  Physics physics;
+  Schemes schemes;
+  TimeControl time;
+  Outputs outputs;
+  std::optional<Validation> validation;
+  Guard guard;
+};
+
+// A case that cannot run, with the JSON pointer of the field at fault.
+struct CaseError : std::invalid_argument {
+  std::string field;
+  CaseError(std::string field_pointer, const std::string& what)
+      : std::invalid_argument(what), field(std::move(field_pointer)) {}
+};
+
+// Throws CaseError naming the first field that makes the case impossible.
+void validate_case(const CaseConfig& config);
+
+// Derived quantities every part agrees on.
+double smoothing_length(const CaseConfig& config);
+double highest_water_level(const CaseConfig& config);
+double sound_speed(const CaseConfig& config);
+// The reservoir: the deepest block (the first of equal depths). Throws if there is no water.
+const WaterBlock& reservoir(const CaseConfig& config);
+
+}  // namespace dambreak

@@ -1,0 +1,31 @@
+#pragma once
+// The particles a case starts from: fluid on a square lattice at hydrostatic rest, and the walls,
+// floor, obstacles and (only if it is lifted) the gate as boundary particles. Nothing the case
+// does not hold is generated.
+#include <vector>
+
+#include "engine/neighbours/cell_grid.hpp"
+#include "engine/particles/particle_store.hpp"
+#include "engine/scene/case_config.hpp"
+
+namespace dambreak {
+
+struct Box {  // axis-aligned solid rectangle
+  double x_min, y_min, x_max, y_max;
+  bool contains(double x, double y) const { return x > x_min && x < x_max && y > y_min && y < y_max; }
+};
+
+struct Scene {
+  ParticleStore fluid, walls;
+  CellGrid grid;                  // shared by fluid and wall cell lists
+  std::vector<Box> obstacle_solids;  // solid parts of obstacles (slots cut out), for the leak guard
+  bool walls_move = false;        // true only with a lifted gate
+  double wall_spacing = 0;        // spacing of wall particles along a face [m]
+};
+
+Scene build_scene(const CaseConfig& config);
+
+// Hydrostatic density at depth d below a free surface, inverting the Tait equation (paper eqs. 11-12).
+double hydrostatic_density(double depth, double rho0, double gravity, double tait_b, double gamma);
+
+}  // namespace dambreak

@@ -1,0 +1,148 @@
+#include <algorithm>
+#include <cmath>
+
+#include "engine/scene/scene.hpp"
+
+namespace dambreak {
+
+double hydrostatic_density(double depth, double rho0, double gravity, double tait_b, double gamma) {
+  return rho0 * std::pow(1.0 + rho0 * gravity * depth / tait_b, 1.0 / gamma);
+}
+
+namespace {
+
+int cells_along(double length, double dx) { return std::max(1, static_cast<int>(std::lround(length / dx))); }
+
+struct Builder {
+  const CaseConfig& cfg;
+  double dx, rho0, g, tait_b, gamma, water_top;
+  std::vector<Box> solids;  // every solid box: tank walls, floor, obstacle parts, gate
+
+  double density_at(double y, double surface) const {
+    return hydrostatic_density(std::max(0.0, surface - y), rho0, g, tait_b, gamma);
+  }
+  bool inside_solid(double x, double y) const {
+    return std::any_of(solids.begin(), solids.end(), [&](const Box& b) { return b.contains(x, y); });
+  }
+
+  // Dynamic boundary particles (Crespo et al. 2007): a lattice filling each solid box,
+  // hydrostatic density where water stands against it so the start is at rest.
+  void fill_box(ParticleStore& walls, const Box& b) const {
+    const int ni = cells_along(b.x_max - b.x_min, dx), nj = cells_along(b.y_max - b.y_min, dx);
+    const double sx = (b.x_max - b.x_min) / ni, sy = (b.y_max - b.y_min) / nj;
+    for (int i = 0; i < ni; ++i)
+      for (int j = 0; j < nj; ++j) {
+        const double x = b.x_min + (i + 0.5) * sx, y = b.y_min + (j + 0.5) * sy;
+        walls.add(x, y, density_at(y, surface_near(x)), rho0 * dx * dx);
+      }
+  }
+  // Repulsive boundary particles (Monaghan & Kos 1999): one line on each face that water can
+  // touch, with the face's outward normal (corners get the diagonal).
+  void outline_box(ParticleStore& walls, const Box& b, bool on_floor) const {
+    auto emit = [&](double x, double y, double nx, double ny) {
+      if (!inside_solid(x + 0.5 * dx * nx, y + 0.5 * dx * ny)) add_oriented(walls, x, y, nx, ny);  // skip hidden faces
+    };
+    const int ni = cells_along(b.x_max - b.x_min, dx), nj = cells_along(b.y_max - b.y_min, dx);
+    for (int i = 0; i <= ni; ++i) {
+      const double x = b.x_min + (b.x_max - b.x_min) * i / ni;
+      const double corner = (i == 0) ? -1 : (i == ni ? 1 : 0);
+      emit(x, b.y_max, corner, 1);
+      if (!on_floor) emit(x, b.y_min, corner, -1);
+    }
+    for (int j = 1; j < nj; ++j) {
+      const double y = b.y_min + (b.y_max - b.y_min) * j / nj;
+      emit(b.x_min, y, -1, 0);
+      emit(b.x_max, y, 1, 0);
+    }
+  }
+  void add_oriented(ParticleStore& walls, double x, double y, double nx, double ny) const {
+    const auto k = static_cast<Eigen::Index>(walls.add(x, y, rho0, rho0 * dx * dx));
+    const double len = std::hypot(nx, ny);
+    walls.nx[k] = nx / len, walls.ny[k] = ny / len;
+  }
+  double surface_near(double x) const {  // water level beside a wall particle at x (0 if dry)
+    double best = 0, dist = 1e300;
+    for (const auto& w : cfg.water) {
+      const double d = x < w.x_min ? w.x_min - x : (x > w.x_max ? x - w.x_max : 0.0);
+      if (d < dist - 1e-12) dist = d, best = w.depth;
+    }
+    return dist <= 3.5 * dx ? best : 0.0;
+  }
+};
+
+}  // namespace
+
+Scene build_scene(const CaseConfig& cfg) {
+  validate_case(cfg);
+  const double dx = cfg.resolution.dx, h = smoothing_length(cfg), c0 = sound_speed(cfg);
+  const double rho0 = cfg.physics.rho0, gamma = cfg.physics.gamma;
+  Builder b{cfg, dx, rho0, cfg.physics.gravity, rho0 * c0 * c0 / gamma, gamma, highest_water_level(cfg), {}};
+  Scene scene;
+  scene.wall_spacing = dx;
+  const bool dynamic = cfg.schemes.boundary == BoundaryKind::Dynamic;
+  const double L = cfg.tank.length, H = cfg.tank.height;
+  // Dynamic walls need layers as thick as the kernel support; repulsive walls are one line.
+  const double t = dynamic ? std::ceil(2.0 * h / dx - 1e-9) * dx : dx;
+
+  const std::vector<std::pair<Box, bool>> tank = {{{-t, -t, L + t, 0}, false}, {{-t, 0, 0, H}, true}, {{L, 0, L + t, H}, true}};
+  for (const auto& o : cfg.obstacles) {
+    double y = 0;
+    auto piece = [&](double y0, double y1) {
+      if (y1 - y0 > 1e-12) {
+        const Box box{o.x_min, y0, o.x_min + o.width, y1};
+        b.solids.push_back(box);
+        scene.obstacle_solids.push_back(box);
+      }
+    };
+    for (const auto& s : o.slots) piece(y, s.y_min), y = s.y_max;
+    piece(y, o.height);
+  }
+  for (const auto& [box, _] : tank) b.solids.push_back(box);
+  std::optional<Box> gate;
+  if (cfg.gate) {
+    const auto& res = reservoir(cfg);
+    gate = Box{res.x_max, 0, res.x_max + t, res.depth + 2 * h};
+    b.solids.push_back(*gate);
+    scene.walls_move = true;
+  }
+
+  // Fluid: square lattice, hydrostatic density, mass = rho dx^2 so each particle is one cell.
+  for (const auto& w : cfg.water) {
+    const int ni = cells_along(w.x_max - w.x_min, dx), nj = cells_along(w.depth, dx);
+    for (int i = 0; i < ni; ++i)
+      for (int j = 0; j < nj; ++j) {
+        const double x = w.x_min + (i + 0.5) * dx, y = (j + 0.5) * dx;
+        if (b.inside_solid(x, y)) continue;
+        const double rho = b.density_at(y, w.depth);
+        scene.fluid.add(x, y, rho, rho * dx * dx);
+      }
+  }
+
+  // Walls: the obstacles, the tank, and the gate only if it is lifted.
+  auto emit_solid = [&](const Box& box, bool on_floor) {
+    if (dynamic) b.fill_box(scene.walls, box);
+    else b.outline_box(scene.walls, box, on_floor);
+  };
+  for (const Box& box : scene.obstacle_solids) emit_solid(box, box.y_min <= 1e-12);
+  if (dynamic) {
+    for (const auto& [box, _] : tank) b.fill_box(scene.walls, box);
+  } else {  // tank inner outline: floor y = 0 and walls x = 0, x = L, normals into the water
+    const int ni = cells_along(L, dx), nj = cells_along(H, dx);
+    for (int i = 0; i <= ni; ++i) b.add_oriented(scene.walls, L * i / ni, 0, i == 0 ? 1 : (i == ni ? -1 : 0), 1);
+    for (int j = 1; j <= nj; ++j) {
+      b.add_oriented(scene.walls, 0, H * j / nj, 1, 0);
+      b.add_oriented(scene.walls, L, H * j / nj, -1, 0);
+    }
+  }
+  if (gate) {  // the gate moves up at constant speed; the integrator carries it (zero acceleration)
+    const std::size_t first = scene.walls.size();
+    emit_solid(*gate, false);
+    for (std::size_t i = first; i < scene.walls.size(); ++i) scene.walls.vy[static_cast<Eigen::Index>(i)] = cfg.gate->lift_speed;
+  }
+  // The grid spans the tank and its walls, with headroom for splashes (clamped above that).
+  const double top = std::max(H, 2 * highest_water_level(cfg)) + 2 * h;
+  scene.grid = CellGrid::covering(-t - 2 * h, -t - 2 * h, L + t + 2 * h, top, 2.0 * h);
+  return scene;
+}
+
+}  // namespace dambreak

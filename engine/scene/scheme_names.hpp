@@ -1,0 +1,37 @@
+#pragma once
+// Name <-> variant tables. The names are exactly the strings the case JSON accepts, so the API
+// parses and prints through these and nowhere else.
+#include <array>
+#include <optional>
+#include <string_view>
+#include <utility>
+
+#include "engine/scene/case_config.hpp"
+
+namespace dambreak {
+
+template <class E, std::size_t N>
+using NameTable = std::array<std::pair<std::string_view, E>, N>;
+
+inline constexpr NameTable<KernelKind, 2> kKernelNames{{{"wendland-c2", KernelKind::WendlandC2}, {"cubic-spline", KernelKind::CubicSpline}}};
+inline constexpr NameTable<IntegratorKind, 2> kIntegratorNames{{{"beeman", IntegratorKind::Beeman}, {"symplectic", IntegratorKind::Symplectic}}};
+inline constexpr NameTable<BoundaryKind, 2> kBoundaryNames{{{"dynamic", BoundaryKind::Dynamic}, {"repulsive", BoundaryKind::Repulsive}}};
+inline constexpr NameTable<DiffusionKind, 3> kDiffusionNames{
+    {{"none", DiffusionKind::None}, {"molteni", DiffusionKind::Molteni}, {"fourtakas", DiffusionKind::Fourtakas}}};
+inline constexpr NameTable<ReferenceKind, 3> kReferenceNames{
+    {{"ritter", ReferenceKind::Ritter}, {"stoker", ReferenceKind::Stoker}, {"martin-moyce", ReferenceKind::MartinMoyce}}};
+
+template <class E, std::size_t N>
+constexpr std::optional<E> from_name(const NameTable<E, N>& table, std::string_view name) {
+  for (const auto& [n, e] : table)
+    if (n == name) return e;
+  return std::nullopt;
+}
+template <class E, std::size_t N>
+constexpr std::string_view to_name(const NameTable<E, N>& table, E value) {
+  for (const auto& [n, e] : table)
+    if (e == value) return n;
+  return "?";
+}
+
+}  // namespace dambreak

@@ -1,0 +1,77 @@
+#pragma once
+// What a run produced. Every optional part is present only if the case asked for it.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/observe/field_samplers.hpp"
+#include "engine/reference/martin_moyce.hpp"
+#include "engine/scene/case_config.hpp"
+
+namespace dambreak {
+
+enum class RunStatus { Running, Completed, Failed, Cancelled };
+
+struct FrontSeries { std::vector<double> t, x; };
+struct GaugeSeries {
+  std::vector<double> x, t;
+  std::vector<std::vector<double>> depth;  // depth[sample][gauge]
+};
+struct ProbeSeries {
+  std::vector<ProbePoint> points;
+  std::vector<double> t;
+  std::vector<std::vector<std::optional<double>>> pressure;  // [sample][probe]; nullopt: dry
+};
+struct EnergySeries {
+  std::vector<EnergySample> samples;
+  double initial_total = 0;
+};
+
+struct ProfileComparison {  // one time of a closed-form comparison
+  double t = 0;
+  double l1 = 0, linf = 0;           // depth errors over the compared region, / h0
+  double front_sim = 0, front_exact = 0;
+  double front_error = 0;            // (front_sim - front_exact) / h0
+  std::vector<double> x, depth_sim, depth_exact;
+};
+struct ValidationResult {
+  ReferenceKind reference = ReferenceKind::Ritter;
+  double h0 = 0;                           // reservoir depth (closed forms) or column width a (Martin & Moyce)
+  std::vector<ProfileComparison> profiles;  // closed forms
+  std::vector<FrontPoint> front;            // Martin & Moyce: simulated Z(T)
+  std::optional<ClockFit> clock_fit;        // Martin & Moyce: best clock shift and RMS dZ
+};
+
+struct RunStats {
+  std::size_t fluid_particles = 0, wall_particles = 0;
+  long steps = 0, rate_evaluations = 0;
+  double simulated_time = 0, wall_seconds = 0;
+  double particle_steps_per_second = 0;  // (fluid + wall particles) x steps / wall time
+  double dt_min = 0, dt_max = 0;
+  double max_density_deviation = 0;      // max |rho / rho0 - 1| over the fluid and the run
+  std::size_t particles_lost = 0;
+};
+
+struct RunResult {
+  RunStatus status = RunStatus::Running;
+  std::string message;
+  RunStats stats;
+  std::optional<FrontSeries> front;
+  std::optional<GaugeSeries> gauges;
+  std::optional<ProbeSeries> probes;
+  std::vector<Frame> frames;
+  std::optional<EnergySeries> energy;
+  std::optional<ValidationResult> validation;
+};
+
+constexpr const char* status_name(RunStatus s) {
+  switch (s) {
+    case RunStatus::Running: return "running";
+    case RunStatus::Completed: return "completed";
+    case RunStatus::Failed: return "failed";
+    case RunStatus::Cancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
+}  // namespace dambreak

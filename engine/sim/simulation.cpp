@@ -1,0 +1,129 @@
+#include "engine/sim/simulation.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace dambreak {
+
+namespace {
+double acoustic_step(const CaseConfig& c) { return c.time.cfl * smoothing_length(c) / sound_speed(c); }
+}  // namespace
+
+Simulation::Simulation(CaseConfig config)
+    : cfg_(std::move(config)),
+      scene_(build_scene(cfg_)),
+      fluid_cells_(scene_.grid),
+      wall_cells_(scene_.grid),
+      rates_(cfg_, scene_.wall_spacing),
+      integrator_(make_integrator(cfg_.schemes.integrator)),
+      recorders_(cfg_),
+      guard_(cfg_, scene_, cfg_.guard.dt_floor_ratio * acoustic_step(cfg_)),
+      stores_{&scene_.fluid, &scene_.walls} {
+  wall_cells_.rebuild(scene_.walls);
+  rates_fn_ = [this] { compute_rates(); };
+  integrator_->start(stores_, rates_fn_);
+  record();
+}
+
+void Simulation::compute_rates() {
+  last_rates_ = rates_.compute(scene_.fluid, fluid_cells_, scene_.walls, wall_cells_, scene_.walls_move);
+  ++evaluations_;
+}
+
+// Monaghan & Kos (1999): dt = CFL min(min_i sqrt(h / |a_i|), min_i h / (c_i + max_j |mu_ij|)),
+// shortened to land exactly on the next sample time or the end.
+double Simulation::next_time_step() const {
+  const double h = rates_.h();
+  const double by_force = last_rates_.max_accel > 0 ? std::sqrt(h / last_rates_.max_accel) : std::numeric_limits<double>::infinity();
+  const double by_sound = h / (std::max(last_rates_.max_c, rates_.eos().c0) + last_rates_.max_mu);
+  double dt = cfg_.time.cfl * std::min(by_force, by_sound);
+  const double next_stop = std::min(recorders_.next_due(), cfg_.time.end);
+  if (t_ + dt > next_stop) dt = next_stop - t_;
+  else if (t_ + 1.5 * dt > next_stop) dt = 0.5 * (next_stop - t_);  // avoid a sliver step after this one
+  return dt;
+}
+
+bool Simulation::step() {
+  if (status_ != RunStatus::Running) return false;
+  const double dt = next_time_step();
+  integrator_->step(dt, stores_, rates_fn_);        // predictor, rates (re-sorted), corrector
+  t_ += dt, ++steps_;
+  dt_min_ = steps_ == 1 ? dt : std::min(dt_min_, dt);
+  dt_max_ = std::max(dt_max_, dt);
+  after_step();                                     // wall density floor, Shepard filter
+  if (auto failure = guard_.check(scene_.fluid, dt, t_, steps_)) {
+    finish(RunStatus::Failed, *failure);
+    return false;
+  }
+  record();
+  if (t_ >= cfg_.time.end - 1e-12) {
+    finish(RunStatus::Completed, "");
+    return false;
+  }
+  return true;
+}
+
+void Simulation::after_step() {
+  // Dynamic walls never pull on the fluid: their density is kept at or above rho0 (DualSPHysics).
+  if (cfg_.schemes.boundary == BoundaryKind::Dynamic) scene_.walls.rho = scene_.walls.rho.max(cfg_.physics.rho0);
+  if (cfg_.schemes.shepard_every > 0 && steps_ % cfg_.schemes.shepard_every == 0) rates_.shepard(scene_.fluid, fluid_cells_, scratch_);
+}
+
+void Simulation::record() {
+  rates_.eos().update(scene_.fluid);  // pressures of the state being sampled
+  recorders_.record_due({scene_.fluid, fluid_cells_, rates_, t_});
+}
+
+void Simulation::finish(RunStatus status, std::string message) {
+  status_ = status;
+  message_ = std::move(message);
+}
+
+RunResult Simulation::run(const RunControl& control) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  const double wall_before = wall_seconds_;
+  auto last_report = start;
+  auto report = [&] {
+    if (control.on_progress) control.on_progress({t_, cfg_.time.end, steps_, wall_seconds_});
+  };
+  while (status_ == RunStatus::Running) {
+    if (control.cancel && control.cancel->load(std::memory_order_relaxed)) {
+      finish(RunStatus::Cancelled, "cancelled at t = " + std::to_string(t_) + " s");
+      break;
+    }
+    step();
+    const auto now = clock::now();
+    wall_seconds_ = wall_before + std::chrono::duration<double>(now - start).count();
+    if (std::chrono::duration<double>(now - last_report).count() >= control.progress_interval) {
+      last_report = now;
+      report();
+    }
+  }
+  wall_seconds_ = wall_before + std::chrono::duration<double>(clock::now() - start).count();
+  report();
+  return result();
+}
+
+RunResult Simulation::result() const {
+  RunResult r;
+  r.status = status_;
+  r.message = message_;
+  RunStats& s = r.stats;
+  s.fluid_particles = scene_.fluid.size();
+  s.wall_particles = scene_.walls.size();
+  s.steps = steps_;
+  s.rate_evaluations = evaluations_;
+  s.simulated_time = t_;
+  s.wall_seconds = wall_seconds_;
+  s.particle_steps_per_second = wall_seconds_ > 0 ? static_cast<double>(s.fluid_particles + s.wall_particles) * steps_ / wall_seconds_ : 0;
+  s.dt_min = dt_min_, s.dt_max = dt_max_;
+  s.max_density_deviation = guard_.max_density_deviation();
+  s.particles_lost = guard_.particles_lost();
+  recorders_.fill(r);
+  return r;
+}
+
+}  // namespace dambreak

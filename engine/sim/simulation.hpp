@@ -1,0 +1,71 @@
+#pragma once
+// One dam-break simulation: owns its particles, neighbour lists, integrator and recorders, and
+// nothing global, so one process runs many at once. Throws CaseError from the constructor on a
+// case that cannot run; a run that goes unstable ends with status Failed and the reason.
+#include <atomic>
+#include <functional>
+#include <memory>
+
+#include "engine/integrators/integrator.hpp"
+#include "engine/neighbours/cell_list.hpp"
+#include "engine/observe/recorders.hpp"
+#include "engine/physics/sph_rates.hpp"
+#include "engine/scene/scene.hpp"
+#include "engine/sim/run_result.hpp"
+#include "engine/sim/stability_guard.hpp"
+
+namespace dambreak {
+
+struct Progress {
+  double t = 0, t_end = 0;
+  long steps = 0;
+  double wall_seconds = 0;
+};
+
+struct RunControl {
+  // Called from the simulating thread every `progress_interval` wall seconds (and at the end);
+  // the simulation may be read (result()) from inside it.
+  std::function<void(const Progress&)> on_progress;
+  double progress_interval = 0.5;
+  const std::atomic<bool>* cancel = nullptr;  // checked every step
+};
+
+class Simulation {
+ public:
+  explicit Simulation(CaseConfig config);
+
+  RunResult run(const RunControl& control = {});
+  // One time step; false once the run is over (end time, failure or cancellation).
+  bool step();
+  RunResult result() const;  // everything recorded so far
+  double time() const { return t_; }
+  long steps() const { return steps_; }
+  const CaseConfig& config() const { return cfg_; }
+  const ParticleStore& fluid() const { return scene_.fluid; }
+  const ParticleStore& walls() const { return scene_.walls; }
+
+ private:
+  double next_time_step() const;
+  void compute_rates();
+  void after_step();
+  void record();
+  void finish(RunStatus status, std::string message);
+
+  CaseConfig cfg_;
+  Scene scene_;
+  CellList fluid_cells_, wall_cells_;
+  SphRates rates_;
+  std::unique_ptr<Integrator> integrator_;
+  Recorders recorders_;
+  StabilityGuard guard_;
+  RatesFn rates_fn_;
+  ParticleStore* stores_[2];
+  Field scratch_;
+  RateSummary last_rates_;
+  double t_ = 0, dt_min_ = 0, dt_max_ = 0, wall_seconds_ = 0;
+  long steps_ = 0, evaluations_ = 0;
+  RunStatus status_ = RunStatus::Running;
+  std::string message_;
+};
+
+}  // namespace dambreak

@@ -1,0 +1,30 @@
+#pragma once
+// Stops a run that has gone wrong, with what, where and when: a non-finite value, a fluid
+// particle through a wall or into an obstacle, a density outside the band around rho0, or a
+// time step collapsing below its floor. Cheap: one pass over the fluid per step.
+#include <optional>
+#include <string>
+
+#include "engine/particles/particle_store.hpp"
+#include "engine/scene/scene.hpp"
+
+namespace dambreak {
+
+class StabilityGuard {
+ public:
+  StabilityGuard(const CaseConfig& config, const Scene& scene, double dt_floor);
+  // The reason to stop, or nothing. Also tracks the worst density deviation seen.
+  std::optional<std::string> check(const ParticleStore& fluid, double dt, double t, long step);
+  double max_density_deviation() const { return max_deviation_; }
+  std::size_t particles_lost() const { return lost_; }
+
+ private:
+  std::string describe(const ParticleStore& fluid, Eigen::Index i, double t, long step) const;
+  double rho0_, rho_lo_, rho_hi_, band_lo_, band_hi_, dt_floor_;
+  double x_lo_, x_hi_, y_lo_;   // containment: half a spacing beyond the wall faces
+  std::vector<Box> obstacles_;  // obstacle solids shrunk by half a spacing
+  double max_deviation_ = 0;
+  std::size_t lost_ = 0;
+};
+
+}  // namespace dambreak

@@ -1,0 +1,44 @@
+// Throughput benchmark: particle-steps per second on a preset (default paper-obstacle-solid),
+// with its outputs switched off so only the solver is timed.
+#include <iostream>
+
+#include "api/case_json.hpp"
+#include "server/cli/case_source.hpp"
+#include "server/cli/commands.hpp"
+#include "engine/scene/scheme_names.hpp"
+#include "engine/sim/simulation.hpp"
+
+namespace dambreak::cli {
+
+int bench_command(const Args& given) {
+  Args args = given;
+  bool has_source = false;
+  for (const auto& a : args) has_source = has_source || a == "--preset" || (!a.empty() && a[0] != '-');
+  if (!has_source) args.insert(args.begin(), {"--preset", "paper-obstacle-solid"});
+  const CaseSource source = take_case_source(args);
+  if (!args.empty()) throw std::invalid_argument("unknown option '" + args.front() + "'");
+  nlohmann::json body = load_case_json(source);
+  body.erase("outputs");
+  body.erase("validation");
+  const CaseConfig config = api::parse_and_validate_case(body);
+  Simulation sim(config);
+  const RunResult r = sim.run();
+  const RunStats& s = r.stats;
+  std::cout << nlohmann::json{{"case", config.name},
+                              {"status", status_name(r.status)},
+                              {"message", r.message},
+                              {"integrator", to_name(kIntegratorNames, config.schemes.integrator)},
+                              {"boundary", to_name(kBoundaryNames, config.schemes.boundary)},
+                              {"fluid_particles", s.fluid_particles},
+                              {"wall_particles", s.wall_particles},
+                              {"steps", s.steps},
+                              {"simulated_time", s.simulated_time},
+                              {"wall_seconds", s.wall_seconds},
+                              {"particle_steps_per_second", s.particle_steps_per_second},
+                              {"particles_lost", s.particles_lost}}
+                   .dump(2)
+            << "\n";
+  return r.status == RunStatus::Completed ? 0 : 3;
+}
+
+}  // namespace dambreak::cli

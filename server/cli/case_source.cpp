@@ -1,0 +1,51 @@
+#include "server/cli/case_source.hpp"
+
+#include <fstream>
+#include <stdexcept>
+
+#include "api/presets.hpp"
+
+namespace dambreak::cli {
+
+CaseSource take_case_source(std::vector<std::string>& args) {
+  CaseSource s;
+  std::vector<std::string> rest;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--preset") {
+      s.preset = value();
+    } else if (a == "--set") {
+      const std::string kv = value();
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos) throw std::invalid_argument("--set expects key=value, got '" + kv + "'");
+      s.overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    } else if (!a.empty() && a[0] != '-' && s.file.empty() && s.preset.empty()) {
+      s.file = a;
+    } else {
+      rest.push_back(a);
+    }
+  }
+  args = rest;
+  if (s.file.empty() == s.preset.empty()) throw std::invalid_argument("give a case file or --preset NAME (one of them)");
+  return s;
+}
+
+nlohmann::json load_case_json(const CaseSource& s) {
+  nlohmann::json body;
+  if (!s.preset.empty()) {
+    body = api::preset(s.preset);
+  } else {
+    std::ifstream in(s.file);
+    if (!in) throw std::invalid_argument("cannot read case file '" + s.file + "'");
+    body = nlohmann::json::parse(in, nullptr, false);
+    if (body.is_discarded()) throw std::invalid_argument("case file '" + s.file + "' is not valid JSON");
+  }
+  for (const auto& [k, v] : s.overrides) api::apply_override(body, k, v);
+  return body;
+}
+
+}  // namespace dambreak::cli

@@ -1,0 +1,39 @@
+// dambreak: 2D SPH dam-break simulations from the command line or as an HTTP service.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "engine/scene/case_config.hpp"
+#include "server/cli/commands.hpp"
+
+namespace {
+const char* kUsage =
+    "usage:\n"
+    "  dambreak run CASE.json [--set key=value ...] [--out RESULT.json] [--quiet]\n"
+    "  dambreak run --preset NAME [--set key=value ...] [--out RESULT.json] [--quiet]\n"
+    "  dambreak bench [--preset NAME] [--set key=value ...]\n"
+    "  dambreak serve [--host 127.0.0.1] [--port 8080] [--data-dir DIR] [--workers 1]\n"
+    "presets: paper-obstacle-solid, paper-obstacle-perforated, ritter, stoker, martin-moyce\n";
+}
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fputs(kUsage, stderr);
+    return 2;
+  }
+  const std::string command = argv[1];
+  const dambreak::cli::Args args(argv + 2, argv + argc);
+  try {
+    if (command == "run") return dambreak::cli::run_command(args);
+    if (command == "bench") return dambreak::cli::bench_command(args);
+    if (command == "serve") return dambreak::cli::serve_command(args);
+    std::fputs(kUsage, stderr);
+    return 2;
+  } catch (const dambreak::CaseError& e) {
+    std::fprintf(stderr, "dambreak: invalid case at %s: %s\n", e.field.c_str(), e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dambreak: %s\n", e.what());
+    return 2;
+  }
+}
