@@ -11,6 +11,8 @@ endif()
 option(DAMBREAK_NATIVE "Tune for the build machine's CPU (-march=native)" ON)
 if(DAMBREAK_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-march=native)
+  # Masked AVX-512 epilogues: the neighbour loops are short (a few dozen particles per row of cells).
+  add_compile_options(--param=vect-partial-vector-usage=2)
 endif()
 add_compile_options(-Wall -Wextra)
 

@@ -19,6 +19,8 @@ void CellList::rebuild(ParticleStore& store) {
   fill_.assign(start_.begin(), start_.end() - 1);
   for (std::int32_t i = 0; i < n; ++i) order_[fill_[key_[i]]++] = i;  // stable counting sort
   store.permute(order_);
+  for (std::size_t c = 0; c < cells; ++c)  // keys in the new order
+    for (std::int32_t k = start_[c]; k < start_[c + 1]; ++k) key_[static_cast<std::size_t>(k)] = static_cast<std::int32_t>(c);
 }
 
 }  // namespace dambreak

@@ -7,7 +7,7 @@ namespace dambreak {
 namespace {
 template <class F>
 void for_each_field(ParticleStore& s, F&& f) {
-  for (Field* a : {&s.x, &s.y, &s.vx, &s.vy, &s.rho, &s.p, &s.c, &s.mass, &s.ax, &s.ay, &s.drho,
+  for (Field* a : {&s.x, &s.y, &s.vx, &s.vy, &s.rho, &s.p, &s.c, &s.p_rho2, &s.volume, &s.mass, &s.ax, &s.ay, &s.drho,
                    &s.nx, &s.ny})
     f(*a);
   for (Field& a : s.extra) f(a);
@@ -23,7 +23,7 @@ std::size_t ParticleStore::add(double px, double py, double density, double part
   const std::size_t k = size();
   resize(k + 1);
   const auto i = static_cast<Eigen::Index>(k);
-  x[i] = px, y[i] = py, vx[i] = 0, vy[i] = 0, rho[i] = density, p[i] = 0, c[i] = 0;
+  x[i] = px, y[i] = py, vx[i] = 0, vy[i] = 0, rho[i] = density, p[i] = 0, c[i] = 0, p_rho2[i] = 0, volume[i] = particle_mass / density;
   mass[i] = particle_mass, ax[i] = 0, ay[i] = 0, drho[i] = 0, nx[i] = 0, ny[i] = 0;
   for (Field& a : extra) a[i] = 0;
   id[k] = static_cast<std::int32_t>(k);

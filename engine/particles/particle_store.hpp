@@ -17,6 +17,8 @@ struct ParticleStore {
   Field rho;         // density [kg/m^3]
   Field p;           // pressure [Pa], from the equation of state
   Field c;           // local sound speed [m/s]
+  Field p_rho2;      // p / rho^2 and
+  Field volume;      // m / rho, derived with p (per-particle factors of the pair sums)
   Field mass;        // [kg] (per unit width: 2D)
   Field ax, ay;      // acceleration [m/s^2]
   Field drho;        // density rate [kg/m^3/s]

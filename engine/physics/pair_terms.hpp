@@ -1,8 +1,9 @@
 #pragma once
 // The SPH pair sums of the continuity and momentum equations over one contiguous range of
-// neighbours j (one row of cells). Written branch-free so the compiler vectorises them:
-// a pair beyond the support 2h gets a zero kernel gradient and contributes nothing; the
-// self pair has r_ij = 0 and contributes nothing either.
+// neighbours j (part of a row of cells). Each pair is visited once and both particles get
+// their share: the kernel gradient is antisymmetric, grad_j W_ji = -grad_i W_ij. Written
+// branch-free so the compiler vectorises over j: a pair beyond the support 2h gets a zero
+// kernel gradient and contributes nothing.
 #include <algorithm>
 #include <cmath>
 
@@ -12,37 +13,46 @@
 namespace dambreak {
 
 struct PairConstants {
-  double h, support2, eta2;   // smoothing length, (2h)^2, eta^2 = (0.1 h)^2 (paper eq. 6: phi = 0.1 h)
-  double alpha, beta;         // Monaghan (1989) artificial viscosity (paper eq. 6)
-  double delta_h_c0 = 0;      // density diffusion coefficient delta h c0
+  double h, support2, eta2;     // smoothing length, (2h)^2, eta^2 = (0.1 h)^2 (paper eq. 6: phi = 0.1 h)
+  double alpha, beta;           // Monaghan (1989) artificial viscosity (paper eq. 6)
+  double delta_h_c0 = 0;        // density diffusion coefficient delta h c0
   double hydrostatic_drho = 0;  // rho0 g / c0^2 (Fourtakas et al. 2019), per metre of height
 };
 
-struct ParticleI {  // the particle whose rates are summed
-  double x, y, vx, vy, rho, p_over_rho2, c;
+struct ParticleI {  // the particle i of the pairs
+  double x, y, vx, vy, rho, p_over_rho2, c, mass, volume;
 };
 
-struct PairSums {
+struct PairSums {  // what particle i collects
   double ax = 0, ay = 0, drho = 0, mu_max = 0;
+};
+
+struct RateAccumulators {  // what the particles j collect (one set per thread)
+  double* __restrict ax;
+  double* __restrict ay;
+  double* __restrict drho;
 };
 
 enum class Diffusion { Off, Plain, Hydrostatic };
 
-// Fluid i with neighbours j (fluid, or dynamic wall particles):
+// Pairs (i, j), j in r, both particles moving and carrying momentum:
 //  continuity (paper eq. 7):  drho_i = rho_i sum_j V_j v_ij . grad_i W_ij
 //  momentum (paper eq. 8):    a_i   = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij
-//  viscosity (paper eq. 6):   Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij when v_ij . x_ij < 0
+//  viscosity (paper eq. 6):   Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij when v_ij . x_ij < 0,
+//                             mu_ij = h v_ij . x_ij / (r^2 + eta^2)
 //  diffusion (Molteni & Colagrossi 2009; Fourtakas et al. 2019 subtracts the hydrostatic part):
 //    drho_i += delta h c0 sum_j 2 (rho_j - rho_i - rho^H_ji) (x_ji . grad_i W_ij) / (r^2 + eta^2) V_j
-template <Diffusion kDiffusion, class Kernel>
-inline void add_pair_terms(const Kernel& k, const PairConstants& pc, const ParticleI& pi,
-                           const ParticleStore& s, IndexRange r, PairSums& out) {
+// With kJMomentum false (dynamic wall particles j) only drho_j is collected for j.
+template <Diffusion kDiffusion, bool kJMomentum, class Kernel>
+inline void add_pair_terms(const Kernel& k, const PairConstants& pc, const ParticleI& pi, const ParticleStore& s,
+                           IndexRange r, PairSums& out, const RateAccumulators& acc) {
   const double* __restrict x = s.x.data();
   const double* __restrict y = s.y.data();
   const double* __restrict vx = s.vx.data();
   const double* __restrict vy = s.vy.data();
   const double* __restrict rho = s.rho.data();
-  const double* __restrict p = s.p.data();
+  const double* __restrict pr2 = s.p_rho2.data();
+  const double* __restrict vol = s.volume.data();
   const double* __restrict c = s.c.data();
   const double* __restrict m = s.mass.data();
   double ax = 0, ay = 0, drho = 0, mu_max = 0;
@@ -52,40 +62,32 @@ inline void add_pair_terms(const Kernel& k, const PairConstants& pc, const Parti
     const double inside = r2 < pc.support2 ? 1.0 : 0.0;
     const double f = inside * k.grad_factor(std::min(r2, pc.support2));  // grad_i W_ij = f (x_i - x_j)
     const double dvx = pi.vx - vx[j], dvy = pi.vy - vy[j], vr = dvx * dx + dvy * dy;
-    const double vol_j = m[j] / rho[j];
-    const double mu = pc.h * vr / (r2 + pc.eta2);
-    const double visc = vr < 0.0 ? (-pc.alpha * 0.5 * (pi.c + c[j]) * mu + pc.beta * mu * mu) / (0.5 * (pi.rho + rho[j])) : 0.0;
-    const double coef = m[j] * (pi.p_over_rho2 + p[j] / (rho[j] * rho[j]) + visc) * f;
-    ax -= coef * dx;
-    ay -= coef * dy;
-    drho += pi.rho * vol_j * f * vr;
+    // One division for both 1 / (r^2 + eta^2) and 1 / (rho_i + rho_j).
+    const double r2e = r2 + pc.eta2, rho_sum = pi.rho + rho[j], inv = 1.0 / (r2e * rho_sum);
+    const double inv_r2e = inv * rho_sum;
+    const double mu = pc.h * vr * inv_r2e;
+    const double visc = vr < 0.0 ? (-pc.alpha * 0.5 * (pi.c + c[j]) * mu + pc.beta * mu * mu) * 2.0 * inv * r2e : 0.0;
+    const double force = (pi.p_over_rho2 + pr2[j] + visc) * f;  // a_i -= m_j force x_ij, a_j += m_i force x_ij
+    ax -= m[j] * force * dx;
+    ay -= m[j] * force * dy;
+    const double fvr = f * vr;
+    drho += pi.rho * vol[j] * fvr;
+    double drho_j = rho[j] * pi.volume * fvr;
     mu_max = std::max(mu_max, inside * std::abs(mu));
     if constexpr (kDiffusion != Diffusion::Off) {
       double drho_ji = rho[j] - pi.rho;
       if constexpr (kDiffusion == Diffusion::Hydrostatic) drho_ji -= pc.hydrostatic_drho * dy;
-      drho += pc.delta_h_c0 * 2.0 * drho_ji * (-f * r2) / (r2 + pc.eta2) * vol_j;
+      const double d = pc.delta_h_c0 * 2.0 * drho_ji * (-f * r2) * inv_r2e;
+      drho += d * vol[j];
+      drho_j -= d * pi.volume;
     }
+    if constexpr (kJMomentum) {
+      acc.ax[j] += pi.mass * force * dx;
+      acc.ay[j] += pi.mass * force * dy;
+    }
+    acc.drho[j] += drho_j;
   }
   out.ax += ax, out.ay += ay, out.drho += drho, out.mu_max = std::max(out.mu_max, mu_max);
-}
-
-// A dynamic wall particle i only evolves its density, from its fluid neighbours (paper eq. 7).
-template <class Kernel>
-inline double wall_continuity(const Kernel& k, double support2, const ParticleI& wi, const ParticleStore& fluid, IndexRange r) {
-  const double* __restrict x = fluid.x.data();
-  const double* __restrict y = fluid.y.data();
-  const double* __restrict vx = fluid.vx.data();
-  const double* __restrict vy = fluid.vy.data();
-  const double* __restrict rho = fluid.rho.data();
-  const double* __restrict m = fluid.mass.data();
-  double drho = 0;
-#pragma omp simd reduction(+ : drho)
-  for (std::int32_t j = r.begin; j < r.end; ++j) {
-    const double dx = wi.x - x[j], dy = wi.y - y[j], r2 = dx * dx + dy * dy;
-    const double f = (r2 < support2 ? 1.0 : 0.0) * k.grad_factor(std::min(r2, support2));
-    drho += wi.rho * m[j] / rho[j] * f * ((wi.vx - vx[j]) * dx + (wi.vy - vy[j]) * dy);
-  }
-  return drho;
 }
 
 // Monaghan & Kos (1999) repulsive force of wall particles on fluid particle i, per unit mass:

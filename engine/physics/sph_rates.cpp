@@ -1,5 +1,7 @@
 #include "engine/physics/sph_rates.hpp"
 
+#include <omp.h>
+
 #include <cmath>
 
 namespace dambreak {
@@ -16,36 +18,62 @@ SphRates::SphRates(const CaseConfig& cfg, double wall_spacing)
   repulsive_ = RepulsiveConstants{h, wall_spacing, c0, highest_water_level(cfg)};
 }
 
+namespace {
+void ensure_partials(std::vector<Field>& partials, std::size_t count, Eigen::Index n) {
+  partials.resize(count);
+  for (Field& f : partials)
+    if (f.size() != n) f.resize(n);
+}
+}  // namespace
+
 template <class Kernel, Diffusion kDiffusion, BoundaryKind kBoundary>
 RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
                                    const CellList& wall_cells) const {
-  const auto nf = static_cast<std::int64_t>(fluid.size());
+  constexpr bool kDynamic = kBoundary == BoundaryKind::Dynamic;
+  const auto nf = static_cast<Eigen::Index>(fluid.size()), nw = static_cast<Eigen::Index>(walls.size());
+  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+  ensure_partials(fluid_partials_, 3 * threads, nf);
+  if (kDynamic) ensure_partials(wall_partials_, threads, nw);
   double max_accel2 = 0, max_mu = 0, max_c = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_accel2, max_mu, max_c)
-  for (std::int64_t i = 0; i < nf; ++i) {
-    const ParticleI pi{fluid.x[i], fluid.y[i], fluid.vx[i], fluid.vy[i], fluid.rho[i],
-                       fluid.p[i] / (fluid.rho[i] * fluid.rho[i]), fluid.c[i]};
-    PairSums sums;
-    fluid_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) { add_pair_terms<kDiffusion>(k, pair_, pi, fluid, r, sums); });
-    if constexpr (kBoundary == BoundaryKind::Dynamic)
-      wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) { add_pair_terms<Diffusion::Off>(k, pair_, pi, walls, r, sums); });
-    else
-      wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) { add_repulsive_force(repulsive_, pi, walls, r, sums); });
-    fluid.ax[i] = sums.ax;
-    fluid.ay[i] = sums.ay - gravity_;
-    fluid.drho[i] = sums.drho;
-    max_accel2 = std::max(max_accel2, sums.ax * sums.ax + fluid.ay[i] * fluid.ay[i]);
-    max_mu = std::max(max_mu, sums.mu_max);
-    max_c = std::max(max_c, pi.c);
-  }
-  if constexpr (kBoundary == BoundaryKind::Dynamic) {
-    const auto nw = static_cast<std::int64_t>(walls.size());
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < nw; ++i) {
-      const ParticleI wi{walls.x[i], walls.y[i], walls.vx[i], walls.vy[i], walls.rho[i], 0, 0};
-      double drho = 0;
-      fluid_cells.for_each_neighbour_range(wi.x, wi.y, [&](IndexRange r) { drho += wall_continuity(k, pair_.support2, wi, fluid, r); });
-      walls.drho[i] = drho;
+#pragma omp parallel reduction(max : max_accel2, max_mu, max_c)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const RateAccumulators fa{fluid_partials_[3 * t].setZero().data(), fluid_partials_[3 * t + 1].setZero().data(),
+                              fluid_partials_[3 * t + 2].setZero().data()};
+    const RateAccumulators wa{nullptr, nullptr, kDynamic ? wall_partials_[t].setZero().data() : nullptr};
+#pragma omp for schedule(dynamic, 128)
+    for (Eigen::Index i = 0; i < nf; ++i) {
+      const ParticleI pi{fluid.x[i], fluid.y[i], fluid.vx[i], fluid.vy[i], fluid.rho[i],
+                         fluid.p_rho2[i], fluid.c[i], fluid.mass[i], fluid.volume[i]};
+      PairSums sums;
+      fluid_cells.for_each_forward_range(static_cast<std::int32_t>(i), [&](IndexRange r) {
+        add_pair_terms<kDiffusion, true>(k, pair_, pi, fluid, r, sums, fa);
+      });
+      if constexpr (kDynamic)
+        wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) {
+          add_pair_terms<Diffusion::Off, false>(k, pair_, pi, walls, r, sums, wa);
+        });
+      else
+        wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) { add_repulsive_force(repulsive_, pi, walls, r, sums); });
+      fa.ax[i] += sums.ax, fa.ay[i] += sums.ay, fa.drho[i] += sums.drho;
+      max_mu = std::max(max_mu, sums.mu_max);
+      max_c = std::max(max_c, pi.c);
+    }  // implied barrier: all partial sums are complete
+#pragma omp for schedule(static)
+    for (Eigen::Index i = 0; i < nf; ++i) {
+      double ax = 0, ay = -gravity_, drho = 0;
+      for (std::size_t u = 0; u < threads; ++u)
+        ax += fluid_partials_[3 * u][i], ay += fluid_partials_[3 * u + 1][i], drho += fluid_partials_[3 * u + 2][i];
+      fluid.ax[i] = ax, fluid.ay[i] = ay, fluid.drho[i] = drho;
+      max_accel2 = std::max(max_accel2, ax * ax + ay * ay);
+    }
+    if constexpr (kDynamic) {
+#pragma omp for schedule(static)
+      for (Eigen::Index i = 0; i < nw; ++i) {
+        double drho = 0;
+        for (std::size_t u = 0; u < threads; ++u) drho += wall_partials_[u][i];
+        walls.drho[i] = drho;
+      }
     }
   }
   return {std::sqrt(max_accel2), max_mu, max_c};

@@ -2,6 +2,8 @@
 // Right-hand side of the SPH equations for the whole particle system: re-sorts particles into
 // cell order, applies the equation of state, then sums the pair terms (fluid-fluid, and
 // fluid-wall by the chosen boundary treatment) into accelerations and density rates.
+#include <vector>
+
 #include "engine/neighbours/cell_list.hpp"
 #include "engine/particles/particle_store.hpp"
 #include "engine/physics/pair_terms.hpp"
@@ -41,6 +43,8 @@ class SphRates {
   PairConstants pair_;
   RepulsiveConstants repulsive_;
   double gravity_;
+  // Per-thread partial sums: pairs are visited once and both particles collect their share.
+  mutable std::vector<Field> fluid_partials_, wall_partials_;
 };
 
 }  // namespace dambreak

@@ -17,7 +17,7 @@ struct TaitEos {
     const double bb = b();
     return bb / rho0 * (std::pow(rho / rho0, gamma - 1.0) / (gamma - 1.0) + rho0 / rho) - bb / rho0 * (1.0 / (gamma - 1.0) + 1.0);
   }
-  // Fills p and c for every particle; gamma = 7 (the paper's) takes a pow-free path.
+  // Fills p, c, p/rho^2 and m/rho for every particle; gamma = 7 (the paper's) takes a pow-free path.
   void update(ParticleStore& s) const;
 };
 

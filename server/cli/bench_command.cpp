@@ -13,7 +13,10 @@ namespace dambreak::cli {
 int bench_command(const Args& given) {
   Args args = given;
   bool has_source = false;
-  for (const auto& a : args) has_source = has_source || a == "--preset" || (!a.empty() && a[0] != '-');
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--set") ++i;  // skip its key=value
+    else has_source = has_source || args[i] == "--preset" || (!args[i].empty() && args[i][0] != '-');
+  }
   if (!has_source) args.insert(args.begin(), {"--preset", "paper-obstacle-solid"});
   const CaseSource source = take_case_source(args);
   if (!args.empty()) throw std::invalid_argument("unknown option '" + args.front() + "'");
