@@ -15,6 +15,8 @@ if(DAMBREAK_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(--param=vect-partial-vector-usage=2)
 endif()
 add_compile_options(-Wall -Wextra)
+# sqrt without errno: no hidden branch in the neighbour loops, which then vectorise.
+add_compile_options(-fno-math-errno)
 
 # OpenMP parallelises the particle loops (GCC's libgomp, part of the compiler).
 find_package(OpenMP REQUIRED)

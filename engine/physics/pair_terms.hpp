@@ -44,8 +44,12 @@ enum class Diffusion { Off, Plain, Hydrostatic };
 //    drho_i += delta h c0 sum_j 2 (rho_j - rho_i - rho^H_ji) (x_ji . grad_i W_ij) / (r^2 + eta^2) V_j
 // With kJMomentum false (dynamic wall particles j) only drho_j is collected for j.
 template <Diffusion kDiffusion, bool kJMomentum, class Kernel>
-inline void add_pair_terms(const Kernel& k, const PairConstants& pc, const ParticleI& pi, const ParticleStore& s,
+inline void add_pair_terms(const Kernel k, const PairConstants pc, const ParticleI pi, const ParticleStore& s,
                            IndexRange r, PairSums& out, const RateAccumulators& acc) {
+  // Everything the loop reads is a local value or a restrict pointer: no alias versioning.
+  double* __restrict acc_ax = acc.ax;
+  double* __restrict acc_ay = acc.ay;
+  double* __restrict acc_drho = acc.drho;
   const double* __restrict x = s.x.data();
   const double* __restrict y = s.y.data();
   const double* __restrict vx = s.vx.data();
@@ -82,10 +86,10 @@ inline void add_pair_terms(const Kernel& k, const PairConstants& pc, const Parti
       drho_j -= d * pi.volume;
     }
     if constexpr (kJMomentum) {
-      acc.ax[j] += pi.mass * force * dx;
-      acc.ay[j] += pi.mass * force * dy;
+      acc_ax[j] += pi.mass * force * dx;
+      acc_ay[j] += pi.mass * force * dy;
     }
-    acc.drho[j] += drho_j;
+    acc_drho[j] += drho_j;
   }
   out.ax += ax, out.ay += ay, out.drho += drho, out.mu_max = std::max(out.mu_max, mu_max);
 }

@@ -110,7 +110,8 @@ void SphRates::shepard(ParticleStore& fluid, CellList& fluid_cells, Field& scrat
       double num = 0, den = 0;
       fluid_cells.for_each_neighbour_range(fluid.x[i], fluid.y[i], [&](IndexRange r) {
         for (std::int32_t j = r.begin; j < r.end; ++j) {
-          const double w = k.w(std::hypot(fluid.x[i] - fluid.x[j], fluid.y[i] - fluid.y[j]));
+          const double dx = fluid.x[i] - fluid.x[j], dy = fluid.y[i] - fluid.y[j];
+          const double w = k.w(std::sqrt(dx * dx + dy * dy));
           num += fluid.mass[j] * w;
           den += fluid.mass[j] / fluid.rho[j] * w;
         }
