@@ -13,10 +13,10 @@ namespace {
 // LIU & ZHANG (2017) sec. 3.2: tank 1.2 m, gate at 0.4 m, water 0.5 m deep, obstacle 0.2 m high
 // at x = 0.6 m, dx = 0.005 m, h = 0.007 m, 1.0 s. The paper gives neither the obstacle's width
 // nor its holes: 0.04 m wide; the perforated one has three 0.02 m slots (30 % of its face).
-// The walls are 1.0 m high (not given) so the run-up at the right wall stays inside.
+// The walls are 2.0 m high (not given) so the run-up jet at the right wall stays inside.
 const char* kPaperSolid = R"({
   "name": "paper-obstacle-solid",
-  "tank": {"length": 1.2, "height": 1.0},
+  "tank": {"length": 1.2, "height": 2.0},
   "water": [{"x_min": 0.0, "x_max": 0.4, "depth": 0.5}],
   "obstacles": [{"x_min": 0.6, "width": 0.04, "height": 0.2}],
   "resolution": {"dx": 0.005, "h_over_dx": 1.4},

@@ -15,6 +15,8 @@ SphRates::SphRates(const CaseConfig& cfg, double wall_spacing)
   const double h = smoothing_length(cfg), c0 = sound_speed(cfg);
   pair_ = PairConstants{h, 4 * h * h, 0.01 * h * h, cfg.physics.alpha, cfg.physics.beta,
                         cfg.schemes.delta * h * c0, cfg.physics.rho0 * cfg.physics.gravity / (c0 * c0)};
+  slip_pair_ = pair_;
+  slip_pair_.alpha = slip_pair_.beta = 0;  // repulsive walls are slip walls (paper sec. 2.3)
   repulsive_ = RepulsiveConstants{h, wall_spacing, c0, highest_water_level(cfg)};
 }
 
@@ -33,14 +35,14 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
   const auto nf = static_cast<Eigen::Index>(fluid.size()), nw = static_cast<Eigen::Index>(walls.size());
   const auto threads = static_cast<std::size_t>(omp_get_max_threads());
   ensure_partials(fluid_partials_, 3 * threads, nf);
-  if (kDynamic) ensure_partials(wall_partials_, threads, nw);
+  ensure_partials(wall_partials_, threads, nw);
   double max_accel2 = 0, max_mu = 0, max_c = 0;
 #pragma omp parallel reduction(max : max_accel2, max_mu, max_c)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const RateAccumulators fa{fluid_partials_[3 * t].setZero().data(), fluid_partials_[3 * t + 1].setZero().data(),
                               fluid_partials_[3 * t + 2].setZero().data()};
-    const RateAccumulators wa{nullptr, nullptr, kDynamic ? wall_partials_[t].setZero().data() : nullptr};
+    const RateAccumulators wa{nullptr, nullptr, wall_partials_[t].setZero().data()};
 #pragma omp for schedule(dynamic, 128)
     for (Eigen::Index i = 0; i < nf; ++i) {
       const ParticleI pi{fluid.x[i], fluid.y[i], fluid.vx[i], fluid.vy[i], fluid.rho[i],
@@ -49,12 +51,10 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
       fluid_cells.for_each_forward_range(static_cast<std::int32_t>(i), [&](IndexRange r) {
         add_pair_terms<kDiffusion, true>(k, pair_, pi, fluid, r, sums, fa);
       });
-      if constexpr (kDynamic)
-        wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) {
-          add_pair_terms<Diffusion::Off, false>(k, pair_, pi, walls, r, sums, wa);
-        });
-      else
-        wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) { add_repulsive_force(repulsive_, pi, walls, r, sums); });
+      wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) {
+        add_pair_terms<Diffusion::Off, false>(k, kDynamic ? pair_ : slip_pair_, pi, walls, r, sums, wa);
+        if constexpr (!kDynamic) add_repulsive_force(repulsive_, pi, walls, r, sums);
+      });
       fa.ax[i] += sums.ax, fa.ay[i] += sums.ay, fa.drho[i] += sums.drho;
       max_mu = std::max(max_mu, sums.mu_max);
       max_c = std::max(max_c, pi.c);
@@ -67,13 +67,11 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
       fluid.ax[i] = ax, fluid.ay[i] = ay, fluid.drho[i] = drho;
       max_accel2 = std::max(max_accel2, ax * ax + ay * ay);
     }
-    if constexpr (kDynamic) {
 #pragma omp for schedule(static)
-      for (Eigen::Index i = 0; i < nw; ++i) {
-        double drho = 0;
-        for (std::size_t u = 0; u < threads; ++u) drho += wall_partials_[u][i];
-        walls.drho[i] = drho;
-      }
+    for (Eigen::Index i = 0; i < nw; ++i) {
+      double drho = 0;
+      for (std::size_t u = 0; u < threads; ++u) drho += wall_partials_[u][i];
+      walls.drho[i] = drho;
     }
   }
   return {std::sqrt(max_accel2), max_mu, max_c};
@@ -84,7 +82,7 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
   fluid_cells.rebuild(fluid);
   if (walls_move) wall_cells.rebuild(walls);
   eos_.update(fluid);
-  if (boundary_ == BoundaryKind::Dynamic) eos_.update(walls);
+  eos_.update(walls);
   return with_kernel(kernel_, pair_.h, [&](const auto& k) {
     auto by_boundary = [&]<Diffusion kD>() {
       return boundary_ == BoundaryKind::Dynamic

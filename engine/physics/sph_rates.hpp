@@ -1,7 +1,11 @@
 #pragma once
 // Right-hand side of the SPH equations for the whole particle system: re-sorts particles into
-// cell order, applies the equation of state, then sums the pair terms (fluid-fluid, and
-// fluid-wall by the chosen boundary treatment) into accelerations and density rates.
+// cell order, applies the equation of state, then sums the pair terms into accelerations and
+// density rates. Wall particles take part in the sums of their fluid neighbours and evolve
+// their own density by continuity (they are fixed in space):
+//  dynamic walls (Crespo et al. 2007): layers as thick as the kernel support, viscous (no slip);
+//  repulsive walls (the paper, sec. 2.3): one layer, slip (no viscosity), plus the Monaghan &
+//  Kos (1999) short-range repulsion that keeps fluid particles from crossing.
 #include <vector>
 
 #include "engine/neighbours/cell_list.hpp"
@@ -40,7 +44,7 @@ class SphRates {
   BoundaryKind boundary_;
   DiffusionKind diffusion_;
   TaitEos eos_;
-  PairConstants pair_;
+  PairConstants pair_, slip_pair_;
   RepulsiveConstants repulsive_;
   double gravity_;
   // Per-thread partial sums: pairs are visited once and both particles collect their share.

@@ -36,8 +36,9 @@ struct Builder {
         walls.add(x, y, density_at(y, surface_near(x)), rho0 * dx * dx);
       }
   }
-  // Repulsive boundary particles (Monaghan & Kos 1999): one line on each face that water can
-  // touch, with the face's outward normal (corners get the diagonal).
+  // Repulsive boundary particles (Monaghan & Kos 1999): one line along each face that water can
+  // touch, half a spacing behind it (like the first layer of dynamic particles), with the face's
+  // outward normal (corners get the diagonal).
   void outline_box(ParticleStore& walls, const Box& b, bool on_floor) const {
     auto emit = [&](double x, double y, double nx, double ny) {
       if (!inside_solid(x + 0.5 * dx * nx, y + 0.5 * dx * ny)) add_oriented(walls, x, y, nx, ny);  // skip hidden faces
@@ -56,7 +57,8 @@ struct Builder {
     }
   }
   void add_oriented(ParticleStore& walls, double x, double y, double nx, double ny) const {
-    const auto k = static_cast<Eigen::Index>(walls.add(x, y, rho0, rho0 * dx * dx));
+    const double px = x - 0.5 * dx * nx, py = y - 0.5 * dx * ny;
+    const auto k = static_cast<Eigen::Index>(walls.add(px, py, density_at(py, surface_near(px)), rho0 * dx * dx));
     const double len = std::hypot(nx, ny);
     walls.nx[k] = nx / len, walls.ny[k] = ny / len;
   }

@@ -66,8 +66,8 @@ bool Simulation::step() {
 }
 
 void Simulation::after_step() {
-  // Dynamic walls never pull on the fluid: their density is kept at or above rho0 (DualSPHysics).
-  if (cfg_.schemes.boundary == BoundaryKind::Dynamic) scene_.walls.rho = scene_.walls.rho.max(cfg_.physics.rho0);
+  // Walls never pull on the fluid: their density is kept at or above rho0 (as DualSPHysics does).
+  scene_.walls.rho = scene_.walls.rho.max(cfg_.physics.rho0);
   if (cfg_.schemes.shepard_every > 0 && steps_ % cfg_.schemes.shepard_every == 0) rates_.shepard(scene_.fluid, fluid_cells_, scratch_);
 }
 

@@ -1,0 +1,33 @@
+include(GoogleTest)
+
+add_library(dambreak_test_support INTERFACE)
+target_link_libraries(dambreak_test_support INTERFACE dambreak_api GTest::gtest_main)
+
+function(dambreak_test name)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE dambreak_test_support)
+  gtest_discover_tests(${name} PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+dambreak_test(kernels_test)
+dambreak_test(cell_list_test)
+dambreak_test(integrators_test)
+dambreak_test(shallow_water_test)
+dambreak_test(case_json_test)
+dambreak_test(rest_tank_test)
+dambreak_test(dam_break_test)
+dambreak_test(violent_break_test)
+dambreak_test(guard_test)
+
+# The command line, end to end: a preset runs and prints its validation.
+add_test(NAME cli_run_martin_moyce
+         COMMAND ${CMAKE_COMMAND} -DDAMBREAK=$<TARGET_FILE:dambreak> -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.cmake)
+set_tests_properties(cli_run_martin_moyce PROPERTIES LABELS "unit")
+
+# Fine-resolution runs: `cmake -DDAMBREAK_VALIDATION=ON`, then `ctest -L validation`.
+option(DAMBREAK_VALIDATION "Build the fine-resolution validation tests" OFF)
+if(DAMBREAK_VALIDATION)
+  add_executable(validation_test validation_test.cpp)
+  target_link_libraries(validation_test PRIVATE dambreak_test_support)
+  gtest_discover_tests(validation_test PROPERTIES LABELS "validation" DISCOVERY_TIMEOUT 60)
+endif()

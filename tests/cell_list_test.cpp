@@ -1,0 +1,90 @@
+// Cell-linked list against brute force on random points.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+#include <set>
+
+#include "engine/neighbours/cell_list.hpp"
+
+namespace dambreak {
+namespace {
+
+ParticleStore random_points(int n, double size, unsigned seed) {
+  ParticleStore s;
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-0.1 * size, 1.1 * size);  // some outside the grid: clamped cells
+  for (int i = 0; i < n; ++i) s.add(u(gen), u(gen), 1000, 1);
+  return s;
+}
+
+using Pairs = std::set<std::pair<int, int>>;
+
+Pairs brute_force(const ParticleStore& s, double radius) {
+  Pairs pairs;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t j = i + 1; j < s.size(); ++j) {
+      const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j];
+      if (dx * dx + dy * dy < radius * radius) pairs.insert(std::minmax(s.id[i], s.id[j]));
+    }
+  return pairs;
+}
+
+TEST(CellList, ForwardRangesVisitEveryPairOnce) {
+  const double radius = 0.07;
+  ParticleStore s = random_points(3000, 1.0, 7);
+  const Pairs expected = brute_force(s, radius);
+  CellList cells(CellGrid::covering(0, 0, 1, 1, radius));
+  cells.rebuild(s);
+  Pairs found;
+  std::size_t visits = 0;
+  for (std::int32_t i = 0; i < static_cast<std::int32_t>(s.size()); ++i)
+    cells.for_each_forward_range(i, [&](IndexRange r) {
+      for (std::int32_t j = r.begin; j < r.end; ++j) {
+        const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j];
+        if (dx * dx + dy * dy < radius * radius) found.insert(std::minmax(s.id[i], s.id[j])), ++visits;
+      }
+    });
+  EXPECT_EQ(found, expected);
+  EXPECT_EQ(visits, expected.size());  // no pair twice
+  EXPECT_GT(expected.size(), 1000u);
+}
+
+TEST(CellList, FullRangesFindAllNeighboursOfAPoint) {
+  const double radius = 0.05;
+  ParticleStore s = random_points(2000, 1.0, 11);
+  CellList cells(CellGrid::covering(0, 0, 1, 1, radius));
+  cells.rebuild(s);
+  std::mt19937 gen(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int probe = 0; probe < 200; ++probe) {
+    const double px = u(gen), py = u(gen);
+    std::set<int> expected, found;
+    for (std::size_t j = 0; j < s.size(); ++j)
+      if (std::hypot(px - s.x[j], py - s.y[j]) < radius) expected.insert(s.id[j]);
+    cells.for_each_neighbour_range(px, py, [&](IndexRange r) {
+      for (std::int32_t j = r.begin; j < r.end; ++j)
+        if (std::hypot(px - s.x[j], py - s.y[j]) < radius) found.insert(s.id[j]);
+    });
+    EXPECT_EQ(found, expected);
+  }
+}
+
+TEST(CellList, RebuildKeepsFieldsTogether) {
+  ParticleStore s = random_points(500, 1.0, 5);
+  for (std::size_t i = 0; i < s.size(); ++i) s.vx[i] = 10.0 * s.id[i] + 1;  // a field tied to the id
+  const std::size_t extra = s.add_field();
+  for (std::size_t i = 0; i < s.size(); ++i) s.extra[extra][i] = -s.id[i];
+  CellList cells(CellGrid::covering(0, 0, 1, 1, 0.1));
+  cells.rebuild(s);
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    EXPECT_EQ(s.vx[i], 10.0 * s.id[i] + 1);
+    EXPECT_EQ(s.extra[extra][i], -s.id[i]);
+  }
+  // Sorted: cell keys never decrease along the store.
+  for (std::size_t i = 1; i < s.size(); ++i)
+    EXPECT_LE(cells.grid().cell(s.x[i - 1], s.y[i - 1]), cells.grid().cell(s.x[i], s.y[i]));
+}
+
+}  // namespace
+}  // namespace dambreak

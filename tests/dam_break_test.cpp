@@ -1,0 +1,58 @@
+// Dam breaks against closed forms (Ritter, Stoker) and experiment (Martin & Moyce), coarse.
+// Tolerances sit above the errors measured at these resolutions and at or below the accuracy
+// anchor (DualSPHysics 5.4: L1 0.052 Ritter, 0.036 Stoker at dp = 0.02).
+#include <gtest/gtest.h>
+
+#include "engine/sim/simulation.hpp"
+#include "test_cases.hpp"
+
+namespace dambreak {
+namespace {
+
+struct Errors {
+  double mean_l1 = 0, worst_front = 0;
+};
+
+Errors run_errors(const std::string& preset, double dx) {
+  Simulation sim(test::preset_case(preset, {{"resolution.dx", std::to_string(dx)}}));
+  const RunResult r = sim.run();
+  EXPECT_EQ(r.status, RunStatus::Completed) << r.message;
+  EXPECT_EQ(r.stats.particles_lost, 0u);
+  Errors e;
+  for (const auto& p : r.validation->profiles) {
+    e.mean_l1 += p.l1 / r.validation->profiles.size();
+    e.worst_front = std::max(e.worst_front, std::abs(p.front_error));
+  }
+  return e;
+}
+
+TEST(DamBreak, RitterErrorsAreSmallAndFallWithSpacing) {
+  const Errors coarse = run_errors("ritter", 0.04), fine = run_errors("ritter", 0.02);
+  EXPECT_LT(coarse.mean_l1, 0.052);  // measured 0.044
+  EXPECT_LT(fine.mean_l1, 0.036);    // measured 0.030
+  EXPECT_LT(fine.mean_l1, coarse.mean_l1);
+  // The leading edge is thinner than a particle and lags 2 c0 t (anchor: 0.6-1.0 m at 0.6 s).
+  EXPECT_LT(fine.worst_front, 2.2);  // / h0: 1.0 m measured
+  EXPECT_LT(fine.worst_front, coarse.worst_front);
+}
+
+TEST(DamBreak, StokerErrorsAreSmallAndFallWithSpacing) {
+  const Errors coarse = run_errors("stoker", 0.04), fine = run_errors("stoker", 0.02);
+  EXPECT_LT(coarse.mean_l1, 0.042);  // measured 0.037
+  EXPECT_LT(fine.mean_l1, 0.036);    // measured 0.034
+  EXPECT_LT(fine.mean_l1, coarse.mean_l1);
+  EXPECT_LT(fine.worst_front, 0.4);  // bore within 0.2 m of the closed form (anchor 0.14-0.19 m)
+}
+
+TEST(DamBreak, MartinMoyceFrontAfterClockShift) {
+  Simulation sim(test::preset_case("martin-moyce"));
+  const RunResult r = sim.run();
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+  ASSERT_TRUE(r.validation->clock_fit);
+  EXPECT_GE(r.validation->clock_fit->points, 15);
+  EXPECT_LT(r.validation->clock_fit->rms_dz, 0.1);  // measured 0.074 at a/20
+  EXPECT_GE(r.validation->clock_fit->shift, 0.0);   // an instant release leads the experiment
+}
+
+}  // namespace
+}  // namespace dambreak

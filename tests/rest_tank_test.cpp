@@ -1,0 +1,68 @@
+// A tank at rest stays at rest: hydrostatic start, no spurious flow, floor pressure rho g H.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/sim/simulation.hpp"
+
+namespace dambreak {
+namespace {
+
+CaseConfig rest_tank(BoundaryKind boundary) {
+  CaseConfig c;
+  c.name = "rest";
+  c.tank = {0.5, 0.5};
+  c.water = {{0.0, 0.5, 0.3}};
+  c.resolution.dx = 0.02;
+  c.schemes.boundary = boundary;
+  c.time.end = 1.0;
+  c.outputs.probes = ProbeOutput{{{0.25, 0.10}, {0.25, 0.22}}, Schedule{0.05, {}}};
+  c.outputs.energy = EnergyOutput{Schedule{0.1, {}}};
+  return c;
+}
+
+// Repulsive walls first push the water off the floor until the repulsion balances its weight:
+// the column then stands on a gap of one to two spacings.
+double repulsive_gap_allowance(BoundaryKind b) { return b == BoundaryKind::Repulsive ? 0.04 : 0.005; }
+
+void expect_at_rest(BoundaryKind boundary, double speed_tol, double pressure_tol, double gradient_tol) {
+  Simulation sim(rest_tank(boundary));
+  const RunResult r = sim.run();
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+  const double g = 9.81, H = 0.3, scale = std::sqrt(g * H);
+  double vmax = 0;
+  for (Eigen::Index i = 0; i < sim.fluid().vx.size(); ++i) vmax = std::max(vmax, std::hypot(sim.fluid().vx[i], sim.fluid().vy[i]));
+  EXPECT_LT(vmax / scale, speed_tol) << "max speed " << vmax << " m/s";
+  // Pressure near the floor and its vertical gradient, averaged over the last half second.
+  double low = 0, high = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < r.probes->t.size(); ++k)
+    if (r.probes->t[k] >= 0.5) low += r.probes->pressure[k][0].value(), high += r.probes->pressure[k][1].value(), ++n;
+  low /= n, high /= n;
+  // Against the column as it stands (its surface: the top particle plus half a spacing).
+  const double surface = sim.fluid().y.maxCoeff() + 0.01;
+  EXPECT_NEAR(surface, H, repulsive_gap_allowance(boundary));
+  const double expected = 1000 * g * (surface - 0.10);
+  EXPECT_NEAR(low / expected, 1.0, pressure_tol) << "mean " << low << " Pa, hydrostatic " << expected << " Pa";
+  EXPECT_NEAR((low - high) / 0.12 / (1000 * g), 1.0, gradient_tol) << "dp/dy " << (low - high) / 0.12 << " Pa/m";
+  EXPECT_EQ(r.stats.particles_lost, 0u);
+}
+
+// Tolerances: dynamic walls start in equilibrium, so the residual flow is a small acoustic
+// ripple; repulsive walls start with the settling described above.
+TEST(RestTank, DynamicWallsStayAtRest) { expect_at_rest(BoundaryKind::Dynamic, 0.02, 0.03, 0.03); }
+TEST(RestTank, RepulsiveWallsStayAtRest) { expect_at_rest(BoundaryKind::Repulsive, 0.05, 0.05, 0.05); }
+
+TEST(RestTank, MassIsConservedExactly) {
+  CaseConfig c = rest_tank(BoundaryKind::Dynamic);
+  c.time.end = 0.2;
+  Simulation sim(c);
+  const double before = sim.fluid().mass.sum();
+  const std::size_t count = sim.fluid().size();
+  sim.run();
+  EXPECT_EQ(sim.fluid().size(), count);
+  EXPECT_DOUBLE_EQ(sim.fluid().mass.sum(), before);
+}
+
+}  // namespace
+}  // namespace dambreak
