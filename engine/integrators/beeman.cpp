@@ -18,10 +18,7 @@ enum Saved { kVx, kVy, kRho, kAx0, kAy0, kDrho0, kAx1, kAy1, kDrho1, kCount };
 class Beeman final : public Integrator {
  public:
   void start(Stores stores, const RatesFn& rates) override {
-    for (ParticleStore* s : stores) {
-      first_ = s->extra.size();
-      for (int k = 0; k < kCount; ++k) s->add_field();
-    }
+    first_ = add_integrator_fields(stores, kCount);
     rates();
     for (ParticleStore* s : stores) {  // a(t - dp) = a(t) for the first step
       f(*s, kAx0) = s->ax, f(*s, kAy0) = s->ay, f(*s, kDrho0) = s->drho;

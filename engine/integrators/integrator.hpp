@@ -27,6 +27,17 @@ class Integrator {
 };
 
 std::unique_ptr<Integrator> make_integrator(IntegratorKind kind);
+
+// Adds `count` integrator-owned fields to every store; returns the index of the first (the same
+// in every store, which must all hold the same number of extra fields).
+inline std::size_t add_integrator_fields(Stores stores, int count) {
+  std::size_t first = 0;
+  for (ParticleStore* s : stores) {
+    first = s->extra.size();
+    for (int k = 0; k < count; ++k) s->add_field();
+  }
+  return first;
+}
 constexpr std::string_view integrator_name(IntegratorKind k) { return k == IntegratorKind::Beeman ? "beeman" : "symplectic"; }
 
 }  // namespace dambreak

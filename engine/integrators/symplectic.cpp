@@ -14,10 +14,7 @@ enum Saved { kVx, kVy, kRho, kCount };
 class Symplectic final : public Integrator {
  public:
   void start(Stores stores, const RatesFn& rates) override {
-    for (ParticleStore* s : stores) {
-      first_ = s->extra.size();
-      for (int k = 0; k < kCount; ++k) s->add_field();
-    }
+    first_ = add_integrator_fields(stores, kCount);
     rates();
   }
 

@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "api/case_json.hpp"
+#include "api/result_json.hpp"
 #include "server/cli/case_source.hpp"
 #include "server/cli/commands.hpp"
 #include "engine/scene/scheme_names.hpp"
@@ -27,20 +28,15 @@ int bench_command(const Args& given) {
   Simulation sim(config);
   const RunResult r = sim.run();
   const RunStats& s = r.stats;
-  std::cout << nlohmann::json{{"case", config.name},
-                              {"status", status_name(r.status)},
-                              {"message", r.message},
-                              {"integrator", to_name(kIntegratorNames, config.schemes.integrator)},
-                              {"boundary", to_name(kBoundaryNames, config.schemes.boundary)},
-                              {"fluid_particles", s.fluid_particles},
-                              {"wall_particles", s.wall_particles},
-                              {"steps", s.steps},
-                              {"simulated_time", s.simulated_time},
-                              {"wall_seconds", s.wall_seconds},
-                              {"particle_steps_per_second", s.particle_steps_per_second},
-                              {"particles_lost", s.particles_lost}}
-                   .dump(2)
-            << "\n";
+  nlohmann::json out{{"case", config.name},
+                     {"status", status_name(r.status)},
+                     {"message", r.message},
+                     {"integrator", to_name(kIntegratorNames, config.schemes.integrator)},
+                     {"boundary", to_name(kBoundaryNames, config.schemes.boundary)}};
+  out.update(api::stats_json(r.stats));
+  // Fluid-only throughput too: wall particles cost less than fluid ones.
+  out["fluid_particle_steps_per_second"] = s.wall_seconds > 0 ? static_cast<double>(s.fluid_particles) * s.steps / s.wall_seconds : 0.0;
+  std::cout << out.dump(2) << "\n";
   return r.status == RunStatus::Completed ? 0 : 3;
 }
 
