@@ -103,17 +103,21 @@ json preset(const std::string& name) {
   return it->second;
 }
 
-void apply_override(json& body, const std::string& dotted_key, const std::string& value) {
+void set_by_dotted_path(json& body, const std::string& dotted_key, json value) {
   std::string pointer = "/" + dotted_key;
   for (char& ch : pointer)
     if (ch == '.') ch = '/';
-  json parsed = json::parse(value, nullptr, false);
-  if (parsed.is_discarded()) parsed = value;
   try {
-    body[json::json_pointer(pointer)] = parsed;
+    body[json::json_pointer(pointer)] = std::move(value);
   } catch (const json::exception& e) {
     throw CaseError(pointer, std::string("cannot set: ") + e.what());
   }
+}
+
+void apply_override(json& body, const std::string& dotted_key, const std::string& value) {
+  json parsed = json::parse(value, nullptr, false);
+  if (parsed.is_discarded()) parsed = value;
+  set_by_dotted_path(body, dotted_key, std::move(parsed));
 }
 
 }  // namespace dambreak::api

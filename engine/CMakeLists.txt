@@ -3,6 +3,7 @@ add_library(dambreak_engine
   neighbours/cell_list.cpp
   scene/case_config.cpp
   scene/scene_builder.cpp
+  scene/case_cost.cpp
   physics/tait_eos.cpp
   physics/sph_rates.cpp
   integrators/beeman.cpp

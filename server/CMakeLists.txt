@@ -1,3 +1,10 @@
+add_library(dambreak_service
+  service/job.cpp
+  service/job_store.cpp
+  service/job_manager.cpp
+  service/http_api.cpp)
+target_link_libraries(dambreak_service PUBLIC dambreak_api PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads)
+
 add_executable(dambreak main.cpp cli/case_source.cpp cli/run_command.cpp cli/bench_command.cpp cli/serve_command.cpp)
-target_link_libraries(dambreak PRIVATE dambreak_api)
+target_link_libraries(dambreak PRIVATE dambreak_service)
 set_target_properties(dambreak PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

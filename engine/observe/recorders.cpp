@@ -128,4 +128,10 @@ void Recorders::fill(RunResult& out) const {
     out.validation->clock_fit = fit_clock_shift(out.validation->front);
 }
 
+RunResult initial_result(const CaseConfig& config) {
+  RunResult r;
+  Recorders(config).fill(r);
+  return r;
+}
+
 }  // namespace dambreak

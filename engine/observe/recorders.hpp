@@ -53,4 +53,7 @@ class Recorders {
   std::optional<DamBreakSolution> exact_;
 };
 
+// The result of a case before its first step: the parts it will produce, still empty.
+RunResult initial_result(const CaseConfig& config);
+
 }  // namespace dambreak

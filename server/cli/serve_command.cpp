@@ -1,9 +1,93 @@
+// dambreak serve: the HTTP service. SIGINT and SIGTERM stop it cleanly: no new requests,
+// running jobs stopped and kept queued for the next start, every file written.
+#include <httplib.h>
+#include <spdlog/spdlog.h>
+
+#include <csignal>
+#include <cstdlib>
 #include <stdexcept>
+#include <thread>
 
 #include "server/cli/commands.hpp"
+#include "server/service/http_api.hpp"
 
 namespace dambreak::cli {
 
-int serve_command(const Args&) { throw std::runtime_error("serve: not built yet"); }
+namespace {
+struct ServeOptions {
+  std::string host = "127.0.0.1";
+  int port = 8080;
+  std::string data_dir = "data";
+  int workers = 1;
+  int http_threads = 32;  // enough that slow clients cannot starve status polls
+  std::size_t max_queue = 64;
+  service::ServiceLimits limits;
+};
+
+ServeOptions parse(const Args& args) {
+  ServeOptions o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (i + 1 >= args.size()) throw std::invalid_argument("unknown option or missing value: '" + a + "'");
+    const std::string v = args[++i];
+    auto number = [&](double lo, double hi) {
+      char* end = nullptr;
+      const double x = std::strtod(v.c_str(), &end);
+      if (v.empty() || *end != '\0' || x < lo || x > hi) throw std::invalid_argument(a + " must be a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      return x;
+    };
+    if (a == "--host") o.host = v;
+    else if (a == "--port") o.port = static_cast<int>(number(0, 65535));
+    else if (a == "--data-dir") o.data_dir = v;
+    else if (a == "--workers") o.workers = static_cast<int>(number(1, 64));
+    else if (a == "--http-threads") o.http_threads = static_cast<int>(number(2, 1024));
+    else if (a == "--max-queue") o.max_queue = static_cast<std::size_t>(number(1, 1e6));
+    else if (a == "--max-particles") o.limits.max_particles = number(1, 1e9);
+    else if (a == "--max-steps") o.limits.max_steps = number(1, 1e12);
+    else if (a == "--max-frames") o.limits.max_frames = number(0, 1e6);
+    else if (a == "--max-body-bytes") o.limits.max_body_bytes = static_cast<std::size_t>(number(1024, 1e9));
+    else throw std::invalid_argument("unknown option '" + a + "'");
+  }
+  return o;
+}
+}  // namespace
+
+int serve_command(const Args& args) {
+  const ServeOptions opt = parse(args);
+  // Signals are taken by one thread with sigwait, so no handler runs inside library code.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  service::JobStore store(opt.data_dir);
+  service::JobManager jobs(store, opt.max_queue, opt.workers);
+  service::HttpApi api(jobs, opt.limits);
+  httplib::Server server;
+  server.new_task_queue = [n = opt.http_threads] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
+  server.set_keep_alive_timeout(5);
+  server.set_read_timeout(10);
+  api.install(server);
+
+  const int port = opt.port == 0 ? server.bind_to_any_port(opt.host) : (server.bind_to_port(opt.host, opt.port) ? opt.port : -1);
+  if (port < 0) throw std::runtime_error("cannot listen on " + opt.host + ":" + std::to_string(opt.port));
+  spdlog::info("dambreak serving on http://{}:{} (data in {}, {} worker(s))", opt.host, port, opt.data_dir, opt.workers);
+
+  std::thread stopper([&] {
+    int sig = 0;
+    sigwait(&signals, &sig);
+    spdlog::info("signal {}: stopping", sig);
+    server.stop();
+  });
+  server.listen_after_bind();
+  jobs.shutdown();
+  if (stopper.joinable()) {
+    pthread_kill(stopper.native_handle(), SIGTERM);  // wakes the stopper if the server ended by itself
+    stopper.join();
+  }
+  spdlog::info("stopped");
+  return 0;
+}
 
 }  // namespace dambreak::cli

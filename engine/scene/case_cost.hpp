@@ -1,0 +1,15 @@
+#pragma once
+// What a case will cost, known before it runs, so a service can refuse it up front.
+#include "engine/scene/case_config.hpp"
+
+namespace dambreak {
+
+struct CaseCost {
+  double particles = 0;   // fluid + wall particles the scene will generate (estimate within a few %)
+  double min_steps = 0;   // the acoustic limit dt <= CFL h / c0 gives at least this many steps
+  double frames = 0;      // frames the outputs ask for
+};
+
+CaseCost estimate_cost(const CaseConfig& config);
+
+}  // namespace dambreak

@@ -1,0 +1,346 @@
+// Engine headers (Eigen) before httplib.h, whose macros upset Eigen's templates.
+#include "api/case_json.hpp"
+#include "api/presets.hpp"
+#include "api/result_json.hpp"
+#include "engine/observe/recorders.hpp"
+#include "engine/scene/case_cost.hpp"
+#include "server/service/http_api.hpp"
+#include "server/service/problem.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <regex>
+#include <sstream>
+
+namespace dambreak::service {
+
+using nlohmann::json;
+
+namespace {
+
+std::string job_href(const std::string& id) { return "/jobs/" + id; }
+
+// The results a case produces, and only those (by the name of their route).
+std::vector<std::string> outputs_of(const CaseConfig& c) {
+  std::vector<std::string> out;
+  if (c.outputs.front) out.push_back("front");
+  if (c.outputs.gauges) out.push_back("gauges");
+  if (c.outputs.probes) out.push_back("pressure");
+  if (c.outputs.energy) out.push_back("energy");
+  if (c.outputs.frames) out.push_back("frames");
+  if (c.validation) out.push_back("validation");
+  out.push_back("stats");
+  return out;
+}
+
+// Route name -> key of the result JSON.
+std::string result_key(const std::string& part) { return part == "pressure" ? "probes" : part; }
+
+std::string to_regex(const std::string& path) {
+  return std::regex_replace(path, std::regex(R"(\{[a-z]+\})"), "([^/]+)");
+}
+
+// The case a POST body describes: a case, or {"preset": NAME, "set": {"dotted.key": value}}.
+json case_from_body(const json& body) {
+  if (!body.is_object() || !body.contains("preset")) return body;
+  for (const auto& [key, _] : body.items())
+    if (key != "preset" && key != "set") throw CaseError("/" + key, "unknown field '" + key + "' beside 'preset' (only 'set' may go with it)");
+  if (!body["preset"].is_string()) throw CaseError("/preset", "must be the name of a preset");
+  json c = api::preset(body["preset"].get<std::string>());
+  if (body.contains("set")) {
+    if (!body["set"].is_object()) throw CaseError("/set", "must be an object of \"dotted.path\": value");
+    for (const auto& [key, value] : body["set"].items()) {
+      try {
+        api::set_by_dotted_path(c, key, value);
+      } catch (const CaseError& e) {
+        throw CaseError("/set/" + key, e.what());
+      }
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+json status_document(const Job& job) {
+  const JobRecord r = job.record();
+  json doc = record_json(r);
+  doc["type"] = "process";
+  doc["links"] = json::array({{{"href", job_href(r.id)}, {"rel", "self"}, {"type", "application/json"}},
+                              {{"href", job_href(r.id) + "/results"}, {"rel", "http://www.opengis.net/def/rel/ogc/1.0/results"},
+                               {"type", "application/json"}}});
+  return doc;
+}
+
+HttpApi::HttpApi(JobManager& jobs, ServiceLimits limits) : jobs_(jobs), limits_(limits) {
+  auto bind = [this](auto method) { return [this, method](const httplib::Request& q, httplib::Response& s) { (this->*method)(q, s); }; };
+  routes_ = {
+      {"GET", "/health", "Liveness, workers and queue length",
+       [this](const httplib::Request&, httplib::Response& res) {
+         send_json(res, {{"status", "ok"}, {"workers", jobs_.workers()}, {"queued", jobs_.queued()}, {"jobs", jobs_.list().size()}});
+       }},
+      {"GET", "/openapi.json", "This OpenAPI 3 description",
+       [this](const httplib::Request&, httplib::Response& res) { send_json(res, openapi()); }},
+      {"GET", "/presets", "The built-in cases",
+       [](const httplib::Request&, httplib::Response& res) {
+         json list = json::array();
+         for (const auto& name : api::preset_names()) list.push_back({{"name", name}, {"href", "/presets/" + name}});
+         send_json(res, {{"presets", list}});
+       }},
+      {"GET", "/presets/{name}", "One preset's case JSON",
+       [](const httplib::Request& req, httplib::Response& res) {
+         try {
+           send_json(res, api::preset(req.matches[1]));
+         } catch (const CaseError& e) {
+           send_problem(res, {404, "Unknown preset", e.what(), "", "name"}, req.path);
+         }
+       }},
+      {"POST", "/jobs", "Submit a case (or a preset with overrides) as a job", bind(&HttpApi::post_job)},
+      {"GET", "/jobs", "List jobs (filter by status; limit; next)", bind(&HttpApi::list_jobs)},
+      {"GET", "/jobs/{id}", "A job's status document", bind(&HttpApi::get_job)},
+      {"DELETE", "/jobs/{id}", "Dismiss a queued job or stop a running one", bind(&HttpApi::delete_job)},
+      {"GET", "/jobs/{id}/results", "Index of the results this job's case produces", bind(&HttpApi::get_results)},
+      {"GET", "/jobs/{id}/results/frames", "Times of the recorded frames", bind(&HttpApi::get_frames)},
+      {"GET", "/jobs/{id}/results/frames/{k}", "Frame k, fields selectable with ?fields=x,y,p", bind(&HttpApi::get_frame)},
+  };
+  for (const char* part : {"front", "gauges", "pressure", "energy", "validation", "stats"})
+    routes_.push_back({"GET", std::string("/jobs/{id}/results/") + part, std::string("The ") + part + " results so far",
+                       [this, p = std::string(part)](const httplib::Request& q, httplib::Response& s) { get_result_part(q, s, p); }});
+}
+
+void HttpApi::install(httplib::Server& server) const {
+  for (const Route& r : routes_) {
+    const std::string pattern = to_regex(r.path);
+    if (r.method == "GET") server.Get(pattern, r.handler);
+    else if (r.method == "POST") server.Post(pattern, r.handler);
+    else if (r.method == "DELETE") server.Delete(pattern, r.handler);
+  }
+  server.set_payload_max_length(limits_.max_body_bytes);
+  server.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {
+    if (!res.body.empty()) return;  // a handler already answered
+    if (res.status == 413)
+      send_problem(res, {413, "Request body too large", "the body exceeds this server's limit of " + std::to_string(limits_.max_body_bytes) + " bytes"}, req.path);
+    else if (res.status == 404)
+      send_problem(res, {404, "Not found", "no route " + req.method + " " + req.path + " (see /openapi.json)"}, req.path);
+    else
+      send_problem(res, {res.status, "Request not served", "the request could not be served (status " + std::to_string(res.status) + ")"}, req.path);
+  });
+  server.set_exception_handler([](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
+    std::string what = "unknown error";
+    try {
+      std::rethrow_exception(ep);
+    } catch (const std::exception& e) {
+      what = e.what();
+    } catch (...) {
+    }
+    spdlog::error("{} {}: {}", req.method, req.path, what);
+    send_problem(res, {500, "Internal error", what, "", ""}, req.path);
+  });
+  server.set_logger([](const httplib::Request& req, const httplib::Response& res) {
+    spdlog::info("{} {} -> {} ({} bytes)", req.method, req.path, res.status, res.body.size());
+  });
+}
+
+void HttpApi::post_job(const httplib::Request& req, httplib::Response& res) const {
+  const json body = json::parse(req.body, nullptr, false);
+  if (body.is_discarded()) {
+    try {
+      (void)json::parse(req.body);
+    } catch (const json::parse_error& e) {
+      send_problem(res, {400, "Malformed JSON", e.what(), "/"}, req.path);
+      return;
+    }
+  }
+  json case_json;
+  CaseConfig config;
+  try {
+    case_json = case_from_body(body);
+    config = api::parse_and_validate_case(case_json);
+  } catch (const CaseError& e) {
+    const bool unknown_preset = e.field == "/preset" && std::string(e.what()).rfind("unknown preset", 0) == 0;
+    send_problem(res, {unknown_preset ? 404 : 422, unknown_preset ? "Unknown preset" : "Invalid case", e.what(), e.field}, req.path);
+    return;
+  }
+  const CaseCost cost = estimate_cost(config);
+  auto over = [&](double value, double limit, const char* what, const char* pointer, const char* flag) {
+    if (value <= limit) return false;
+    std::ostringstream d;
+    d << "the case would need about " << static_cast<long long>(value) << " " << what << "; this server's limit is "
+      << static_cast<long long>(limit) << " (" << flag << ")";
+    send_problem(res, {422, "Case over a limit", d.str(), pointer}, req.path);
+    return true;
+  };
+  if (over(cost.particles, limits_.max_particles, "particles", "/resolution/dx", "--max-particles") ||
+      over(cost.min_steps, limits_.max_steps, "time steps", "/time/end", "--max-steps") ||
+      over(cost.frames, limits_.max_frames, "frames", "/outputs/frames", "--max-frames"))
+    return;
+  try {
+    auto job = jobs_.submit(api::case_to_json(config), config);
+    job->set_results(std::make_shared<const json>(api::result_json(initial_result(job->config), config.resolution.dx)));
+    res.set_header("Location", job_href(job->id));
+    send_json(res, status_document(*job), 201);
+  } catch (const QueueFull& e) {
+    res.set_header("Retry-After", "30");
+    send_problem(res, {503, "Queue full", e.what()}, req.path);
+  }
+}
+
+void HttpApi::list_jobs(const httplib::Request& req, httplib::Response& res) const {
+  std::optional<JobStatus> filter;
+  if (req.has_param("status")) {
+    filter = status_from_name(req.get_param_value("status"));
+    if (!filter) {
+      send_problem(res, {400, "Invalid parameter", "status must be accepted, running, successful, failed or dismissed", "", "status"}, req.path);
+      return;
+    }
+  }
+  long limit = 100;
+  if (req.has_param("limit")) {
+    const std::string v = req.get_param_value("limit");
+    char* end = nullptr;
+    limit = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end != '\0' || limit < 1 || limit > 1000) {
+      send_problem(res, {400, "Invalid parameter", "limit must be an integer in [1, 1000]", "", "limit"}, req.path);
+      return;
+    }
+  }
+  const std::string after = req.has_param("next") ? req.get_param_value("next") : "";
+  json list = json::array();
+  std::string last;
+  bool more = false;
+  for (const auto& job : jobs_.list()) {
+    if (!after.empty() && job->id <= after) continue;
+    if (filter && job->record().status != *filter) continue;
+    if (static_cast<long>(list.size()) == limit) {
+      more = true;
+      break;
+    }
+    list.push_back(status_document(*job));
+    last = job->id;
+  }
+  const std::string query = filter ? std::string("&status=") + status_name(*filter) : std::string();
+  json links = json::array({{{"href", "/jobs?limit=" + std::to_string(limit) + query}, {"rel", "self"}}});
+  if (more) links.push_back({{"href", "/jobs?limit=" + std::to_string(limit) + query + "&next=" + last}, {"rel", "next"}});
+  send_json(res, {{"jobs", list}, {"links", links}});
+}
+
+std::shared_ptr<Job> HttpApi::job_or_404(const httplib::Request& req, httplib::Response& res) const {
+  auto job = jobs_.find(req.matches[1]);
+  if (!job) send_problem(res, {404, "Unknown job", "no job '" + std::string(req.matches[1]) + "'", "", "id"}, req.path);
+  return job;
+}
+
+void HttpApi::get_job(const httplib::Request& req, httplib::Response& res) const {
+  if (auto job = job_or_404(req, res)) send_json(res, status_document(*job));
+}
+
+void HttpApi::delete_job(const httplib::Request& req, httplib::Response& res) const {
+  auto job = job_or_404(req, res);
+  if (!job) return;
+  if (!jobs_.dismiss(job)) {
+    send_problem(res, {409, "Job already ended", "job " + job->id + " is " + status_name(job->record().status) + "; its results are kept", "", "id"}, req.path);
+    return;
+  }
+  send_json(res, status_document(*job));
+}
+
+void HttpApi::get_results(const httplib::Request& req, httplib::Response& res) const {
+  auto job = job_or_404(req, res);
+  if (!job) return;
+  json links = json::array();
+  for (const auto& part : outputs_of(job->config))
+    links.push_back({{"name", part}, {"href", job_href(job->id) + "/results/" + part}, {"type", "application/json"}});
+  send_json(res, {{"jobID", job->id}, {"status", status_name(job->record().status)}, {"outputs", links}});
+}
+
+namespace {
+bool produces(const CaseConfig& c, const std::string& part) {
+  const auto parts = outputs_of(c);
+  return std::find(parts.begin(), parts.end(), part) != parts.end();
+}
+}  // namespace
+
+void HttpApi::get_result_part(const httplib::Request& req, httplib::Response& res, const std::string& part) const {
+  auto job = job_or_404(req, res);
+  if (!job) return;
+  if (!produces(job->config, part)) {
+    send_problem(res, {404, "Not produced", "this job's case does not ask for '" + part + "' (see its /results index)"}, req.path);
+    return;
+  }
+  const auto results = job->results();
+  json body = results && results->contains(result_key(part)) ? (*results)[result_key(part)] : json::object();
+  body["job_status"] = status_name(job->record().status);
+  send_json(res, body);
+}
+
+void HttpApi::get_frames(const httplib::Request& req, httplib::Response& res) const {
+  auto job = job_or_404(req, res);
+  if (!job) return;
+  if (!produces(job->config, "frames")) {
+    send_problem(res, {404, "Not produced", "this job's case does not ask for frames"}, req.path);
+    return;
+  }
+  const auto results = job->results();
+  json times = json::array(), links = json::array();
+  if (results && results->contains("frames"))
+    for (std::size_t k = 0; k < (*results)["frames"].size(); ++k) {
+      times.push_back((*results)["frames"][k]["t"]);
+      links.push_back({{"href", job_href(job->id) + "/results/frames/" + std::to_string(k)}, {"rel", "item"}});
+    }
+  send_json(res, {{"times", times}, {"fields", job->config.outputs.frames->fields}, {"links", links},
+                  {"job_status", status_name(job->record().status)}});
+}
+
+void HttpApi::get_frame(const httplib::Request& req, httplib::Response& res) const {
+  auto job = job_or_404(req, res);
+  if (!job) return;
+  const auto results = job->results();
+  const std::string ks = req.matches[2];
+  char* end = nullptr;
+  const long k = std::strtol(ks.c_str(), &end, 10);
+  const std::size_t count = results && results->contains("frames") ? (*results)["frames"].size() : 0;
+  if (ks.empty() || *end != '\0' || k < 0 || static_cast<std::size_t>(k) >= count) {
+    send_problem(res, {404, "Unknown frame", "frame '" + ks + "' does not exist; " + std::to_string(count) + " recorded so far", "", "k"}, req.path);
+    return;
+  }
+  const json& frame = (*results)["frames"][static_cast<std::size_t>(k)];
+  json fields = frame["fields"];
+  if (req.has_param("fields")) {
+    json chosen = json::object();
+    std::stringstream list(req.get_param_value("fields"));
+    for (std::string name; std::getline(list, name, ',');) {
+      if (!fields.contains(name)) {
+        send_problem(res, {400, "Invalid parameter", "field '" + name + "' is not in this frame (has: " +
+                           [&] { std::string s; for (const auto& [n, _] : fields.items()) s += (s.empty() ? "" : ", ") + n; return s; }() + ")", "", "fields"}, req.path);
+        return;
+      }
+      chosen[name] = fields[name];
+    }
+    fields = chosen;
+  }
+  send_json(res, {{"t", frame["t"]}, {"particles", frame["particles"]}, {"fields", fields}});
+}
+
+json HttpApi::openapi() const {
+  json paths = json::object();
+  for (const Route& r : routes_) {
+    json op{{"summary", r.summary}, {"responses", {{"200", {{"description", "OK"}}}, {"4XX", {{"description", "application/problem+json (RFC 9457)"}}}}}};
+    json params = json::array();
+    for (const char* p : {"id", "name", "k"})
+      if (r.path.find(std::string("{") + p + "}") != std::string::npos)
+        params.push_back({{"name", p}, {"in", "path"}, {"required", true}, {"schema", {{"type", "string"}}}});
+    if (!params.empty()) op["parameters"] = params;
+    if (r.method == "POST") {
+      op["requestBody"] = {{"required", true}, {"content", {{"application/json", {{"schema", {{"type", "object"}}}}}}}};
+      op["responses"]["201"] = {{"description", "Created; Location names the job"}};
+    }
+    std::string method = r.method;
+    std::transform(method.begin(), method.end(), method.begin(), ::tolower);
+    paths[r.path][method] = op;
+  }
+  return {{"openapi", "3.0.3"},
+          {"info", {{"title", "dambreak"}, {"version", "1.0"}, {"description", "2D SPH dam-break simulations as jobs (OGC API - Processes style)"}}},
+          {"paths", paths}};
+}
+
+}  // namespace dambreak::service

@@ -1,0 +1,53 @@
+#pragma once
+// The REST API (modelled on OGC API - Processes): jobs, their results, presets, health and the
+// OpenAPI description. Handlers only validate, queue and read snapshots; physics runs on the
+// JobManager's workers.
+#include <httplib.h>
+
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "server/service/job_manager.hpp"
+
+namespace dambreak::service {
+
+struct ServiceLimits {
+  double max_particles = 300000;   // fluid + wall particles of one case
+  double max_steps = 20000000;     // lower bound on a case's time steps
+  double max_frames = 500;         // frames one case may ask for
+  std::size_t max_body_bytes = 1 << 20;
+};
+
+struct Route {
+  std::string method, path, summary;  // path as in OpenAPI: /jobs/{id}
+  std::function<void(const httplib::Request&, httplib::Response&)> handler;
+};
+
+class HttpApi {
+ public:
+  HttpApi(JobManager& jobs, ServiceLimits limits);
+  void install(httplib::Server& server) const;  // routes, error and exception handlers, logging
+  const std::vector<Route>& routes() const { return routes_; }
+  nlohmann::json openapi() const;
+
+ private:
+  void post_job(const httplib::Request& req, httplib::Response& res) const;
+  void list_jobs(const httplib::Request& req, httplib::Response& res) const;
+  void get_job(const httplib::Request& req, httplib::Response& res) const;
+  void delete_job(const httplib::Request& req, httplib::Response& res) const;
+  void get_results(const httplib::Request& req, httplib::Response& res) const;
+  void get_result_part(const httplib::Request& req, httplib::Response& res, const std::string& part) const;
+  void get_frames(const httplib::Request& req, httplib::Response& res) const;
+  void get_frame(const httplib::Request& req, httplib::Response& res) const;
+  std::shared_ptr<Job> job_or_404(const httplib::Request& req, httplib::Response& res) const;
+
+  JobManager& jobs_;
+  ServiceLimits limits_;
+  std::vector<Route> routes_;
+};
+
+nlohmann::json status_document(const Job& job);
+
+}  // namespace dambreak::service

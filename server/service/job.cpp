@@ -1,0 +1,74 @@
+#include "server/service/job.hpp"
+
+#include <chrono>
+#include <ctime>
+
+namespace dambreak::service {
+
+namespace {
+constexpr std::pair<JobStatus, const char*> kNames[] = {{JobStatus::Accepted, "accepted"},
+                                                        {JobStatus::Running, "running"},
+                                                        {JobStatus::Successful, "successful"},
+                                                        {JobStatus::Failed, "failed"},
+                                                        {JobStatus::Dismissed, "dismissed"}};
+}
+
+const char* status_name(JobStatus s) {
+  for (const auto& [st, name] : kNames)
+    if (st == s) return name;
+  return "unknown";
+}
+
+std::optional<JobStatus> status_from_name(const std::string& name) {
+  for (const auto& [st, n] : kNames)
+    if (name == n) return st;
+  return std::nullopt;
+}
+
+bool is_terminal(JobStatus s) { return s == JobStatus::Successful || s == JobStatus::Failed || s == JobStatus::Dismissed; }
+
+std::string utc_now() {
+  const auto now = std::chrono::system_clock::now();
+  const std::time_t t = std::chrono::system_clock::to_time_t(now);
+  const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(now.time_since_epoch()).count() % 1000;
+  std::tm tm{};
+  gmtime_r(&t, &tm);
+  char buf[40];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
+  char out[48];
+  std::snprintf(out, sizeof out, "%s.%03dZ", buf, static_cast<int>(ms));
+  return out;
+}
+
+nlohmann::json record_json(const JobRecord& r) {
+  auto time_or_null = [](const std::string& s) { return s.empty() ? nlohmann::json(nullptr) : nlohmann::json(s); };
+  return {{"jobID", r.id},
+          {"case", r.case_name},
+          {"status", status_name(r.status)},
+          {"progress", r.progress},
+          {"simulated_time", r.simulated_time},
+          {"end_time", r.end_time},
+          {"steps", r.steps},
+          {"created", r.created},
+          {"started", time_or_null(r.started)},
+          {"finished", time_or_null(r.finished)},
+          {"updated", r.updated},
+          {"message", r.message}};
+}
+
+JobRecord record_from_json(const nlohmann::json& j) {
+  JobRecord r;
+  auto str = [&](const char* k) { return j.contains(k) && j[k].is_string() ? j[k].get<std::string>() : std::string(); };
+  r.id = j.at("jobID").get<std::string>();
+  r.case_name = str("case");
+  r.status = status_from_name(j.at("status").get<std::string>()).value_or(JobStatus::Failed);
+  r.progress = j.value("progress", 0.0);
+  r.simulated_time = j.value("simulated_time", 0.0);
+  r.end_time = j.value("end_time", 0.0);
+  r.steps = j.value("steps", 0L);
+  r.created = str("created"), r.started = str("started"), r.finished = str("finished"), r.updated = str("updated");
+  r.message = str("message");
+  return r;
+}
+
+}  // namespace dambreak::service

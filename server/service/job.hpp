@@ -1,0 +1,68 @@
+#pragma once
+// A simulation job as the service sees it (statuses of OGC API - Processes).
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "engine/scene/case_config.hpp"
+
+namespace dambreak::service {
+
+enum class JobStatus { Accepted, Running, Successful, Failed, Dismissed };
+
+const char* status_name(JobStatus s);
+std::optional<JobStatus> status_from_name(const std::string& name);
+bool is_terminal(JobStatus s);
+
+struct JobRecord {  // the persisted status document, less its links
+  std::string id;
+  std::string case_name;
+  JobStatus status = JobStatus::Accepted;
+  double progress = 0;        // percent of simulated time
+  double simulated_time = 0;  // [s]
+  double end_time = 0;        // [s]
+  long steps = 0;
+  std::string created, started, finished, updated;  // ISO 8601 UTC; empty: not yet
+  std::string message;        // the reason when failed or dismissed
+};
+
+nlohmann::json record_json(const JobRecord& r);
+JobRecord record_from_json(const nlohmann::json& j);
+
+struct Job {
+  Job(std::string job_id, nlohmann::json case_body, CaseConfig case_config)
+      : id(std::move(job_id)), case_json(std::move(case_body)), config(std::move(case_config)) {}
+  const std::string id;
+  const nlohmann::json case_json;  // the case as accepted (presets expanded)
+  const CaseConfig config;
+  std::atomic<bool> cancel{false};
+
+  JobRecord record() const {
+    std::lock_guard lock(mutex_);
+    return record_;
+  }
+  std::shared_ptr<const nlohmann::json> results() const {  // what exists so far; may be null
+    std::lock_guard lock(mutex_);
+    return results_;
+  }
+  template <class F>
+  void update(F&& change) {  // change(JobRecord&) under the lock
+    std::lock_guard lock(mutex_);
+    change(record_);
+  }
+  void set_results(std::shared_ptr<const nlohmann::json> r) {
+    std::lock_guard lock(mutex_);
+    results_ = std::move(r);
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  JobRecord record_;
+  std::shared_ptr<const nlohmann::json> results_;
+};
+
+std::string utc_now();
+
+}  // namespace dambreak::service

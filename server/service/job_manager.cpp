@@ -1,0 +1,206 @@
+#include "server/service/job_manager.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+
+#include "api/case_json.hpp"
+#include "api/result_json.hpp"
+#include "engine/sim/simulation.hpp"
+
+namespace dambreak::service {
+
+JobManager::JobManager(JobStore& store, std::size_t max_queue, int workers, double snapshot_interval)
+    : store_(store), max_queue_(max_queue), snapshot_interval_(snapshot_interval) {
+  for (StoredJob& stored : store_.load_all()) {
+    JobRecord rec = stored.record;
+    long number = 0;
+    if (std::sscanf(rec.id.c_str(), "job-%ld", &number) == 1) next_number_ = std::max(next_number_, number + 1);
+    std::shared_ptr<Job> job;
+    try {
+      job = std::make_shared<Job>(rec.id, stored.case_json, api::parse_and_validate_case(stored.case_json));
+    } catch (const std::exception& e) {
+      spdlog::warn("job {}: stored case no longer valid ({}); skipped", rec.id, e.what());
+      continue;
+    }
+    if (rec.status == JobStatus::Running) {
+      rec.status = JobStatus::Failed;
+      rec.message = "interrupted: the server stopped while this job ran";
+      rec.finished = rec.updated = utc_now();
+      spdlog::info("job {} {} ({})", rec.id, status_name(rec.status), rec.message);
+    }
+    job->update([&](JobRecord& r) { r = rec; });
+    if (stored.results) job->set_results(std::make_shared<const nlohmann::json>(std::move(*stored.results)));
+    persist(*job);
+    jobs_[rec.id] = job;
+    if (rec.status == JobStatus::Accepted) queue_.push_back(job);
+  }
+  if (!jobs_.empty()) spdlog::info("restored {} jobs from {} ({} queued again)", jobs_.size(), store_.root().string(), queue_.size());
+  for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { work(); });
+}
+
+JobManager::~JobManager() { shutdown(); }
+
+std::string JobManager::next_id() {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "job-%06ld", next_number_++);
+  return buf;
+}
+
+std::shared_ptr<Job> JobManager::submit(nlohmann::json case_json, CaseConfig config) {
+  std::shared_ptr<Job> job;
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_) throw QueueFull("the server is shutting down");
+    if (queue_.size() >= max_queue_) throw QueueFull("the queue holds " + std::to_string(queue_.size()) + " jobs, its limit");
+    const std::string id = next_id();
+    job = std::make_shared<Job>(id, std::move(case_json), std::move(config));
+    job->update([&](JobRecord& r) {
+      r.id = id;
+      r.case_name = job->config.name;
+      r.end_time = job->config.time.end;
+      r.created = r.updated = utc_now();
+    });
+    store_.save_case(id, job->case_json);
+    persist(*job);
+    jobs_[id] = job;
+    queue_.push_back(job);
+  }
+  spdlog::info("job {} accepted ({})", job->id, job->config.name);
+  wake_.notify_one();
+  return job;
+}
+
+std::shared_ptr<Job> JobManager::find(const std::string& id) const {
+  std::lock_guard lock(mutex_);
+  auto it = jobs_.find(id);
+  return it == jobs_.end() ? nullptr : it->second;
+}
+
+std::vector<std::shared_ptr<Job>> JobManager::list() const {
+  std::lock_guard lock(mutex_);
+  std::vector<std::shared_ptr<Job>> out;
+  for (const auto& [_, job] : jobs_) out.push_back(job);
+  return out;
+}
+
+std::size_t JobManager::queued() const {
+  std::lock_guard lock(mutex_);
+  return queue_.size();
+}
+
+bool JobManager::dismiss(const std::shared_ptr<Job>& job) {
+  {
+    std::lock_guard lock(mutex_);
+    auto it = std::find(queue_.begin(), queue_.end(), job);
+    if (it != queue_.end()) {  // never started: dismissed at once
+      queue_.erase(it);
+      job->update([](JobRecord& r) {
+        r.status = JobStatus::Dismissed;
+        r.message = "dismissed before it started";
+        r.finished = r.updated = utc_now();
+      });
+      persist(*job);
+      spdlog::info("job {} dismissed (queued)", job->id);
+      return true;
+    }
+  }
+  if (is_terminal(job->record().status)) return false;
+  job->cancel = true;  // the worker stops within one time step and records the dismissal
+  return true;
+}
+
+void JobManager::shutdown() {
+  {
+    std::lock_guard lock(mutex_);
+    if (stopping_) return;
+    stopping_ = true;
+    for (auto& [_, job] : jobs_)
+      if (job->record().status == JobStatus::Running) job->cancel = true;
+  }
+  wake_.notify_all();
+  for (auto& t : threads_) t.join();
+  threads_.clear();
+}
+
+void JobManager::work() {
+  for (;;) {
+    std::shared_ptr<Job> job;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [&] { return stopping_ || !queue_.empty(); });
+      if (stopping_) return;  // queued jobs stay queued on disk for the next start
+      job = queue_.front();
+      queue_.pop_front();
+    }
+    run(job);
+  }
+}
+
+void JobManager::persist(const Job& job) const { store_.save_record(job.record()); }
+
+void JobManager::run(const std::shared_ptr<Job>& job) {
+  job->update([](JobRecord& r) {
+    r.status = JobStatus::Running;
+    r.started = r.updated = utc_now();
+  });
+  persist(*job);
+  spdlog::info("job {} running", job->id);
+  const double dx = job->config.resolution.dx;
+  try {
+    Simulation sim(job->config);
+    auto publish = [&](const RunResult& result) {
+      auto snapshot = std::make_shared<const nlohmann::json>(api::result_json(result, dx));
+      store_.save_results(job->id, *snapshot);
+      job->set_results(std::move(snapshot));
+    };
+    RunControl control;
+    control.progress_interval = snapshot_interval_;
+    control.cancel = &job->cancel;
+    control.on_progress = [&](const Progress& p) {
+      publish(sim.result());
+      job->update([&](JobRecord& r) {
+        r.progress = p.t_end > 0 ? 100.0 * p.t / p.t_end : 100.0;
+        r.simulated_time = p.t;
+        r.steps = p.steps;
+        r.updated = utc_now();
+      });
+      persist(*job);
+    };
+    const RunResult result = sim.run(control);
+    publish(result);
+    bool stopping;
+    {
+      std::lock_guard lock(mutex_);
+      stopping = stopping_;
+    }
+    job->update([&](JobRecord& r) {
+      if (result.status == RunStatus::Cancelled && stopping) {  // server shutdown: run again at the next start
+        r.status = JobStatus::Accepted;
+        r.message = "queued again: the server stopped while this job ran";
+        r.started.clear();
+      } else {
+        r.status = result.status == RunStatus::Completed ? JobStatus::Successful
+                   : result.status == RunStatus::Cancelled ? JobStatus::Dismissed
+                                                            : JobStatus::Failed;
+        r.message = result.status == RunStatus::Cancelled ? "dismissed while running: " + result.message : result.message;
+        r.finished = utc_now();
+      }
+      r.progress = result.stats.simulated_time / std::max(1e-300, job->config.time.end) * 100.0;
+      r.simulated_time = result.stats.simulated_time;
+      r.steps = result.stats.steps;
+      r.updated = utc_now();
+    });
+  } catch (const std::exception& e) {
+    job->update([&](JobRecord& r) {
+      r.status = JobStatus::Failed;
+      r.message = std::string("could not run: ") + e.what();
+      r.finished = r.updated = utc_now();
+    });
+  }
+  persist(*job);
+  const JobRecord r = job->record();
+  spdlog::info("job {} {}{}{}", job->id, status_name(r.status), r.message.empty() ? "" : ": ", r.message);
+}
+
+}  // namespace dambreak::service

@@ -1,0 +1,60 @@
+#pragma once
+// Owns the jobs: a bounded FIFO queue feeding worker threads that run the engine, one
+// independent Simulation per job. HTTP threads only submit, read snapshots and cancel.
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include "server/service/job.hpp"
+#include "server/service/job_store.hpp"
+
+namespace dambreak::service {
+
+struct QueueFull : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+class JobManager {
+ public:
+  // Loads the jobs kept in the store: queued ones are queued again, running ones failed as
+  // interrupted. Starts `workers` threads.
+  JobManager(JobStore& store, std::size_t max_queue, int workers, double snapshot_interval = 1.0);
+  ~JobManager();
+  JobManager(const JobManager&) = delete;
+  JobManager& operator=(const JobManager&) = delete;
+
+  // Queues a validated case; throws QueueFull when max_queue jobs are waiting.
+  std::shared_ptr<Job> submit(nlohmann::json case_json, CaseConfig config);
+  std::shared_ptr<Job> find(const std::string& id) const;
+  std::vector<std::shared_ptr<Job>> list() const;  // oldest first
+  // Dismisses a queued job at once, or asks a running one to stop within one time step.
+  // Returns false for a job that had already ended.
+  bool dismiss(const std::shared_ptr<Job>& job);
+  void shutdown();  // stops accepting, cancels running jobs (kept queued for the next start), joins workers
+  std::size_t queued() const;
+  int workers() const { return static_cast<int>(threads_.size()); }
+
+ private:
+  void work();
+  void run(const std::shared_ptr<Job>& job);
+  void persist(const Job& job) const;
+  std::string next_id();
+
+  JobStore& store_;
+  const std::size_t max_queue_;
+  const double snapshot_interval_;
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::deque<std::shared_ptr<Job>> queue_;
+  std::map<std::string, std::shared_ptr<Job>> jobs_;
+  long next_number_ = 1;
+  bool stopping_ = false;
+  std::vector<std::thread> threads_;
+};
+
+}  // namespace dambreak::service

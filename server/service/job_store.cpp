@@ -1,0 +1,69 @@
+#include "server/service/job_store.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace dambreak::service {
+
+namespace fs = std::filesystem;
+
+void write_atomically(const fs::path& file, const std::string& content) {
+  const fs::path tmp = file.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << content;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+  }
+  fs::rename(tmp, file);
+}
+
+JobStore::JobStore(fs::path data_dir) : root_(std::move(data_dir)) { fs::create_directories(root_ / "jobs"); }
+
+void JobStore::save_case(const std::string& id, const nlohmann::json& case_json) const {
+  fs::create_directories(dir(id));
+  write_atomically(dir(id) / "case.json", case_json.dump(2));
+}
+
+void JobStore::save_record(const JobRecord& record) const { write_atomically(dir(record.id) / "job.json", record_json(record).dump(2)); }
+
+void JobStore::save_results(const std::string& id, const nlohmann::json& results) const {
+  write_atomically(dir(id) / "result.json", results.dump());
+}
+
+namespace {
+std::optional<nlohmann::json> read_json(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) return std::nullopt;
+  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded()) return std::nullopt;
+  return j;
+}
+}  // namespace
+
+std::vector<StoredJob> JobStore::load_all() const {
+  std::vector<StoredJob> jobs;
+  std::vector<fs::path> dirs;
+  for (const auto& entry : fs::directory_iterator(root_ / "jobs"))
+    if (entry.is_directory()) dirs.push_back(entry.path());
+  std::sort(dirs.begin(), dirs.end());
+  for (const fs::path& d : dirs) {
+    auto record = read_json(d / "job.json");
+    auto case_json = read_json(d / "case.json");
+    if (!record || !case_json) {
+      spdlog::warn("skipping job folder {}: job.json or case.json unreadable", d.string());
+      continue;
+    }
+    try {
+      jobs.push_back({record_from_json(*record), *case_json, read_json(d / "result.json")});
+    } catch (const std::exception& e) {
+      spdlog::warn("skipping job folder {}: {}", d.string(), e.what());
+    }
+  }
+  return jobs;
+}
+
+}  // namespace dambreak::service

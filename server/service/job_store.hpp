@@ -1,0 +1,39 @@
+#pragma once
+// Keeps every job in the data directory as plain files, one folder per job:
+//   jobs/<id>/case.json     the case as accepted
+//   jobs/<id>/job.json      the status document
+//   jobs/<id>/result.json   the results so far (rewritten while the job runs)
+// Every write goes to a temporary file that is then renamed over the old one, so a reader or a
+// restart after kill -9 sees either the old or the new file, never half of one.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <vector>
+
+#include "server/service/job.hpp"
+
+namespace dambreak::service {
+
+struct StoredJob {
+  JobRecord record;
+  nlohmann::json case_json;
+  std::optional<nlohmann::json> results;
+};
+
+class JobStore {
+ public:
+  explicit JobStore(std::filesystem::path data_dir);
+  void save_case(const std::string& id, const nlohmann::json& case_json) const;
+  void save_record(const JobRecord& record) const;
+  void save_results(const std::string& id, const nlohmann::json& results) const;
+  std::vector<StoredJob> load_all() const;  // in id order; unreadable folders are skipped with a warning
+  const std::filesystem::path& root() const { return root_; }
+
+ private:
+  std::filesystem::path dir(const std::string& id) const { return root_ / "jobs" / id; }
+  std::filesystem::path root_;
+};
+
+void write_atomically(const std::filesystem::path& file, const std::string& content);
+
+}  // namespace dambreak::service
