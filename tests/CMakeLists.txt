@@ -18,11 +18,17 @@ dambreak_test(rest_tank_test)
 dambreak_test(dam_break_test)
 dambreak_test(violent_break_test)
 dambreak_test(guard_test)
+dambreak_test(service_test)
+target_link_libraries(service_test PRIVATE dambreak_service)
 
 # The command line, end to end: a preset runs and prints its validation.
 add_test(NAME cli_run_martin_moyce
          COMMAND ${CMAKE_COMMAND} -DDAMBREAK=$<TARGET_FILE:dambreak> -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.cmake)
 set_tests_properties(cli_run_martin_moyce PROPERTIES LABELS "unit")
+
+# The service as a process: the README's curl session as written, and recovery after kill -9.
+add_test(NAME serve_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_process_test.sh $<TARGET_FILE:dambreak> ${PROJECT_SOURCE_DIR}/README.md)
+set_tests_properties(serve_process PROPERTIES LABELS "unit" RUN_SERIAL TRUE TIMEOUT 300)
 
 # Fine-resolution runs: `cmake -DDAMBREAK_VALIDATION=ON`, then `ctest -L validation`.
 option(DAMBREAK_VALIDATION "Build the fine-resolution validation tests" OFF)

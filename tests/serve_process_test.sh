@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# The service as a separate process: (1) the README's curl session exactly as written, against
+# `dambreak serve` with its defaults (127.0.0.1:8080) in a fresh folder; (2) kill -9 while a job
+# runs, restart on the same data folder: the finished job keeps its results, the running one is
+# failed as "interrupted", and the time from restart to serving old results is printed.
+set -euo pipefail
+DAMBREAK=$1
+README=$2
+work=$(mktemp -d)
+trap 'kill -9 $(jobs -p) 2>/dev/null || true; rm -rf "$work"' EXIT
+cd "$work"
+
+wait_up() {  # port
+  for _ in $(seq 1 200); do curl -sf "http://127.0.0.1:$1/health" >/dev/null && return 0; sleep 0.05; done
+  echo "server on port $1 did not come up" >&2; return 1
+}
+
+# (1) README session
+"$DAMBREAK" serve > serve.log 2>&1 &
+server=$!
+wait_up 8080
+sed -n '/<!-- curl-session:start -->/,/<!-- curl-session:end -->/p' "$README" | sed '/^<!--/d;/^```/d' > session.sh
+test -s session.sh
+timeout 120 bash -euo pipefail session.sh > session.out
+grep -q '"reference":"stoker"' session.out
+kill -INT $server
+wait $server
+grep -q "stopped" serve.log
+echo "README curl session: ok ($(grep -c '^curl' session.sh) commands)"
+
+# (2) kill -9 and restart
+port=18765
+"$DAMBREAK" serve --port $port --data-dir store > store1.log 2>&1 &
+server=$!
+wait_up $port
+curl -sf -X POST http://127.0.0.1:$port/jobs -d '{"preset": "martin-moyce", "set": {"time.end": 0.05}}' > /dev/null
+until curl -sf http://127.0.0.1:$port/jobs/job-000001 | grep -q '"status":"successful"'; do sleep 0.1; done
+before=$(curl -sf http://127.0.0.1:$port/jobs/job-000001/results/validation)
+curl -sf -X POST http://127.0.0.1:$port/jobs -d '{"preset": "paper-obstacle-solid", "set": {"resolution.dx": 0.01, "time.end": 5.0}}' > /dev/null
+until curl -sf http://127.0.0.1:$port/jobs/job-000002 | grep -q '"status":"running"'; do sleep 0.1; done
+sleep 1.5
+kill -9 $server
+wait $server 2>/dev/null || true
+start=$(date +%s.%N)
+"$DAMBREAK" serve --port $port --data-dir store > store2.log 2>&1 &
+server=$!
+wait_up $port
+after=$(curl -sf http://127.0.0.1:$port/jobs/job-000001/results/validation)
+ready=$(date +%s.%N)
+[ "$before" = "$after" ] || { echo "results changed across the restart" >&2; exit 1; }
+doc=$(curl -sf http://127.0.0.1:$port/jobs/job-000002)
+echo "$doc" | grep -q '"status":"failed"' || { echo "running job not failed after kill -9: $doc" >&2; exit 1; }
+echo "$doc" | grep -q 'interrupted' || { echo "no interrupted reason: $doc" >&2; exit 1; }
+curl -sf http://127.0.0.1:$port/jobs/job-000002/results/front | grep -q '"t":\[0.0' || { echo "partial results lost" >&2; exit 1; }
+kill -TERM $server
+wait $server
+awk -v a="$start" -v b="$ready" 'BEGIN { printf "kill -9 restart: ok; old results served %.3f s after the restart\n", b - a }'

@@ -1,0 +1,247 @@
+// The service over real HTTP on loopback: submit, poll, every result kind, frames with field
+// selection, cancellation, bad input, limits, restart persistence, concurrent clients, OpenAPI.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <regex>
+
+#include "service_fixture.hpp"
+
+namespace dambreak::test {
+namespace {
+
+using nlohmann::json;
+
+// A small paper case with every output, about 1 s of work.
+json small_paper_case(double end = 0.3) {
+  return {{"preset", "paper-obstacle-solid"}, {"set", {{"resolution.dx", 0.02}, {"time.end", end}, {"outputs.frames.times", {0.1, 0.2}}}}};
+}
+
+std::string submit(httplib::Client& c, const json& body) {
+  auto r = c.Post("/jobs", body.dump(), "application/json");
+  EXPECT_EQ(r->status, 201) << r->body;
+  EXPECT_EQ(r->get_header_value("Location"), "/jobs/" + body_of(r)["jobID"].get<std::string>());
+  return body_of(r)["jobID"];
+}
+
+TEST(Service, SubmitPollAndReadEveryResult) {
+  TestServer server(fresh_dir("results"));
+  auto c = server.client();
+  const std::string id = submit(c, small_paper_case());
+  const json doc = wait_for_job(c, id);
+  ASSERT_EQ(doc["status"], "successful") << doc.dump();
+  EXPECT_DOUBLE_EQ(doc["progress"].get<double>(), 100.0);
+  EXPECT_FALSE(doc["started"].is_null());
+  EXPECT_FALSE(doc["finished"].is_null());
+
+  const json index = body_of(c.Get(("/jobs/" + id + "/results").c_str()));
+  std::set<std::string> names;
+  for (const auto& o : index["outputs"]) names.insert(o["name"]);
+  EXPECT_EQ(names, (std::set<std::string>{"front", "pressure", "energy", "frames", "stats"}));  // what the case asks for
+
+  const json front = body_of(c.Get(("/jobs/" + id + "/results/front").c_str()));
+  EXPECT_EQ(front["t"].size(), front["x"].size());
+  EXPECT_GT(front["x"].back().get<double>(), 0.4);  // the water moved off the dam
+  const json pressure = body_of(c.Get(("/jobs/" + id + "/results/pressure").c_str()));
+  EXPECT_EQ(pressure["points"].size(), 6u);
+  EXPECT_EQ(pressure["pressure"].size(), pressure["t"].size());
+  EXPECT_TRUE(pressure["pressure"][0][0].is_null());  // the right wall is dry at t = 0: null, not 0
+  const json energy = body_of(c.Get(("/jobs/" + id + "/results/energy").c_str()));
+  EXPECT_LT(energy["total"].back().get<double>(), energy["initial_total"].get<double>());
+  const json stats = body_of(c.Get(("/jobs/" + id + "/results/stats").c_str()));
+  EXPECT_EQ(stats["particles_lost"], 0);
+  EXPECT_GT(stats["steps"].get<long>(), 100);
+
+  const json frames = body_of(c.Get(("/jobs/" + id + "/results/frames").c_str()));
+  ASSERT_EQ(frames["times"].size(), 2u);
+  const json frame = body_of(c.Get(("/jobs/" + id + "/results/frames/1?fields=x,p").c_str()));
+  EXPECT_DOUBLE_EQ(frame["t"].get<double>(), 0.2);
+  EXPECT_TRUE(frame["fields"].contains("x") && frame["fields"].contains("p"));
+  EXPECT_FALSE(frame["fields"].contains("y"));
+  EXPECT_EQ(frame["fields"]["x"].size(), frame["particles"].get<std::size_t>());
+
+  // Outputs the case did not ask for are not served.
+  EXPECT_EQ(c.Get(("/jobs/" + id + "/results/gauges").c_str())->status, 404);
+  EXPECT_EQ(c.Get(("/jobs/" + id + "/results/validation").c_str())->status, 404);
+  auto bad_field = c.Get(("/jobs/" + id + "/results/frames/0?fields=x,temperature").c_str());
+  EXPECT_EQ(bad_field->status, 400);
+  EXPECT_EQ(body_of(bad_field)["parameter"], "fields");
+  EXPECT_EQ(c.Get(("/jobs/" + id + "/results/frames/7").c_str())->status, 404);
+}
+
+TEST(Service, ValidationResultsCarryTheirCost) {
+  TestServer server(fresh_dir("validation"));
+  auto c = server.client();
+  const std::string id = submit(c, {{"preset", "stoker"}, {"set", {{"resolution.dx", 0.04}}}});
+  ASSERT_EQ(wait_for_job(c, id)["status"], "successful");
+  const json v = body_of(c.Get(("/jobs/" + id + "/results/validation").c_str()));
+  EXPECT_EQ(v["reference"], "stoker");
+  EXPECT_GT(v["cost"]["wall_seconds"].get<double>(), 0);
+  ASSERT_EQ(v["profiles"].size(), 2u);
+  EXPECT_LT(v["profiles"][1]["l1"].get<double>(), 0.05);
+}
+
+struct BadInput {
+  std::string what;
+  json body;
+  int status;
+  std::string pointer;
+};
+
+TEST(Service, BadInputGetsProblemJsonNamingTheField) {
+  service::ServiceLimits limits;
+  limits.max_particles = 50000;
+  limits.max_body_bytes = 4096;
+  TestServer server(fresh_dir("bad"), 16, 1, limits);
+  auto c = server.client();
+  json ritter = body_of(c.Get("/presets/ritter"));
+  auto with = [&](const std::string& pointer, json value) {
+    json b = ritter;
+    b[json::json_pointer(pointer)] = std::move(value);
+    return b;
+  };
+  json unknown = ritter;
+  unknown["tank"]["colour"] = "red";
+  json no_tank = ritter;
+  no_tank.erase("tank");
+  const std::vector<BadInput> cases = {
+      {"wrong type", with("/resolution/dx", "fine"), 422, "/resolution/dx"},
+      {"negative spacing", with("/resolution/dx", -0.01), 422, "/resolution/dx"},
+      {"zero spacing", with("/resolution/dx", 0), 422, "/resolution/dx"},
+      {"unknown field", unknown, 422, "/tank/colour"},
+      {"missing tank", no_tank, 422, "/tank"},
+      {"water outside the tank", with("/water/0/x_max", 9.0), 422, "/water/0/x_max"},
+      {"obstacle through the wall", with("/obstacles", json::array({{{"x_min", 5.99}, {"width", 0.1}, {"height", 0.1}}})), 422, "/obstacles/0/x_min"},
+      {"unknown kernel", with("/schemes/kernel", "gaussian"), 422, "/schemes/kernel"},
+      {"too many particles", with("/resolution/dx", 0.002), 422, "/resolution/dx"},
+      {"unknown preset", {{"preset", "atlantis"}}, 404, "/preset"},
+      {"bad override", {{"preset", "ritter"}, {"set", {{"resolution.dx", -1}}}}, 422, "/resolution/dx"},
+      {"field beside preset", {{"preset", "ritter"}, {"colour", 1}}, 422, "/colour"},
+  };
+  for (const auto& bad : cases) {
+    auto r = c.Post("/jobs", bad.body.dump(), "application/json");
+    EXPECT_EQ(r->status, bad.status) << bad.what << ": " << r->body;
+    EXPECT_EQ(r->get_header_value("Content-Type"), "application/problem+json") << bad.what;
+    const json p = body_of(r);
+    EXPECT_EQ(p["pointer"], bad.pointer) << bad.what << ": " << r->body;
+    EXPECT_EQ(p["status"], bad.status);
+    EXPECT_FALSE(p["title"].get<std::string>().empty());
+    EXPECT_FALSE(p["detail"].get<std::string>().empty());
+  }
+  auto too_many = c.Post("/jobs", with("/resolution/dx", 0.002).dump(), "application/json");
+  EXPECT_NE(body_of(too_many)["detail"].get<std::string>().find("limit is 50000"), std::string::npos);
+
+  auto malformed = c.Post("/jobs", "{\"tank\": ", "application/json");
+  EXPECT_EQ(malformed->status, 400);
+  EXPECT_EQ(malformed->get_header_value("Content-Type"), "application/problem+json");
+  auto large = c.Post("/jobs", std::string(10000, ' ') + "{}", "application/json");
+  EXPECT_EQ(large->status, 413);
+  EXPECT_EQ(large->get_header_value("Content-Type"), "application/problem+json");
+  EXPECT_EQ(c.Get("/jobs/job-999999")->status, 404);
+  EXPECT_EQ(c.Get("/presets/atlantis")->status, 404);
+  EXPECT_EQ(c.Get("/jobs?limit=0")->status, 400);
+  EXPECT_EQ(c.Get("/jobs?status=sleeping")->status, 400);
+  // Nothing was queued by any of it.
+  EXPECT_EQ(body_of(c.Get("/jobs"))["jobs"].size(), 0u);
+}
+
+TEST(Service, CancelARunningJobKeepsItsResults) {
+  TestServer server(fresh_dir("cancel"));
+  auto c = server.client();
+  const std::string id = submit(c, small_paper_case(5.0));
+  for (int i = 0; i < 200 && body_of(c.Get(("/jobs/" + id).c_str()))["status"] != "running"; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  auto del = c.Delete(("/jobs/" + id).c_str());
+  EXPECT_EQ(del->status, 200);
+  const json doc = wait_for_job(c, id, 10);
+  EXPECT_EQ(doc["status"], "dismissed");
+  EXPECT_LT(doc["simulated_time"].get<double>(), 5.0);
+  EXPECT_GT(doc["steps"].get<long>(), 0);
+  const json front = body_of(c.Get(("/jobs/" + id + "/results/front").c_str()));
+  EXPECT_FALSE(front["t"].empty());  // results so far stay readable
+  EXPECT_EQ(c.Delete(("/jobs/" + id).c_str())->status, 409);  // already ended
+}
+
+TEST(Service, DismissAQueuedJobAndAFullQueue) {
+  TestServer server(fresh_dir("queue"), 1);
+  auto c = server.client();
+  const std::string running = submit(c, small_paper_case(5.0));
+  for (int i = 0; i < 200 && body_of(c.Get(("/jobs/" + running).c_str()))["status"] != "running"; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const std::string queued = submit(c, small_paper_case());
+  auto full = c.Post("/jobs", small_paper_case().dump(), "application/json");
+  EXPECT_EQ(full->status, 503);
+  EXPECT_EQ(full->get_header_value("Retry-After"), "30");
+  EXPECT_EQ(c.Delete(("/jobs/" + queued).c_str())->status, 200);
+  EXPECT_EQ(body_of(c.Get(("/jobs/" + queued).c_str()))["status"], "dismissed");
+  c.Delete(("/jobs/" + running).c_str());
+  EXPECT_EQ(wait_for_job(c, running, 10)["status"], "dismissed");
+}
+
+TEST(Service, ResultsSurviveARestart) {
+  const auto dir = fresh_dir("restart");
+  std::string id;
+  json before;
+  {
+    TestServer server(dir);
+    auto c = server.client();
+    id = submit(c, {{"preset", "stoker"}, {"set", {{"resolution.dx", 0.04}}}});
+    ASSERT_EQ(wait_for_job(c, id)["status"], "successful");
+    before = body_of(c.Get(("/jobs/" + id + "/results/validation").c_str()));
+  }
+  TestServer again(dir);
+  auto c = again.client();
+  EXPECT_EQ(body_of(c.Get(("/jobs/" + id).c_str()))["status"], "successful");
+  EXPECT_EQ(body_of(c.Get(("/jobs/" + id + "/results/validation").c_str())), before);
+  const std::string next = submit(c, {{"preset", "stoker"}, {"set", {{"resolution.dx", 0.04}, {"time.end", 0.05}, {"validation.times", {0.05}}}}});
+  EXPECT_GT(next, id);  // ids keep counting up
+}
+
+TEST(Service, SeveralClientsAtOnce) {
+  TestServer server(fresh_dir("clients"), 64, 2);
+  std::vector<std::thread> clients;
+  std::atomic<int> ok{0};
+  for (int k = 0; k < 4; ++k)
+    clients.emplace_back([&, k] {
+      auto c = server.client();
+      const std::string id = submit(c, {{"preset", "martin-moyce"}, {"set", {{"time.end", 0.05 + 0.01 * k}}}});
+      const json doc = wait_for_job(c, id);
+      if (doc["status"] == "successful" && doc["end_time"].get<double>() == 0.05 + 0.01 * k) ++ok;
+    });
+  for (auto& t : clients) t.join();
+  EXPECT_EQ(ok, 4);
+  auto c = server.client();
+  const json page = body_of(c.Get("/jobs?limit=3"));
+  EXPECT_EQ(page["jobs"].size(), 3u);
+  ASSERT_EQ(page["links"].size(), 2u);
+  const std::string next = page["links"][1]["href"];
+  EXPECT_EQ(body_of(c.Get(next.c_str()))["jobs"].size(), 1u);
+  EXPECT_EQ(body_of(c.Get("/jobs?status=successful"))["jobs"].size(), 4u);
+}
+
+TEST(Service, OpenApiDescribesEveryRoute) {
+  TestServer server(fresh_dir("openapi"));
+  auto c = server.client();
+  const std::string id = submit(c, small_paper_case(0.25));
+  wait_for_job(c, id);
+  const json doc = body_of(c.Get("/openapi.json"));
+  EXPECT_EQ(doc["openapi"], "3.0.3");
+  std::size_t operations = 0;
+  for (const auto& [path, methods] : doc["paths"].items())
+    for (const auto& [method, _] : methods.items()) {
+      ++operations;
+      if (method != "get") continue;
+      // Every documented GET answers (not "no route"), with placeholders filled in.
+      std::string url = std::regex_replace(path, std::regex(R"(\{id\})"), id);
+      url = std::regex_replace(url, std::regex(R"(\{name\})"), "ritter");
+      url = std::regex_replace(url, std::regex(R"(\{k\})"), "0");
+      auto r = c.Get(url.c_str());
+      ASSERT_TRUE(r);
+      EXPECT_TRUE(r->status == 200 || body_of(r)["title"] != "Not found") << url << " -> " << r->status;
+    }
+  EXPECT_EQ(operations, server.api().routes().size());
+}
+
+}  // namespace
+}  // namespace dambreak::test
