@@ -114,7 +114,14 @@ CaseConfig parse_case(const json& body) {
   const json& water = root.array("water", kEmptyArray);
   for (std::size_t i = 0; i < water.size(); ++i) {
     ObjectReader r(water[i], "/water/" + std::to_string(i));
-    c.water.push_back({r.required_number("x_min"), r.required_number("x_max"), r.required_number("depth")});
+    WaterBlock w{r.required_number("x_min"), r.required_number("x_max"), r.required_number("depth")};
+    const json& v = r.array("velocity", kEmptyArray);
+    if (!v.empty()) {
+      if (v.size() != 2) throw CaseError(r.at("velocity"), "must be [vx, vy] in m/s");
+      const auto vs = numbers(v, r.at("velocity"));
+      w.vx = vs[0], w.vy = vs[1];
+    }
+    c.water.push_back(w);
   }
   const json& obstacles = root.array("obstacles", kEmptyArray);
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
@@ -240,7 +247,11 @@ json case_to_json(const CaseConfig& c) {
   j["name"] = c.name;
   j["tank"] = {{"length", c.tank.length}, {"height", c.tank.height}};
   j["water"] = json::array();
-  for (const auto& w : c.water) j["water"].push_back({{"x_min", w.x_min}, {"x_max", w.x_max}, {"depth", w.depth}});
+  for (const auto& w : c.water) {
+    json wj{{"x_min", w.x_min}, {"x_max", w.x_max}, {"depth", w.depth}};
+    if (w.vx != 0 || w.vy != 0) wj["velocity"] = {w.vx, w.vy};
+    j["water"].push_back(wj);
+  }
   if (!c.obstacles.empty()) {
     for (const auto& o : c.obstacles) {
       json oj{{"x_min", o.x_min}, {"width", o.width}, {"height", o.height}};

@@ -5,6 +5,9 @@ add_library(dambreak_service
   service/http_api.cpp)
 target_link_libraries(dambreak_service PUBLIC dambreak_api PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads)
 
-add_executable(dambreak main.cpp cli/case_source.cpp cli/run_command.cpp cli/bench_command.cpp cli/serve_command.cpp)
-target_link_libraries(dambreak PRIVATE dambreak_service)
+add_library(dambreak_cli cli/case_source.cpp cli/stability_command.cpp cli/stability_report.cpp)
+target_link_libraries(dambreak_cli PUBLIC dambreak_api)
+
+add_executable(dambreak main.cpp cli/run_command.cpp cli/bench_command.cpp cli/serve_command.cpp)
+target_link_libraries(dambreak PRIVATE dambreak_service dambreak_cli)
 set_target_properties(dambreak PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

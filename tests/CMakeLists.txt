@@ -21,6 +21,11 @@ dambreak_test(guard_test)
 dambreak_test(service_test)
 target_link_libraries(service_test PRIVATE dambreak_service)
 
+# Quick subset of the stability sweep (label stability).
+add_executable(stability_test stability_test.cpp)
+target_link_libraries(stability_test PRIVATE dambreak_test_support dambreak_cli)
+gtest_discover_tests(stability_test PROPERTIES LABELS "stability" DISCOVERY_TIMEOUT 60)
+
 # The command line, end to end: a preset runs and prints its validation.
 add_test(NAME cli_run_martin_moyce
          COMMAND ${CMAKE_COMMAND} -DDAMBREAK=$<TARGET_FILE:dambreak> -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.cmake)

@@ -55,6 +55,7 @@ void validate_case(const CaseConfig& c) {
     require(w.x_max - w.x_min >= dx, at + "/x_max", "block must be at least one spacing wide");
     require(std::isfinite(w.depth) && w.depth >= dx, at + "/depth", "depth must be at least one spacing");
     require(w.depth <= c.tank.height, at + "/depth", "water must not stand above the tank walls");
+    require(std::isfinite(w.vx) && std::isfinite(w.vy), at + "/velocity", "must be finite");
     for (std::size_t j = 0; j < i; ++j)
       require(w.x_min >= c.water[j].x_max - 1e-12 || w.x_max <= c.water[j].x_min + 1e-12, at,
               "water blocks must not overlap (block " + std::to_string(j) + ")");

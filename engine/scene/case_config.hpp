@@ -20,8 +20,9 @@ struct Tank {
   double height = 1.0;  // wall height [m]
 };
 
-struct WaterBlock {  // a rectangle of water at rest on the floor
+struct WaterBlock {  // a rectangle of water on the floor, at rest unless given a velocity
   double x_min = 0, x_max = 0, depth = 0;
+  double vx = 0, vy = 0;  // initial velocity [m/s] (a jet); hydrostatic density either way
 };
 
 struct Slot {  // a horizontal hole through an obstacle, from face to face

@@ -116,7 +116,8 @@ Scene build_scene(const CaseConfig& cfg) {
         const double x = w.x_min + (i + 0.5) * dx, y = (j + 0.5) * dx;
         if (b.inside_solid(x, y)) continue;
         const double rho = b.density_at(y, w.depth);
-        scene.fluid.add(x, y, rho, rho * dx * dx);
+        const auto k = static_cast<Eigen::Index>(scene.fluid.add(x, y, rho, rho * dx * dx));
+        scene.fluid.vx[k] = w.vx, scene.fluid.vy[k] = w.vy;
       }
   }
 

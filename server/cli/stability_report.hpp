@@ -1,0 +1,25 @@
+#pragma once
+// One row of the stability sweep and its markdown table.
+#include <string>
+#include <vector>
+
+#include "api/stability_suite.hpp"
+
+namespace dambreak::cli {
+
+struct StabilityRow {
+  std::string group, name, expected;
+  std::size_t particles = 0;
+  std::string status, reason;
+  double wall_seconds = 0, simulated = 0;
+  long steps = 0;
+  double max_density_deviation = 0;
+  double energy_drift = 0, energy_growth = 0;  // E_end / E0 - 1; max over t of E(t) / E0 - 1
+  std::size_t lost = 0;
+  bool as_expected = true;
+};
+
+StabilityRow run_stability_case(const api::StabilityCase& c);
+std::string stability_markdown(const std::vector<StabilityRow>& rows, bool fast);
+
+}  // namespace dambreak::cli
