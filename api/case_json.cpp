@@ -221,6 +221,7 @@ CaseConfig parse_case(const json& body) {
           g.density_min = b[0], g.density_max = b[1];
         }
         g.dt_floor_ratio = r.number("dt_floor_ratio", g.dt_floor_ratio);
+        g.energy_growth = r.number("energy_growth", g.energy_growth);
         return g;
       }))
     c.guard = *g;
@@ -287,7 +288,9 @@ json case_to_json(const CaseConfig& c) {
       v["times"] = c.validation->times, v["x_range"] = {c.validation->x_min, c.validation->x_max};
     j["validation"] = v;
   }
-  j["guard"] = {{"density_band", {c.guard.density_min, c.guard.density_max}}, {"dt_floor_ratio", c.guard.dt_floor_ratio}};
+  j["guard"] = {{"density_band", {c.guard.density_min, c.guard.density_max}},
+                {"dt_floor_ratio", c.guard.dt_floor_ratio},
+                {"energy_growth", c.guard.energy_growth}};
   return j;
 }
 

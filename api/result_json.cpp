@@ -39,12 +39,13 @@ json probes_json(const ProbeSeries& p) {
 
 json energy_json(const EnergySeries& e) {
   json j{{"initial_total", e.initial_total}};
-  std::vector<double> t, k, p, i, total, lost;
+  std::vector<double> t, k, p, i, total, work, lost;
   for (const auto& s : e.samples) {
     t.push_back(s.t), k.push_back(s.kinetic), p.push_back(s.potential), i.push_back(s.internal);
-    total.push_back(s.total()), lost.push_back(e.initial_total - s.total());
+    total.push_back(s.total()), work.push_back(s.wall_work), lost.push_back(e.initial_total + s.wall_work - s.total());
   }
-  j["t"] = t, j["kinetic"] = k, j["potential"] = p, j["internal"] = i, j["total"] = total, j["dissipated"] = lost;
+  // Budget: E(t) = E(0) + W_walls(t) - dissipated(t), with dissipated >= 0.
+  j["t"] = t, j["kinetic"] = k, j["potential"] = p, j["internal"] = i, j["total"] = total, j["wall_work"] = work, j["dissipated"] = lost;
   // Mechanical energy above the final rest state is not known in advance, so the fraction
   // reported is of the initial total (potential measured from the floor).
   j["fraction_remaining"] = e.samples.empty() || e.initial_total == 0 ? json(nullptr) : json(total.back() / e.initial_total);

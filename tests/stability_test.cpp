@@ -7,6 +7,9 @@
 #include "server/cli/stability_report.hpp"
 
 namespace dambreak {
+namespace api {
+void PrintTo(const StabilityCase& c, std::ostream* os) { *os << c.group << ": " << c.name; }
+}  // namespace api
 namespace {
 
 class QuickStability : public ::testing::TestWithParam<api::StabilityCase> {};
@@ -22,7 +25,7 @@ TEST_P(QuickStability, CompletesOrStopsWithAReason) {
     EXPECT_LT(row.energy_growth, 0.002) << sc.name;
   } else {
     EXPECT_EQ(row.status, "failed");
-    EXPECT_NE(row.reason.find(" step "), std::string::npos) << row.reason;  // says when
+    EXPECT_NE(row.reason.find("(step "), std::string::npos) << row.reason;  // says when
   }
 }
 

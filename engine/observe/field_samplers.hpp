@@ -20,6 +20,7 @@ std::optional<double> probe_pressure(KernelKind kernel, double h, const Particle
 
 struct EnergySample {
   double t = 0, kinetic = 0, potential = 0, internal = 0;
+  double wall_work = 0;  // work done on the fluid by the wall forces since t = 0
   double total() const { return kinetic + potential + internal; }
 };
 // Kinetic sum m v^2/2, potential sum m g y, internal sum m e(rho) (Tait, zero at rho0).

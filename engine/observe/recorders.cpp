@@ -73,7 +73,8 @@ void Recorders::record_due(const StateView& v) {
     frames_at_->advance();
   }
   if (energy_at_ && energy_at_->due(v.t)) {
-    const EnergySample e = fluid_energy(v.fluid, v.rates.eos(), cfg_.physics.gravity, v.t);
+    EnergySample e = fluid_energy(v.fluid, v.rates.eos(), cfg_.physics.gravity, v.t);
+    e.wall_work = v.wall_work;
     if (energy_->samples.empty()) energy_->initial_total = e.total();
     energy_->samples.push_back(e);
     energy_at_->advance();

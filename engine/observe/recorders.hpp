@@ -28,6 +28,7 @@ struct StateView {
   CellList& cells;
   const SphRates& rates;
   double t;
+  double wall_work = 0;  // work the walls have done on the fluid so far
 };
 
 class Recorders {

@@ -36,8 +36,8 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
   const auto threads = static_cast<std::size_t>(omp_get_max_threads());
   ensure_partials(fluid_partials_, 3 * threads, nf);
   ensure_partials(wall_partials_, threads, nw);
-  double max_accel2 = 0, max_mu = 0, max_c = 0;
-#pragma omp parallel reduction(max : max_accel2, max_mu, max_c)
+  double max_accel2 = 0, max_mu = 0, max_c = 0, wall_power = 0;
+#pragma omp parallel reduction(max : max_accel2, max_mu, max_c) reduction(+ : wall_power)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const RateAccumulators fa{fluid_partials_[3 * t].setZero().data(), fluid_partials_[3 * t + 1].setZero().data(),
@@ -51,11 +51,14 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
       fluid_cells.for_each_forward_range(static_cast<std::int32_t>(i), [&](IndexRange r) {
         add_pair_terms<kDiffusion, true>(k, pair_, pi, fluid, r, sums, fa);
       });
+      PairSums by_walls;  // kept apart to account for the work the walls do on the fluid
       wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) {
-        add_pair_terms<Diffusion::Off, false>(k, kDynamic ? pair_ : slip_pair_, pi, walls, r, sums, wa);
-        if constexpr (!kDynamic) add_repulsive_force(repulsive_, pi, walls, r, sums);
+        add_pair_terms<Diffusion::Off, false>(k, kDynamic ? pair_ : slip_pair_, pi, walls, r, by_walls, wa);
+        if constexpr (!kDynamic) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
       });
-      fa.ax[i] += sums.ax, fa.ay[i] += sums.ay, fa.drho[i] += sums.drho;
+      wall_power += pi.mass * (by_walls.ax * pi.vx + by_walls.ay * pi.vy);
+      fa.ax[i] += sums.ax + by_walls.ax, fa.ay[i] += sums.ay + by_walls.ay, fa.drho[i] += sums.drho + by_walls.drho;
+      sums.mu_max = std::max(sums.mu_max, by_walls.mu_max);
       max_mu = std::max(max_mu, sums.mu_max);
       max_c = std::max(max_c, pi.c);
     }  // implied barrier: all partial sums are complete
@@ -74,7 +77,7 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
       walls.drho[i] = drho;
     }
   }
-  return {std::sqrt(max_accel2), max_mu, max_c};
+  return {std::sqrt(max_accel2), max_mu, max_c, wall_power};
 }
 
 RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, ParticleStore& walls, CellList& wall_cells,

@@ -20,6 +20,7 @@ struct RateSummary {
   double max_accel = 0;  // max |a_i| over the fluid [m/s^2]
   double max_mu = 0;     // max |h v_ij . x_ij / (r^2 + eta^2)| [m/s] (Monaghan & Kos 1999 step limit)
   double max_c = 0;      // max local sound speed [m/s]
+  double wall_power = 0; // sum_i m_i a_wall,i . v_i [W per m of width]: work rate of the walls on the fluid
 };
 
 class SphRates {

@@ -137,6 +137,7 @@ void validate_case(const CaseConfig& c) {
   }
   require(c.guard.density_min > 0 && c.guard.density_min < 1 && c.guard.density_max > 1, "/guard", "density band must bracket 1");
   require(c.guard.dt_floor_ratio > 0 && c.guard.dt_floor_ratio < 1, "/guard/dt_floor_ratio", "must lie in (0, 1)");
+  require(std::isfinite(c.guard.energy_growth) && c.guard.energy_growth > 0, "/guard/energy_growth", "must be > 0");
 }
 
 }  // namespace dambreak

@@ -95,6 +95,7 @@ struct Validation {  // compare against a closed form or an experiment
 struct Guard {
   double density_min = 0.7, density_max = 1.3;  // band, as a multiple of rho0
   double dt_floor_ratio = 1e-3;                 // stop if dt < ratio * the initial acoustic step
+  double energy_growth = 0.02;                  // stop if E - W_walls exceeds E(0) by this fraction
 };
 
 struct CaseConfig {

@@ -23,6 +23,7 @@ Simulation::Simulation(CaseConfig config)
       stores_{&scene_.fluid, &scene_.walls} {
   wall_cells_.rebuild(scene_.walls);
   rates_fn_ = [this] { compute_rates(); };
+  initial_energy_ = fluid_energy(scene_.fluid, rates_.eos(), cfg_.physics.gravity, 0).total();
   integrator_->start(stores_, rates_fn_);
   record();
 }
@@ -50,10 +51,16 @@ bool Simulation::step() {
   const double dt = next_time_step();
   integrator_->step(dt, stores_, rates_fn_);        // predictor, rates (re-sorted), corrector
   t_ += dt, ++steps_;
+  wall_work_ += last_rates_.wall_power * dt;  // power at the step's (last) evaluation
   dt_min_ = steps_ == 1 ? dt : std::min(dt_min_, dt);
   dt_max_ = std::max(dt_max_, dt);
   after_step();                                     // wall density floor, Shepard filter
-  if (auto failure = guard_.check(scene_.fluid, dt, t_, steps_)) {
+  auto failure = guard_.check(scene_.fluid, dt, t_, steps_);
+  if (!failure && steps_ % kEnergyCheckEvery == 0) {
+    const double e = fluid_energy(scene_.fluid, rates_.eos(), cfg_.physics.gravity, t_).total();
+    failure = guard_.check_energy((e - wall_work_ - initial_energy_) / initial_energy_, t_, steps_);
+  }
+  if (failure) {
     finish(RunStatus::Failed, *failure);
     return false;
   }
@@ -73,7 +80,7 @@ void Simulation::after_step() {
 
 void Simulation::record() {
   rates_.eos().update(scene_.fluid);  // pressures of the state being sampled
-  recorders_.record_due({scene_.fluid, fluid_cells_, rates_, t_});
+  recorders_.record_due({scene_.fluid, fluid_cells_, rates_, t_, wall_work_});
 }
 
 void Simulation::finish(RunStatus status, std::string message) {

@@ -62,7 +62,8 @@ class Simulation {
   ParticleStore* stores_[2];
   Field scratch_;
   RateSummary last_rates_;
-  double t_ = 0, dt_min_ = 0, dt_max_ = 0, wall_seconds_ = 0;
+  static constexpr long kEnergyCheckEvery = 10;  // steps between energy-budget checks (an O(N) pass)
+  double t_ = 0, dt_min_ = 0, dt_max_ = 0, wall_seconds_ = 0, wall_work_ = 0, initial_energy_ = 0;
   long steps_ = 0, evaluations_ = 0;
   RunStatus status_ = RunStatus::Running;
   std::string message_;

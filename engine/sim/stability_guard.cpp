@@ -12,7 +12,8 @@ StabilityGuard::StabilityGuard(const CaseConfig& cfg, const Scene& scene, double
       rho_hi_(cfg.guard.density_max * cfg.physics.rho0),
       band_lo_(cfg.guard.density_min),
       band_hi_(cfg.guard.density_max),
-      dt_floor_(dt_floor) {
+      dt_floor_(dt_floor),
+      energy_growth_(cfg.guard.energy_growth) {
   const double half = 0.5 * cfg.resolution.dx;
   x_lo_ = -half, x_hi_ = cfg.tank.length + half, y_lo_ = -half;
   for (const Box& b : scene.obstacle_solids)
@@ -25,6 +26,14 @@ std::string StabilityGuard::describe(const ParticleStore& f, Eigen::Index i, dou
   s << "particle " << f.id[static_cast<std::size_t>(i)] << " at (" << f.x[i] << ", " << f.y[i] << ") m, t = " << t
     << " s (step " << step << ")";
   return s.str();
+}
+
+std::optional<std::string> StabilityGuard::check_energy(double created, double t, long step) const {
+  if (!(created > energy_growth_) && std::isfinite(created)) return std::nullopt;
+  std::ostringstream why;
+  why << "the fluid's energy grew by " << created << " of its initial value beyond the work done by the walls (limit "
+      << energy_growth_ << "): the scheme is unstable (try a smaller time.cfl) at t = " << t << " s (step " << step << ")";
+  return why.str();
 }
 
 std::optional<std::string> StabilityGuard::check(const ParticleStore& f, double dt, double t, long step) {

@@ -15,12 +15,14 @@ class StabilityGuard {
   StabilityGuard(const CaseConfig& config, const Scene& scene, double dt_floor);
   // The reason to stop, or nothing. Also tracks the worst density deviation seen.
   std::optional<std::string> check(const ParticleStore& fluid, double dt, double t, long step);
+  // Energy the scheme created by itself: E(t) - W_walls(t) - E(0), as a fraction of E(0).
+  std::optional<std::string> check_energy(double created_fraction, double t, long step) const;
   double max_density_deviation() const { return max_deviation_; }
   std::size_t particles_lost() const { return lost_; }
 
  private:
   std::string describe(const ParticleStore& fluid, Eigen::Index i, double t, long step) const;
-  double rho0_, rho_lo_, rho_hi_, band_lo_, band_hi_, dt_floor_;
+  double rho0_, rho_lo_, rho_hi_, band_lo_, band_hi_, dt_floor_, energy_growth_;
   double x_lo_, x_hi_, y_lo_;   // containment: half a spacing beyond the wall faces
   std::vector<Box> obstacles_;  // obstacle solids shrunk by half a spacing
   double max_deviation_ = 0;

@@ -31,7 +31,9 @@ StabilityRow run_stability_case(const api::StabilityCase& sc) {
   if (r.energy && !r.energy->samples.empty()) {
     const double e0 = r.energy->initial_total;
     row.energy_drift = r.energy->samples.back().total() / e0 - 1;
-    for (const auto& s : r.energy->samples) row.energy_growth = std::max(row.energy_growth, s.total() / e0 - 1);
+    // Growth beyond the work the walls did: energy created by the scheme itself.
+    for (const auto& s : r.energy->samples) row.energy_growth = std::max(row.energy_growth, (s.total() - s.wall_work) / e0 - 1);
+    row.wall_work = r.energy->samples.back().wall_work / e0;
   }
   row.as_expected = sc.expect == api::Expect::Either || (sc.expect == api::Expect::Completes) == (r.status == RunStatus::Completed);
   return row;

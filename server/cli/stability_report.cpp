@@ -14,16 +14,18 @@ std::string stability_markdown(const std::vector<StabilityRow>& rows, bool fast)
      << rows.size() << " cases: " << completed << " completed within their checks, " << stopped
      << " stopped by the guard with the reason given. A completed run had no non-finite value, no particle "
         "through a wall, its density inside the band and its time step above its floor at every step.\n\n"
-     << "Energy drift is E(end)/E(0) - 1 of the fluid's kinetic + potential + internal energy; growth is the "
-        "largest E(t)/E(0) - 1 seen (walls are fixed, so no work is done on the fluid and E may only fall).\n\n"
-     << "| group | case | particles | expected | result | simulated [s] | wall [s] | steps | max abs(rho/rho0 - 1) | energy drift | energy growth | lost |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+     << "Energy drift is E(end)/E(0) - 1 of the fluid's kinetic + potential + internal energy. Wall work W is the "
+        "work the wall forces did on the fluid (integrated power sum m a_wall . v; the repulsive walls' first push "
+        "lifts the water off the floor). Growth is the largest (E(t) - W(t))/E(0) - 1 seen: energy the scheme "
+        "created by itself, which must stay at zero up to round-off and acoustic exchange.\n\n"
+     << "| group | case | particles | expected | result | simulated [s] | wall [s] | steps | max abs(rho/rho0 - 1) | energy drift | wall work W/E0 | energy growth | lost |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   char buf[512];
   for (const auto& r : rows) {
     const std::string result = r.status == "completed" ? "completed" : r.status + ": " + r.reason;
-    std::snprintf(buf, sizeof buf, "| %s | %s | %zu | %s | %s | %.3f | %.1f | %ld | %.3f | %+.4f | %+.4f | %zu |\n", r.group.c_str(),
+    std::snprintf(buf, sizeof buf, "| %s | %s | %zu | %s | %s | %.3f | %.1f | %ld | %.3f | %+.4f | %+.4f | %+.4f | %zu |\n", r.group.c_str(),
                   r.name.c_str(), r.particles, r.expected.c_str(), result.c_str(), r.simulated, r.wall_seconds, r.steps,
-                  r.max_density_deviation, r.energy_drift, r.energy_growth, r.lost);
+                  r.max_density_deviation, r.energy_drift, r.wall_work, r.energy_growth, r.lost);
     md << buf;
   }
   return md.str();

@@ -14,7 +14,8 @@ struct StabilityRow {
   double wall_seconds = 0, simulated = 0;
   long steps = 0;
   double max_density_deviation = 0;
-  double energy_drift = 0, energy_growth = 0;  // E_end / E0 - 1; max over t of E(t) / E0 - 1
+  double energy_drift = 0, energy_growth = 0;  // E_end / E0 - 1; max over t of (E(t) - W(t)) / E0 - 1
+  double wall_work = 0;                         // W(end) / E0: work done by the wall forces
   std::size_t lost = 0;
   bool as_expected = true;
 };
