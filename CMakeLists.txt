@@ -11,15 +11,32 @@ endif()
 option(DAMBREAK_NATIVE "Tune for the build machine's CPU (-march=native)" ON)
 if(DAMBREAK_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")
   add_compile_options(-march=native)
-  # Masked AVX-512 epilogues: the neighbour loops are short (a few dozen particles per row of cells).
-  add_compile_options(--param=vect-partial-vector-usage=2)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # Masked AVX-512 epilogues: the neighbour loops are short (a few dozen particles per row of cells).
+    add_compile_options(--param=vect-partial-vector-usage=2)
+  endif()
 endif()
+
+# Sanitizer builds (see CMakePresets.json): e.g. -DDAMBREAK_SANITIZE=address,undefined or thread.
+set(DAMBREAK_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list")
+if(DAMBREAK_SANITIZE)
+  add_compile_options(-fsanitize=${DAMBREAK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all -g)
+  add_link_options(-fsanitize=${DAMBREAK_SANITIZE})
+endif()
+# libFuzzer target on the case parser (clang only): -DDAMBREAK_FUZZ=ON with clang++.
+option(DAMBREAK_FUZZ "Build the case-parser fuzzer (needs clang)" OFF)
 add_compile_options(-Wall -Wextra)
 # sqrt without errno: no hidden branch in the neighbour loops, which then vectorise.
 add_compile_options(-fno-math-errno)
 
-# OpenMP parallelises the particle loops (GCC's libgomp, part of the compiler).
-find_package(OpenMP REQUIRED)
+# OpenMP parallelises the particle loops (GCC's libgomp, part of the compiler). Off for the
+# ThreadSanitizer and fuzz builds; the simd pragmas still apply there.
+option(DAMBREAK_OPENMP "Parallelise particle loops with OpenMP" ON)
+if(DAMBREAK_OPENMP)
+  find_package(OpenMP REQUIRED)
+else()
+  add_compile_options(-fopenmp-simd -Wno-unknown-pragmas)
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(spdlog REQUIRED)

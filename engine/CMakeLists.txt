@@ -17,4 +17,7 @@ add_library(dambreak_engine
   sim/stability_guard.cpp
   sim/simulation.cpp)
 target_include_directories(dambreak_engine PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(dambreak_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+target_link_libraries(dambreak_engine PUBLIC Eigen3::Eigen)
+if(DAMBREAK_OPENMP)
+  target_link_libraries(dambreak_engine PUBLIC OpenMP::OpenMP_CXX)
+endif()

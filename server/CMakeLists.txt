@@ -8,6 +8,6 @@ target_link_libraries(dambreak_service PUBLIC dambreak_api PkgConfig::HTTPLIB sp
 add_library(dambreak_cli cli/case_source.cpp cli/stability_command.cpp cli/stability_report.cpp)
 target_link_libraries(dambreak_cli PUBLIC dambreak_api)
 
-add_executable(dambreak main.cpp cli/run_command.cpp cli/bench_command.cpp cli/serve_command.cpp)
+add_executable(dambreak main.cpp cli/run_command.cpp cli/bench_command.cpp cli/serve_command.cpp cli/presets_command.cpp)
 target_link_libraries(dambreak PRIVATE dambreak_service dambreak_cli)
 set_target_properties(dambreak PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -14,6 +14,7 @@ const char* kUsage =
     "  dambreak bench [--preset NAME] [--set key=value ...]\n"
     "  dambreak serve [--host 127.0.0.1] [--port 8080] [--data-dir DIR] [--workers 1]\n"
     "  dambreak stability [--fast] [--out docs/stability.md]\n"
+    "  dambreak presets [NAME]\n"
     "presets: paper-obstacle-solid, paper-obstacle-perforated, ritter, stoker, martin-moyce\n";
 }
 
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
     if (command == "bench") return dambreak::cli::bench_command(args);
     if (command == "serve") return dambreak::cli::serve_command(args);
     if (command == "stability") return dambreak::cli::stability_command(args);
+    if (command == "presets") return dambreak::cli::presets_command(args);
     std::fputs(kUsage, stderr);
     return 2;
   } catch (const dambreak::CaseError& e) {

@@ -21,6 +21,11 @@ dambreak_test(guard_test)
 dambreak_test(service_test)
 target_link_libraries(service_test PRIVATE dambreak_service)
 
+# Soak: 200 jobs from several clients over loopback, bounded in time (label soak).
+add_executable(soak_test soak_test.cpp)
+target_link_libraries(soak_test PRIVATE dambreak_test_support dambreak_service)
+gtest_discover_tests(soak_test PROPERTIES LABELS "soak" DISCOVERY_TIMEOUT 60 TIMEOUT 400)
+
 # Quick subset of the stability sweep (label stability).
 add_executable(stability_test stability_test.cpp)
 target_link_libraries(stability_test PRIVATE dambreak_test_support dambreak_cli)
@@ -41,4 +46,15 @@ if(DAMBREAK_VALIDATION)
   add_executable(validation_test validation_test.cpp)
   target_link_libraries(validation_test PRIVATE dambreak_test_support)
   gtest_discover_tests(validation_test PROPERTIES LABELS "validation" DISCOVERY_TIMEOUT 60)
+endif()
+
+# libFuzzer on the case parser (clang build, `cmake --preset fuzz`), 60 s by default.
+if(DAMBREAK_FUZZ)
+  add_executable(case_parser_fuzz fuzz/case_parser_fuzz.cpp)
+  target_compile_options(case_parser_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(case_parser_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(case_parser_fuzz PRIVATE dambreak_api)
+  set(DAMBREAK_FUZZ_SECONDS 60 CACHE STRING "Seconds of fuzzing in the fuzz test")
+  add_test(NAME fuzz_case_parser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh $<TARGET_FILE:case_parser_fuzz> $<TARGET_FILE:dambreak> ${DAMBREAK_FUZZ_SECONDS})
+  set_tests_properties(fuzz_case_parser PROPERTIES LABELS "fuzz" TIMEOUT 600)
 endif()

@@ -1,6 +1,6 @@
 #include "engine/physics/sph_rates.hpp"
 
-#include <omp.h>
+#include "engine/physics/threads.hpp"
 
 #include <cmath>
 
@@ -33,13 +33,13 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
                                    const CellList& wall_cells) const {
   constexpr bool kDynamic = kBoundary == BoundaryKind::Dynamic;
   const auto nf = static_cast<Eigen::Index>(fluid.size()), nw = static_cast<Eigen::Index>(walls.size());
-  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+  const auto threads = static_cast<std::size_t>(max_threads());
   ensure_partials(fluid_partials_, 3 * threads, nf);
   ensure_partials(wall_partials_, threads, nw);
   double max_accel2 = 0, max_mu = 0, max_c = 0, wall_power = 0;
 #pragma omp parallel reduction(max : max_accel2, max_mu, max_c) reduction(+ : wall_power)
   {
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto t = static_cast<std::size_t>(thread_index());
     const RateAccumulators fa{fluid_partials_[3 * t].setZero().data(), fluid_partials_[3 * t + 1].setZero().data(),
                               fluid_partials_[3 * t + 2].setZero().data()};
     const RateAccumulators wa{nullptr, nullptr, wall_partials_[t].setZero().data()};

@@ -14,10 +14,20 @@ CaseCost estimate_cost(const CaseConfig& c) {
   for (const auto& o : c.obstacles)
     cost.particles += dynamic ? o.width * o.height / (dx * dx) : 2 * (o.width + o.height) / dx;
   cost.min_steps = std::ceil(c.time.end * sound_speed(c) / (c.time.cfl * h));
+  auto samples = [&](const Schedule& s) { return s.every > 0 ? std::floor(c.time.end / s.every) + 1 : static_cast<double>(s.times.size()); };
+  double fluid = 0;
+  for (const auto& w : c.water) fluid += std::round((w.x_max - w.x_min) / dx) * std::round(w.depth / dx);
+  double numbers = 0;
   if (c.outputs.frames) {
-    const Schedule& s = c.outputs.frames->when;
-    cost.frames = s.every > 0 ? std::floor(c.time.end / s.every) + 1 : static_cast<double>(s.times.size());
+    cost.frames = samples(c.outputs.frames->when);
+    numbers += cost.frames * fluid * static_cast<double>(c.outputs.frames->fields.size());
   }
+  if (c.outputs.front) numbers += 2 * samples(c.outputs.front->when);
+  if (c.outputs.gauges) numbers += samples(c.outputs.gauges->when) * (1 + static_cast<double>(c.outputs.gauges->x.size()));
+  if (c.outputs.probes) numbers += samples(c.outputs.probes->when) * (1 + static_cast<double>(c.outputs.probes->points.size()));
+  if (c.outputs.energy) numbers += 7 * samples(c.outputs.energy->when);
+  if (c.validation) numbers += 3 * static_cast<double>(c.validation->times.size()) * (c.validation->x_max - c.validation->x_min) / dx + 2000;
+  cost.stored_bytes = 20 * numbers + 4096;
   return cost;
 }
 

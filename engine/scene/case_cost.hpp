@@ -8,6 +8,7 @@ struct CaseCost {
   double particles = 0;   // fluid + wall particles the scene will generate (estimate within a few %)
   double min_steps = 0;   // the acoustic limit dt <= CFL h / c0 gives at least this many steps
   double frames = 0;      // frames the outputs ask for
+  double stored_bytes = 0;  // size of the result JSON it will produce, about 20 bytes a number
 };
 
 CaseCost estimate_cost(const CaseConfig& config);

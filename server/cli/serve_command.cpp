@@ -46,6 +46,9 @@ ServeOptions parse(const Args& args) {
     else if (a == "--max-steps") o.limits.max_steps = number(1, 1e12);
     else if (a == "--max-frames") o.limits.max_frames = number(0, 1e6);
     else if (a == "--max-body-bytes") o.limits.max_body_bytes = static_cast<std::size_t>(number(1024, 1e9));
+    else if (a == "--max-end-time") o.limits.max_end_time = number(1e-6, 1e9);
+    else if (a == "--max-stored-bytes") o.limits.max_stored_bytes = number(1e3, 1e15);
+    else if (a == "--max-open-jobs") o.limits.max_open_jobs = static_cast<std::size_t>(number(1, 1e6));
     else throw std::invalid_argument("unknown option '" + a + "'");
   }
   return o;

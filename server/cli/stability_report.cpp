@@ -28,6 +28,13 @@ std::string stability_markdown(const std::vector<StabilityRow>& rows, bool fast)
                   r.max_density_deviation, r.energy_drift, r.wall_work, r.energy_growth, r.lost);
     md << buf;
   }
+  md << "\n## Precision\n\n"
+        "The engine computes in double precision only; it offers no single-precision mode. A particle moves "
+        "about 1e-4 m per step (0.03 of dx = 0.005 m) at positions of order 1 m: in single precision (7 digits) "
+        "the position update would keep about 3 significant digits of each increment, and the pair sums "
+        "subtract pressures of order rho g H = 5e3 Pa to resolve differences of order 10 Pa across a kernel. "
+        "Both are comfortable in double precision, marginal in single. The throughput goal was met in double "
+        "precision (AVX-512, 8 lanes), so the trade was not needed.\n";
   return md.str();
 }
 

@@ -171,12 +171,21 @@ void HttpApi::post_job(const httplib::Request& req, httplib::Response& res) cons
     return true;
   };
   if (over(cost.particles, limits_.max_particles, "particles", "/resolution/dx", "--max-particles") ||
+      over(config.time.end, limits_.max_end_time, "simulated seconds", "/time/end", "--max-end-time") ||
       over(cost.min_steps, limits_.max_steps, "time steps", "/time/end", "--max-steps") ||
-      over(cost.frames, limits_.max_frames, "frames", "/outputs/frames", "--max-frames"))
+      over(cost.frames, limits_.max_frames, "frames", "/outputs/frames", "--max-frames") ||
+      over(cost.stored_bytes, limits_.max_stored_bytes, "bytes of results", "/outputs", "--max-stored-bytes"))
     return;
+  std::size_t open = 0;
+  for (const auto& j : jobs_.list()) open += !is_terminal(j->record().status);
+  if (open >= limits_.max_open_jobs) {
+    res.set_header("Retry-After", "60");
+    send_problem(res, {503, "Too many open jobs", std::to_string(open) + " jobs are accepted or running; this server's limit is " +
+                                                      std::to_string(limits_.max_open_jobs) + " (--max-open-jobs)"}, req.path);
+    return;
+  }
   try {
     auto job = jobs_.submit(api::case_to_json(config), config);
-    job->set_results(std::make_shared<const json>(api::result_json(initial_result(job->config), config.resolution.dx)));
     res.set_header("Location", job_href(job->id));
     send_json(res, status_document(*job), 201);
   } catch (const QueueFull& e) {
@@ -267,7 +276,7 @@ void HttpApi::get_result_part(const httplib::Request& req, httplib::Response& re
     send_problem(res, {404, "Not produced", "this job's case does not ask for '" + part + "' (see its /results index)"}, req.path);
     return;
   }
-  const auto results = job->results();
+  const auto results = jobs_.results(*job);
   json body = results && results->contains(result_key(part)) ? (*results)[result_key(part)] : json::object();
   body["job_status"] = status_name(job->record().status);
   send_json(res, body);
@@ -280,7 +289,7 @@ void HttpApi::get_frames(const httplib::Request& req, httplib::Response& res) co
     send_problem(res, {404, "Not produced", "this job's case does not ask for frames"}, req.path);
     return;
   }
-  const auto results = job->results();
+  const auto results = jobs_.results(*job);
   json times = json::array(), links = json::array();
   if (results && results->contains("frames"))
     for (std::size_t k = 0; k < (*results)["frames"].size(); ++k) {
@@ -294,7 +303,7 @@ void HttpApi::get_frames(const httplib::Request& req, httplib::Response& res) co
 void HttpApi::get_frame(const httplib::Request& req, httplib::Response& res) const {
   auto job = job_or_404(req, res);
   if (!job) return;
-  const auto results = job->results();
+  const auto results = jobs_.results(*job);
   const std::string ks = req.matches[2];
   char* end = nullptr;
   const long k = std::strtol(ks.c_str(), &end, 10);

@@ -6,6 +6,7 @@
 
 #include "api/case_json.hpp"
 #include "api/result_json.hpp"
+#include "engine/observe/recorders.hpp"
 #include "engine/sim/simulation.hpp"
 
 namespace dambreak::service {
@@ -30,7 +31,6 @@ JobManager::JobManager(JobStore& store, std::size_t max_queue, int workers, doub
       spdlog::info("job {} {} ({})", rec.id, status_name(rec.status), rec.message);
     }
     job->update([&](JobRecord& r) { r = rec; });
-    if (stored.results) job->set_results(std::make_shared<const nlohmann::json>(std::move(*stored.results)));
     persist(*job);
     jobs_[rec.id] = job;
     if (rec.status == JobStatus::Accepted) queue_.push_back(job);
@@ -62,6 +62,10 @@ std::shared_ptr<Job> JobManager::submit(nlohmann::json case_json, CaseConfig con
       r.created = r.updated = utc_now();
     });
     store_.save_case(id, job->case_json);
+    // The results index is answerable from the start: each part the case asks for, still empty.
+    auto empty = std::make_shared<const nlohmann::json>(api::result_json(initial_result(job->config), job->config.resolution.dx));
+    store_.save_results(id, *empty);
+    job->set_results(std::move(empty));
     persist(*job);
     jobs_[id] = job;
     queue_.push_back(job);
@@ -82,6 +86,24 @@ std::vector<std::shared_ptr<Job>> JobManager::list() const {
   std::vector<std::shared_ptr<Job>> out;
   for (const auto& [_, job] : jobs_) out.push_back(job);
   return out;
+}
+
+std::shared_ptr<const nlohmann::json> JobManager::results(const Job& job) const {
+  if (auto live = job.results()) return live;
+  std::lock_guard lock(cache_mutex_);
+  for (auto it = cache_.begin(); it != cache_.end(); ++it)
+    if (it->first == job.id) {
+      auto hit = *it;
+      cache_.erase(it);
+      cache_.push_front(hit);
+      return hit.second;
+    }
+  auto loaded = store_.load_results(job.id);
+  if (!loaded) return nullptr;
+  auto shared = std::make_shared<const nlohmann::json>(std::move(*loaded));
+  cache_.emplace_front(job.id, shared);
+  if (cache_.size() > kCachedResults) cache_.pop_back();
+  return shared;
 }
 
 std::size_t JobManager::queued() const {
@@ -199,6 +221,7 @@ void JobManager::run(const std::shared_ptr<Job>& job) {
     });
   }
   persist(*job);
+  if (is_terminal(job->record().status)) job->set_results(nullptr);  // on disk now; read back on demand
   const JobRecord r = job->record();
   spdlog::info("job {} {}{}{}", job->id, status_name(r.status), r.message.empty() ? "" : ": ", r.message);
 }

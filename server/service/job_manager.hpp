@@ -37,6 +37,9 @@ class JobManager {
   bool dismiss(const std::shared_ptr<Job>& job);
   void shutdown();  // stops accepting, cancels running jobs (kept queued for the next start), joins workers
   std::size_t queued() const;
+  // The job's results so far: the live snapshot while it runs, else read from the store
+  // (the last few kept in memory), so memory does not grow with the number of finished jobs.
+  std::shared_ptr<const nlohmann::json> results(const Job& job) const;
   int workers() const { return static_cast<int>(threads_.size()); }
 
  private:
@@ -55,6 +58,9 @@ class JobManager {
   long next_number_ = 1;
   bool stopping_ = false;
   std::vector<std::thread> threads_;
+  static constexpr std::size_t kCachedResults = 8;
+  mutable std::mutex cache_mutex_;
+  mutable std::deque<std::pair<std::string, std::shared_ptr<const nlohmann::json>>> cache_;  // most recent first
 };
 
 }  // namespace dambreak::service

@@ -44,6 +44,8 @@ std::optional<nlohmann::json> read_json(const fs::path& file) {
 }
 }  // namespace
 
+std::optional<nlohmann::json> JobStore::load_results(const std::string& id) const { return read_json(dir(id) / "result.json"); }
+
 std::vector<StoredJob> JobStore::load_all() const {
   std::vector<StoredJob> jobs;
   std::vector<fs::path> dirs;
@@ -58,7 +60,7 @@ std::vector<StoredJob> JobStore::load_all() const {
       continue;
     }
     try {
-      jobs.push_back({record_from_json(*record), *case_json, read_json(d / "result.json")});
+      jobs.push_back({record_from_json(*record), *case_json});
     } catch (const std::exception& e) {
       spdlog::warn("skipping job folder {}: {}", d.string(), e.what());
     }

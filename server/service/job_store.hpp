@@ -17,7 +17,6 @@ namespace dambreak::service {
 struct StoredJob {
   JobRecord record;
   nlohmann::json case_json;
-  std::optional<nlohmann::json> results;
 };
 
 class JobStore {
@@ -27,6 +26,7 @@ class JobStore {
   void save_record(const JobRecord& record) const;
   void save_results(const std::string& id, const nlohmann::json& results) const;
   std::vector<StoredJob> load_all() const;  // in id order; unreadable folders are skipped with a warning
+  std::optional<nlohmann::json> load_results(const std::string& id) const;
   const std::filesystem::path& root() const { return root_; }
 
  private:

@@ -1,0 +1,26 @@
+#pragma once
+// Thread count and index of the OpenMP team, or 1 and 0 in a build without OpenMP (the
+// ThreadSanitizer and fuzzing builds, where libgomp's uninstrumented runtime would mislead).
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace dambreak {
+
+inline int max_threads() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
+
+inline int thread_index() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
+}  // namespace dambreak
