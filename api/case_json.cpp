@@ -198,14 +198,34 @@ CaseConfig parse_case(const json& body) {
       return f;
     });
     c.outputs.energy = optional_object<EnergyOutput>(r, "energy", [](ObjectReader& q) { return EnergyOutput{schedule(q)}; });
+    c.outputs.splash = optional_object<SplashOutput>(r, "splash", [](ObjectReader& q) {
+      const json& range = q.array("x_range", kEmptyArray);
+      if (range.size() != 2) throw CaseError(q.at("x_range"), "must be [x_min, x_max]");
+      const auto xs = numbers(range, q.at("x_range"));
+      return SplashOutput{xs[0], xs[1], schedule(q)};
+    });
+    auto wall_of = [](ObjectReader& q) {
+      const std::string w = q.string("wall", "right");
+      if (w != "left" && w != "right") throw CaseError(q.at("wall"), "must be left or right");
+      return w == "left" ? WallSide::Left : WallSide::Right;
+    };
+    c.outputs.runup = optional_object<RunupOutput>(r, "runup", [&](ObjectReader& q) {
+      const WallSide w = wall_of(q);
+      return RunupOutput{w, q.required_number("distance"), schedule(q)};
+    });
+    c.outputs.wall_pressure = optional_object<WallPressureOutput>(r, "wall_pressure", [&](ObjectReader& q) {
+      const WallSide w = wall_of(q);
+      return WallPressureOutput{w, numbers(q.array("y", kEmptyArray), q.at("y")), schedule(q)};
+    });
+    c.outputs.cavities = optional_object<CavityOutput>(r, "cavities", [](ObjectReader& q) { return CavityOutput{schedule(q)}; });
   }
   c.validation = optional_object<Validation>(root, "validation", [](ObjectReader& r) {
     Validation v;
-    if (!r.find("reference")) throw CaseError(r.at("reference"), "required: ritter, stoker or martin-moyce");
+    if (!r.find("reference")) throw CaseError(r.at("reference"), "required: ritter, stoker, martin-moyce or buchner");
     v.reference = r.choice("reference", kReferenceNames, v.reference);
     v.times = numbers(r.array("times", kEmptyArray), r.at("times"));
     const json& range = r.array("x_range", kEmptyArray);
-    if (v.reference != ReferenceKind::MartinMoyce) {
+    if (v.reference == ReferenceKind::Ritter || v.reference == ReferenceKind::Stoker) {
       if (range.size() != 2) throw CaseError(r.at("x_range"), "must be [x_min, x_max]");
       const auto xs = numbers(range, r.at("x_range"));
       v.x_min = xs[0], v.x_max = xs[1];
@@ -281,10 +301,23 @@ json case_to_json(const CaseConfig& c) {
   }
   if (c.outputs.frames) (o["frames"] = schedule_json(c.outputs.frames->when))["fields"] = c.outputs.frames->fields;
   if (c.outputs.energy) o["energy"] = schedule_json(c.outputs.energy->when);
+  auto wall_name = [](WallSide w) { return w == WallSide::Left ? "left" : "right"; };
+  if (c.outputs.splash) (o["splash"] = schedule_json(c.outputs.splash->when))["x_range"] = {c.outputs.splash->x_min, c.outputs.splash->x_max};
+  if (c.outputs.runup) {
+    json r = schedule_json(c.outputs.runup->when);
+    r["wall"] = wall_name(c.outputs.runup->wall), r["distance"] = c.outputs.runup->distance;
+    o["runup"] = r;
+  }
+  if (c.outputs.wall_pressure) {
+    json w = schedule_json(c.outputs.wall_pressure->when);
+    w["wall"] = wall_name(c.outputs.wall_pressure->wall), w["y"] = c.outputs.wall_pressure->y;
+    o["wall_pressure"] = w;
+  }
+  if (c.outputs.cavities) o["cavities"] = schedule_json(c.outputs.cavities->when);
   j["outputs"] = o;
   if (c.validation) {
     json v{{"reference", to_name(kReferenceNames, c.validation->reference)}};
-    if (c.validation->reference != ReferenceKind::MartinMoyce)
+    if (c.validation->reference == ReferenceKind::Ritter || c.validation->reference == ReferenceKind::Stoker)
       v["times"] = c.validation->times, v["x_range"] = {c.validation->x_min, c.validation->x_max};
     j["validation"] = v;
   }

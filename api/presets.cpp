@@ -25,9 +25,11 @@ const char* kPaperSolid = R"({
   "time": {"end": 1.0, "cfl": 0.2},
   "outputs": {
     "front": {"every": 0.01},
-    "probes": {"every": 0.005, "points": [{"x": 1.19, "y": 0.02}, {"x": 1.19, "y": 0.05}, {"x": 1.19, "y": 0.1},
-                                            {"x": 1.19, "y": 0.15}, {"x": 1.19, "y": 0.2}, {"x": 1.19, "y": 0.3}]},
-    "frames": {"times": [0.25, 0.7, 0.9], "fields": ["x", "y", "p"]},
+    "splash": {"x_range": [0.55, 0.75], "every": 0.01},
+    "runup": {"wall": "right", "distance": 0.05, "every": 0.01},
+    "wall_pressure": {"wall": "right", "y": [0.01, 0.03, 0.05, 0.075, 0.1, 0.15, 0.2, 0.25, 0.3], "every": 0.005},
+    "cavities": {"every": 0.05},
+    "frames": {"times": [0.25, 0.7, 0.9], "fields": ["x", "y", "vx", "vy", "p"]},
     "energy": {"every": 0.01}
   }
 })";
@@ -71,6 +73,19 @@ const char* kMartinMoyce = R"({
   "validation": {"reference": "martin-moyce"}
 })";
 
+// Buchner (2002) / Zhou et al. (1999): tank 3.22 m, column 1.2 m x 0.6 m, pressure sensor P1 on
+// the right wall at y = 0.16 m; 2.0 s covers T = t sqrt(g/H) up to 8 (data to T = 7.3).
+const char* kBuchner = R"({
+  "name": "buchner",
+  "tank": {"length": 3.22, "height": 2.0},
+  "water": [{"x_min": 0.0, "x_max": 1.2, "depth": 0.6}],
+  "resolution": {"dx": 0.02},
+  "schemes": {"boundary": "dynamic", "diffusion": "fourtakas", "delta": 0.1, "shepard_every": 0},
+  "time": {"end": 2.0},
+  "outputs": {"wall_pressure": {"wall": "right", "y": [0.16, 0.584, 1.0], "every": 0.005}},
+  "validation": {"reference": "buchner"}
+})";
+
 std::map<std::string, json> build() {
   std::map<std::string, json> m;
   m["paper-obstacle-solid"] = json::parse(kPaperSolid);
@@ -81,6 +96,7 @@ std::map<std::string, json> build() {
   m["ritter"] = json::parse(kRitter);
   m["stoker"] = json::parse(kStoker);
   m["martin-moyce"] = json::parse(kMartinMoyce);
+  m["buchner"] = json::parse(kBuchner);
   return m;
 }
 

@@ -26,15 +26,34 @@ json front_json(const FrontSeries& f) { return {{"t", f.t}, {"x", f.x}}; }
 
 json gauges_json(const GaugeSeries& g) { return {{"x", g.x}, {"t", g.t}, {"depth", g.depth}}; }
 
-json probes_json(const ProbeSeries& p) {
-  json points = json::array(), rows = json::array();
-  for (const auto& pt : p.points) points.push_back({{"x", pt.x}, {"y", pt.y}});
-  for (const auto& row : p.pressure) {
+
+json height_json(const HeightSeries& h) { return {{"t", h.t}, {"height", h.height}}; }
+
+namespace {
+json optional_rows(const std::vector<std::vector<std::optional<double>>>& rows) {
+  json out = json::array();
+  for (const auto& row : rows) {
     json r = json::array();
     for (const auto& v : row) r.push_back(v ? json(*v) : json(nullptr));  // null: dry probe
-    rows.push_back(r);
+    out.push_back(r);
   }
-  return {{"points", points}, {"t", p.t}, {"pressure", rows}};
+  return out;
+}
+}  // namespace
+
+json wall_pressure_json(const WallPressureSeries& w) { return {{"x", w.x}, {"y", w.y}, {"t", w.t}, {"pressure", optional_rows(w.pressure)}}; }
+
+json probes_json(const ProbeSeries& p) {
+  json points = json::array();
+  for (const auto& pt : p.points) points.push_back({{"x", pt.x}, {"y", pt.y}});
+  return {{"points", points}, {"t", p.t}, {"pressure", optional_rows(p.pressure)}};
+}
+
+json cavities_json(const CavitySeries& c) {
+  std::vector<double> t, area, largest;
+  std::vector<int> count;
+  for (const auto& s : c.samples) t.push_back(s.t), area.push_back(s.area), count.push_back(s.count), largest.push_back(s.largest);
+  return {{"t", t}, {"area", area}, {"count", count}, {"largest", largest}};
 }
 
 json energy_json(const EnergySeries& e) {
@@ -62,6 +81,18 @@ json frame_json(const Frame& f, const std::vector<std::string>& fields) {
 json validation_json(const ValidationResult& v, const RunStats& s, double dx) {
   json j{{"reference", to_name(kReferenceNames, v.reference)},
          {"cost", {{"wall_seconds", s.wall_seconds}, {"particles", s.fluid_particles + s.wall_particles}, {"steps", s.steps}, {"dx", dx}}}};
+  if (v.reference == ReferenceKind::Buchner) {
+    j["water_depth"] = v.h0;
+    json pts = json::array();
+    for (const auto& p : v.pressure) pts.push_back({p.t_star, p.z_star});
+    j["pressure_T_P"] = pts;
+    if (v.pressure_fit) {
+      const auto& f = *v.pressure_fit;
+      j["pressure_fit"] = {{"rms_dP", f.rms_dp}, {"points", f.points}, {"impact_T_sim", f.impact_sim}, {"impact_T_exp", f.impact_exp},
+                           {"peak_P_sim", f.peak_sim}, {"peak_P_exp", f.peak_exp}};
+    }
+    return j;
+  }
   if (v.reference == ReferenceKind::MartinMoyce) {
     j["column_width"] = v.h0;
     json pts = json::array();
@@ -90,6 +121,10 @@ json result_json(const RunResult& r, double dx) {
     j["frames"] = frames;
   }
   if (r.energy) j["energy"] = energy_json(*r.energy);
+  if (r.splash) j["splash"] = height_json(*r.splash);
+  if (r.runup) j["runup"] = height_json(*r.runup);
+  if (r.wall_pressure) j["wall_pressure"] = wall_pressure_json(*r.wall_pressure);
+  if (r.cavities) j["cavities"] = cavities_json(*r.cavities);
   if (r.validation) j["validation"] = validation_json(*r.validation, r.stats, dx);
   return j;
 }

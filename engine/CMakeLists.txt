@@ -11,7 +11,9 @@ add_library(dambreak_engine
   integrators/make_integrator.cpp
   reference/shallow_water.cpp
   reference/martin_moyce.cpp
+  reference/buchner.cpp
   observe/free_surface.cpp
+  observe/cavities.cpp
   observe/field_samplers.cpp
   observe/recorders.cpp
   sim/stability_guard.cpp

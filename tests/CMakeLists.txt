@@ -18,6 +18,7 @@ dambreak_test(rest_tank_test)
 dambreak_test(dam_break_test)
 dambreak_test(violent_break_test)
 dambreak_test(guard_test)
+dambreak_test(observables_test)
 dambreak_test(service_test)
 target_link_libraries(service_test PRIVATE dambreak_service)
 
@@ -25,6 +26,10 @@ target_link_libraries(service_test PRIVATE dambreak_service)
 add_executable(soak_test soak_test.cpp)
 target_link_libraries(soak_test PRIVATE dambreak_test_support dambreak_service)
 gtest_discover_tests(soak_test PROPERTIES LABELS "soak" DISCOVERY_TIMEOUT 60 TIMEOUT 400)
+
+# Benchmark, not a test: slowdown of a running job while 8 clients poll it.
+add_executable(poll_slowdown_bench bench/poll_slowdown.cpp)
+target_link_libraries(poll_slowdown_bench PRIVATE dambreak_service)
 
 # Quick subset of the stability sweep (label stability).
 add_executable(stability_test stability_test.cpp)

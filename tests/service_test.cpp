@@ -37,15 +37,19 @@ TEST(Service, SubmitPollAndReadEveryResult) {
   const json index = body_of(c.Get(("/jobs/" + id + "/results").c_str()));
   std::set<std::string> names;
   for (const auto& o : index["outputs"]) names.insert(o["name"]);
-  EXPECT_EQ(names, (std::set<std::string>{"front", "pressure", "energy", "frames", "stats"}));  // what the case asks for
+  EXPECT_EQ(names, (std::set<std::string>{"front", "splash", "runup", "wall_pressure", "cavities", "energy", "frames", "stats"}));
 
   const json front = body_of(c.Get(("/jobs/" + id + "/results/front").c_str()));
   EXPECT_EQ(front["t"].size(), front["x"].size());
   EXPECT_GT(front["x"].back().get<double>(), 0.4);  // the water moved off the dam
-  const json pressure = body_of(c.Get(("/jobs/" + id + "/results/pressure").c_str()));
-  EXPECT_EQ(pressure["points"].size(), 6u);
+  const json pressure = body_of(c.Get(("/jobs/" + id + "/results/wall_pressure").c_str()));
+  EXPECT_EQ(pressure["y"].size(), 9u);
   EXPECT_EQ(pressure["pressure"].size(), pressure["t"].size());
   EXPECT_TRUE(pressure["pressure"][0][0].is_null());  // the right wall is dry at t = 0: null, not 0
+  const json splash = body_of(c.Get(("/jobs/" + id + "/results/splash").c_str()));
+  EXPECT_EQ(splash["t"].size(), splash["height"].size());
+  const json cavities = body_of(c.Get(("/jobs/" + id + "/results/cavities").c_str()));
+  EXPECT_EQ(cavities["t"].size(), cavities["area"].size());
   const json energy = body_of(c.Get(("/jobs/" + id + "/results/energy").c_str()));
   EXPECT_LT(energy["total"].back().get<double>(), energy["initial_total"].get<double>());
   const json stats = body_of(c.Get(("/jobs/" + id + "/results/stats").c_str()));
@@ -62,6 +66,7 @@ TEST(Service, SubmitPollAndReadEveryResult) {
 
   // Outputs the case did not ask for are not served.
   EXPECT_EQ(c.Get(("/jobs/" + id + "/results/gauges").c_str())->status, 404);
+  EXPECT_EQ(c.Get(("/jobs/" + id + "/results/pressure").c_str())->status, 404);
   EXPECT_EQ(c.Get(("/jobs/" + id + "/results/validation").c_str())->status, 404);
   auto bad_field = c.Get(("/jobs/" + id + "/results/frames/0?fields=x,temperature").c_str());
   EXPECT_EQ(bad_field->status, 400);

@@ -4,21 +4,32 @@
 
 namespace dambreak {
 
-std::optional<double> probe_pressure(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells,
-                                     double x, double y, double min_coverage) {
+namespace {
+struct WeightedSum {
   double num = 0, den = 0;
+};
+WeightedSum pressure_sum(KernelKind kernel, double h, const ParticleStore& s, const CellList& cells, double x, double y) {
+  WeightedSum sum;
   with_kernel(kernel, h, [&](const auto& k) {
     cells.for_each_neighbour_range(x, y, [&](IndexRange r) {
       for (std::int32_t j = r.begin; j < r.end; ++j) {
-        const double wv = k.w(std::hypot(x - fluid.x[j], y - fluid.y[j])) * fluid.mass[j] / fluid.rho[j];
-        num += fluid.p[j] * wv;
-        den += wv;
+        const double wv = k.w(std::hypot(x - s.x[j], y - s.y[j])) * s.mass[j] / s.rho[j];
+        sum.num += s.p[j] * wv;
+        sum.den += wv;
       }
     });
   });
-  if (den < min_coverage) return std::nullopt;
-  return num / den;
+  return sum;
 }
+}  // namespace
+
+std::optional<double> probe_pressure(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells,
+                                     double x, double y, double min_coverage) {
+  const WeightedSum s = pressure_sum(kernel, h, fluid, cells, x, y);
+  if (s.den < min_coverage) return std::nullopt;
+  return s.num / s.den;
+}
+
 
 EnergySample fluid_energy(const ParticleStore& f, const TaitEos& eos, double gravity, double t) {
   EnergySample e;

@@ -12,7 +12,8 @@ double ScheduleCursor::next() const {
   return k_ < s_.times.size() ? s_.times[k_] : std::numeric_limits<double>::infinity();
 }
 
-Recorders::Recorders(const CaseConfig& cfg) : cfg_(cfg), surface_(cfg.resolution.dx, smoothing_length(cfg)) {
+Recorders::Recorders(const CaseConfig& cfg, const std::vector<Box>& obstacle_solids)
+    : cfg_(cfg), surface_(cfg.resolution.dx, smoothing_length(cfg)) {
   const WaterBlock& res = reservoir(cfg);
   x_dam_ = res.x_max;
   const Outputs& o = cfg.outputs;
@@ -21,6 +22,13 @@ Recorders::Recorders(const CaseConfig& cfg) : cfg_(cfg), surface_(cfg.resolution
   if (o.probes) probes_at_.emplace(o.probes->when), probes_.emplace(ProbeSeries{o.probes->points, {}, {}});
   if (o.frames) frames_at_.emplace(o.frames->when);
   if (o.energy) energy_at_.emplace(o.energy->when), energy_.emplace();
+  if (o.splash) splash_at_.emplace(o.splash->when), splash_.emplace();
+  if (o.runup) runup_at_.emplace(o.runup->when), runup_.emplace();
+  if (o.wall_pressure) {
+    wall_pressure_at_.emplace(o.wall_pressure->when);
+    wall_pressure_.emplace(WallPressureSeries{wall_probe_x(cfg, o.wall_pressure->wall), o.wall_pressure->y, {}, {}});
+  }
+  if (o.cavities) cavities_at_.emplace(o.cavities->when), cavities_.emplace(), cavity_finder_.emplace(cfg.tank.length, cfg.tank.height, cfg.resolution.dx, obstacle_solids);
   if (cfg.validation) {
     const Validation& v = *cfg.validation;
     validation_.emplace();
@@ -29,6 +37,9 @@ Recorders::Recorders(const CaseConfig& cfg) : cfg_(cfg), surface_(cfg.resolution
       const double a = res.x_max - res.x_min;
       validation_->h0 = a;
       validation_at_.emplace(Schedule{0.02 / std::sqrt(2 * cfg.physics.gravity / a), {}});  // dT = 0.02
+    } else if (v.reference == ReferenceKind::Buchner) {
+      validation_->h0 = res.depth;
+      validation_at_.emplace(Schedule{0.01 / std::sqrt(cfg.physics.gravity / res.depth), {}});  // dT = 0.01
     } else {
       validation_->h0 = res.depth;
       const double h1 = cfg.water.size() > 1 ? std::min_element(cfg.water.begin(), cfg.water.end(), [](auto& a, auto& b) { return a.depth < b.depth; })->depth : 0.0;
@@ -40,7 +51,8 @@ Recorders::Recorders(const CaseConfig& cfg) : cfg_(cfg), surface_(cfg.resolution
 
 double Recorders::next_due() const {
   double t = std::numeric_limits<double>::infinity();
-  for (const auto* c : {&front_at_, &gauges_at_, &probes_at_, &frames_at_, &energy_at_, &validation_at_})
+  for (const auto* c : {&front_at_, &gauges_at_, &probes_at_, &frames_at_, &energy_at_, &validation_at_, &splash_at_, &runup_at_,
+                        &wall_pressure_at_, &cavities_at_})
     if (*c) t = std::min(t, (*c)->next());
   return t;
 }
@@ -68,6 +80,36 @@ void Recorders::record_due(const StateView& v) {
       row.push_back(probe_pressure(v.rates.kernel(), v.rates.h(), v.fluid, v.cells, pt.x, pt.y));
     probes_at_->advance();
   }
+  auto highest = [&](auto&& in_window) {  // top of the highest particle in a window, 0 if none
+    double top = 0;
+    for (Eigen::Index i = 0; i < v.fluid.x.size(); ++i)
+      if (in_window(v.fluid.x[i])) top = std::max(top, v.fluid.y[i] + 0.5 * cfg_.resolution.dx);
+    return top;
+  };
+  if (splash_at_ && splash_at_->due(v.t)) {
+    const auto& s = *cfg_.outputs.splash;
+    splash_->t.push_back(v.t);
+    splash_->height.push_back(highest([&](double x) { return x >= s.x_min && x <= s.x_max; }));
+    splash_at_->advance();
+  }
+  if (runup_at_ && runup_at_->due(v.t)) {
+    const auto& s = *cfg_.outputs.runup;
+    const double L = cfg_.tank.length;
+    runup_->t.push_back(v.t);
+    runup_->height.push_back(highest([&](double x) { return s.wall == WallSide::Left ? x <= s.distance : x >= L - s.distance; }));
+    runup_at_->advance();
+  }
+  if (wall_pressure_at_ && wall_pressure_at_->due(v.t)) {
+    v.cells.rebuild(v.fluid);
+    wall_pressure_->t.push_back(v.t);
+    auto& row = wall_pressure_->pressure.emplace_back();
+    for (double y : wall_pressure_->y) row.push_back(probe_pressure(v.rates.kernel(), v.rates.h(), v.fluid, v.cells, wall_pressure_->x, y));
+    wall_pressure_at_->advance();
+  }
+  if (cavities_at_ && cavities_at_->due(v.t)) {
+    cavities_->samples.push_back(cavity_finder_->measure(v.fluid, v.t));
+    cavities_at_->advance();
+  }
   if (frames_at_ && frames_at_->due(v.t)) {
     frames_.push_back(capture_frame(v.fluid, cfg_.outputs.frames->fields, v.t));
     frames_at_->advance();
@@ -80,7 +122,12 @@ void Recorders::record_due(const StateView& v) {
     energy_at_->advance();
   }
   if (validation_at_ && validation_at_->due(v.t)) {
-    if (validation_->reference == ReferenceKind::MartinMoyce) {
+    if (validation_->reference == ReferenceKind::Buchner) {
+      const double H = validation_->h0, g = cfg_.physics.gravity;
+      v.cells.rebuild(v.fluid);
+      const auto p = probe_pressure(v.rates.kernel(), v.rates.h(), v.fluid, v.cells, wall_probe_x(cfg_, WallSide::Right), 0.16);
+      validation_->pressure.push_back({v.t * std::sqrt(g / H), p.value_or(0.0) / (cfg_.physics.rho0 * g * H)});  // dry: no load
+    } else if (validation_->reference == ReferenceKind::MartinMoyce) {
       const double a = validation_->h0;
       validation_->front.push_back({v.t * std::sqrt(2 * cfg_.physics.gravity / a), surface_.front(x_dam_ - 0.5 * cfg_.resolution.dx) / a});
     } else {
@@ -124,14 +171,20 @@ void Recorders::fill(RunResult& out) const {
   out.probes = probes_;
   out.frames = frames_;
   out.energy = energy_;
+  out.splash = splash_;
+  out.runup = runup_;
+  out.wall_pressure = wall_pressure_;
+  out.cavities = cavities_;
   out.validation = validation_;
   if (out.validation && out.validation->reference == ReferenceKind::MartinMoyce && out.validation->front.size() >= 2)
     out.validation->clock_fit = fit_clock_shift(out.validation->front);
+  if (out.validation && out.validation->reference == ReferenceKind::Buchner && out.validation->pressure.size() >= 2)
+    out.validation->pressure_fit = compare_pressure(out.validation->pressure);
 }
 
 RunResult initial_result(const CaseConfig& config) {
   RunResult r;
-  Recorders(config).fill(r);
+  Recorders(config, {}).fill(r);
   return r;
 }
 

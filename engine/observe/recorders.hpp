@@ -7,6 +7,7 @@
 #include "engine/observe/free_surface.hpp"
 #include "engine/physics/sph_rates.hpp"
 #include "engine/reference/shallow_water.hpp"
+#include "engine/scene/scene.hpp"
 #include "engine/sim/run_result.hpp"
 
 namespace dambreak {
@@ -33,7 +34,7 @@ struct StateView {
 
 class Recorders {
  public:
-  explicit Recorders(const CaseConfig& config);
+  Recorders(const CaseConfig& config, const std::vector<Box>& obstacle_solids);
   double next_due() const;         // the earliest upcoming sample time; +inf if none
   void record_due(const StateView& view);
   void fill(RunResult& out) const;  // copies what was recorded so far
@@ -45,6 +46,11 @@ class Recorders {
   FreeSurface surface_;
   double x_dam_ = 0;
   std::optional<ScheduleCursor> front_at_, gauges_at_, probes_at_, frames_at_, energy_at_, validation_at_;
+  std::optional<ScheduleCursor> splash_at_, runup_at_, wall_pressure_at_, cavities_at_;
+  std::optional<HeightSeries> splash_, runup_;
+  std::optional<WallPressureSeries> wall_pressure_;
+  std::optional<CavitySeries> cavities_;
+  std::optional<CavityFinder> cavity_finder_;
   std::optional<FrontSeries> front_;
   std::optional<GaugeSeries> gauges_;
   std::optional<ProbeSeries> probes_;

@@ -22,6 +22,11 @@ void check_schedule(const Schedule& s, const std::string& at, double t_end) {
 
 double smoothing_length(const CaseConfig& c) { return c.resolution.h_over_dx * c.resolution.dx; }
 
+double wall_probe_x(const CaseConfig& c, WallSide wall) {
+  const double inset = 2 * smoothing_length(c);
+  return wall == WallSide::Left ? inset : c.tank.length - inset;
+}
+
 double highest_water_level(const CaseConfig& c) {
   double h = 0;
   for (const auto& w : c.water) h = std::max(h, w.depth);
@@ -115,9 +120,29 @@ void validate_case(const CaseConfig& c) {
               "/outputs/frames/fields/" + std::to_string(i), "unknown field '" + o.frames->fields[i] + "' (x, y, vx, vy, p, rho)");
   }
   if (o.energy) check_schedule(o.energy->when, "/outputs/energy", c.time.end);
+  if (o.splash) {
+    check_schedule(o.splash->when, "/outputs/splash", c.time.end);
+    require(o.splash->x_min < o.splash->x_max && o.splash->x_min >= 0 && o.splash->x_max <= c.tank.length, "/outputs/splash/x_range",
+            "must be an interval inside the tank");
+  }
+  if (o.runup) {
+    check_schedule(o.runup->when, "/outputs/runup", c.time.end);
+    require(o.runup->distance > 0 && o.runup->distance < c.tank.length / 2, "/outputs/runup/distance", "must lie in (0, length / 2)");
+  }
+  if (o.wall_pressure) {
+    check_schedule(o.wall_pressure->when, "/outputs/wall_pressure", c.time.end);
+    require(!o.wall_pressure->y.empty(), "/outputs/wall_pressure/y", "give at least one height");
+    for (std::size_t i = 0; i < o.wall_pressure->y.size(); ++i)
+      require(o.wall_pressure->y[i] >= 0 && o.wall_pressure->y[i] <= c.tank.height, "/outputs/wall_pressure/y/" + std::to_string(i),
+              "must lie on the wall, in [0, tank.height]");
+  }
+  if (o.cavities) check_schedule(o.cavities->when, "/outputs/cavities", c.time.end);
   if (c.validation) {
     const auto& v = *c.validation;
-    if (v.reference != ReferenceKind::MartinMoyce) {
+    if (v.reference == ReferenceKind::Buchner) {
+      require(c.water.size() == 1 && c.obstacles.empty() && c.water[0].x_min <= 1e-12 && 0.16 < c.tank.height, "/validation/reference",
+              "Buchner's P1 is a single column against the left wall, sensor on the right wall at y = 0.16 m");
+    } else if (v.reference != ReferenceKind::MartinMoyce) {
       require(!v.times.empty(), "/validation/times", "give the times at which to compare depth profiles");
       for (std::size_t i = 0; i < v.times.size(); ++i)
         require(v.times[i] > 0 && v.times[i] <= c.time.end, "/validation/times/" + std::to_string(i), "must lie in (0, time.end]");

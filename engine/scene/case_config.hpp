@@ -13,7 +13,7 @@ namespace dambreak {
 enum class IntegratorKind { Beeman, Symplectic };
 enum class BoundaryKind { Dynamic, Repulsive };
 enum class DiffusionKind { None, Molteni, Fourtakas };
-enum class ReferenceKind { Ritter, Stoker, MartinMoyce };
+enum class ReferenceKind { Ritter, Stoker, MartinMoyce, Buchner };
 
 struct Tank {
   double length = 1.0;  // inner length [m]; walls at x = 0 and x = length, floor at y = 0
@@ -77,8 +77,17 @@ struct ProbePoint { double x = 0, y = 0; };
 struct ProbeOutput { std::vector<ProbePoint> points; Schedule when; };
 struct FrameOutput { Schedule when; std::vector<std::string> fields; };
 struct EnergyOutput { Schedule when; };
+enum class WallSide { Left, Right };
+struct SplashOutput { double x_min = 0, x_max = 0; Schedule when; };     // highest water in an x window
+struct RunupOutput { WallSide wall = WallSide::Right; double distance = 0; Schedule when; };  // highest water near a wall
+struct WallPressureOutput { WallSide wall = WallSide::Right; std::vector<double> y; Schedule when; };  // probes up a wall
+struct CavityOutput { Schedule when; };                                  // enclosed air
 
 struct Outputs {
+  std::optional<SplashOutput> splash;
+  std::optional<RunupOutput> runup;
+  std::optional<WallPressureOutput> wall_pressure;
+  std::optional<CavityOutput> cavities;
   std::optional<FrontOutput> front;
   std::optional<GaugeOutput> gauges;
   std::optional<ProbeOutput> probes;
@@ -119,6 +128,12 @@ struct CaseError : std::invalid_argument {
   CaseError(std::string field_pointer, const std::string& what)
       : std::invalid_argument(what), field(std::move(field_pointer)) {}
 };
+
+// Where a wall-pressure probe sits: 2h into the water from the wall face. Its kernel then just
+// reaches the wall, and it does not sit on the first fluid layer, which a wall leaves rarefied.
+// Measured on the Buchner case at dx = 0.02 m, RMS error of P1: 0.25 at 2h, 0.28 at 1.5 dx,
+// 0.27 at 3h; with the wall particles' pressure in the sum, 2.4 (their density ratchets up).
+double wall_probe_x(const CaseConfig& config, WallSide wall);
 
 // Throws CaseError naming the first field that makes the case impossible.
 void validate_case(const CaseConfig& config);

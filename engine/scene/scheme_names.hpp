@@ -18,8 +18,10 @@ inline constexpr NameTable<IntegratorKind, 2> kIntegratorNames{{{"beeman", Integ
 inline constexpr NameTable<BoundaryKind, 2> kBoundaryNames{{{"dynamic", BoundaryKind::Dynamic}, {"repulsive", BoundaryKind::Repulsive}}};
 inline constexpr NameTable<DiffusionKind, 3> kDiffusionNames{
     {{"none", DiffusionKind::None}, {"molteni", DiffusionKind::Molteni}, {"fourtakas", DiffusionKind::Fourtakas}}};
-inline constexpr NameTable<ReferenceKind, 3> kReferenceNames{
-    {{"ritter", ReferenceKind::Ritter}, {"stoker", ReferenceKind::Stoker}, {"martin-moyce", ReferenceKind::MartinMoyce}}};
+inline constexpr NameTable<ReferenceKind, 4> kReferenceNames{{{"ritter", ReferenceKind::Ritter},
+                                                              {"stoker", ReferenceKind::Stoker},
+                                                              {"martin-moyce", ReferenceKind::MartinMoyce},
+                                                              {"buchner", ReferenceKind::Buchner}}};
 
 template <class E, std::size_t N>
 constexpr std::optional<E> from_name(const NameTable<E, N>& table, std::string_view name) {

@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "engine/observe/cavities.hpp"
 #include "engine/observe/field_samplers.hpp"
+#include "engine/reference/buchner.hpp"
 #include "engine/reference/martin_moyce.hpp"
 #include "engine/scene/case_config.hpp"
 
@@ -21,6 +23,17 @@ struct ProbeSeries {
   std::vector<ProbePoint> points;
   std::vector<double> t;
   std::vector<std::vector<std::optional<double>>> pressure;  // [sample][probe]; nullopt: dry
+};
+struct HeightSeries {  // splash height or run-up: the highest water [m] against time
+  std::vector<double> t, height;
+};
+struct WallPressureSeries {
+  double x = 0;             // where the probes sit
+  std::vector<double> y, t;
+  std::vector<std::vector<std::optional<double>>> pressure;  // [sample][height]
+};
+struct CavitySeries {
+  std::vector<CavitySample> samples;
 };
 struct EnergySeries {
   std::vector<EnergySample> samples;
@@ -40,6 +53,8 @@ struct ValidationResult {
   std::vector<ProfileComparison> profiles;  // closed forms
   std::vector<FrontPoint> front;            // Martin & Moyce: simulated Z(T)
   std::optional<ClockFit> clock_fit;        // Martin & Moyce: best clock shift and RMS dZ
+  std::vector<FrontPoint> pressure;         // Buchner: simulated P(T) at sensor P1
+  std::optional<PressureFit> pressure_fit;  // Buchner: errors against the data
 };
 
 struct RunStats {
@@ -61,6 +76,9 @@ struct RunResult {
   std::optional<ProbeSeries> probes;
   std::vector<Frame> frames;
   std::optional<EnergySeries> energy;
+  std::optional<HeightSeries> splash, runup;
+  std::optional<WallPressureSeries> wall_pressure;
+  std::optional<CavitySeries> cavities;
   std::optional<ValidationResult> validation;
 };
 

@@ -18,7 +18,7 @@ Simulation::Simulation(CaseConfig config)
       wall_cells_(scene_.grid),
       rates_(cfg_, scene_.wall_spacing),
       integrator_(make_integrator(cfg_.schemes.integrator)),
-      recorders_(cfg_),
+      recorders_(cfg_, scene_.obstacle_solids),
       guard_(cfg_, scene_, cfg_.guard.dt_floor_ratio * acoustic_step(cfg_)),
       stores_{&scene_.fluid, &scene_.walls} {
   wall_cells_.rebuild(scene_.walls);

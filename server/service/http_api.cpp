@@ -27,6 +27,10 @@ std::vector<std::string> outputs_of(const CaseConfig& c) {
   if (c.outputs.gauges) out.push_back("gauges");
   if (c.outputs.probes) out.push_back("pressure");
   if (c.outputs.energy) out.push_back("energy");
+  if (c.outputs.splash) out.push_back("splash");
+  if (c.outputs.runup) out.push_back("runup");
+  if (c.outputs.wall_pressure) out.push_back("wall_pressure");
+  if (c.outputs.cavities) out.push_back("cavities");
   if (c.outputs.frames) out.push_back("frames");
   if (c.validation) out.push_back("validation");
   out.push_back("stats");
@@ -103,7 +107,7 @@ HttpApi::HttpApi(JobManager& jobs, ServiceLimits limits) : jobs_(jobs), limits_(
       {"GET", "/jobs/{id}/results/frames", "Times of the recorded frames", bind(&HttpApi::get_frames)},
       {"GET", "/jobs/{id}/results/frames/{k}", "Frame k, fields selectable with ?fields=x,y,p", bind(&HttpApi::get_frame)},
   };
-  for (const char* part : {"front", "gauges", "pressure", "energy", "validation", "stats"})
+  for (const char* part : {"front", "gauges", "pressure", "energy", "splash", "runup", "wall_pressure", "cavities", "validation", "stats"})
     routes_.push_back({"GET", std::string("/jobs/{id}/results/") + part, std::string("The ") + part + " results so far",
                        [this, p = std::string(part)](const httplib::Request& q, httplib::Response& s) { get_result_part(q, s, p); }});
 }

@@ -1,0 +1,24 @@
+#pragma once
+// Buchner (2002) / Zhou et al. (1999) wall pressure P1: tank 3.22 m, water column 1.2 m x 0.6 m
+// against the left wall, sensor on the right (impact) wall at y = 0.16 m. T = t sqrt(g/H),
+// P = p / (rho g H), H = 0.6 m, time origin at release. Data as in ../shared/reference/
+// (digitised from Marrone et al. 2011, Fig. 5).
+#include <span>
+#include <vector>
+
+#include "engine/reference/martin_moyce.hpp"
+
+namespace dambreak {
+
+std::span<const FrontPoint> buchner_p1();  // (T, P)
+
+struct PressureFit {
+  double rms_dp = 0;                  // RMS of P_sim - P_exp at the experimental times covered
+  int points = 0;
+  double impact_sim = 0, impact_exp = 0;  // T at which P first exceeds 0.3
+  double peak_sim = 0, peak_exp = 0;      // largest P before T = 3.5 (the first impact)
+};
+
+PressureFit compare_pressure(const std::vector<FrontPoint>& simulated);
+
+}  // namespace dambreak

@@ -1,0 +1,79 @@
+// The paper-reproduction observables against cases whose answer is known by construction.
+#include <gtest/gtest.h>
+
+#include "engine/observe/cavities.hpp"
+#include "engine/sim/simulation.hpp"
+#include "test_cases.hpp"
+
+namespace dambreak {
+namespace {
+
+ParticleStore lattice_with_hole(double dx, int n, int hole_lo, int hole_hi, bool open_to_top) {
+  ParticleStore s;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const bool in_hole = i >= hole_lo && i < hole_hi && j >= hole_lo && (open_to_top || j < hole_hi);
+      if (!in_hole) s.add((i + 0.5) * dx, (j + 0.5) * dx, 1000, 1000 * dx * dx);
+    }
+  return s;
+}
+
+TEST(Cavities, EnclosedSquareHoleIsMeasured) {
+  const double dx = 0.01;
+  CavityFinder finder(0.4, 0.6, dx, {});
+  // 40 x 40 lattice (0.4 m), a hole of 10 x 10 spacings in the middle: the water reaches 0.25 dx
+  // into it from each side, so the air is 9.5 dx square = 90.25 dx^2, measured on cells of dx/2
+  // (the first ring of cells sits exactly at the reach: between 81 and 100 dx^2).
+  const CavitySample s = finder.measure(lattice_with_hole(dx, 40, 15, 25, false), 0.0);
+  EXPECT_EQ(s.count, 1);
+  EXPECT_NEAR(s.area / (dx * dx), 90.25, 0.11 * 90.25);
+  EXPECT_DOUBLE_EQ(s.largest, s.area);
+}
+
+TEST(Cavities, AirOpenToTheTopIsNotEnclosed) {
+  const double dx = 0.01;
+  CavityFinder finder(0.4, 0.6, dx, {});
+  const CavitySample s = finder.measure(lattice_with_hole(dx, 40, 15, 25, true), 0.0);
+  EXPECT_EQ(s.count, 0);
+  EXPECT_NEAR(s.area, 0.0, 1e-12);
+}
+
+TEST(Cavities, ObstaclesAreNotAir) {
+  const double dx = 0.01;
+  // The hole is filled by a solid box: nothing enclosed.
+  CavityFinder finder(0.4, 0.6, dx, {Box{0.15, 0.15, 0.25, 0.25}});
+  EXPECT_EQ(finder.measure(lattice_with_hole(dx, 40, 15, 25, false), 0.0).count, 0);
+}
+
+TEST(Observables, SplashRunupAndWallPressureOnThePaperCase) {
+  Simulation sim(test::preset_case("paper-obstacle-solid", {{"resolution.dx", "0.02"}, {"time.end", "0.9"}, {"outputs.frames.times", "[0.25]"}}));
+  const RunResult r = sim.run();
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+  // At rest the splash window holds no water; the jet off the obstacle then rises above it (0.2 m).
+  EXPECT_DOUBLE_EQ(r.splash->height.front(), 0.0);
+  EXPECT_GT(*std::max_element(r.splash->height.begin(), r.splash->height.end()), 0.2);
+  // Nothing at the right wall at first, water running up it later.
+  EXPECT_DOUBLE_EQ(r.runup->height.front(), 0.0);
+  EXPECT_GT(*std::max_element(r.runup->height.begin(), r.runup->height.end()), 0.1);
+  // Wall pressure: dry (null) at t = 0, wet and positive at the foot of the wall later.
+  EXPECT_FALSE(r.wall_pressure->pressure.front()[0].has_value());
+  double peak = 0;
+  for (const auto& row : r.wall_pressure->pressure) peak = std::max(peak, row[0].value_or(0));
+  EXPECT_GT(peak, 1000.0 * 9.81 * 0.05);  // at least the weight of 5 cm of water
+}
+
+TEST(Observables, BuchnerWallPressure) {
+  Simulation sim(test::preset_case("buchner"));
+  const RunResult r = sim.run();
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+  ASSERT_TRUE(r.validation->pressure_fit);
+  const PressureFit& f = *r.validation->pressure_fit;
+  EXPECT_EQ(f.points, 98);
+  // Measured at dx = 0.02 m (H/30): RMS dP 0.25, impact at T = 2.88 against 2.62, first peak
+  // 0.41 against 0.69 (coarse: the impact peak is under-resolved).
+  EXPECT_LT(f.rms_dp, 0.3);
+  EXPECT_NEAR(f.impact_sim, f.impact_exp, 0.5);
+}
+
+}  // namespace
+}  // namespace dambreak
