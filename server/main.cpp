@@ -15,6 +15,8 @@ const char* kUsage =
     "  dambreak serve [--host 127.0.0.1] [--port 8080] [--data-dir DIR] [--workers 1]\n"
     "  dambreak stability [--fast] [--out docs/stability.md]\n"
     "  dambreak presets [NAME]\n"
+    "  dambreak compare CASE_A CASE_B [--set key=value ...] [--out FILE]\n"
+    "  dambreak study CASE --dx 0.04,0.02,0.01 [--integrator beeman,symplectic] [--kernel ...] [--boundary ...] [--out FILE]\n"
     "presets: paper-obstacle-solid, paper-obstacle-perforated, ritter, stoker, martin-moyce\n";
 }
 
@@ -31,6 +33,8 @@ int main(int argc, char** argv) {
     if (command == "serve") return dambreak::cli::serve_command(args);
     if (command == "stability") return dambreak::cli::stability_command(args);
     if (command == "presets") return dambreak::cli::presets_command(args);
+    if (command == "compare") return dambreak::cli::compare_command(args);
+    if (command == "study") return dambreak::cli::study_command(args);
     std::fputs(kUsage, stderr);
     return 2;
   } catch (const dambreak::CaseError& e) {

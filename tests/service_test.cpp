@@ -225,6 +225,24 @@ TEST(Service, SeveralClientsAtOnce) {
   EXPECT_EQ(body_of(c.Get("/jobs?status=successful"))["jobs"].size(), 4u);
 }
 
+TEST(Service, ComparesTwoJobs) {
+  TestServer server(fresh_dir("compare"), 16, 2);
+  auto c = server.client();
+  const json set{{"resolution.dx", 0.02}, {"time.end", 1.0}};
+  const std::string solid = submit(c, {{"preset", "paper-obstacle-solid"}, {"set", set}});
+  const std::string holes = submit(c, {{"preset", "paper-obstacle-perforated"}, {"set", set}});
+  ASSERT_EQ(wait_for_job(c, solid, 120)["status"], "successful");
+  ASSERT_EQ(wait_for_job(c, holes, 120)["status"], "successful");
+  const json cmp = body_of(c.Get(("/compare?a=" + solid + "&b=" + holes).c_str()));
+  ASSERT_EQ(cmp["a"]["at"].size(), 3u);
+  EXPECT_DOUBLE_EQ(cmp["a"]["at"][2]["t"].get<double>(), 0.9);
+  EXPECT_TRUE(cmp["a"]["at"][0]["splash_height"].is_number());
+  EXPECT_TRUE(cmp["b"]["at"][1]["cavity_area"].is_number());
+  EXPECT_TRUE(cmp["difference_b_minus_a"]["dissipated_fraction"].is_number());
+  EXPECT_EQ(c.Get(("/compare?a=" + solid).c_str())->status, 400);
+  EXPECT_EQ(c.Get(("/compare?a=" + solid + "&b=job-424242").c_str())->status, 404);
+}
+
 TEST(Service, OpenApiDescribesEveryRoute) {
   TestServer server(fresh_dir("openapi"));
   auto c = server.client();
@@ -241,6 +259,7 @@ TEST(Service, OpenApiDescribesEveryRoute) {
       std::string url = std::regex_replace(path, std::regex(R"(\{id\})"), id);
       url = std::regex_replace(url, std::regex(R"(\{name\})"), "ritter");
       url = std::regex_replace(url, std::regex(R"(\{k\})"), "0");
+      if (url == "/compare") url += "?a=" + id + "&b=" + id;
       auto r = c.Get(url.c_str());
       ASSERT_TRUE(r);
       EXPECT_TRUE(r->status == 200 || body_of(r)["title"] != "Not found") << url << " -> " << r->status;

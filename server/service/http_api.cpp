@@ -1,5 +1,6 @@
 // Engine headers (Eigen) before httplib.h, whose macros upset Eigen's templates.
 #include "api/case_json.hpp"
+#include "api/comparison.hpp"
 #include "api/presets.hpp"
 #include "api/result_json.hpp"
 #include "engine/observe/recorders.hpp"
@@ -105,6 +106,8 @@ HttpApi::HttpApi(JobManager& jobs, ServiceLimits limits) : jobs_(jobs), limits_(
       {"DELETE", "/jobs/{id}", "Dismiss a queued job or stop a running one", bind(&HttpApi::delete_job)},
       {"GET", "/jobs/{id}/results", "Index of the results this job's case produces", bind(&HttpApi::get_results)},
       {"GET", "/jobs/{id}/results/frames", "Times of the recorded frames", bind(&HttpApi::get_frames)},
+      {"GET", "/compare", "Two jobs side by side (?a=ID&b=ID): observables at 0.25, 0.7, 0.9 s and energy dissipated",
+       bind(&HttpApi::get_comparison)},
       {"GET", "/jobs/{id}/results/frames/{k}", "Frame k, fields selectable with ?fields=x,y,p", bind(&HttpApi::get_frame)},
   };
   for (const char* part : {"front", "gauges", "pressure", "energy", "splash", "runup", "wall_pressure", "cavities", "validation", "stats"})
@@ -332,6 +335,23 @@ void HttpApi::get_frame(const httplib::Request& req, httplib::Response& res) con
     fields = chosen;
   }
   send_json(res, {{"t", frame["t"]}, {"particles", frame["particles"]}, {"fields", fields}});
+}
+
+void HttpApi::get_comparison(const httplib::Request& req, httplib::Response& res) const {
+  std::shared_ptr<const json> results[2];
+  std::string ids[2];
+  const char* params[2] = {"a", "b"};
+  for (int k = 0; k < 2; ++k) {
+    ids[k] = req.has_param(params[k]) ? req.get_param_value(params[k]) : "";
+    auto job = jobs_.find(ids[k]);
+    if (!job) {
+      send_problem(res, {ids[k].empty() ? 400 : 404, ids[k].empty() ? "Missing parameter" : "Unknown job",
+                         ids[k].empty() ? std::string("give ?a=JOB_ID&b=JOB_ID") : "no job '" + ids[k] + "'", "", params[k]}, req.path);
+      return;
+    }
+    results[k] = jobs_.results(*job);
+  }
+  send_json(res, api::compare_results(ids[0], results[0] ? *results[0] : json::object(), ids[1], results[1] ? *results[1] : json::object()));
 }
 
 json HttpApi::openapi() const {

@@ -44,6 +44,7 @@ class HttpApi {
   void get_result_part(const httplib::Request& req, httplib::Response& res, const std::string& part) const;
   void get_frames(const httplib::Request& req, httplib::Response& res) const;
   void get_frame(const httplib::Request& req, httplib::Response& res) const;
+  void get_comparison(const httplib::Request& req, httplib::Response& res) const;
   std::shared_ptr<Job> job_or_404(const httplib::Request& req, httplib::Response& res) const;
 
   JobManager& jobs_;
