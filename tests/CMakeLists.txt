@@ -19,6 +19,7 @@ dambreak_test(dam_break_test)
 dambreak_test(violent_break_test)
 dambreak_test(guard_test)
 dambreak_test(observables_test)
+dambreak_test(pictures_test)
 dambreak_test(service_test)
 target_link_libraries(service_test PRIVATE dambreak_service)
 

@@ -259,6 +259,7 @@ TEST(Service, OpenApiDescribesEveryRoute) {
       std::string url = std::regex_replace(path, std::regex(R"(\{id\})"), id);
       url = std::regex_replace(url, std::regex(R"(\{name\})"), "ritter");
       url = std::regex_replace(url, std::regex(R"(\{k\})"), "0");
+      url = std::regex_replace(url, std::regex(R"(\{plot\})"), "energy");
       if (url == "/compare") url += "?a=" + id + "&b=" + id;
       auto r = c.Get(url.c_str());
       ASSERT_TRUE(r);

@@ -1,6 +1,7 @@
 // Engine headers (Eigen) before httplib.h, whose macros upset Eigen's templates.
 #include "api/case_json.hpp"
 #include "api/comparison.hpp"
+#include "api/render/pictures.hpp"
 #include "api/presets.hpp"
 #include "api/result_json.hpp"
 #include "engine/observe/recorders.hpp"
@@ -42,7 +43,8 @@ std::vector<std::string> outputs_of(const CaseConfig& c) {
 std::string result_key(const std::string& part) { return part == "pressure" ? "probes" : part; }
 
 std::string to_regex(const std::string& path) {
-  return std::regex_replace(path, std::regex(R"(\{[a-z]+\})"), "([^/]+)");
+  const std::string escaped = std::regex_replace(path, std::regex(R"(\.)"), R"(\.)");
+  return std::regex_replace(escaped, std::regex(R"(\{[a-z]+\})"), "([^/]+?)");
 }
 
 // The case a POST body describes: a case, or {"preset": NAME, "set": {"dotted.key": value}}.
@@ -108,7 +110,9 @@ HttpApi::HttpApi(JobManager& jobs, ServiceLimits limits) : jobs_(jobs), limits_(
       {"GET", "/jobs/{id}/results/frames", "Times of the recorded frames", bind(&HttpApi::get_frames)},
       {"GET", "/compare", "Two jobs side by side (?a=ID&b=ID): observables at 0.25, 0.7, 0.9 s and energy dissipated",
        bind(&HttpApi::get_comparison)},
+      {"GET", "/jobs/{id}/results/frames/{k}.png", "Frame k as a picture, coloured by ?color=p|rho|speed|vx|vy", bind(&HttpApi::get_frame_png)},
       {"GET", "/jobs/{id}/results/frames/{k}", "Frame k, fields selectable with ?fields=x,y,p", bind(&HttpApi::get_frame)},
+      {"GET", "/jobs/{id}/results/{plot}.svg", "A plot: front, energy, wall_pressure (?t=0.9), pressure_history", bind(&HttpApi::get_plot)},
   };
   for (const char* part : {"front", "gauges", "pressure", "energy", "splash", "runup", "wall_pressure", "cavities", "validation", "stats"})
     routes_.push_back({"GET", std::string("/jobs/{id}/results/") + part, std::string("The ") + part + " results so far",
@@ -335,6 +339,49 @@ void HttpApi::get_frame(const httplib::Request& req, httplib::Response& res) con
     fields = chosen;
   }
   send_json(res, {{"t", frame["t"]}, {"particles", frame["particles"]}, {"fields", fields}});
+}
+
+void HttpApi::get_frame_png(const httplib::Request& req, httplib::Response& res) const {
+  auto job = job_or_404(req, res);
+  if (!job) return;
+  const auto results = jobs_.results(*job);
+  const std::string ks = req.matches[2];
+  char* end = nullptr;
+  const long k = std::strtol(ks.c_str(), &end, 10);
+  const std::size_t count = results && results->contains("frames") ? (*results)["frames"].size() : 0;
+  if (ks.empty() || *end != '\0' || k < 0 || static_cast<std::size_t>(k) >= count) {
+    send_problem(res, {404, "Unknown frame", "frame '" + ks + "' does not exist; " + std::to_string(count) + " recorded so far", "", "k"}, req.path);
+    return;
+  }
+  const std::string field = req.has_param("color") ? req.get_param_value("color") : "p";
+  try {
+    res.set_content(api::frame_png(*results, static_cast<std::size_t>(k), field, api::view_of_case(job->case_json)), "image/png");
+  } catch (const std::invalid_argument& e) {
+    send_problem(res, {400, "Invalid parameter", e.what(), "", "color"}, req.path);
+  }
+}
+
+void HttpApi::get_plot(const httplib::Request& req, httplib::Response& res) const {
+  auto job = job_or_404(req, res);
+  if (!job) return;
+  const std::string plot = req.matches[2];
+  const auto results = jobs_.results(*job);
+  const json empty = json::object();
+  const json& r = results ? *results : empty;
+  try {
+    std::string svg;
+    if (plot == "front") svg = api::front_svg(r);
+    else if (plot == "energy") svg = api::energy_svg(r);
+    else if (plot == "pressure_history") svg = api::pressure_history_svg(r);
+    else if (plot == "wall_pressure") svg = api::wall_pressure_svg(r, req.has_param("t") ? std::atof(req.get_param_value("t").c_str()) : 0.9);
+    else {
+      send_problem(res, {404, "Unknown plot", "plots: front, energy, wall_pressure, pressure_history", "", "plot"}, req.path);
+      return;
+    }
+    res.set_content(svg, "image/svg+xml");
+  } catch (const std::invalid_argument& e) {
+    send_problem(res, {404, "Not produced", e.what(), "", "plot"}, req.path);
+  }
 }
 
 void HttpApi::get_comparison(const httplib::Request& req, httplib::Response& res) const {

@@ -45,6 +45,8 @@ class HttpApi {
   void get_frames(const httplib::Request& req, httplib::Response& res) const;
   void get_frame(const httplib::Request& req, httplib::Response& res) const;
   void get_comparison(const httplib::Request& req, httplib::Response& res) const;
+  void get_frame_png(const httplib::Request& req, httplib::Response& res) const;
+  void get_plot(const httplib::Request& req, httplib::Response& res) const;
   std::shared_ptr<Job> job_or_404(const httplib::Request& req, httplib::Response& res) const;
 
   JobManager& jobs_;
