@@ -16,6 +16,7 @@ const char* kUsage =
     "  dambreak stability [--fast] [--out docs/stability.md]\n"
     "  dambreak presets [NAME]\n"
     "  dambreak render RESULT.json DIR [--color p|rho|speed|vx|vy]\n"
+    "  dambreak report [--out docs/paper-reproduction.md] [--quick]\n"
     "  dambreak compare CASE_A CASE_B [--set key=value ...] [--out FILE]\n"
     "  dambreak study CASE --dx 0.04,0.02,0.01 [--integrator beeman,symplectic] [--kernel ...] [--boundary ...] [--out FILE]\n"
     "presets: paper-obstacle-solid, paper-obstacle-perforated, ritter, stoker, martin-moyce\n";
@@ -37,6 +38,7 @@ int main(int argc, char** argv) {
     if (command == "compare") return dambreak::cli::compare_command(args);
     if (command == "study") return dambreak::cli::study_command(args);
     if (command == "render") return dambreak::cli::render_command(args);
+    if (command == "report") return dambreak::cli::report_command(args);
     std::fputs(kUsage, stderr);
     return 2;
   } catch (const dambreak::CaseError& e) {

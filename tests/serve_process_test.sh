@@ -37,8 +37,8 @@ curl -sf -X POST http://127.0.0.1:$port/jobs -d '{"preset": "martin-moyce", "set
 until curl -sf http://127.0.0.1:$port/jobs/job-000001 | grep -q '"status":"successful"'; do sleep 0.1; done
 before=$(curl -sf http://127.0.0.1:$port/jobs/job-000001/results/validation)
 curl -sf -X POST http://127.0.0.1:$port/jobs -d '{"preset": "paper-obstacle-solid", "set": {"resolution.dx": 0.01, "time.end": 5.0}}' > /dev/null
-until curl -sf http://127.0.0.1:$port/jobs/job-000002 | grep -q '"status":"running"'; do sleep 0.1; done
-sleep 1.5
+# wait for its first results snapshot (written with each progress update, every second)
+until curl -sf http://127.0.0.1:$port/jobs/job-000002 | grep -q '"steps":[1-9]'; do sleep 0.1; done
 kill -9 $server
 wait $server 2>/dev/null || true
 start=$(date +%s.%N)

@@ -49,6 +49,7 @@ ServeOptions parse(const Args& args) {
     else if (a == "--max-end-time") o.limits.max_end_time = number(1e-6, 1e9);
     else if (a == "--max-stored-bytes") o.limits.max_stored_bytes = number(1e3, 1e15);
     else if (a == "--max-open-jobs") o.limits.max_open_jobs = static_cast<std::size_t>(number(1, 1e6));
+    else if (a == "--http-nice") o.limits.http_nice = static_cast<int>(number(0, 19));
     else throw std::invalid_argument("unknown option '" + a + "'");
   }
   return o;

@@ -10,6 +10,9 @@
 #include "server/service/problem.hpp"
 
 #include <spdlog/spdlog.h>
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 #include <regex>
 #include <sstream>
@@ -119,12 +122,23 @@ HttpApi::HttpApi(JobManager& jobs, ServiceLimits limits) : jobs_(jobs), limits_(
                        [this, p = std::string(part)](const httplib::Request& q, httplib::Response& s) { get_result_part(q, s, p); }});
 }
 
+void lower_thread_priority(int nice_increment) {
+  thread_local bool done = false;
+  if (done || nice_increment <= 0) return;
+  done = true;
+  setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), nice_increment);  // best effort
+}
+
 void HttpApi::install(httplib::Server& server) const {
   for (const Route& r : routes_) {
     const std::string pattern = to_regex(r.path);
-    if (r.method == "GET") server.Get(pattern, r.handler);
-    else if (r.method == "POST") server.Post(pattern, r.handler);
-    else if (r.method == "DELETE") server.Delete(pattern, r.handler);
+    auto handler = [h = r.handler, nice = limits_.http_nice](const httplib::Request& q, httplib::Response& s) {
+      lower_thread_priority(nice);
+      h(q, s);
+    };
+    if (r.method == "GET") server.Get(pattern, handler);
+    else if (r.method == "POST") server.Post(pattern, handler);
+    else if (r.method == "DELETE") server.Delete(pattern, handler);
   }
   server.set_payload_max_length(limits_.max_body_bytes);
   server.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {

@@ -13,6 +13,11 @@
 
 namespace dambreak::service {
 
+struct ServiceLimits;
+// Lowers the calling thread's scheduling priority once (Linux per-thread nice): HTTP threads
+// then yield the cores to the simulation workers when both want them.
+void lower_thread_priority(int nice_increment);
+
 struct ServiceLimits {
   double max_particles = 300000;   // fluid + wall particles of one case
   double max_steps = 20000000;     // lower bound on a case's time steps
@@ -21,6 +26,7 @@ struct ServiceLimits {
   double max_stored_bytes = 2e9;   // estimated size of one job's results
   std::size_t max_open_jobs = 256; // jobs accepted or running at once
   std::size_t max_body_bytes = 1 << 20;
+  int http_nice = 19;              // nice increment of HTTP threads (0: same priority as the workers)
 };
 
 struct Route {

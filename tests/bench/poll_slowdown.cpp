@@ -17,7 +17,7 @@ struct Outcome {
   long requests = 0;
 };
 
-Outcome run(TestServer& server, int clients, int pause_ms) {
+Outcome run(TestServer& server, int clients, int pause_ms, bool nice_clients = false) {
   auto c = server.client();
   const json body{{"preset", "paper-obstacle-solid"}, {"set", {{"resolution.dx", 0.01}}}};
   auto r = c.Post("/jobs", body.dump(), "application/json");
@@ -27,6 +27,7 @@ Outcome run(TestServer& server, int clients, int pause_ms) {
   std::vector<std::thread> pollers;
   for (int k = 0; k < clients; ++k)
     pollers.emplace_back([&, k] {
+      if (nice_clients) dambreak::service::lower_thread_priority(19);  // as a low-priority client process would be
       auto pc = server.client();
       const char* parts[] = {"", "/results/front", "/results/wall_pressure", "/results/energy"};
       for (int n = 0; !done; ++n) {
@@ -50,10 +51,13 @@ int main() {
   const Outcome busy = run(server, 8, 0);
   const Outcome alone2 = run(server, 0, 0);
   const Outcome paced = run(server, 8, 100);
+  const Outcome nice_busy = run(server, 8, 0, true);
   const double base = 0.5 * (alone.sim_seconds + alone2.sim_seconds);
   std::printf("alone: %.2f s and %.2f s\n", alone.sim_seconds, alone2.sim_seconds);
   std::printf("8 clients back to back: %.2f s (%+.1f %%), %ld requests (%.0f/s)\n", busy.sim_seconds,
               100 * (busy.sim_seconds / base - 1), busy.requests, busy.requests / busy.sim_seconds);
   std::printf("8 clients every 100 ms: %.2f s (%+.1f %%), %ld requests (%.0f/s)\n", paced.sim_seconds,
               100 * (paced.sim_seconds / base - 1), paced.requests, paced.requests / paced.sim_seconds);
+  std::printf("8 clients back to back, clients at nice 19: %.2f s (%+.1f %%), %ld requests (%.0f/s)\n", nice_busy.sim_seconds,
+              100 * (nice_busy.sim_seconds / base - 1), nice_busy.requests, nice_busy.requests / nice_busy.sim_seconds);
 }
