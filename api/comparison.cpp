@@ -36,6 +36,24 @@ json peak_pressure(const json& wp, double t, double window) {
   return {{"pressure", peak}, {"t", at["t"]}, {"y", at["y"]}};
 }
 
+// Force per metre of width on the wall, integral of p dy over the probes (trapezoids; dry: 0),
+// averaged over the samples within the window: steadier than a peak, which one particle makes.
+json mean_wall_force(const json& wp, double t, double window) {
+  if (!wp.is_object() || !wp.contains("t")) return nullptr;
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < wp["t"].size(); ++k) {
+    if (std::abs(wp["t"][k].get<double>() - t) > window) continue;
+    double force = 0;
+    for (std::size_t m = 1; m < wp["y"].size(); ++m) {
+      auto p = [&](std::size_t i) { return wp["pressure"][k][i].is_null() ? 0.0 : wp["pressure"][k][i].get<double>(); };
+      force += 0.5 * (p(m) + p(m - 1)) * (wp["y"][m].get<double>() - wp["y"][m - 1].get<double>());
+    }
+    sum += force, ++n;
+  }
+  return n > 0 ? json(sum / n) : json(nullptr);
+}
+
 json value_or_null(const json& j, const char* key) { return j.is_object() && j.contains(key) ? j[key] : json(nullptr); }
 
 }  // namespace
@@ -49,7 +67,8 @@ json observables_at(const json& r, const std::vector<double>& times) {
                     {"splash_height", nearest(splash, "height", t)},
                     {"cavity_area", nearest(cavities, "area", t)},
                     {"runup", nearest(runup, "height", t)},
-                    {"peak_wall_pressure", peak_pressure(wp, t, 0.05)}});
+                    {"peak_wall_pressure", peak_pressure(wp, t, 0.05)},
+                    {"mean_wall_force", mean_wall_force(wp, t, 0.05)}});
   json out{{"at", rows}};
   const json e = value_or_null(r, "energy");
   if (e.is_object() && e.contains("t") && !e["t"].empty()) {
@@ -78,7 +97,8 @@ json compare_results(const std::string& name_a, const json& a, const std::string
                     {"splash_height", minus(ra["splash_height"], rb["splash_height"])},
                     {"cavity_area", minus(ra["cavity_area"], rb["cavity_area"])},
                     {"runup", minus(ra["runup"], rb["runup"])},
-                    {"peak_wall_pressure", minus(peak(ra["peak_wall_pressure"]), peak(rb["peak_wall_pressure"]))}});
+                    {"peak_wall_pressure", minus(peak(ra["peak_wall_pressure"]), peak(rb["peak_wall_pressure"]))},
+                    {"mean_wall_force", minus(ra["mean_wall_force"], rb["mean_wall_force"])}});
   }
   json out{{"times", times}, {"a", sa}, {"b", sb}, {"difference_b_minus_a", {{"at", diff}}}};
   if (sa.contains("energy") && sb.contains("energy"))

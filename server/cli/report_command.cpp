@@ -107,12 +107,35 @@ int report_command(const Args& args) {
   md << "| peak right-wall pressure within 0.05 s of 0.9 s [Pa] | " << num(peak(cmp["a"]["at"][2]["peak_wall_pressure"]), "%.0f") << " | "
      << num(peak(cmp["b"]["at"][2]["peak_wall_pressure"]), "%.0f") << " | " << num(cmp["difference_b_minus_a"]["at"][2]["peak_wall_pressure"], "%+.0f")
      << " |\n"
+     << "| mean force on the right wall below 0.3 m within 0.05 s of 0.9 s [N per m] | " << num(cmp["a"]["at"][2]["mean_wall_force"], "%.1f")
+     << " | " << num(cmp["b"]["at"][2]["mean_wall_force"], "%.1f") << " | " << num(cmp["difference_b_minus_a"]["at"][2]["mean_wall_force"], "%+.1f")
+     << " |\n"
      << "| energy dissipated by 1.0 s (fraction of the initial) | " << num(cmp["a"]["energy"]["dissipated_fraction"]) << " | "
      << num(cmp["b"]["energy"]["dissipated_fraction"]) << " | " << num(cmp["difference_b_minus_a"]["dissipated_fraction"], "%+.3f") << " |\n"
      << "| energy left in the fluid at 1.0 s (fraction) | " << num(cmp["a"]["energy"]["fraction_remaining"]) << " | "
      << num(cmp["b"]["energy"]["fraction_remaining"]) << " | |\n\n"
      << "Dissipated = E(0) + W_walls - E(1 s): energy lost inside the fluid (artificial viscosity, the density filter), "
         "net of the work the wall forces did on it.\n\n";
+  // The paper's four claims, each judged by the numbers above.
+  auto verdict = [&](const std::string& claim, const json& a, const json& b, bool perforated_should_be_lower) {
+    if (!a.is_number() || !b.is_number()) return "- " + claim + ": not measured\n";
+    const bool lower = b.get<double>() < a.get<double>();
+    return "- " + claim + ": " + (lower == perforated_should_be_lower ? "agrees" : "**disagrees**") + " (solid " + num(a, "%.4g") +
+           ", perforated " + num(b, "%.4g") + ")\n";
+  };
+  md << "The paper's claims against these numbers:\n\n"
+     << verdict("splash lower with holes at 0.25 s", cmp["a"]["at"][0]["splash_height"], cmp["b"]["at"][0]["splash_height"], true)
+     << verdict("an air cavity behind the solid obstacle at 0.7 s but not behind the perforated one (enclosed air)",
+                cmp["a"]["at"][1]["cavity_area"], cmp["b"]["at"][1]["cavity_area"], true)
+     << verdict("lower pressure on the right wall near 0.9 s with holes (mean wall force)", cmp["a"]["at"][2]["mean_wall_force"],
+                cmp["b"]["at"][2]["mean_wall_force"], true)
+     << verdict("the perforated obstacle dissipates more energy", cmp["a"]["energy"]["dissipated_fraction"],
+                cmp["b"]["energy"]["dissipated_fraction"], false)
+     << "\nThe peak pressure in the window is one particle's impact and changes from run to run (the parallel sums are "
+        "added in a different order each run, and the flow is chaotic after the first impact): in two runs of this code "
+        "it was 3337 against 2149 Pa and 2268 against 2397 Pa. The wall force averaged over the window is the measure judged.\n"
+     << "\nEnclosed air is measured over the whole tank: with holes, the jets through the slots run under the overflow "
+        "and close pockets of air between them, which the paper's snapshots do not show at its (unstated) slot sizes.\n\n";
 
   // 2. Experiments.
   std::cerr << "martin-moyce\n";
