@@ -325,19 +325,28 @@ void HttpApi::get_frames(const httplib::Request& req, httplib::Response& res) co
                   {"job_status", status_name(job->record().status)}});
 }
 
-void HttpApi::get_frame(const httplib::Request& req, httplib::Response& res) const {
-  auto job = job_or_404(req, res);
-  if (!job) return;
-  const auto results = jobs_.results(*job);
+namespace {
+// The frame number in the path (req.matches[2]), or a 404 naming how many frames exist.
+std::optional<std::size_t> frame_index_or_404(const httplib::Request& req, httplib::Response& res, const json* results) {
   const std::string ks = req.matches[2];
   char* end = nullptr;
   const long k = std::strtol(ks.c_str(), &end, 10);
   const std::size_t count = results && results->contains("frames") ? (*results)["frames"].size() : 0;
   if (ks.empty() || *end != '\0' || k < 0 || static_cast<std::size_t>(k) >= count) {
     send_problem(res, {404, "Unknown frame", "frame '" + ks + "' does not exist; " + std::to_string(count) + " recorded so far", "", "k"}, req.path);
-    return;
+    return std::nullopt;
   }
-  const json& frame = (*results)["frames"][static_cast<std::size_t>(k)];
+  return static_cast<std::size_t>(k);
+}
+}  // namespace
+
+void HttpApi::get_frame(const httplib::Request& req, httplib::Response& res) const {
+  auto job = job_or_404(req, res);
+  if (!job) return;
+  const auto results = jobs_.results(*job);
+  const auto k = frame_index_or_404(req, res, results.get());
+  if (!k) return;
+  const json& frame = (*results)["frames"][*k];
   json fields = frame["fields"];
   if (req.has_param("fields")) {
     json chosen = json::object();
@@ -359,17 +368,11 @@ void HttpApi::get_frame_png(const httplib::Request& req, httplib::Response& res)
   auto job = job_or_404(req, res);
   if (!job) return;
   const auto results = jobs_.results(*job);
-  const std::string ks = req.matches[2];
-  char* end = nullptr;
-  const long k = std::strtol(ks.c_str(), &end, 10);
-  const std::size_t count = results && results->contains("frames") ? (*results)["frames"].size() : 0;
-  if (ks.empty() || *end != '\0' || k < 0 || static_cast<std::size_t>(k) >= count) {
-    send_problem(res, {404, "Unknown frame", "frame '" + ks + "' does not exist; " + std::to_string(count) + " recorded so far", "", "k"}, req.path);
-    return;
-  }
+  const auto k = frame_index_or_404(req, res, results.get());
+  if (!k) return;
   const std::string field = req.has_param("color") ? req.get_param_value("color") : "p";
   try {
-    res.set_content(api::frame_png(*results, static_cast<std::size_t>(k), field, api::view_of_case(job->case_json)), "image/png");
+    res.set_content(api::frame_png(*results, *k, field, api::view_of_case(job->case_json)), "image/png");
   } catch (const std::invalid_argument& e) {
     send_problem(res, {400, "Invalid parameter", e.what(), "", "color"}, req.path);
   }
