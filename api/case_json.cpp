@@ -16,8 +16,8 @@ class ObjectReader {
   ObjectReader(const json& j, std::string pointer) : j_(j), at_(std::move(pointer)) {
     if (!j_.is_object()) throw CaseError(at_.empty() ? "/" : at_, "must be a JSON object");
   }
-  ~ObjectReader() noexcept(false) {
-    if (std::uncaught_exceptions() > 0) return;
+  // Rejects keys that were never asked for; call once all fields are read.
+  void finish() const {
     for (const auto& [key, _] : j_.items())
       if (!seen_.count(key)) throw CaseError(at_ + "/" + key, "unknown field '" + key + "'");
   }
@@ -95,7 +95,9 @@ std::optional<T> optional_object(ObjectReader& parent, const std::string& key, F
   const json* v = parent.find(key);
   if (!v) return std::nullopt;
   ObjectReader r(*v, parent.at(key));
-  return read(r);
+  T out = read(r);
+  r.finish();
+  return out;
 }
 
 }  // namespace
@@ -110,6 +112,7 @@ CaseConfig parse_case(const json& body) {
     ObjectReader r(*t, "/tank");
     c.tank.length = r.required_number("length");
     c.tank.height = r.required_number("height");
+    r.finish();
   }
   const json& water = root.array("water", kEmptyArray);
   for (std::size_t i = 0; i < water.size(); ++i) {
@@ -121,6 +124,7 @@ CaseConfig parse_case(const json& body) {
       const auto vs = numbers(v, r.at("velocity"));
       w.vx = vs[0], w.vy = vs[1];
     }
+    r.finish();
     c.water.push_back(w);
   }
   const json& obstacles = root.array("obstacles", kEmptyArray);
@@ -132,7 +136,9 @@ CaseConfig parse_case(const json& body) {
     for (std::size_t k = 0; k < slots.size(); ++k) {
       ObjectReader s(slots[k], at + "/slots/" + std::to_string(k));
       o.slots.push_back({s.required_number("y_min"), s.required_number("y_max")});
+      s.finish();
     }
+    r.finish();
     c.obstacles.push_back(std::move(o));
   }
   c.gate = optional_object<Gate>(root, "gate", [](ObjectReader& r) { return Gate{r.required_number("lift_speed")}; });
@@ -182,6 +188,7 @@ CaseConfig parse_case(const json& body) {
       for (std::size_t i = 0; i < pts.size(); ++i) {
         ObjectReader pt(pts[i], q.at("points") + "/" + std::to_string(i));
         p.points.push_back({pt.required_number("x"), pt.required_number("y")});
+        pt.finish();
       }
       p.when = schedule(q);
       return p;
@@ -218,6 +225,7 @@ CaseConfig parse_case(const json& body) {
       return WallPressureOutput{w, numbers(q.array("y", kEmptyArray), q.at("y")), schedule(q)};
     });
     c.outputs.cavities = optional_object<CavityOutput>(r, "cavities", [](ObjectReader& q) { return CavityOutput{schedule(q)}; });
+    r.finish();
   }
   c.validation = optional_object<Validation>(root, "validation", [](ObjectReader& r) {
     Validation v;
@@ -232,7 +240,7 @@ CaseConfig parse_case(const json& body) {
     }
     return v;
   });
-  if (auto g = optional_object<Guard>(root, "guard", [](ObjectReader& r) {
+  if (auto guard = optional_object<Guard>(root, "guard", [](ObjectReader& r) {
         Guard g;
         const json& band = r.array("density_band", kEmptyArray);
         if (!band.empty()) {
@@ -244,7 +252,8 @@ CaseConfig parse_case(const json& body) {
         g.energy_growth = r.number("energy_growth", g.energy_growth);
         return g;
       }))
-    c.guard = *g;
+    c.guard = *guard;
+  root.finish();
   return c;
 }
 

@@ -30,6 +30,19 @@ std::size_t ParticleStore::add(double px, double py, double density, double part
   return k;
 }
 
+void ParticleStore::assign(const std::vector<NewParticle>& ps) {
+  resize(0);
+  resize(ps.size());
+  for (std::size_t k = 0; k < ps.size(); ++k) {
+    const auto i = static_cast<Eigen::Index>(k);
+    const NewParticle& q = ps[k];
+    x[i] = q.x, y[i] = q.y, vx[i] = q.vx, vy[i] = q.vy, rho[i] = q.rho, p[i] = 0, c[i] = 0, p_rho2[i] = 0;
+    volume[i] = q.mass / q.rho, mass[i] = q.mass, ax[i] = 0, ay[i] = 0, drho[i] = 0, nx[i] = q.nx, ny[i] = q.ny;
+    for (Field& a : extra) a[i] = 0;
+    id[k] = static_cast<std::int32_t>(k);
+  }
+}
+
 std::size_t ParticleStore::add_field() {
   extra.emplace_back(Field::Zero(static_cast<Eigen::Index>(size())));
   return extra.size() - 1;

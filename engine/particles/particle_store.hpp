@@ -11,6 +11,11 @@ namespace dambreak {
 
 using Field = Eigen::ArrayXd;
 
+struct NewParticle {  // a particle to create, at rest unless given a velocity
+  double x, y, rho, mass;
+  double vx = 0, vy = 0, nx = 0, ny = 0;
+};
+
 struct ParticleStore {
   Field x, y;        // position [m]
   Field vx, vy;      // velocity [m/s]
@@ -28,8 +33,11 @@ struct ParticleStore {
 
   std::size_t size() const { return id.size(); }
   void resize(std::size_t n);
-  // Appends one particle at rest; returns its index.
+  // Appends one particle at rest; returns its index. Grows every array by one: for a few
+  // particles (tests); scenes are made with assign().
   std::size_t add(double px, double py, double density, double particle_mass);
+  // Replaces the contents with these particles (ids 0..n-1), sizing every array once.
+  void assign(const std::vector<NewParticle>& particles);
   // Adds an integrator-owned field of the current size; returns its index into extra.
   std::size_t add_field();
   // Reorders every field so that new index k holds old index order[k].

@@ -27,19 +27,19 @@ struct Builder {
 
   // Dynamic boundary particles (Crespo et al. 2007): a lattice filling each solid box,
   // hydrostatic density where water stands against it so the start is at rest.
-  void fill_box(ParticleStore& walls, const Box& b) const {
+  void fill_box(std::vector<NewParticle>& walls, const Box& b) const {
     const int ni = cells_along(b.x_max - b.x_min, dx), nj = cells_along(b.y_max - b.y_min, dx);
     const double sx = (b.x_max - b.x_min) / ni, sy = (b.y_max - b.y_min) / nj;
     for (int i = 0; i < ni; ++i)
       for (int j = 0; j < nj; ++j) {
         const double x = b.x_min + (i + 0.5) * sx, y = b.y_min + (j + 0.5) * sy;
-        walls.add(x, y, density_at(y, surface_near(x)), rho0 * dx * dx);
+        walls.push_back({x, y, density_at(y, surface_near(x)), rho0 * dx * dx});
       }
   }
   // Repulsive boundary particles (Monaghan & Kos 1999): one line along each face that water can
   // touch, half a spacing behind it (like the first layer of dynamic particles), with the face's
   // outward normal (corners get the diagonal).
-  void outline_box(ParticleStore& walls, const Box& b, bool on_floor) const {
+  void outline_box(std::vector<NewParticle>& walls, const Box& b, bool on_floor) const {
     auto emit = [&](double x, double y, double nx, double ny) {
       if (!inside_solid(x + 0.5 * dx * nx, y + 0.5 * dx * ny)) add_oriented(walls, x, y, nx, ny);  // skip hidden faces
     };
@@ -56,11 +56,9 @@ struct Builder {
       emit(b.x_max, y, 1, 0);
     }
   }
-  void add_oriented(ParticleStore& walls, double x, double y, double nx, double ny) const {
-    const double px = x - 0.5 * dx * nx, py = y - 0.5 * dx * ny;
-    const auto k = static_cast<Eigen::Index>(walls.add(px, py, density_at(py, surface_near(px)), rho0 * dx * dx));
-    const double len = std::hypot(nx, ny);
-    walls.nx[k] = nx / len, walls.ny[k] = ny / len;
+  void add_oriented(std::vector<NewParticle>& walls, double x, double y, double nx, double ny) const {
+    const double px = x - 0.5 * dx * nx, py = y - 0.5 * dx * ny, len = std::hypot(nx, ny);
+    walls.push_back({px, py, density_at(py, surface_near(px)), rho0 * dx * dx, 0, 0, nx / len, ny / len});
   }
   double surface_near(double x) const {  // water level beside a wall particle at x (0 if dry)
     double best = 0, dist = 1e300;
@@ -108,6 +106,7 @@ Scene build_scene(const CaseConfig& cfg) {
     scene.walls_move = true;
   }
 
+  std::vector<NewParticle> fluid, walls;
   // Fluid: square lattice, hydrostatic density, mass = rho dx^2 so each particle is one cell.
   for (const auto& w : cfg.water) {
     const int ni = cells_along(w.x_max - w.x_min, dx), nj = cells_along(w.depth, dx);
@@ -116,32 +115,33 @@ Scene build_scene(const CaseConfig& cfg) {
         const double x = w.x_min + (i + 0.5) * dx, y = (j + 0.5) * dx;
         if (b.inside_solid(x, y)) continue;
         const double rho = b.density_at(y, w.depth);
-        const auto k = static_cast<Eigen::Index>(scene.fluid.add(x, y, rho, rho * dx * dx));
-        scene.fluid.vx[k] = w.vx, scene.fluid.vy[k] = w.vy;
+        fluid.push_back({x, y, rho, rho * dx * dx, w.vx, w.vy});
       }
   }
 
   // Walls: the obstacles, the tank, and the gate only if it is lifted.
   auto emit_solid = [&](const Box& box, bool on_floor) {
-    if (dynamic) b.fill_box(scene.walls, box);
-    else b.outline_box(scene.walls, box, on_floor);
+    if (dynamic) b.fill_box(walls, box);
+    else b.outline_box(walls, box, on_floor);
   };
   for (const Box& box : scene.obstacle_solids) emit_solid(box, box.y_min <= 1e-12);
   if (dynamic) {
-    for (const auto& [box, _] : tank) b.fill_box(scene.walls, box);
+    for (const auto& [box, _] : tank) b.fill_box(walls, box);
   } else {  // tank inner outline: floor y = 0 and walls x = 0, x = L, normals into the water
     const int ni = cells_along(L, dx), nj = cells_along(H, dx);
-    for (int i = 0; i <= ni; ++i) b.add_oriented(scene.walls, L * i / ni, 0, i == 0 ? 1 : (i == ni ? -1 : 0), 1);
+    for (int i = 0; i <= ni; ++i) b.add_oriented(walls, L * i / ni, 0, i == 0 ? 1 : (i == ni ? -1 : 0), 1);
     for (int j = 1; j <= nj; ++j) {
-      b.add_oriented(scene.walls, 0, H * j / nj, 1, 0);
-      b.add_oriented(scene.walls, L, H * j / nj, -1, 0);
+      b.add_oriented(walls, 0, H * j / nj, 1, 0);
+      b.add_oriented(walls, L, H * j / nj, -1, 0);
     }
   }
   if (gate) {  // the gate moves up at constant speed; the integrator carries it (zero acceleration)
-    const std::size_t first = scene.walls.size();
+    const std::size_t first = walls.size();
     emit_solid(*gate, false);
-    for (std::size_t i = first; i < scene.walls.size(); ++i) scene.walls.vy[static_cast<Eigen::Index>(i)] = cfg.gate->lift_speed;
+    for (std::size_t i = first; i < walls.size(); ++i) walls[i].vy = cfg.gate->lift_speed;
   }
+  scene.fluid.assign(fluid);
+  scene.walls.assign(walls);
   // The grid spans the tank and its walls, with headroom for splashes (clamped above that).
   const double top = std::max(H, 2 * highest_water_level(cfg)) + 2 * h;
   scene.grid = CellGrid::covering(-t - 2 * h, -t - 2 * h, L + t + 2 * h, top, 2.0 * h);
