@@ -57,6 +57,8 @@ double Recorders::next_due() const {
   return t;
 }
 
+bool Recorders::any_due(double t) const { return t >= next_due() - 1e-9 * std::max(1.0, t); }
+
 void Recorders::record_due(const StateView& v) {
   const bool need_surface = (front_at_ && front_at_->due(v.t)) || (gauges_at_ && gauges_at_->due(v.t)) ||
                             (validation_at_ && validation_at_->due(v.t));

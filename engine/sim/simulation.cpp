@@ -79,7 +79,8 @@ void Simulation::after_step() {
 }
 
 void Simulation::record() {
-  rates_.eos().update(scene_.fluid);  // pressures of the state being sampled
+  if (!recorders_.any_due(t_)) return;  // most steps sample nothing: skip the equation-of-state pass
+  rates_.eos().update(scene_.fluid);   // pressures of the state being sampled
   recorders_.record_due({scene_.fluid, fluid_cells_, rates_, t_, wall_work_});
 }
 

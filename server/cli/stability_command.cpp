@@ -8,7 +8,6 @@
 
 #include "api/case_json.hpp"
 #include "api/stability_suite.hpp"
-#include "engine/scene/case_cost.hpp"
 #include "engine/sim/simulation.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/stability_report.hpp"
