@@ -110,12 +110,20 @@ void SphRates::shepard(ParticleStore& fluid, CellList& fluid_cells, Field& scrat
     for (std::int64_t i = 0; i < n; ++i) {
       double num = 0, den = 0;
       fluid_cells.for_each_neighbour_range(fluid.x[i], fluid.y[i], [&](IndexRange r) {
+        const double* __restrict x = fluid.x.data();
+        const double* __restrict y = fluid.y.data();
+        const double* __restrict m = fluid.mass.data();
+        const double* __restrict rho = fluid.rho.data();
+        const double xi = x[i], yi = y[i];
+        double n = 0, d = 0;
+#pragma omp simd reduction(+ : n, d)
         for (std::int32_t j = r.begin; j < r.end; ++j) {
-          const double dx = fluid.x[i] - fluid.x[j], dy = fluid.y[i] - fluid.y[j];
+          const double dx = xi - x[j], dy = yi - y[j];
           const double w = k.w(std::sqrt(dx * dx + dy * dy));
-          num += fluid.mass[j] * w;
-          den += fluid.mass[j] / fluid.rho[j] * w;
+          n += m[j] * w;
+          d += m[j] / rho[j] * w;
         }
+        num += n, den += d;
       });
       scratch[i] = num / den;  // den > 0: the self term W(0) V_i is always in the sum
     }
