@@ -36,14 +36,19 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
   const auto threads = static_cast<std::size_t>(max_threads());
   ensure_partials(fluid_partials_, 3 * threads, nf);
   ensure_partials(wall_partials_, threads, nw);
-  double max_accel2 = 0, max_mu = 0, max_c = 0, wall_power = 0;
-#pragma omp parallel reduction(max : max_accel2, max_mu, max_c) reduction(+ : wall_power)
+  // Reproducible sums: a static schedule gives each thread the same particles every run, the
+  // partial arrays and the per-thread wall power are added in thread order (an OpenMP '+'
+  // reduction combines in arrival order). Maxima are exact in any order.
+  std::vector<double> wall_power_by_thread(threads, 0.0);
+  double max_accel2 = 0, max_mu = 0, max_c = 0;
+#pragma omp parallel reduction(max : max_accel2, max_mu, max_c)
   {
     const auto t = static_cast<std::size_t>(thread_index());
     const RateAccumulators fa{fluid_partials_[3 * t].setZero().data(), fluid_partials_[3 * t + 1].setZero().data(),
                               fluid_partials_[3 * t + 2].setZero().data()};
     const RateAccumulators wa{nullptr, nullptr, wall_partials_[t].setZero().data()};
-#pragma omp for schedule(dynamic, 128)
+    double wall_power = 0;
+#pragma omp for schedule(static, 64)
     for (Eigen::Index i = 0; i < nf; ++i) {
       const ParticleI pi{fluid.x[i], fluid.y[i], fluid.vx[i], fluid.vy[i], fluid.rho[i],
                          fluid.p_rho2[i], fluid.c[i], fluid.mass[i], fluid.volume[i]};
@@ -62,6 +67,7 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
       max_mu = std::max(max_mu, sums.mu_max);
       max_c = std::max(max_c, pi.c);
     }  // implied barrier: all partial sums are complete
+    wall_power_by_thread[t] = wall_power;
 #pragma omp for schedule(static)
     for (Eigen::Index i = 0; i < nf; ++i) {
       double ax = 0, ay = -gravity_, drho = 0;
@@ -77,6 +83,8 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
       walls.drho[i] = drho;
     }
   }
+  double wall_power = 0;
+  for (double w : wall_power_by_thread) wall_power += w;
   return {std::sqrt(max_accel2), max_mu, max_c, wall_power};
 }
 
