@@ -222,7 +222,10 @@ CaseConfig parse_case(const json& body) {
     });
     c.outputs.wall_pressure = optional_object<WallPressureOutput>(r, "wall_pressure", [&](ObjectReader& q) {
       const WallSide w = wall_of(q);
-      return WallPressureOutput{w, numbers(q.array("y", kEmptyArray), q.at("y")), schedule(q)};
+      WallPressureOutput out{w, numbers(q.array("y", kEmptyArray), q.at("y")), schedule(q)};
+      out.diameter = q.number("diameter", 0.0);
+      out.cutoff_hz = q.number("cutoff_hz", 0.0);
+      return out;
     });
     c.outputs.cavities = optional_object<CavityOutput>(r, "cavities", [](ObjectReader& q) { return CavityOutput{schedule(q)}; });
     r.finish();
@@ -320,6 +323,8 @@ json case_to_json(const CaseConfig& c) {
   if (c.outputs.wall_pressure) {
     json w = schedule_json(c.outputs.wall_pressure->when);
     w["wall"] = wall_name(c.outputs.wall_pressure->wall), w["y"] = c.outputs.wall_pressure->y;
+    if (c.outputs.wall_pressure->diameter > 0) w["diameter"] = c.outputs.wall_pressure->diameter;
+    if (c.outputs.wall_pressure->cutoff_hz > 0) w["cutoff_hz"] = c.outputs.wall_pressure->cutoff_hz;
     o["wall_pressure"] = w;
   }
   if (c.outputs.cavities) o["cavities"] = schedule_json(c.outputs.cavities->when);

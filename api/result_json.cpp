@@ -41,7 +41,30 @@ json optional_rows(const std::vector<std::vector<std::optional<double>>>& rows) 
 }
 }  // namespace
 
-json wall_pressure_json(const WallPressureSeries& w) { return {{"x", w.x}, {"y", w.y}, {"t", w.t}, {"pressure", optional_rows(w.pressure)}}; }
+json wall_pressure_json(const WallPressureSeries& w) {
+  json sensors = json::array();
+  const double ref = w.reference_pressure > 0 ? w.reference_pressure : 1.0;
+  for (std::size_t k = 0; k < w.summary.size(); ++k) {
+    const SensorSummary& s = w.summary[k];
+    sensors.push_back({{"y", w.y[k]},
+                       {"impact_t", s.impact_t ? json(*s.impact_t) : json(nullptr)},
+                       {"peak", s.peak},
+                       {"noise_rms", s.noise_rms},
+                       {"peak_over_rho_g_H", s.peak / ref},
+                       {"noise_rms_over_rho_g_H", s.noise_rms / ref}});
+  }
+  json j = {{"x", w.x}, {"y", w.y}, {"diameter", w.diameter}, {"t", w.t}, {"pressure", optional_rows(w.pressure)},
+            {"units", {{"x", "m"}, {"y", "m"}, {"t", "s"}, {"pressure", "Pa"}, {"rho_g_H", "Pa"}}},
+            {"rho_g_H", w.reference_pressure},
+            {"sensors", sensors},
+            {"noise", "RMS of the raw series minus its 10 ms centred running mean, from the first sample at or above 0.1 rho g H on"}};
+  if (w.cutoff_hz > 0) {
+    j["filtered"] = optional_rows(w.filtered);
+    j["filter"] = {{"kind", "butterworth-2-zero-phase"}, {"cutoff_hz", w.cutoff_hz},
+                   {"what", "second-order Butterworth low-pass run forward and backward (no lag, -6 dB at the cut-off); dry samples count as zero load"}};
+  }
+  return j;
+}
 
 json probes_json(const ProbeSeries& p) {
   json points = json::array();

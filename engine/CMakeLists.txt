@@ -6,6 +6,7 @@ add_library(dambreak_engine
   scene/case_cost.cpp
   physics/tait_eos.cpp
   physics/sph_rates.cpp
+  physics/modified_boundary.cpp
   integrators/beeman.cpp
   integrators/symplectic.cpp
   integrators/make_integrator.cpp
@@ -15,6 +16,7 @@ add_library(dambreak_engine
   observe/free_surface.cpp
   observe/cavities.cpp
   observe/field_samplers.cpp
+  observe/sensor_signal.cpp
   observe/recorders.cpp
   sim/stability_guard.cpp
   sim/simulation.cpp)

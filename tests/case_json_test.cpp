@@ -43,6 +43,16 @@ TEST(CaseJson, BadInputNamesTheField) {
   EXPECT_EQ(field_of_error(b), "/water/0/x_max");
   b = ok, b["schemes"]["kernel"] = "gaussian";
   EXPECT_EQ(field_of_error(b), "/schemes/kernel");
+  b = ok, b["schemes"]["boundary"] = "mdbc-slip";
+  EXPECT_EQ(field_of_error(b), "(accepted)");
+  b = ok, b["outputs"]["wall_pressure"] = {{"y", {0.1}}, {"every", 0.001}, {"cutoff_hz", 600.0}};
+  EXPECT_EQ(field_of_error(b), "/outputs/wall_pressure/cutoff_hz");  // above Nyquist (500 Hz)
+  b = ok, b["outputs"]["wall_pressure"] = {{"y", {0.1}}, {"times", {0.1, 0.2}}, {"cutoff_hz", 10.0}};
+  EXPECT_EQ(field_of_error(b), "/outputs/wall_pressure/cutoff_hz");  // not uniformly sampled
+  b = ok, b["outputs"]["wall_pressure"] = {{"y", {0.1}}, {"every", 0.001}, {"diameter", -0.01}};
+  EXPECT_EQ(field_of_error(b), "/outputs/wall_pressure/diameter");
+  b = preset("paper-obstacle-perforated"), b["schemes"]["boundary"] = "mdbc-slip";
+  EXPECT_EQ(field_of_error(b), "/obstacles/0/slots/0/y_max");  // a 0.02 m slot is under 4 h
   b = ok, b["surprise"] = 1;
   EXPECT_EQ(field_of_error(b), "/surprise");
   b = ok, b.erase("tank");

@@ -53,6 +53,53 @@ void expect_at_rest(BoundaryKind boundary, double speed_tol, double pressure_tol
 TEST(RestTank, DynamicWallsStayAtRest) { expect_at_rest(BoundaryKind::Dynamic, 0.02, 0.03, 0.03); }
 TEST(RestTank, RepulsiveWallsStayAtRest) { expect_at_rest(BoundaryKind::Repulsive, 0.05, 0.05, 0.05); }
 
+TEST(RestTank, ModifiedSlipWallsStayAtRest) { expect_at_rest(BoundaryKind::ModifiedSlip, 0.02, 0.03, 0.03); }
+TEST(RestTank, ModifiedNoSlipWallsStayAtRest) { expect_at_rest(BoundaryKind::ModifiedNoSlip, 0.02, 0.03, 0.03); }
+
+// mDBC (English et al. 2022) leaves no gap: after 1 s the first fluid layer still sits half a
+// spacing from the floor and the side walls (within 0.1 dx), and a sensor on the wall face
+// reads the hydrostatic pressure within 1 %: the weight of the water above it per unit area,
+// g sum_{y_j > y} m_j / L, at two heights between particle layers (no-slip; slip within
+// 1.5 %: measured +1.07 % and +0.69 % against no-slip's +0.40 % and -0.14 %).
+TEST(RestTank, ModifiedWallsKeepNoGapAndReadHydrostaticPressureOnTheFace) {
+  for (BoundaryKind b : {BoundaryKind::ModifiedSlip, BoundaryKind::ModifiedNoSlip}) {
+    CaseConfig c = rest_tank(b);
+    c.outputs.wall_pressure = WallPressureOutput{WallSide::Right, {0.10, 0.16}, Schedule{0.05, {}}, 0.0, 0.0};
+    Simulation sim(c);
+    const RunResult r = sim.run();
+    ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+    const ParticleStore& f = sim.fluid();
+    const double dx = c.resolution.dx;
+    double floor_layer = 0, left_layer = 0, right_layer = 0;
+    int nf = 0, nl = 0, nr = 0;
+    for (Eigen::Index i = 0; i < f.x.size(); ++i) {
+      if (f.y[i] < dx) floor_layer += f.y[i], ++nf;
+      if (f.x[i] < dx) left_layer += f.x[i], ++nl;
+      if (f.x[i] > c.tank.length - dx) right_layer += c.tank.length - f.x[i], ++nr;
+    }
+    ASSERT_GT(nf, 0);
+    ASSERT_GT(nl, 0);
+    ASSERT_GT(nr, 0);
+    EXPECT_NEAR(floor_layer / nf, 0.5 * dx, 0.1 * dx);
+    EXPECT_NEAR(left_layer / nl, 0.5 * dx, 0.1 * dx);
+    EXPECT_NEAR(right_layer / nr, 0.5 * dx, 0.1 * dx);
+    ASSERT_TRUE(r.wall_pressure);
+    EXPECT_DOUBLE_EQ(r.wall_pressure->x, c.tank.length);  // on the face
+    for (std::size_t k = 0; k < 2; ++k) {
+      double mean = 0;
+      int n = 0;
+      for (std::size_t s = 0; s < r.wall_pressure->t.size(); ++s)
+        if (r.wall_pressure->t[s] >= 0.5) mean += r.wall_pressure->pressure[s][k].value(), ++n;
+      mean /= n;
+      double above = 0;
+      for (Eigen::Index i = 0; i < f.x.size(); ++i)
+        if (f.y[i] > r.wall_pressure->y[k]) above += f.mass[i];
+      const double expected = 9.81 * above / c.tank.length;
+      EXPECT_NEAR(mean / expected, 1.0, b == BoundaryKind::ModifiedNoSlip ? 0.01 : 0.015) << "y = " << r.wall_pressure->y[k] << ": " << mean << " Pa against " << expected;
+    }
+  }
+}
+
 TEST(RestTank, MassIsConservedExactly) {
   CaseConfig c = rest_tank(BoundaryKind::Dynamic);
   c.time.end = 0.2;

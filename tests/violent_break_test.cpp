@@ -1,5 +1,5 @@
 // No fluid particle leaves the tank or enters an obstacle on the violent paper cases
-// (dam break onto an obstacle, run-up and overturning at the right wall), for both wall kinds.
+// (dam break onto an obstacle, run-up and overturning at the right wall), for every wall kind.
 #include <gtest/gtest.h>
 
 #include "engine/sim/simulation.hpp"
@@ -33,6 +33,8 @@ TEST(ViolentBreak, SolidObstacleRepulsiveWalls) { expect_contained("paper-obstac
 TEST(ViolentBreak, PerforatedObstacleRepulsiveWalls) { expect_contained("paper-obstacle-perforated", "repulsive"); }
 TEST(ViolentBreak, SolidObstacleDynamicWalls) { expect_contained("paper-obstacle-solid", "dynamic"); }
 TEST(ViolentBreak, PerforatedObstacleDynamicWalls) { expect_contained("paper-obstacle-perforated", "dynamic"); }
+TEST(ViolentBreak, SolidObstacleModifiedSlipWalls) { expect_contained("paper-obstacle-solid", "mdbc-slip"); }
+TEST(ViolentBreak, SolidObstacleModifiedNoSlipWalls) { expect_contained("paper-obstacle-solid", "mdbc-no-slip"); }
 
 }  // namespace
 }  // namespace dambreak

@@ -1,5 +1,6 @@
 #include "engine/observe/field_samplers.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace dambreak {
@@ -30,6 +31,27 @@ std::optional<double> probe_pressure(KernelKind kernel, double h, const Particle
   return s.num / s.den;
 }
 
+std::optional<double> sensor_pressure(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells,
+                                      const std::optional<WallParticles>& walls, double x, double y, double diameter,
+                                      double min_coverage) {
+  const int points = diameter > 0 ? std::max(3, static_cast<int>(std::ceil(diameter / (0.25 * h)))) : 1;
+  double load = 0;
+  bool wet = false;
+  for (int k = 0; k < points; ++k) {
+    const double yk = diameter > 0 ? y - 0.5 * diameter + diameter * (k + 0.5) / points : y;
+    const WeightedSum f = pressure_sum(kernel, h, fluid, cells, x, yk);
+    if (f.den < min_coverage) continue;  // this part of the face is dry: no load
+    WeightedSum all = f;
+    if (walls) {
+      const WeightedSum w = pressure_sum(kernel, h, walls->store, walls->cells, x, yk);
+      all.num += w.num, all.den += w.den;
+    }
+    load += all.num / all.den;
+    wet = true;
+  }
+  if (!wet) return std::nullopt;
+  return load / points;
+}
 
 EnergySample fluid_energy(const ParticleStore& f, const TaitEos& eos, double gravity, double t) {
   EnergySample e;

@@ -3,7 +3,28 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/observe/sensor_signal.hpp"
+
 namespace dambreak {
+
+namespace {
+// The filtered series and each sensor's impact, peak and noise, from the raw samples so far.
+void summarise(WallPressureSeries& s) {
+  const std::size_t n = s.t.size();
+  s.summary.clear();
+  if (s.cutoff_hz > 0) s.filtered.assign(n, std::vector<std::optional<double>>(s.y.size()));
+  for (std::size_t k = 0; k < s.y.size(); ++k) {
+    std::vector<std::optional<double>> column(n);
+    for (std::size_t i = 0; i < n; ++i) column[i] = s.pressure[i][k];
+    const SensorFigures f = sensor_figures(s.t, column, 0.1 * s.reference_pressure);
+    s.summary.push_back({f.impact_t, f.peak, f.noise_rms});
+    if (s.cutoff_hz > 0 && n >= 2) {
+      const auto low = low_pass(column, s.t[1] - s.t[0], s.cutoff_hz);
+      for (std::size_t i = 0; i < n; ++i) s.filtered[i][k] = low[i];
+    }
+  }
+}
+}  // namespace
 
 ScheduleCursor::ScheduleCursor(Schedule s) : s_(std::move(s)) { std::sort(s_.times.begin(), s_.times.end()); }
 
@@ -26,7 +47,10 @@ Recorders::Recorders(const CaseConfig& cfg, const std::vector<Box>& obstacle_sol
   if (o.runup) runup_at_.emplace(o.runup->when), runup_.emplace();
   if (o.wall_pressure) {
     wall_pressure_at_.emplace(o.wall_pressure->when);
-    wall_pressure_.emplace(WallPressureSeries{wall_probe_x(cfg, o.wall_pressure->wall), o.wall_pressure->y, {}, {}});
+    WallPressureSeries& s = wall_pressure_.emplace();
+    s.x = wall_probe_x(cfg, o.wall_pressure->wall), s.y = o.wall_pressure->y;
+    s.diameter = o.wall_pressure->diameter, s.cutoff_hz = o.wall_pressure->cutoff_hz;
+    s.reference_pressure = cfg.physics.rho0 * cfg.physics.gravity * highest_water_level(cfg);
   }
   if (o.cavities) cavities_at_.emplace(o.cavities->when), cavities_.emplace(), cavity_finder_.emplace(cfg.tank.length, cfg.tank.height, cfg.resolution.dx, obstacle_solids);
   if (cfg.validation) {
@@ -105,7 +129,8 @@ void Recorders::record_due(const StateView& v) {
     v.cells.rebuild(v.fluid);
     wall_pressure_->t.push_back(v.t);
     auto& row = wall_pressure_->pressure.emplace_back();
-    for (double y : wall_pressure_->y) row.push_back(probe_pressure(v.rates.kernel(), v.rates.h(), v.fluid, v.cells, wall_pressure_->x, y));
+    for (double y : wall_pressure_->y)
+      row.push_back(sensor_pressure(v.rates.kernel(), v.rates.h(), v.fluid, v.cells, v.walls, wall_pressure_->x, y, wall_pressure_->diameter));
     wall_pressure_at_->advance();
   }
   if (cavities_at_ && cavities_at_->due(v.t)) {
@@ -127,7 +152,7 @@ void Recorders::record_due(const StateView& v) {
     if (validation_->reference == ReferenceKind::Buchner) {
       const double H = validation_->h0, g = cfg_.physics.gravity;
       v.cells.rebuild(v.fluid);
-      const auto p = probe_pressure(v.rates.kernel(), v.rates.h(), v.fluid, v.cells, wall_probe_x(cfg_, WallSide::Right), 0.16);
+      const auto p = sensor_pressure(v.rates.kernel(), v.rates.h(), v.fluid, v.cells, v.walls, wall_probe_x(cfg_, WallSide::Right), 0.16, 0.0);
       validation_->pressure.push_back({v.t * std::sqrt(g / H), p.value_or(0.0) / (cfg_.physics.rho0 * g * H)});  // dry: no load
     } else if (validation_->reference == ReferenceKind::MartinMoyce) {
       const double a = validation_->h0;
@@ -176,6 +201,7 @@ void Recorders::fill(RunResult& out) const {
   out.splash = splash_;
   out.runup = runup_;
   out.wall_pressure = wall_pressure_;
+  if (out.wall_pressure) summarise(*out.wall_pressure);
   out.cavities = cavities_;
   out.validation = validation_;
   if (out.validation && out.validation->reference == ReferenceKind::MartinMoyce && out.validation->front.size() >= 2)

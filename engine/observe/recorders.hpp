@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "engine/neighbours/cell_list.hpp"
+#include "engine/observe/field_samplers.hpp"
 #include "engine/observe/free_surface.hpp"
 #include "engine/physics/sph_rates.hpp"
 #include "engine/reference/shallow_water.hpp"
@@ -30,6 +31,7 @@ struct StateView {
   const SphRates& rates;
   double t;
   double wall_work = 0;  // work the walls have done on the fluid so far
+  std::optional<WallParticles> walls;  // modified dynamic walls only: their pressure is the fluid's
 };
 
 class Recorders {

@@ -27,7 +27,8 @@ struct ParticleStore {
   Field mass;        // [kg] (per unit width: 2D)
   Field ax, ay;      // acceleration [m/s^2]
   Field drho;        // density rate [kg/m^3/s]
-  Field nx, ny;      // outward wall normal (repulsive walls only; zero otherwise)
+  Field nx, ny;      // walls: repulsive, the unit outward normal; modified dynamic, the vector to
+                     // the nearest point of the wall face (the ghost node lies twice as far); else zero
   std::vector<std::int32_t> id;  // index at creation: stable across re-sorting
   std::vector<Field> extra;      // integrator-owned fields
 

@@ -18,6 +18,7 @@ SphRates::SphRates(const CaseConfig& cfg, double wall_spacing)
   slip_pair_ = pair_;
   slip_pair_.alpha = slip_pair_.beta = 0;  // repulsive walls are slip walls (paper sec. 2.3)
   repulsive_ = RepulsiveConstants{h, wall_spacing, c0, highest_water_level(cfg)};
+  modified_ = ModifiedBoundary{boundary_ == BoundaryKind::ModifiedNoSlip, cfg.physics.rho0};
 }
 
 namespace {
@@ -28,10 +29,9 @@ void ensure_partials(std::vector<Field>& partials, std::size_t count, Eigen::Ind
 }
 }  // namespace
 
-template <class Kernel, Diffusion kDiffusion, BoundaryKind kBoundary>
+template <class Kernel, Diffusion kDiffusion, bool kRepulsive>
 RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
                                    const CellList& wall_cells) const {
-  constexpr bool kDynamic = kBoundary == BoundaryKind::Dynamic;
   const auto nf = static_cast<Eigen::Index>(fluid.size()), nw = static_cast<Eigen::Index>(walls.size());
   const auto threads = static_cast<std::size_t>(max_threads());
   ensure_partials(fluid_partials_, 3 * threads, nf);
@@ -41,6 +41,7 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
   // reduction combines in arrival order). Maxima are exact in any order.
   std::vector<double> wall_power_by_thread(threads, 0.0);
   double max_accel2 = 0, max_mu = 0, max_c = 0;
+  const bool push_only_walls = modified_walls(boundary_);
 #pragma omp parallel reduction(max : max_accel2, max_mu, max_c)
   {
     const auto t = static_cast<std::size_t>(thread_index());
@@ -57,9 +58,13 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
         add_pair_terms<kDiffusion, true>(k, pair_, pi, fluid, r, sums, fa);
       });
       PairSums by_walls;  // kept apart to account for the work the walls do on the fluid
+      // Modified walls push and never pull: a fluid particle in tension (p < 0, the stretched
+      // tongue of a dam break) is not drawn into the wall, whose own pressure is >= 0.
+      ParticleI pw = pi;
+      if (push_only_walls) pw.p_over_rho2 = std::max(0.0, pi.p_over_rho2);
       wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) {
-        add_pair_terms<Diffusion::Off, false>(k, kDynamic ? pair_ : slip_pair_, pi, walls, r, by_walls, wa);
-        if constexpr (!kDynamic) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
+        add_pair_terms<Diffusion::Off, false>(k, kRepulsive ? slip_pair_ : pair_, pw, walls, r, by_walls, wa);
+        if constexpr (kRepulsive) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
       });
       wall_power += pi.mass * (by_walls.ax * pi.vx + by_walls.ay * pi.vy);
       fa.ax[i] += sums.ax + by_walls.ax, fa.ay[i] += sums.ay + by_walls.ay, fa.drho[i] += sums.drho + by_walls.drho;
@@ -93,12 +98,17 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
   fluid_cells.rebuild(fluid);
   if (walls_move) wall_cells.rebuild(walls);
   eos_.update(fluid);
+  const bool modified = modified_walls(boundary_);
+  if (modified) {
+    motion_vx_ = walls.vx, motion_vy_ = walls.vy;
+    modified_.extrapolate(kernel_, pair_.h, fluid, fluid_cells, walls, motion_vx_, motion_vy_);
+  }
   eos_.update(walls);
-  return with_kernel(kernel_, pair_.h, [&](const auto& k) {
+  const RateSummary summary = with_kernel(kernel_, pair_.h, [&](const auto& k) {
     auto by_boundary = [&]<Diffusion kD>() {
-      return boundary_ == BoundaryKind::Dynamic
-                 ? compute_with<std::decay_t<decltype(k)>, kD, BoundaryKind::Dynamic>(k, fluid, fluid_cells, walls, wall_cells)
-                 : compute_with<std::decay_t<decltype(k)>, kD, BoundaryKind::Repulsive>(k, fluid, fluid_cells, walls, wall_cells);
+      return boundary_ == BoundaryKind::Repulsive
+                 ? compute_with<std::decay_t<decltype(k)>, kD, true>(k, fluid, fluid_cells, walls, wall_cells)
+                 : compute_with<std::decay_t<decltype(k)>, kD, false>(k, fluid, fluid_cells, walls, wall_cells);
     };
     switch (diffusion_) {
       case DiffusionKind::Molteni: return by_boundary.template operator()<Diffusion::Plain>();
@@ -107,6 +117,11 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
     }
     return by_boundary.template operator()<Diffusion::Off>();
   });
+  if (modified) {  // their density comes from the fluid, not from continuity; their motion is their own
+    walls.drho.setZero();
+    walls.vx.swap(motion_vx_), walls.vy.swap(motion_vy_);
+  }
+  return summary;
 }
 
 void SphRates::shepard(ParticleStore& fluid, CellList& fluid_cells, Field& scratch) const {

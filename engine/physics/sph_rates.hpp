@@ -5,11 +5,14 @@
 // their own density by continuity (they are fixed in space):
 //  dynamic walls (Crespo et al. 2007): layers as thick as the kernel support, viscous (no slip);
 //  repulsive walls (the paper, sec. 2.3): one layer, slip (no viscosity), plus the Monaghan &
-//  Kos (1999) short-range repulsion that keeps fluid particles from crossing.
+//  Kos (1999) short-range repulsion that keeps fluid particles from crossing;
+//  modified dynamic walls (English et al. 2022): dynamic layers whose density and velocity are
+//  taken from the fluid at mirrored ghost nodes before each evaluation (modified_boundary.hpp).
 #include <vector>
 
 #include "engine/neighbours/cell_list.hpp"
 #include "engine/particles/particle_store.hpp"
+#include "engine/physics/modified_boundary.hpp"
 #include "engine/physics/pair_terms.hpp"
 #include "engine/physics/tait_eos.hpp"
 #include "engine/scene/case_config.hpp"
@@ -37,7 +40,7 @@ class SphRates {
   KernelKind kernel() const { return kernel_; }
 
  private:
-  template <class Kernel, Diffusion kDiffusion, BoundaryKind kBoundary>
+  template <class Kernel, Diffusion kDiffusion, bool kRepulsive>
   RateSummary compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
                            const CellList& wall_cells) const;
 
@@ -47,9 +50,11 @@ class SphRates {
   TaitEos eos_;
   PairConstants pair_, slip_pair_;
   RepulsiveConstants repulsive_;
+  ModifiedBoundary modified_;
   double gravity_;
   // Per-thread partial sums: pairs are visited once and both particles collect their share.
   mutable std::vector<Field> fluid_partials_, wall_partials_;
+  mutable Field motion_vx_, motion_vy_;  // modified walls: their own velocity while the pair terms see the fluid's
 };
 
 }  // namespace dambreak

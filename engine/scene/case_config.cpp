@@ -23,7 +23,7 @@ void check_schedule(const Schedule& s, const std::string& at, double t_end) {
 double smoothing_length(const CaseConfig& c) { return c.resolution.h_over_dx * c.resolution.dx; }
 
 double wall_probe_x(const CaseConfig& c, WallSide wall) {
-  const double inset = 2 * smoothing_length(c);
+  const double inset = modified_walls(c.schemes.boundary) ? 0.0 : 2 * smoothing_length(c);
   return wall == WallSide::Left ? inset : c.tank.length - inset;
 }
 
@@ -80,6 +80,11 @@ void validate_case(const CaseConfig& c) {
       require(std::isfinite(s.y_min) && s.y_min >= below, sat + "/y_min", "slots must be sorted, apart, and above the floor");
       require(std::isfinite(s.y_max) && s.y_max - s.y_min >= dx, sat + "/y_max", "slot must be at least one spacing high");
       require(s.y_max <= o.height, sat + "/y_max", "slot must lie inside the obstacle");
+      // mDBC mirrors wall particles up to 2h across the face: in a narrower slot the ghost nodes
+      // of one side land in the solid of the other and the wall leaks (measured: a 2 dx slot).
+      require(!modified_walls(c.schemes.boundary) || s.y_max - s.y_min >= 4 * smoothing_length(c), sat + "/y_max",
+              "with mdbc walls a slot must be at least 4 h = " + std::to_string(4 * smoothing_length(c)) +
+                  " m high (use a finer dx, or dynamic or repulsive walls)");
       below = s.y_max;
     }
   }
@@ -132,6 +137,12 @@ void validate_case(const CaseConfig& c) {
   if (o.wall_pressure) {
     check_schedule(o.wall_pressure->when, "/outputs/wall_pressure", c.time.end);
     require(!o.wall_pressure->y.empty(), "/outputs/wall_pressure/y", "give at least one height");
+    const double d = o.wall_pressure->diameter, fc = o.wall_pressure->cutoff_hz, every = o.wall_pressure->when.every;
+    require(std::isfinite(d) && d >= 0 && d <= c.tank.height, "/outputs/wall_pressure/diameter", "sensor diameter must lie in [0, tank.height] m");
+    require(std::isfinite(fc) && fc >= 0, "/outputs/wall_pressure/cutoff_hz", "cut-off frequency must be >= 0 Hz");
+    require(fc == 0 || every > 0, "/outputs/wall_pressure/cutoff_hz", "a low-pass filter needs uniform sampling: give 'every'");
+    require(fc == 0 || fc < 0.5 / every, "/outputs/wall_pressure/cutoff_hz",
+            "cut-off must lie below the Nyquist frequency 0.5 / every = " + std::to_string(every > 0 ? 0.5 / every : 0.0) + " Hz");
     for (std::size_t i = 0; i < o.wall_pressure->y.size(); ++i)
       require(o.wall_pressure->y[i] >= 0 && o.wall_pressure->y[i] <= c.tank.height, "/outputs/wall_pressure/y/" + std::to_string(i),
               "must lie on the wall, in [0, tank.height]");

@@ -11,7 +11,14 @@
 namespace dambreak {
 
 enum class IntegratorKind { Beeman, Symplectic };
-enum class BoundaryKind { Dynamic, Repulsive };
+// Wall particles: dynamic (Crespo et al. 2007), the paper's repulsive line (Monaghan & Kos
+// 1999), or modified dynamic (mDBC, English et al. 2022): dynamic layers whose density is
+// extrapolated from the fluid at a ghost node mirrored across the wall face, with the wall's
+// tangential velocity taken from the fluid (slip) or mirrored (no-slip).
+enum class BoundaryKind { Dynamic, Repulsive, ModifiedSlip, ModifiedNoSlip };
+// Dynamic and modified walls are layers as thick as the kernel support; repulsive walls one line.
+inline bool layered_walls(BoundaryKind b) { return b != BoundaryKind::Repulsive; }
+inline bool modified_walls(BoundaryKind b) { return b == BoundaryKind::ModifiedSlip || b == BoundaryKind::ModifiedNoSlip; }
 enum class DiffusionKind { None, Molteni, Fourtakas };
 enum class ReferenceKind { Ritter, Stoker, MartinMoyce, Buchner };
 
@@ -80,7 +87,13 @@ struct EnergyOutput { Schedule when; };
 enum class WallSide { Left, Right };
 struct SplashOutput { double x_min = 0, x_max = 0; Schedule when; };     // highest water in an x window
 struct RunupOutput { WallSide wall = WallSide::Right; double distance = 0; Schedule when; };  // highest water near a wall
-struct WallPressureOutput { WallSide wall = WallSide::Right; std::vector<double> y; Schedule when; };  // probes up a wall
+struct WallPressureOutput {  // pressure sensors up a wall
+  WallSide wall = WallSide::Right;
+  std::vector<double> y;     // sensor centres [m]
+  Schedule when;
+  double diameter = 0;       // sensor face [m]; 0: a point
+  double cutoff_hz = 0;      // > 0: also serve the series low-passed at this frequency (needs `every`)
+};
 struct CavityOutput { Schedule when; };                                  // enclosed air
 
 struct Outputs {
@@ -129,10 +142,13 @@ struct CaseError : std::invalid_argument {
       : std::invalid_argument(what), field(std::move(field_pointer)) {}
 };
 
-// Where a wall-pressure probe sits: 2h into the water from the wall face. Its kernel then just
-// reaches the wall, and it does not sit on the first fluid layer, which a wall leaves rarefied.
-// Measured on the Buchner case at dx = 0.02 m, RMS error of P1: 0.25 at 2h, 0.28 at 1.5 dx,
-// 0.27 at 3h; with the wall particles' pressure in the sum, 2.4 (their density ratchets up).
+// Where a wall-pressure sensor sits. On the wall face with modified dynamic walls, whose
+// particles carry the fluid's pressure extrapolated to them and join the interpolation.
+// Otherwise 2h into the water from the face: its kernel then just reaches the wall, and it does
+// not sit on the first fluid layer, which dynamic and repulsive walls leave rarefied. Measured on
+// the Buchner case at dx = 0.02 m with dynamic walls, RMS error of P1: 0.25 at 2h, 0.28 at
+// 1.5 dx, 0.27 at 3h; with the dynamic wall particles' pressure in the sum, 2.4 (their density
+// ratchets up).
 double wall_probe_x(const CaseConfig& config, WallSide wall);
 
 // Throws CaseError naming the first field that makes the case impossible.

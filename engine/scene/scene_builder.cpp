@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "engine/scene/scene.hpp"
 
@@ -60,6 +61,26 @@ struct Builder {
     const double px = x - 0.5 * dx * nx, py = y - 0.5 * dx * ny, len = std::hypot(nx, ny);
     walls.push_back({px, py, density_at(py, surface_near(px)), rho0 * dx * dx, 0, 0, nx / len, ny / len});
   }
+  // Modified dynamic walls (English et al. 2022): each wall particle points at the nearest point
+  // of a face that water can touch (inside the tank, outside every solid); its ghost node lies
+  // twice as far along that vector, mirrored across the face. Corner particles point at the corner.
+  void point_at_faces(std::vector<NewParticle>& walls) const {
+    const double eps = 1e-6 * dx;
+    auto wet = [&](double x, double y) { return x > 0 && x < cfg.tank.length && y > 0 && !inside_solid(x, y); };
+    for (NewParticle& w : walls) {
+      double best = std::numeric_limits<double>::infinity(), ox = 0, oy = 0;
+      auto consider = [&](double qx, double qy) {
+        const double dx_ = qx - w.x, dy_ = qy - w.y, d = std::hypot(dx_, dy_);
+        if (d <= 0 || d >= best || !wet(qx + eps * dx_ / d, qy + eps * dy_ / d)) return;
+        best = d, ox = dx_, oy = dy_;
+      };
+      for (const Box& b : solids) {
+        const double cx = std::clamp(w.x, b.x_min, b.x_max), cy = std::clamp(w.y, b.y_min, b.y_max);
+        consider(cx, b.y_min), consider(cx, b.y_max), consider(b.x_min, cy), consider(b.x_max, cy);
+      }
+      w.nx = ox, w.ny = oy;  // stays zero for a particle with no wet face (it then keeps rho0)
+    }
+  }
   double surface_near(double x) const {  // water level beside a wall particle at x (0 if dry)
     double best = 0, dist = 1e300;
     for (const auto& w : cfg.water) {
@@ -79,7 +100,7 @@ Scene build_scene(const CaseConfig& cfg) {
   Builder b{cfg, dx, rho0, cfg.physics.gravity, rho0 * c0 * c0 / gamma, gamma, highest_water_level(cfg), {}};
   Scene scene;
   scene.wall_spacing = dx;
-  const bool dynamic = cfg.schemes.boundary == BoundaryKind::Dynamic;
+  const bool dynamic = layered_walls(cfg.schemes.boundary);
   const double L = cfg.tank.length, H = cfg.tank.height;
   // Dynamic walls need layers as thick as the kernel support; repulsive walls are one line.
   const double t = dynamic ? std::ceil(2.0 * h / dx - 1e-9) * dx : dx;
@@ -140,6 +161,7 @@ Scene build_scene(const CaseConfig& cfg) {
     emit_solid(*gate, false);
     for (std::size_t i = first; i < walls.size(); ++i) walls[i].vy = cfg.gate->lift_speed;
   }
+  if (modified_walls(cfg.schemes.boundary)) b.point_at_faces(walls);
   scene.fluid.assign(fluid);
   scene.walls.assign(walls);
   // The grid spans the tank and its walls, with headroom for splashes (clamped above that).

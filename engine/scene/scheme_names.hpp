@@ -15,7 +15,10 @@ using NameTable = std::array<std::pair<std::string_view, E>, N>;
 
 inline constexpr NameTable<KernelKind, 2> kKernelNames{{{"wendland-c2", KernelKind::WendlandC2}, {"cubic-spline", KernelKind::CubicSpline}}};
 inline constexpr NameTable<IntegratorKind, 2> kIntegratorNames{{{"beeman", IntegratorKind::Beeman}, {"symplectic", IntegratorKind::Symplectic}}};
-inline constexpr NameTable<BoundaryKind, 2> kBoundaryNames{{{"dynamic", BoundaryKind::Dynamic}, {"repulsive", BoundaryKind::Repulsive}}};
+inline constexpr NameTable<BoundaryKind, 4> kBoundaryNames{{{"dynamic", BoundaryKind::Dynamic},
+                                                            {"repulsive", BoundaryKind::Repulsive},
+                                                            {"mdbc-slip", BoundaryKind::ModifiedSlip},
+                                                            {"mdbc-no-slip", BoundaryKind::ModifiedNoSlip}}};
 inline constexpr NameTable<DiffusionKind, 3> kDiffusionNames{
     {{"none", DiffusionKind::None}, {"molteni", DiffusionKind::Molteni}, {"fourtakas", DiffusionKind::Fourtakas}}};
 inline constexpr NameTable<ReferenceKind, 4> kReferenceNames{{{"ritter", ReferenceKind::Ritter},
