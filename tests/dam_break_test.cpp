@@ -44,6 +44,22 @@ TEST(DamBreak, StokerErrorsAreSmallAndFallWithSpacing) {
   EXPECT_LT(fine.worst_front, 0.4);  // bore within 0.2 m of the closed form (anchor 0.14-0.19 m)
 }
 
+// Buchner P1 read half the experiment after the impact with dynamic walls: their gap keeps the
+// run-up sheet off the wall and a probe 2h from the face sits at its edge (dx = 0.02 m: mean
+// P over T in [3, 5] 0.33 against the data's 0.55). mDBC walls with the sensor on the face
+// read 0.47 with no negative sample after the impact; this guards both.
+TEST(DamBreak, BuchnerP1OnTheFaceOfModifiedWalls) {
+  Simulation sim(test::preset_case("buchner", {{"schemes.boundary", "\"mdbc-slip\""}, {"time.end", "1.25"}}));
+  const RunResult r = sim.run();
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+  ASSERT_TRUE(r.validation->pressure_fit);
+  const PressureFit& f = *r.validation->pressure_fit;
+  EXPECT_NEAR(f.mean_exp, 0.55, 0.02);
+  EXPECT_GT(f.mean_sim, 0.42);                    // measured 0.466
+  EXPECT_GT(f.lowest_after_impact_sim, -0.1);     // measured +0.09
+  EXPECT_LT(std::abs(f.impact_sim - f.impact_exp), 0.35);  // measured 2.89 against 2.62: still late
+}
+
 TEST(DamBreak, MartinMoyceFrontAfterClockShift) {
   Simulation sim(test::preset_case("martin-moyce"));
   const RunResult r = sim.run();

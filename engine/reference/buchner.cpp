@@ -29,6 +29,16 @@ std::pair<double, double> impact_and_peak(const Range& r) {
   }
   return {impact, peak};
 }
+// Time average of the piecewise-linear series over [t0, t1] (trapezoids on a fine grid).
+template <class Range>
+double mean_over(const Range& r, double t0, double t1) {
+  const std::vector<FrontPoint> s(std::begin(r), std::end(r));
+  if (s.empty()) return NAN;
+  const int n = 2000;
+  double sum = 0;
+  for (int k = 0; k <= n; ++k) sum += (k == 0 || k == n ? 0.5 : 1.0) * interpolate(s, t0 + (t1 - t0) * k / n);
+  return sum / n;
+}
 }  // namespace
 
 PressureFit compare_pressure(const std::vector<FrontPoint>& sim) {
@@ -44,6 +54,12 @@ PressureFit compare_pressure(const std::vector<FrontPoint>& sim) {
   fit.rms_dp = fit.points > 0 ? std::sqrt(sum / fit.points) : INFINITY;
   std::tie(fit.impact_sim, fit.peak_sim) = impact_and_peak(sim);
   std::tie(fit.impact_exp, fit.peak_exp) = impact_and_peak(buchner_p1());
+  fit.mean_sim = mean_over(sim, 3.0, 5.0);
+  fit.mean_exp = mean_over(buchner_p1(), 3.0, 5.0);
+  fit.lowest_after_impact_sim = INFINITY;
+  for (const FrontPoint& p : sim)
+    if (p.t_star >= fit.impact_sim) fit.lowest_after_impact_sim = std::min(fit.lowest_after_impact_sim, p.z_star);
+  if (std::isnan(fit.impact_sim)) fit.lowest_after_impact_sim = NAN;
   return fit;
 }
 

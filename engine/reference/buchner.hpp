@@ -17,6 +17,8 @@ struct PressureFit {
   int points = 0;
   double impact_sim = 0, impact_exp = 0;  // T at which P first exceeds 0.3
   double peak_sim = 0, peak_exp = 0;      // largest P before T = 3.5 (the first impact)
+  double mean_sim = 0, mean_exp = 0;      // mean P over T in [3, 5] (the load after the impact)
+  double lowest_after_impact_sim = 0;     // smallest P from the simulated impact on
 };
 
 PressureFit compare_pressure(const std::vector<FrontPoint>& simulated);
