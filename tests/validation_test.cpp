@@ -69,5 +69,19 @@ TEST(Validation, PaperPresetsRunOneSecondWithNoParticleLost) {
   }
 }
 
+// Buchner at dx = 0.01 m on mDBC slip walls: the impact corner once let a particle through the
+// floor (t = 0.94 s) before the contact spring; P1 on the face against the data. (No-slip with
+// artificial viscosity fails here: the density at the impact corner leaves the guard's band.)
+TEST(Validation, BuchnerOnModifiedWallsAtOneCentimetre) {
+  for (const char* b : {"mdbc-slip"}) {
+    const RunResult r = run_preset("buchner", {{"resolution.dx", "0.01"}, {"time.end", "1.25"}, {"schemes.boundary", std::string("\"") + b + "\""}});
+    ASSERT_TRUE(r.validation && r.validation->pressure_fit);
+    const PressureFit& f = *r.validation->pressure_fit;
+    std::printf("buchner dx 0.01 %s: impact T %.3f (data %.3f), peak %.3f (%.3f), mean T3-5 %.3f (%.3f), lowest %.3f, %.1f s\n", b,
+                f.impact_sim, f.impact_exp, f.peak_sim, f.peak_exp, f.mean_sim, f.mean_exp, f.lowest_after_impact_sim, r.stats.wall_seconds);
+    EXPECT_GT(f.lowest_after_impact_sim, -0.1);
+  }
+}
+
 }  // namespace
 }  // namespace dambreak

@@ -132,4 +132,46 @@ inline void add_repulsive_force(const RepulsiveConstants& rc, const ParticleI& p
   out.ax += ax, out.ay += ay;
 }
 
+// Contact force of modified dynamic walls. Their pressure keeps the fluid half a spacing off the
+// face, but a fluid particle driven onto a wall particle (r -> 0, where the kernel gradient
+// vanishes; seen in the impact corner of Buchner's dam break at dx = 0.01 m) feels no push and
+// sinks through the layer. Only behind the face, on the first layer's particles (face offset
+// o_j, |o_j| = dx/2), a spring pushes it back:
+//   f = n A min(1, -psi / (dx/2)) P(xi),  psi = (x_i - q_j) . n, q_j = x_j + o_j, n = o_j / |o_j|,
+//   P(xi) = (1 + cos(pi xi / dx)) / 2 along the face (a partition of unity, as Monaghan & Kos 1999),
+//   A = 4 U^2 / dx, U = 0.03 c0. Measured: stronger (U = 0.05 or 0.2 c0), or acting from dx/4
+//   in front of the face, it shoots particles back into the impact on the paper's obstacle and
+//   their density leaves the guard's band; at 0.03 c0 Buchner (dx 0.01 and 0.02) and the paper's
+//   obstacle (dx 0.01) run through with both mDBC variants.
+struct ContactConstants {
+  double dx, a;
+  static ContactConstants for_spacing(double dx, double c0) {
+    const double u = 0.03 * c0;
+    return {dx, 4.0 * u * u / dx};
+  }
+};
+
+inline void add_contact_force(const ContactConstants& cc, const ParticleI& pi, const ParticleStore& w, IndexRange r,
+                              PairSums& out) {
+  const double* __restrict x = w.x.data();
+  const double* __restrict y = w.y.data();
+  const double* __restrict ox = w.nx.data();
+  const double* __restrict oy = w.ny.data();
+  const double first_layer2 = 0.36 * cc.dx * cc.dx, pi_over_dx = M_PI / cc.dx;
+  double ax = 0, ay = 0;
+#pragma omp simd reduction(+ : ax, ay)
+  for (std::int32_t j = r.begin; j < r.end; ++j) {
+    const double o2 = ox[j] * ox[j] + oy[j] * oy[j];
+    const double inv = o2 > 0 ? 1.0 / std::sqrt(o2) : 0.0, nx = ox[j] * inv, ny = oy[j] * inv;
+    const double dx = pi.x - x[j] - ox[j], dy = pi.y - y[j] - oy[j];
+    const double psi = dx * nx + dy * ny, xi = std::abs(dy * nx - dx * ny);
+    const bool near = o2 > 0 && o2 < first_layer2 && psi < 0.0 && xi < cc.dx;
+    const double s = std::min(1.0, -psi / (0.5 * cc.dx));
+    const double force = near ? cc.a * s * 0.5 * (1.0 + std::cos(pi_over_dx * xi)) : 0.0;
+    ax += force * nx;
+    ay += force * ny;
+  }
+  out.ax += ax, out.ay += ay;
+}
+
 }  // namespace dambreak

@@ -18,6 +18,7 @@ SphRates::SphRates(const CaseConfig& cfg, double wall_spacing)
   slip_pair_ = pair_;
   slip_pair_.alpha = slip_pair_.beta = 0;  // repulsive walls are slip walls (paper sec. 2.3)
   repulsive_ = RepulsiveConstants{h, wall_spacing, c0, highest_water_level(cfg)};
+  contact_ = ContactConstants::for_spacing(cfg.resolution.dx, c0);
   modified_ = ModifiedBoundary{boundary_ == BoundaryKind::ModifiedNoSlip, cfg.physics.rho0};
 }
 
@@ -65,6 +66,7 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
       wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) {
         add_pair_terms<Diffusion::Off, false>(k, kRepulsive ? slip_pair_ : pair_, pw, walls, r, by_walls, wa);
         if constexpr (kRepulsive) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
+        else if (push_only_walls) add_contact_force(contact_, pi, walls, r, by_walls);
       });
       wall_power += pi.mass * (by_walls.ax * pi.vx + by_walls.ay * pi.vy);
       fa.ax[i] += sums.ax + by_walls.ax, fa.ay[i] += sums.ay + by_walls.ay, fa.drho[i] += sums.drho + by_walls.drho;

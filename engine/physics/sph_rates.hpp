@@ -51,6 +51,7 @@ class SphRates {
   PairConstants pair_, slip_pair_;
   RepulsiveConstants repulsive_;
   ModifiedBoundary modified_;
+  ContactConstants contact_;
   double gravity_;
   // Per-thread partial sums: pairs are visited once and both particles collect their share.
   mutable std::vector<Field> fluid_partials_, wall_partials_;
