@@ -156,6 +156,8 @@ CaseConfig parse_case(const json& body) {
         p.gamma = r.number("gamma", p.gamma);
         p.alpha = r.number("alpha", p.alpha);
         p.beta = r.number("beta", p.beta);
+        p.viscosity = r.choice("viscosity", kViscosityNames, p.viscosity);
+        p.nu = r.number("nu", p.nu);
         return p;
       }))
     c.physics = *ph;
@@ -295,7 +297,8 @@ json case_to_json(const CaseConfig& c) {
   if (c.gate) j["gate"] = {{"lift_speed", c.gate->lift_speed}};
   j["resolution"] = {{"dx", c.resolution.dx}, {"h_over_dx", c.resolution.h_over_dx}};
   j["physics"] = {{"rho0", c.physics.rho0}, {"gravity", c.physics.gravity}, {"c0", sound_speed(c)},
-                  {"gamma", c.physics.gamma}, {"alpha", c.physics.alpha}, {"beta", c.physics.beta}};
+                  {"gamma", c.physics.gamma}, {"alpha", c.physics.alpha}, {"beta", c.physics.beta},
+                  {"viscosity", to_name(kViscosityNames, c.physics.viscosity)}, {"nu", c.physics.nu}};
   j["schemes"] = {{"kernel", to_name(kKernelNames, c.schemes.kernel)},
                   {"integrator", to_name(kIntegratorNames, c.schemes.integrator)},
                   {"boundary", to_name(kBoundaryNames, c.schemes.boundary)},

@@ -17,6 +17,7 @@ struct PairConstants {
   double alpha, beta;           // Monaghan (1989) artificial viscosity (paper eq. 6)
   double delta_h_c0 = 0;        // density diffusion coefficient delta h c0
   double hydrostatic_drho = 0;  // rho0 g / c0^2 (Fourtakas et al. 2019), per metre of height
+  double four_nu = 0;           // 4 nu, laminar viscosity (Lo & Shao 2002)
 };
 
 struct ParticleI {  // the particle i of the pairs
@@ -40,10 +41,12 @@ enum class Diffusion { Off, Plain, Hydrostatic };
 //  momentum (paper eq. 8):    a_i   = -sum_j m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad_i W_ij
 //  viscosity (paper eq. 6):   Pi_ij = (-alpha c_ij mu_ij + beta mu_ij^2) / rho_ij when v_ij . x_ij < 0,
 //                             mu_ij = h v_ij . x_ij / (r^2 + eta^2)
+//  laminar viscosity (Lo & Shao 2002), instead of Pi_ij:
+//                             a_i  += sum_j m_j 4 nu (x_ij . grad_i W_ij) / ((rho_i + rho_j)(r^2 + eta^2)) v_ij
 //  diffusion (Molteni & Colagrossi 2009; Fourtakas et al. 2019 subtracts the hydrostatic part):
 //    drho_i += delta h c0 sum_j 2 (rho_j - rho_i - rho^H_ji) (x_ji . grad_i W_ij) / (r^2 + eta^2) V_j
 // With kJMomentum false (dynamic wall particles j) only drho_j is collected for j.
-template <Diffusion kDiffusion, bool kJMomentum, class Kernel>
+template <Diffusion kDiffusion, bool kJMomentum, bool kLaminar, class Kernel>
 inline void add_pair_terms(const Kernel k, const PairConstants pc, const ParticleI pi, const ParticleStore& s,
                            IndexRange r, PairSums& out, const RateAccumulators& acc) {
   // Everything the loop reads is a local value or a restrict pointer: no alias versioning.
@@ -70,10 +73,13 @@ inline void add_pair_terms(const Kernel k, const PairConstants pc, const Particl
     const double r2e = r2 + pc.eta2, rho_sum = pi.rho + rho[j], inv = 1.0 / (r2e * rho_sum);
     const double inv_r2e = inv * rho_sum;
     const double mu = pc.h * vr * inv_r2e;
-    const double visc = vr < 0.0 ? (-pc.alpha * 0.5 * (pi.c + c[j]) * mu + pc.beta * mu * mu) * 2.0 * inv * r2e : 0.0;
+    double visc = 0.0, lam = 0.0;
+    if constexpr (kLaminar) lam = pc.four_nu * f * r2 * inv;  // times v_ij: a_i += m_j lam v_ij, a_j -= m_i lam v_ij
+    else visc = vr < 0.0 ? (-pc.alpha * 0.5 * (pi.c + c[j]) * mu + pc.beta * mu * mu) * 2.0 * inv * r2e : 0.0;
     const double force = (pi.p_over_rho2 + pr2[j] + visc) * f;  // a_i -= m_j force x_ij, a_j += m_i force x_ij
     ax -= m[j] * force * dx;
     ay -= m[j] * force * dy;
+    if constexpr (kLaminar) ax += m[j] * lam * dvx, ay += m[j] * lam * dvy;
     const double fvr = f * vr;
     drho += pi.rho * vol[j] * fvr;
     double drho_j = rho[j] * pi.volume * fvr;
@@ -88,6 +94,7 @@ inline void add_pair_terms(const Kernel k, const PairConstants pc, const Particl
     if constexpr (kJMomentum) {
       acc_ax[j] += pi.mass * force * dx;
       acc_ay[j] += pi.mass * force * dy;
+      if constexpr (kLaminar) acc_ax[j] -= pi.mass * lam * dvx, acc_ay[j] -= pi.mass * lam * dvy;
     }
     acc_drho[j] += drho_j;
   }

@@ -10,11 +10,13 @@ SphRates::SphRates(const CaseConfig& cfg, double wall_spacing)
     : kernel_(cfg.schemes.kernel),
       boundary_(cfg.schemes.boundary),
       diffusion_(cfg.schemes.delta > 0 ? cfg.schemes.diffusion : DiffusionKind::None),
+      laminar_(cfg.physics.viscosity == ViscosityKind::Laminar),
       eos_{cfg.physics.rho0, sound_speed(cfg), cfg.physics.gamma},
       gravity_(cfg.physics.gravity) {
   const double h = smoothing_length(cfg), c0 = sound_speed(cfg);
   pair_ = PairConstants{h, 4 * h * h, 0.01 * h * h, cfg.physics.alpha, cfg.physics.beta,
                         cfg.schemes.delta * h * c0, cfg.physics.rho0 * cfg.physics.gravity / (c0 * c0)};
+  if (laminar_) pair_.alpha = pair_.beta = 0, pair_.four_nu = 4 * cfg.physics.nu;  // laminar replaces Pi_ij
   slip_pair_ = pair_;
   slip_pair_.alpha = slip_pair_.beta = 0;  // repulsive walls are slip walls (paper sec. 2.3)
   repulsive_ = RepulsiveConstants{h, wall_spacing, c0, highest_water_level(cfg)};
@@ -30,7 +32,7 @@ void ensure_partials(std::vector<Field>& partials, std::size_t count, Eigen::Ind
 }
 }  // namespace
 
-template <class Kernel, Diffusion kDiffusion, bool kRepulsive>
+template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
 RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
                                    const CellList& wall_cells) const {
   const auto nf = static_cast<Eigen::Index>(fluid.size()), nw = static_cast<Eigen::Index>(walls.size());
@@ -56,7 +58,7 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
                          fluid.p_rho2[i], fluid.c[i], fluid.mass[i], fluid.volume[i]};
       PairSums sums;
       fluid_cells.for_each_forward_range(static_cast<std::int32_t>(i), [&](IndexRange r) {
-        add_pair_terms<kDiffusion, true>(k, pair_, pi, fluid, r, sums, fa);
+        add_pair_terms<kDiffusion, true, kLaminar>(k, pair_, pi, fluid, r, sums, fa);
       });
       PairSums by_walls;  // kept apart to account for the work the walls do on the fluid
       // Modified walls push and never pull: a fluid particle in tension (p < 0, the stretched
@@ -64,7 +66,8 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
       ParticleI pw = pi;
       if (push_only_walls) pw.p_over_rho2 = std::max(0.0, pi.p_over_rho2);
       wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) {
-        add_pair_terms<Diffusion::Off, false>(k, kRepulsive ? slip_pair_ : pair_, pw, walls, r, by_walls, wa);
+        // Repulsive walls are slip walls: no viscous term of either kind.
+        add_pair_terms<Diffusion::Off, false, kLaminar && !kRepulsive>(k, kRepulsive ? slip_pair_ : pair_, pw, walls, r, by_walls, wa);
         if constexpr (kRepulsive) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
         else if (push_only_walls) add_contact_force(contact_, pi, walls, r, by_walls);
       });
@@ -107,10 +110,14 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
   }
   eos_.update(walls);
   const RateSummary summary = with_kernel(kernel_, pair_.h, [&](const auto& k) {
+    using K = std::decay_t<decltype(k)>;
+    auto by_viscosity = [&]<Diffusion kD, bool kRepulsive>() {
+      return laminar_ ? compute_with<K, kD, kRepulsive, true>(k, fluid, fluid_cells, walls, wall_cells)
+                      : compute_with<K, kD, kRepulsive, false>(k, fluid, fluid_cells, walls, wall_cells);
+    };
     auto by_boundary = [&]<Diffusion kD>() {
-      return boundary_ == BoundaryKind::Repulsive
-                 ? compute_with<std::decay_t<decltype(k)>, kD, true>(k, fluid, fluid_cells, walls, wall_cells)
-                 : compute_with<std::decay_t<decltype(k)>, kD, false>(k, fluid, fluid_cells, walls, wall_cells);
+      return boundary_ == BoundaryKind::Repulsive ? by_viscosity.template operator()<kD, true>()
+                                                  : by_viscosity.template operator()<kD, false>();
     };
     switch (diffusion_) {
       case DiffusionKind::Molteni: return by_boundary.template operator()<Diffusion::Plain>();

@@ -40,13 +40,14 @@ class SphRates {
   KernelKind kernel() const { return kernel_; }
 
  private:
-  template <class Kernel, Diffusion kDiffusion, bool kRepulsive>
+  template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
   RateSummary compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
                            const CellList& wall_cells) const;
 
   KernelKind kernel_;
   BoundaryKind boundary_;
   DiffusionKind diffusion_;
+  bool laminar_;
   TaitEos eos_;
   PairConstants pair_, slip_pair_;
   RepulsiveConstants repulsive_;

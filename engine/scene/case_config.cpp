@@ -96,6 +96,7 @@ void validate_case(const CaseConfig& c) {
   require(std::isfinite(ph.gamma) && ph.gamma >= 1, "/physics/gamma", "must be >= 1");
   require(std::isfinite(ph.alpha) && ph.alpha >= 0, "/physics/alpha", "must be >= 0");
   require(std::isfinite(ph.beta) && ph.beta >= 0, "/physics/beta", "must be >= 0");
+  require(std::isfinite(ph.nu) && ph.nu > 0 && ph.nu <= 1.0, "/physics/nu", "kinematic viscosity must lie in (0, 1] m^2/s");
   require(c.schemes.shepard_every >= 0, "/schemes/shepard_every", "must be >= 0 (0: never)");
   require(std::isfinite(c.schemes.delta) && c.schemes.delta >= 0 && c.schemes.delta <= 1, "/schemes/delta", "must lie in [0, 1]");
   require(std::isfinite(c.time.end) && c.time.end > 0, "/time/end", "must be > 0");

@@ -20,6 +20,9 @@ enum class BoundaryKind { Dynamic, Repulsive, ModifiedSlip, ModifiedNoSlip };
 inline bool layered_walls(BoundaryKind b) { return b != BoundaryKind::Repulsive; }
 inline bool modified_walls(BoundaryKind b) { return b == BoundaryKind::ModifiedSlip || b == BoundaryKind::ModifiedNoSlip; }
 enum class DiffusionKind { None, Molteni, Fourtakas };
+// Viscous term: Monaghan's artificial viscosity (the paper's eq. 6), or laminar viscosity of a
+// Newtonian fluid in the form of Lo & Shao (2002) with kinematic viscosity nu.
+enum class ViscosityKind { Artificial, Laminar };
 enum class ReferenceKind { Ritter, Stoker, MartinMoyce, Buchner };
 
 struct Tank {
@@ -55,8 +58,10 @@ struct Physics {
   double gravity = 9.81;         // [m/s^2], pointing -y
   std::optional<double> c0;      // sound speed [m/s]; default sqrt(200 g H) (paper, sec. 2.4)
   double gamma = 7;              // Tait exponent (paper eq. 11)
-  double alpha = 0.1;            // Monaghan viscosity (paper eq. 6)
+  ViscosityKind viscosity = ViscosityKind::Artificial;
+  double alpha = 0.1;            // Monaghan viscosity (paper eq. 6), artificial only
   double beta = 0.0;
+  double nu = 1e-6;              // kinematic viscosity [m^2/s], laminar only (water at 20 C)
 };
 
 struct Schemes {

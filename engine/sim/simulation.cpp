@@ -34,12 +34,15 @@ void Simulation::compute_rates() {
 }
 
 // Monaghan & Kos (1999): dt = CFL min(min_i sqrt(h / |a_i|), min_i h / (c_i + max_j |mu_ij|)),
+// and the viscous limit with laminar viscosity,
 // shortened to land exactly on the next sample time or the end.
 double Simulation::next_time_step() const {
   const double h = rates_.h();
   const double by_force = last_rates_.max_accel > 0 ? std::sqrt(h / last_rates_.max_accel) : std::numeric_limits<double>::infinity();
   const double by_sound = h / (std::max(last_rates_.max_c, rates_.eos().c0) + last_rates_.max_mu);
   double dt = cfg_.time.cfl * std::min(by_force, by_sound);
+  // Laminar viscosity: the explicit diffusion limit dt <= 0.125 h^2 / nu (Morris et al. 1997).
+  if (cfg_.physics.viscosity == ViscosityKind::Laminar) dt = std::min(dt, 0.125 * h * h / cfg_.physics.nu);
   const double next_stop = std::min(recorders_.next_due(), cfg_.time.end);
   if (t_ + dt > next_stop) dt = next_stop - t_;
   else if (t_ + 1.5 * dt > next_stop) dt = 0.5 * (next_stop - t_);  // avoid a sliver step after this one

@@ -1,0 +1,77 @@
+// The laminar viscous operator (Lo & Shao 2002) against the closed form nu laplacian(v): on a
+// particle lattice at rest density (no pressure), a quadratic shear u = y^2 must accelerate the
+// interior at 2 nu, and a linear shear not at all.
+#include <gtest/gtest.h>
+
+#include "engine/physics/sph_rates.hpp"
+
+namespace dambreak {
+namespace {
+
+struct Lattice {
+  ParticleStore fluid, walls;
+  CellList fluid_cells, wall_cells;
+};
+
+Lattice shear_lattice(double dx, int n, double (*u)(double)) {
+  Lattice l{{}, {}, CellList(CellGrid::covering(0, 0, n * dx, n * dx, 2.8 * dx)), CellList(CellGrid::covering(0, 0, n * dx, n * dx, 2.8 * dx))};
+  std::vector<NewParticle> p;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double x = (i + 0.5) * dx, y = (j + 0.5) * dx;
+      p.push_back({x, y, 1000.0, 1000.0 * dx * dx, u(y), 0.0});
+    }
+  l.fluid.assign(p);
+  l.walls.assign({});
+  l.wall_cells.rebuild(l.walls);
+  return l;
+}
+
+CaseConfig laminar_case(double dx, double nu) {
+  CaseConfig c;
+  c.water = {{0, 1, 1}};
+  c.resolution.dx = dx;
+  c.physics.gravity = 1e-12;  // no weight: only the viscous term acts
+  c.physics.viscosity = ViscosityKind::Laminar;
+  c.physics.nu = nu;
+  c.physics.c0 = 10.0;
+  c.schemes.diffusion = DiffusionKind::None;
+  return c;
+}
+
+// Largest |a_x - expected| and |a_y| over particles at least 3 h from the lattice's edges.
+std::pair<double, double> interior_error(Lattice& l, const SphRates& rates, double expected, double margin, double size) {
+  rates.compute(l.fluid, l.fluid_cells, l.walls, l.wall_cells, false);
+  double ex = 0, ey = 0;
+  for (Eigen::Index i = 0; i < l.fluid.x.size(); ++i) {
+    const double x = l.fluid.x[i], y = l.fluid.y[i];
+    if (x < margin || y < margin || x > size - margin || y > size - margin) continue;
+    ex = std::max(ex, std::abs(l.fluid.ax[i] - expected));
+    ey = std::max(ey, std::abs(l.fluid.ay[i]));
+  }
+  return {ex, ey};
+}
+
+TEST(LaminarViscosity, QuadraticShearGivesTwoNu) {
+  const double dx = 0.01, nu = 1e-3;
+  const int n = 30;
+  Lattice l = shear_lattice(dx, n, [](double y) { return y * y; });
+  const CaseConfig c = laminar_case(dx, nu);
+  const SphRates rates(c, dx);
+  const auto [ex, ey] = interior_error(l, rates, 2 * nu, 3 * 1.4 * dx, n * dx);
+  EXPECT_LT(ex, 0.05 * 2 * nu) << "a_x off nu u'' = " << 2 * nu << " by " << ex;
+  EXPECT_LT(ey, 1e-3 * 2 * nu);
+}
+
+TEST(LaminarViscosity, LinearShearGivesNoForce) {
+  const double dx = 0.01, nu = 1e-3;
+  const int n = 30;
+  Lattice l = shear_lattice(dx, n, [](double y) { return 0.5 * y; });
+  const SphRates rates(laminar_case(dx, nu), dx);
+  const auto [ex, ey] = interior_error(l, rates, 0.0, 3 * 1.4 * dx, n * dx);
+  EXPECT_LT(ex, 1e-9);
+  EXPECT_LT(ey, 1e-9);
+}
+
+}  // namespace
+}  // namespace dambreak
