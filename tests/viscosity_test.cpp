@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "engine/physics/sph_rates.hpp"
+#include "engine/physics/sps_stress.hpp"
 
 namespace dambreak {
 namespace {
@@ -71,6 +72,32 @@ TEST(LaminarViscosity, LinearShearGivesNoForce) {
   const auto [ex, ey] = interior_error(l, rates, 0.0, 3 * 1.4 * dx, n * dx);
   EXPECT_LT(ex, 1e-9);
   EXPECT_LT(ey, 1e-9);
+}
+
+// The SPS closure (Dalrymple & Rogers 2006) on a simple shear u = g y: S_xy = g/2, |S| = g,
+// nu_t = (C_s dx)^2 g, so tau_xy / rho = nu_t g and tau_xx / rho = tau_yy / rho = -(2/3) C_I dx^2 g^2.
+TEST(SpsTurbulence, SimpleShearGivesTheSmagorinskyStress) {
+  const double dx = 0.01, g = 0.5;
+  const int n = 30;
+  Lattice l = shear_lattice(dx, n, [](double y) { return 0.5 * y; });
+  l.fluid_cells.rebuild(l.fluid);
+  SpsStress sps;
+  sps.dx = dx;
+  sps.update(KernelKind::WendlandC2, 1.4 * dx, l.fluid, l.fluid_cells, l.walls, l.wall_cells);
+  const double nu_t = (sps.cs * dx) * (sps.cs * dx) * g, rho = 1000.0;
+  const double margin = 3 * 1.4 * dx, size = n * dx;
+  int checked = 0;
+  for (Eigen::Index i = 0; i < l.fluid.x.size(); ++i) {
+    const double x = l.fluid.x[i], y = l.fluid.y[i];
+    if (x < margin || y < margin || x > size - margin || y > size - margin) continue;
+    // The lattice sum of V (x_j - x_i) grad W is 0.99 of the identity: the gradient is 1 % low,
+    // the stresses (quadratic in it) 2 % low.
+    EXPECT_NEAR(sps.txy[i] * rho * rho / (nu_t * g * rho), 1.0, 0.03);
+    EXPECT_NEAR(sps.txx[i] * rho * rho / (-2.0 / 3.0 * sps.ci * dx * dx * g * g * rho), 1.0, 0.03);
+    EXPECT_NEAR(sps.tyy[i], sps.txx[i], 1e-12);
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
 }
 
 }  // namespace

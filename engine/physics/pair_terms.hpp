@@ -101,6 +101,34 @@ inline void add_pair_terms(const Kernel k, const PairConstants pc, const Particl
   out.ax += ax, out.ay += ay, out.drho += drho, out.mu_max = std::max(out.mu_max, mu_max);
 }
 
+// The SPS stress term (sps_stress.hpp) over the fluid pairs (i, j), j in r, each pair once:
+//   a_i += m_j (t_i + t_j) . grad_i W_ij,  a_j -= m_i (t_i + t_j) . grad_i W_ij,  t = tau / rho^2
+struct StressI {
+  double xx, xy, yy;
+};
+template <class Kernel>
+inline void add_sps_terms(const Kernel k, double support2, const ParticleI pi, const StressI ti, const ParticleStore& s,
+                          const double* __restrict txx, const double* __restrict txy, const double* __restrict tyy, IndexRange r,
+                          PairSums& out, const RateAccumulators& acc) {
+  double* __restrict acc_ax = acc.ax;
+  double* __restrict acc_ay = acc.ay;
+  const double* __restrict x = s.x.data();
+  const double* __restrict y = s.y.data();
+  const double* __restrict m = s.mass.data();
+  double ax = 0, ay = 0;
+#pragma omp simd reduction(+ : ax, ay)
+  for (std::int32_t j = r.begin; j < r.end; ++j) {
+    const double dx = pi.x - x[j], dy = pi.y - y[j], r2 = dx * dx + dy * dy;
+    const double f = (r2 < support2 ? 1.0 : 0.0) * k.grad_factor(std::min(r2, support2));
+    const double gx = f * dx, gy = f * dy;
+    const double sxx = ti.xx + txx[j], sxy = ti.xy + txy[j], syy = ti.yy + tyy[j];
+    const double fx = sxx * gx + sxy * gy, fy = sxy * gx + syy * gy;
+    ax += m[j] * fx, ay += m[j] * fy;
+    acc_ax[j] -= pi.mass * fx, acc_ay[j] -= pi.mass * fy;
+  }
+  out.ax += ax, out.ay += ay;
+}
+
 // Monaghan & Kos (1999) repulsive force of wall particles on fluid particle i, per unit mass:
 //   f = n_k R(psi) P(xi) eps,  R = A (1 - q) / sqrt(q), q = psi / 2h, A = 0.01 c_i^2 / h,
 //   P = (1 + cos(pi xi / db)) / 2 (a partition of unity along the wall for particle spacing db),

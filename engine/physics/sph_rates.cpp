@@ -10,7 +10,8 @@ SphRates::SphRates(const CaseConfig& cfg, double wall_spacing)
     : kernel_(cfg.schemes.kernel),
       boundary_(cfg.schemes.boundary),
       diffusion_(cfg.schemes.delta > 0 ? cfg.schemes.diffusion : DiffusionKind::None),
-      laminar_(cfg.physics.viscosity == ViscosityKind::Laminar),
+      laminar_(cfg.physics.viscosity != ViscosityKind::Artificial),
+      turbulent_(cfg.physics.viscosity == ViscosityKind::LaminarSps),
       eos_{cfg.physics.rho0, sound_speed(cfg), cfg.physics.gamma},
       gravity_(cfg.physics.gravity) {
   const double h = smoothing_length(cfg), c0 = sound_speed(cfg);
@@ -21,6 +22,7 @@ SphRates::SphRates(const CaseConfig& cfg, double wall_spacing)
   slip_pair_.alpha = slip_pair_.beta = 0;  // repulsive walls are slip walls (paper sec. 2.3)
   repulsive_ = RepulsiveConstants{h, wall_spacing, c0, highest_water_level(cfg)};
   contact_ = ContactConstants::for_spacing(cfg.resolution.dx, c0);
+  sps_.dx = cfg.resolution.dx;
   modified_ = ModifiedBoundary{boundary_ == BoundaryKind::ModifiedNoSlip, cfg.physics.rho0};
 }
 
@@ -32,7 +34,7 @@ void ensure_partials(std::vector<Field>& partials, std::size_t count, Eigen::Ind
 }
 }  // namespace
 
-template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
+template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar, bool kSps>
 RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
                                    const CellList& wall_cells) const {
   const auto nf = static_cast<Eigen::Index>(fluid.size()), nw = static_cast<Eigen::Index>(walls.size());
@@ -59,6 +61,9 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
       PairSums sums;
       fluid_cells.for_each_forward_range(static_cast<std::int32_t>(i), [&](IndexRange r) {
         add_pair_terms<kDiffusion, true, kLaminar>(k, pair_, pi, fluid, r, sums, fa);
+        if constexpr (kSps)
+          add_sps_terms(k, pair_.support2, pi, StressI{sps_.txx[i], sps_.txy[i], sps_.tyy[i]}, fluid, sps_.txx.data(), sps_.txy.data(),
+                        sps_.tyy.data(), r, sums, fa);
       });
       PairSums by_walls;  // kept apart to account for the work the walls do on the fluid
       // Modified walls push and never pull: a fluid particle in tension (p < 0, the stretched
@@ -109,11 +114,13 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
     modified_.extrapolate(kernel_, pair_.h, fluid, fluid_cells, walls, motion_vx_, motion_vy_);
   }
   eos_.update(walls);
+  if (turbulent_) sps_.update(kernel_, pair_.h, fluid, fluid_cells, walls, wall_cells);
   const RateSummary summary = with_kernel(kernel_, pair_.h, [&](const auto& k) {
     using K = std::decay_t<decltype(k)>;
     auto by_viscosity = [&]<Diffusion kD, bool kRepulsive>() {
-      return laminar_ ? compute_with<K, kD, kRepulsive, true>(k, fluid, fluid_cells, walls, wall_cells)
-                      : compute_with<K, kD, kRepulsive, false>(k, fluid, fluid_cells, walls, wall_cells);
+      if (turbulent_) return compute_with<K, kD, kRepulsive, true, true>(k, fluid, fluid_cells, walls, wall_cells);
+      return laminar_ ? compute_with<K, kD, kRepulsive, true, false>(k, fluid, fluid_cells, walls, wall_cells)
+                      : compute_with<K, kD, kRepulsive, false, false>(k, fluid, fluid_cells, walls, wall_cells);
     };
     auto by_boundary = [&]<Diffusion kD>() {
       return boundary_ == BoundaryKind::Repulsive ? by_viscosity.template operator()<kD, true>()

@@ -14,6 +14,7 @@
 #include "engine/particles/particle_store.hpp"
 #include "engine/physics/modified_boundary.hpp"
 #include "engine/physics/pair_terms.hpp"
+#include "engine/physics/sps_stress.hpp"
 #include "engine/physics/tait_eos.hpp"
 #include "engine/scene/case_config.hpp"
 
@@ -40,19 +41,20 @@ class SphRates {
   KernelKind kernel() const { return kernel_; }
 
  private:
-  template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
+  template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar, bool kSps>
   RateSummary compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
                            const CellList& wall_cells) const;
 
   KernelKind kernel_;
   BoundaryKind boundary_;
   DiffusionKind diffusion_;
-  bool laminar_;
+  bool laminar_, turbulent_;
   TaitEos eos_;
   PairConstants pair_, slip_pair_;
   RepulsiveConstants repulsive_;
   ModifiedBoundary modified_;
   ContactConstants contact_;
+  mutable SpsStress sps_;  // laminar + SPS only: per-particle stress of the current evaluation
   double gravity_;
   // Per-thread partial sums: pairs are visited once and both particles collect their share.
   mutable std::vector<Field> fluid_partials_, wall_partials_;

@@ -20,9 +20,10 @@ enum class BoundaryKind { Dynamic, Repulsive, ModifiedSlip, ModifiedNoSlip };
 inline bool layered_walls(BoundaryKind b) { return b != BoundaryKind::Repulsive; }
 inline bool modified_walls(BoundaryKind b) { return b == BoundaryKind::ModifiedSlip || b == BoundaryKind::ModifiedNoSlip; }
 enum class DiffusionKind { None, Molteni, Fourtakas };
-// Viscous term: Monaghan's artificial viscosity (the paper's eq. 6), or laminar viscosity of a
-// Newtonian fluid in the form of Lo & Shao (2002) with kinematic viscosity nu.
-enum class ViscosityKind { Artificial, Laminar };
+// Viscous term: Monaghan's artificial viscosity (the paper's eq. 6), laminar viscosity of a
+// Newtonian fluid in the form of Lo & Shao (2002) with kinematic viscosity nu, or laminar plus
+// the sub-particle-scale turbulence of Dalrymple & Rogers (2006).
+enum class ViscosityKind { Artificial, Laminar, LaminarSps };
 enum class ReferenceKind { Ritter, Stoker, MartinMoyce, Buchner };
 
 struct Tank {
