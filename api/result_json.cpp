@@ -125,14 +125,28 @@ json validation_json(const ValidationResult& v, const RunStats& s, double dx) {
     for (const auto& p : v.front) pts.push_back({p.t_star, p.z_star});
     j["front_T_Z"] = pts;
     if (v.clock_fit) j["clock_fit"] = {{"shift_T", v.clock_fit->shift}, {"rms_dZ", v.clock_fit->rms_dz}, {"points", v.clock_fit->points}};
+    j["units"] = {{"T", "t sqrt(2 g / a)"}, {"Z", "front distance from the back wall / a"}, {"column_width", "a [m]"},
+                  {"rms_dZ", "RMS of Z_sim - Z_exp over the table's points after the best clock shift shift_T"}};
     return j;
   }
   j["h0"] = v.h0;
   json profiles = json::array();
   for (const auto& p : v.profiles)
     profiles.push_back({{"t", p.t}, {"l1", p.l1}, {"linf", p.linf}, {"front_sim", p.front_sim}, {"front_exact", p.front_exact},
-                        {"front_error", p.front_error}, {"x", p.x}, {"depth_sim", p.depth_sim}, {"depth_exact", p.depth_exact}});
+                        {"front_error", p.front_error}, {"x", p.x}, {"depth_sim", p.depth_sim}, {"depth_exact", p.depth_exact},
+                        {"protocol", {{"l1", p.protocol.l1}, {"points", p.protocol.points}, {"front_sim", p.protocol.front_sim},
+                                      {"front_error", p.protocol.front_error}}}});
   j["profiles"] = profiles;
+  j["units"] = {
+      {"l1", "mean |h_sim - h_exact| / h0 over x (the dry bed beyond the front counts)"},
+      {"linf", "max |h_sim - h_exact| / h0"},
+      {"front_sim", "m"}, {"front_exact", "m"},
+      {"front_error", "(front_sim - front_exact) / h0"},
+      {"depth", "the particle column within dx of x walked up from the bed while gaps stay below 2h, plus dx/2 [m]"},
+      {"protocol", "DualSPHysics validation protocol: depth = highest fluid particle within dx of x plus dx/2, on the compared "
+                   "range every 0.05 m (Ritter: only up to 2 c0 t ahead of the dam); l1 = mean |h - h_exact| / h0; front (Ritter) = "
+                   "farthest fluid particle with two others within 2 dx plus dx/2, bore (Stoker) = farthest point deeper than "
+                   "(hm + h1)/2; front_error in m"}};
   return j;
 }
 

@@ -11,6 +11,7 @@ namespace {
 
 struct Errors {
   double mean_l1 = 0, worst_front = 0;
+  std::vector<ProtocolComparison> protocol;  // at each compared time
 };
 
 Errors run_errors(const std::string& preset, double dx) {
@@ -22,6 +23,7 @@ Errors run_errors(const std::string& preset, double dx) {
   for (const auto& p : r.validation->profiles) {
     e.mean_l1 += p.l1 / r.validation->profiles.size();
     e.worst_front = std::max(e.worst_front, std::abs(p.front_error));
+    e.protocol.push_back(p.protocol);
   }
   return e;
 }
@@ -34,6 +36,11 @@ TEST(DamBreak, RitterErrorsAreSmallAndFallWithSpacing) {
   // The leading edge is thinner than a particle and lags 2 c0 t (anchor: 0.6-1.0 m at 0.6 s).
   EXPECT_LT(fine.worst_front, 2.2);  // / h0: 1.0 m measured
   EXPECT_LT(fine.worst_front, coarse.worst_front);
+  // On the DualSPHysics protocol, beside its published figures at dp = 0.02 m (L1 0.0524 at
+  // 0.3 s, front -1.04 m at 0.6 s): measured 0.0519 and -1.01 m.
+  ASSERT_EQ(fine.protocol.size(), 2u);
+  EXPECT_NEAR(fine.protocol[0].l1, 0.052, 0.004);
+  EXPECT_NEAR(fine.protocol[1].front_error, -1.0, 0.15);
 }
 
 TEST(DamBreak, StokerErrorsAreSmallAndFallWithSpacing) {
@@ -42,6 +49,10 @@ TEST(DamBreak, StokerErrorsAreSmallAndFallWithSpacing) {
   EXPECT_LT(fine.mean_l1, 0.036);    // measured 0.034
   EXPECT_LT(fine.mean_l1, coarse.mean_l1);
   EXPECT_LT(fine.worst_front, 0.4);  // bore within 0.2 m of the closed form (anchor 0.14-0.19 m)
+  // On the protocol at 0.3 s (DualSPHysics at dp = 0.02 m: L1 0.0363, bore -0.14 m): 0.0370, -0.13 m.
+  ASSERT_EQ(fine.protocol.size(), 2u);
+  EXPECT_NEAR(fine.protocol[1].l1, 0.037, 0.004);
+  EXPECT_NEAR(fine.protocol[1].front_error, -0.13, 0.1);
 }
 
 // Buchner P1 read half the experiment after the impact with dynamic walls: their gap keeps the

@@ -27,6 +27,29 @@ double FreeSurface::depth(double x) const {
   return top + 0.5 * dx_;
 }
 
+double FreeSurface::top(double x) const {
+  auto it = std::lower_bound(by_x_.begin(), by_x_.end(), std::pair{x - dx_, -1e300});
+  double best = -1e300;
+  for (; it != by_x_.end() && it->first < x + dx_; ++it) best = std::max(best, it->second);
+  return best > -1e300 ? best + 0.5 * dx_ : 0.0;
+}
+
+double FreeSurface::supported_front() const {
+  const double reach = 2.0 * dx_, reach2 = reach * reach;
+  for (std::size_t k = by_x_.size(); k-- > 0;) {
+    int others = 0;
+    for (std::size_t j = k; j-- > 0 && by_x_[k].first - by_x_[j].first <= reach;) {
+      const double ddx = by_x_[k].first - by_x_[j].first, ddy = by_x_[k].second - by_x_[j].second;
+      if (ddx * ddx + ddy * ddy <= reach2 && ++others >= 2) return by_x_[k].first + 0.5 * dx_;
+    }
+    for (std::size_t j = k + 1; j < by_x_.size() && by_x_[j].first - by_x_[k].first <= reach; ++j) {
+      const double ddx = by_x_[j].first - by_x_[k].first, ddy = by_x_[j].second - by_x_[k].second;
+      if (ddx * ddx + ddy * ddy <= reach2 && ++others >= 2) return by_x_[k].first + 0.5 * dx_;
+    }
+  }
+  return by_x_.empty() ? 0.0 : by_x_.front().first + 0.5 * dx_;
+}
+
 double FreeSurface::front(double x_from) const {
   if (by_x_.empty()) return x_from;
   auto it = std::upper_bound(by_x_.begin(), by_x_.end(), std::pair{x_from, 1e300});

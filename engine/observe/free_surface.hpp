@@ -18,6 +18,11 @@ class FreeSurface {
   void index(const ParticleStore& fluid);  // must precede depth() and front()
   double depth(double x) const;
   double front(double x_from) const;
+  // The DualSPHysics validation protocol's measures, to set beside published figures:
+  //  top(x): the highest fluid particle within dx of x, plus dx/2 (0 where none);
+  //  supported_front(): the farthest fluid particle with two others within 2 dx, plus dx/2.
+  double top(double x) const;
+  double supported_front() const;
 
  private:
   double dx_, h_;

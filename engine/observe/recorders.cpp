@@ -166,6 +166,30 @@ void Recorders::record_due(const StateView& v) {
 
 // Depth profile against the closed form over the compared region; the front is the leading
 // edge on a dry bed, and on a wet bed the bore: the last x where the depth exceeds (hm + h1)/2.
+ProtocolComparison Recorders::protocol_comparison(double t) const {
+  const Validation& spec = *cfg_.validation;
+  const double h0 = validation_->h0, step = 0.05;
+  const bool ritter = spec.reference == ReferenceKind::Ritter;
+  const double reach = ritter ? exact_->front(t) : spec.x_max;
+  ProtocolComparison p;
+  double sum = 0;
+  const double h1 = ritter ? 0.0 : exact_->depth(cfg_.tank.length, t), level = 0.5 * (exact_->middle_depth() + h1);
+  double bore = x_dam_;
+  for (int k = 0;; ++k) {
+    const double x = spec.x_min + k * step;
+    if (x > spec.x_max + 1e-9) break;
+    const double hs = surface_.top(x);
+    if (!ritter && x >= x_dam_ && hs > level) bore = x;
+    if (x > reach + 1e-9) continue;
+    sum += std::abs(hs - exact_->depth(x, t));
+    ++p.points;
+  }
+  p.l1 = p.points > 0 ? sum / p.points / h0 : 0.0;
+  p.front_sim = ritter ? surface_.supported_front() : bore;
+  p.front_error = p.front_sim - exact_->front(t);
+  return p;
+}
+
 void Recorders::compare_profile(const StateView& v) {
   const Validation& spec = *cfg_.validation;
   const double dx = cfg_.resolution.dx, h0 = validation_->h0;
@@ -189,6 +213,7 @@ void Recorders::compare_profile(const StateView& v) {
       if (surface_.depth(x) > level) c.front_sim = x;
   }
   c.front_error = (c.front_sim - c.front_exact) / h0;
+  c.protocol = protocol_comparison(v.t);
   validation_->profiles.push_back(std::move(c));
 }
 

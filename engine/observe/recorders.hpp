@@ -44,6 +44,7 @@ class Recorders {
 
  private:
   void compare_profile(const StateView& view);
+  ProtocolComparison protocol_comparison(double t) const;  // after surface_.index()
 
   const CaseConfig& cfg_;
   FreeSurface surface_;

@@ -50,8 +50,20 @@ struct EnergySeries {
   double initial_total = 0;
 };
 
+// The same comparison on the DualSPHysics validation protocol, so that it can be set beside a
+// published figure: depth = the highest fluid particle within dx of x plus dx/2, on x = x_min,
+// x_min + 0.05 m, ..., x_max (Ritter: only up to the exact front, 2 c0 t ahead of the dam);
+// front (Ritter) = the farthest fluid particle with two others within 2 dx, plus dx/2; bore
+// (Stoker) = the farthest of those points deeper than (hm + h1) / 2.
+struct ProtocolComparison {
+  double l1 = 0;             // mean |h - h_exact| / h0 over the points
+  int points = 0;
+  double front_sim = 0;      // [m]
+  double front_error = 0;    // front_sim - front_exact [m]
+};
 struct ProfileComparison {  // one time of a closed-form comparison
   double t = 0;
+  ProtocolComparison protocol;
   double l1 = 0, linf = 0;           // depth errors over the compared region, / h0
   double front_sim = 0, front_exact = 0;
   double front_error = 0;            // (front_sim - front_exact) / h0
