@@ -13,6 +13,7 @@
 #include "api/render/pictures.hpp"
 #include "api/study.hpp"
 #include "server/cli/commands.hpp"
+#include "server/cli/report_sections.hpp"
 
 namespace dambreak::cli {
 
@@ -131,9 +132,11 @@ int report_command(const Args& args) {
                 cmp["b"]["at"][2]["mean_wall_force"], true)
      << verdict("the perforated obstacle dissipates more energy", cmp["a"]["energy"]["dissipated_fraction"],
                 cmp["b"]["energy"]["dissipated_fraction"], false)
-     << "\nThe peak pressure in the window is one particle's impact and changes from run to run (the parallel sums are "
-        "added in a different order each run, and the flow is chaotic after the first impact): in two runs of this code "
-        "it was 3337 against 2149 Pa and 2268 against 2397 Pa. The wall force averaged over the window is the measure judged.\n"
+     << "\nThe peak pressure in the window is one particle's impact. Runs are now reproducible (the same case on the same "
+        "thread count gives the same bytes), but the peak still moves with anything that changes the last bit of a sum "
+        "(another thread count, another compiler), since the flow is chaotic after the first impact: before the sums were "
+        "ordered, two runs of this code gave 3337 against 2149 Pa and 2268 against 2397 Pa. The wall force averaged over the "
+        "window is the measure judged.\n"
      << "\nEnclosed air is measured over the whole tank: with holes, the jets through the slots run under the overflow "
         "and close pockets of air between them, which the paper's snapshots do not show at its (unstated) slot sizes.\n\n";
 
@@ -152,7 +155,8 @@ int report_command(const Args& args) {
      << "| Buchner (2002) P1 | RMS dP " << num(pf["rms_dP"]) << "; impact at T = " << num(pf["impact_T_sim"], "%.2f") << " (data "
      << num(pf["impact_T_exp"], "%.2f") << "); first peak P = " << num(pf["peak_P_sim"], "%.2f") << " (data " << num(pf["peak_P_exp"], "%.2f")
      << ") | dx = 0.02 m, " << num(bu["stats"]["wall_seconds"], "%.1f") << " s |\n\n"
-     << "![Martin & Moyce](figures/martin_moyce_front.svg)\n\n![Buchner P1](figures/buchner_p1.svg)\n\n";
+     << "![Martin & Moyce](figures/martin_moyce_front.svg)\n\n![Buchner P1](figures/buchner_p1.svg)\n\n"
+     << wall_pressure_section(quick) << surge_front_section(quick);
 
   // 3. Error against run time.
   md << "## Error against run time\n\n";

@@ -1,0 +1,90 @@
+#include "server/cli/report_sections.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <vector>
+
+#include "api/presets.hpp"
+#include "server/cli/commands.hpp"
+
+namespace dambreak::cli {
+
+using nlohmann::json;
+
+namespace {
+
+std::string fmt(const json& v, const char* f = "%.3f") {
+  if (!v.is_number() || !std::isfinite(v.get<double>())) return "n/a";
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v.get<double>());
+  return buf;
+}
+
+struct Variant {
+  const char* label;
+  const char* boundary;
+  const char* viscosity;
+};
+
+json run_variant(const char* preset, const Variant& v, const std::vector<std::pair<std::string, json>>& set) {
+  json body = api::preset(preset);
+  api::set_by_dotted_path(body, "schemes.boundary", v.boundary);
+  api::set_by_dotted_path(body, "physics.viscosity", v.viscosity);
+  for (const auto& [k, value] : set) api::set_by_dotted_path(body, k, value);
+  std::cerr << preset << " " << v.label;
+  for (const auto& [k, value] : set) std::cerr << " " << k << "=" << value.dump();
+  std::cerr << "\n";
+  return run_case_json(body, true);
+}
+
+}  // namespace
+
+std::string wall_pressure_section(bool quick) {
+  const std::vector<Variant> variants = {{"dynamic walls, artificial viscosity (default)", "dynamic", "artificial"},
+                                         {"mDBC slip walls, artificial viscosity", "mdbc-slip", "artificial"},
+                                         {"dynamic walls, laminar + SPS", "dynamic", "laminar-sps"}};
+  std::ostringstream md;
+  md << "### Buchner P1, by wall and viscosity\n\n"
+     << "T = t sqrt(g/H), P = p/(rho g H), H = 0.6 m; the data: impact (P first above 0.3) at T = 2.62, first peak 0.69, mean 0.55 "
+        "over T in [3, 5]. The sensor sits on the wall face with mDBC walls, 2h into the water otherwise (README). Noise: RMS of "
+        "the series (every 5 ms) minus its 10 ms running mean after the impact. Runs to t = 1.25 s (T = 5.06).\n\n"
+     << "| dx [m] | variant | status | impact T | first peak | mean T 3-5 | lowest after impact | RMS dP | noise | wall [s] |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  for (double dx : quick ? std::vector<double>{0.02} : std::vector<double>{0.02, 0.01})
+    for (const Variant& v : variants) {
+      const json r = run_variant("buchner", v, {{"resolution.dx", dx}, {"time.end", 1.25}});
+      const json& f = r["validation"]["pressure_fit"];
+      const json& s = r["wall_pressure"]["sensors"][0];
+      md << "| " << dx << " | " << v.label << " | " << r["status"].get<std::string>() << " | " << fmt(f["impact_T_sim"], "%.2f") << " | "
+         << fmt(f["peak_P_sim"]) << " | " << fmt(f["mean_P_T3_5_sim"]) << " | " << fmt(f["lowest_P_after_impact_sim"]) << " | "
+         << fmt(f["rms_dP"]) << " | " << fmt(s["noise_rms_over_rho_g_H"]) << " | " << fmt(r["stats"]["wall_seconds"], "%.1f") << " |\n";
+    }
+  md << "\n";
+  return md.str();
+}
+
+std::string surge_front_section(bool quick) {
+  const std::vector<Variant> variants = {{"artificial viscosity, dynamic floor (default)", "dynamic", "artificial"},
+                                         {"laminar, dynamic (no-slip) floor", "dynamic", "laminar"},
+                                         {"laminar + SPS, dynamic (no-slip) floor", "dynamic", "laminar-sps"},
+                                         {"artificial viscosity, mDBC slip floor", "mdbc-slip", "artificial"}};
+  std::ostringstream md;
+  md << "### Martin & Moyce front, by viscosity and floor\n\n"
+     << "RMS of Z_sim - Z_exp over the n^2 = 2 table after the best clock shift (Z = z/a, T = t sqrt(2g/a)).\n\n"
+     << "| dx | variant | status | RMS dZ | shift dT | points | wall [s] |\n|---|---|---|---|---|---|---|\n";
+  const double a = 0.05715;
+  for (int per : quick ? std::vector<int>{20} : std::vector<int>{20, 40})
+    for (const Variant& v : variants) {
+      const json r = run_variant("martin-moyce", v, {{"resolution.dx", a / per}});
+      const json& c = r["validation"]["clock_fit"];
+      md << "| a/" << per << " | " << v.label << " | " << r["status"].get<std::string>() << " | " << fmt(c["rms_dZ"]) << " | "
+         << fmt(c["shift_T"]) << " | " << (c.is_object() ? c["points"].dump() : "n/a") << " | " << fmt(r["stats"]["wall_seconds"], "%.1f")
+         << " |\n";
+    }
+  md << "\n";
+  return md.str();
+}
+
+}  // namespace dambreak::cli

@@ -1,0 +1,14 @@
+#pragma once
+// Sections of `dambreak report` that compare scheme variants on the experiments.
+#include <string>
+
+namespace dambreak::cli {
+
+// Buchner P1 for each wall and viscosity variant at each dx: impact, first peak, mean over
+// T in [3, 5], lowest sample after the impact, RMS error, noise, run time.
+std::string wall_pressure_section(bool quick);
+// Martin & Moyce front for each viscosity and floor variant at a/20 and a/40 (RMS dZ after the
+// best clock shift).
+std::string surge_front_section(bool quick);
+
+}  // namespace dambreak::cli
