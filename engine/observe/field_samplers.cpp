@@ -34,7 +34,8 @@ std::optional<double> probe_pressure(KernelKind kernel, double h, const Particle
 std::optional<double> sensor_pressure(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells,
                                       const std::optional<WallParticles>& walls, double x, double y, double diameter,
                                       double min_coverage) {
-  const int points = diameter > 0 ? std::max(3, static_cast<int>(std::ceil(diameter / (0.25 * h)))) : 1;
+  // A point every h/4 across the face, 3 to 64 of them (a wide face at a fine dx costs no more).
+  const int points = diameter > 0 ? std::clamp(static_cast<int>(std::ceil(std::min(diameter / (0.25 * h), 64.0))), 3, 64) : 1;
   double load = 0;
   bool wet = false;
   for (int k = 0; k < points; ++k) {

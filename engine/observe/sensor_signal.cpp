@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 namespace dambreak {
@@ -72,7 +73,14 @@ SensorFigures sensor_figures(const std::vector<double>& t, const std::vector<std
     if (first == series.size() && p >= impact_level) first = i, f.impact_t = t[i];
   }
   if (first >= series.size() || t.size() < 2) return f;
-  const std::vector<double> mean = running_mean(series, t[1] - t[0], 0.010);
+  // The running mean counts samples: it needs uniform sampling (`every`), not a list of times.
+  const double dt = t[1] - t[0];
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (!(dt > 0) || std::abs(t[i] - t[i - 1] - dt) > 1e-6 * dt) {
+      f.noise_rms = std::numeric_limits<double>::quiet_NaN();
+      return f;
+    }
+  const std::vector<double> mean = running_mean(series, dt, 0.010);
   double sum = 0;
   for (std::size_t i = first; i < series.size(); ++i) {
     const double d = series[i].value_or(0.0) - mean[i];

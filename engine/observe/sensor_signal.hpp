@@ -18,7 +18,8 @@ std::vector<double> running_mean(const std::vector<std::optional<double>>& serie
 struct SensorFigures {
   std::optional<double> impact_t;  // first sample whose pressure reaches `impact_level`
   double peak = 0;                  // highest sample
-  double noise_rms = 0;             // RMS of the series minus its 10 ms running mean, after the impact
+  double noise_rms = 0;             // RMS of the series minus its 10 ms running mean, after the impact;
+                                    // NaN unless the samples are evenly spaced
 };
 SensorFigures sensor_figures(const std::vector<double>& t, const std::vector<std::optional<double>>& series, double impact_level);
 

@@ -34,7 +34,7 @@ void ensure_partials(std::vector<Field>& partials, std::size_t count, Eigen::Ind
 }
 }  // namespace
 
-template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar, bool kSps>
+template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
 RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
                                    const CellList& wall_cells) const {
   const auto nf = static_cast<Eigen::Index>(fluid.size()), nw = static_cast<Eigen::Index>(walls.size());
@@ -61,9 +61,6 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
       PairSums sums;
       fluid_cells.for_each_forward_range(static_cast<std::int32_t>(i), [&](IndexRange r) {
         add_pair_terms<kDiffusion, true, kLaminar>(k, pair_, pi, fluid, r, sums, fa);
-        if constexpr (kSps)
-          add_sps_terms(k, pair_.support2, pi, StressI{sps_.txx[i], sps_.txy[i], sps_.tyy[i]}, fluid, sps_.txx.data(), sps_.txy.data(),
-                        sps_.tyy.data(), r, sums, fa);
       });
       PairSums by_walls;  // kept apart to account for the work the walls do on the fluid
       // Modified walls push and never pull: a fluid particle in tension (p < 0, the stretched
@@ -81,8 +78,23 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
       sums.mu_max = std::max(sums.mu_max, by_walls.mu_max);
       max_mu = std::max(max_mu, sums.mu_max);
       max_c = std::max(max_c, pi.c);
-    }  // implied barrier: all partial sums are complete
+    }  // implied barrier
     wall_power_by_thread[t] = wall_power;
+    // Laminar + SPS: the SPS stress over the same pairs, a pass of its own (not one more variant
+    // of the pass above: that would compile every combination once more).
+    if (turbulent_) {
+#pragma omp for schedule(static, 64)
+      for (Eigen::Index i = 0; i < nf; ++i) {
+        const ParticleI pi{fluid.x[i], fluid.y[i], fluid.vx[i], fluid.vy[i], fluid.rho[i],
+                           fluid.p_rho2[i], fluid.c[i], fluid.mass[i], fluid.volume[i]};
+        const StressI ti{sps_.txx[i], sps_.txy[i], sps_.tyy[i]};
+        PairSums sums;
+        fluid_cells.for_each_forward_range(static_cast<std::int32_t>(i), [&](IndexRange r) {
+          add_sps_terms(k, pair_.support2, pi, ti, fluid, sps_.txx.data(), sps_.txy.data(), sps_.tyy.data(), r, sums, fa);
+        });
+        fa.ax[i] += sums.ax, fa.ay[i] += sums.ay;
+      }  // implied barrier: all partial sums are complete
+    }
 #pragma omp for schedule(static)
     for (Eigen::Index i = 0; i < nf; ++i) {
       double ax = 0, ay = -gravity_, drho = 0;
@@ -118,9 +130,8 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
   const RateSummary summary = with_kernel(kernel_, pair_.h, [&](const auto& k) {
     using K = std::decay_t<decltype(k)>;
     auto by_viscosity = [&]<Diffusion kD, bool kRepulsive>() {
-      if (turbulent_) return compute_with<K, kD, kRepulsive, true, true>(k, fluid, fluid_cells, walls, wall_cells);
-      return laminar_ ? compute_with<K, kD, kRepulsive, true, false>(k, fluid, fluid_cells, walls, wall_cells)
-                      : compute_with<K, kD, kRepulsive, false, false>(k, fluid, fluid_cells, walls, wall_cells);
+      return laminar_ ? compute_with<K, kD, kRepulsive, true>(k, fluid, fluid_cells, walls, wall_cells)
+                      : compute_with<K, kD, kRepulsive, false>(k, fluid, fluid_cells, walls, wall_cells);
     };
     auto by_boundary = [&]<Diffusion kD>() {
       return boundary_ == BoundaryKind::Repulsive ? by_viscosity.template operator()<kD, true>()

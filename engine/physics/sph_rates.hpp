@@ -41,7 +41,7 @@ class SphRates {
   KernelKind kernel() const { return kernel_; }
 
  private:
-  template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar, bool kSps>
+  template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
   RateSummary compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
                            const CellList& wall_cells) const;
 

@@ -30,7 +30,8 @@ struct HeightSeries {  // splash height or run-up: the highest water [m] against
 struct SensorSummary {  // one wall sensor's series at a glance
   std::optional<double> impact_t;  // first sample at or above 0.1 rho0 g H (H: highest water) [s]
   double peak = 0;                  // [Pa]
-  double noise_rms = 0;             // RMS of the raw series minus its 10 ms running mean, after the impact [Pa]
+  double noise_rms = 0;             // RMS of the raw series minus its 10 ms running mean, after the impact [Pa];
+                                    // NaN (JSON null) for a list of sample times
 };
 struct WallPressureSeries {
   double x = 0;             // where the sensors sit
