@@ -21,27 +21,31 @@ void add_gradient(const Kernel& k, double x, double y, double vx, double vy, con
 }
 }  // namespace
 
-void SpsStress::update(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
-                       const CellList& wall_cells) {
+template <class Kernel>
+void SpsStress::update_with(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
+                            const CellList& wall_cells) {
   const auto n = static_cast<Eigen::Index>(fluid.size());
   if (txx.size() != n) txx.resize(n), txy.resize(n), tyy.resize(n);
   const double l2 = (cs * dx) * (cs * dx), iso = 2.0 / 3.0 * ci * dx * dx;
-  with_kernel(kernel, h, [&](const auto& k) {
 #pragma omp parallel for schedule(static, 64)
-    for (Eigen::Index i = 0; i < n; ++i) {
-      Gradient g;
-      const double x = fluid.x[i], y = fluid.y[i], vx = fluid.vx[i], vy = fluid.vy[i];
-      fluid_cells.for_each_neighbour_range(x, y, [&](IndexRange r) { add_gradient(k, x, y, vx, vy, fluid, r, g); });
-      wall_cells.for_each_neighbour_range(x, y, [&](IndexRange r) { add_gradient(k, x, y, vx, vy, walls, r, g); });
-      const double sxx = g.uxx, syy = g.uyy, sxy = 0.5 * (g.uxy + g.uyx);
-      const double s2 = 2.0 * (sxx * sxx + syy * syy + 2.0 * sxy * sxy);  // |S|^2
-      const double nu_t = l2 * std::sqrt(s2), trace = sxx + syy;
-      const double inv_rho = 1.0 / fluid.rho[i];  // tau / rho^2 = (tau / rho) / rho
-      txx[i] = (2 * nu_t * sxx - 2.0 / 3.0 * nu_t * trace - iso * s2) * inv_rho;
-      tyy[i] = (2 * nu_t * syy - 2.0 / 3.0 * nu_t * trace - iso * s2) * inv_rho;
-      txy[i] = 2 * nu_t * sxy * inv_rho;
-    }
-  });
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Gradient g;
+    const double x = fluid.x[i], y = fluid.y[i], vx = fluid.vx[i], vy = fluid.vy[i];
+    fluid_cells.for_each_neighbour_range(x, y, [&](IndexRange r) { add_gradient(k, x, y, vx, vy, fluid, r, g); });
+    wall_cells.for_each_neighbour_range(x, y, [&](IndexRange r) { add_gradient(k, x, y, vx, vy, walls, r, g); });
+    const double sxx = g.uxx, syy = g.uyy, sxy = 0.5 * (g.uxy + g.uyx);
+    const double s2 = 2.0 * (sxx * sxx + syy * syy + 2.0 * sxy * sxy);  // |S|^2
+    const double nu_t = l2 * std::sqrt(s2), trace = sxx + syy;
+    const double inv_rho = 1.0 / fluid.rho[i];  // tau / rho^2 = (tau / rho) / rho
+    txx[i] = (2 * nu_t * sxx - 2.0 / 3.0 * nu_t * trace - iso * s2) * inv_rho;
+    tyy[i] = (2 * nu_t * syy - 2.0 / 3.0 * nu_t * trace - iso * s2) * inv_rho;
+    txy[i] = 2 * nu_t * sxy * inv_rho;
+  }
+}
+
+void SpsStress::update(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
+                       const CellList& wall_cells) {
+  with_kernel(kernel, h, [&](const auto& k) { update_with(k, fluid, fluid_cells, walls, wall_cells); });
 }
 
 }  // namespace dambreak

@@ -15,11 +15,16 @@ namespace dambreak {
 struct SpsStress {
   double dx = 0;
   double cs = 0.12, ci = 0.0066;
-  Field txx, txy, tyy;  // tau / rho^2 [m^5 / (kg s^2)... per unit mass: m^2/s^2 over rho]
+  Field txx, txy, tyy;  // tau / rho^2 per particle [m^5 / (kg s^2)]
 
   // From the current velocities (walls: the velocity the pair terms see).
   void update(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
               const CellList& wall_cells);
+
+ private:
+  template <class Kernel>
+  void update_with(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
+                   const CellList& wall_cells);
 };
 
 }  // namespace dambreak
