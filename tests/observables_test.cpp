@@ -1,6 +1,7 @@
 // The paper-reproduction observables against cases whose answer is known by construction.
 #include <gtest/gtest.h>
 
+#include "api/result_json.hpp"
 #include "engine/observe/cavities.hpp"
 #include "engine/sim/simulation.hpp"
 #include "test_cases.hpp"
@@ -73,6 +74,36 @@ TEST(Observables, BuchnerWallPressure) {
   // 0.41 against 0.69 (coarse: the impact peak is under-resolved).
   EXPECT_LT(f.rms_dp, 0.3);
   EXPECT_NEAR(f.impact_sim, f.impact_exp, 0.5);
+}
+
+// The wall sensors as a client reads them: a face of finite diameter on mDBC walls, the raw and
+// the low-passed series of the same shape, and each sensor's impact, peak and noise.
+TEST(Observables, WallSensorsServeRawFilteredAndFigures) {
+  Simulation sim(test::preset_case("buchner", {{"schemes.boundary", "\"mdbc-slip\""}, {"time.end", "0.8"},
+                                               {"outputs.wall_pressure", R"({"wall": "right", "y": [0.05, 0.16], "every": 0.002, "diameter": 0.03, "cutoff_hz": 50})"}}));
+  const RunResult r = sim.run();
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+  const nlohmann::json w = api::wall_pressure_json(*r.wall_pressure);
+  EXPECT_DOUBLE_EQ(w["x"].get<double>(), 3.22);  // on the face
+  EXPECT_DOUBLE_EQ(w["diameter"].get<double>(), 0.03);
+  ASSERT_EQ(w["filtered"].size(), w["pressure"].size());
+  ASSERT_EQ(w["sensors"].size(), 2u);
+  EXPECT_EQ(w["filter"]["cutoff_hz"].get<double>(), 50.0);
+  const auto& low = w["sensors"][0];
+  ASSERT_TRUE(low["impact_t"].is_number());
+  EXPECT_GT(low["impact_t"].get<double>(), 0.5);  // the front reaches the wall near t = 0.6 s
+  EXPECT_LT(low["impact_t"].get<double>(), 0.7);
+  EXPECT_GT(low["peak"].get<double>(), 0.1 * w["rho_g_H"].get<double>());
+  EXPECT_GT(low["noise_rms"].get<double>(), 0.0);
+  // The filter keeps the slow load and removes the spikes: its peak is not above the raw one.
+  double raw_peak = 0, low_peak = 0;
+  for (std::size_t s = 0; s < w["pressure"].size(); ++s) {
+    if (w["pressure"][s][0].is_number()) raw_peak = std::max(raw_peak, w["pressure"][s][0].get<double>());
+    if (w["filtered"][s][0].is_number()) low_peak = std::max(low_peak, w["filtered"][s][0].get<double>());
+  }
+  EXPECT_DOUBLE_EQ(raw_peak, low["peak"].get<double>());
+  EXPECT_LE(low_peak, raw_peak);
+  EXPECT_GT(low_peak, 0.0);
 }
 
 }  // namespace
