@@ -5,6 +5,7 @@
 
 #include "engine/physics/sph_rates.hpp"
 #include "engine/physics/sps_stress.hpp"
+#include "engine/sim/simulation.hpp"
 
 namespace dambreak {
 namespace {
@@ -98,6 +99,27 @@ TEST(SpsTurbulence, SimpleShearGivesTheSmagorinskyStress) {
     ++checked;
   }
   EXPECT_GT(checked, 100);
+}
+
+// A tank at rest with laminar and with laminar + SPS viscosity on no-slip walls stays at rest:
+// the SPS stress of a still fluid is zero, and the time loop with it runs clean.
+TEST(SpsTurbulence, RestTankStaysAtRest) {
+  for (ViscosityKind v : {ViscosityKind::Laminar, ViscosityKind::LaminarSps}) {
+    CaseConfig c;
+    c.tank = {0.5, 0.5};
+    c.water = {{0.0, 0.5, 0.3}};
+    c.resolution.dx = 0.02;
+    c.schemes.boundary = BoundaryKind::ModifiedNoSlip;
+    c.physics.viscosity = v;
+    c.time.end = 0.3;
+    Simulation sim(c);
+    const RunResult r = sim.run();
+    ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+    double vmax = 0;
+    for (Eigen::Index i = 0; i < sim.fluid().vx.size(); ++i) vmax = std::max(vmax, std::hypot(sim.fluid().vx[i], sim.fluid().vy[i]));
+    EXPECT_LT(vmax / std::sqrt(9.81 * 0.3), 0.05) << "max speed " << vmax << " m/s";
+    EXPECT_EQ(r.stats.particles_lost, 0u);
+  }
 }
 
 }  // namespace
