@@ -45,7 +45,7 @@ json wall_pressure_json(const WallPressureSeries& w) {
   json sensors = json::array();
   const double ref = w.reference_pressure > 0 ? w.reference_pressure : 1.0;
   for (std::size_t k = 0; k < w.summary.size(); ++k) {
-    const SensorSummary& s = w.summary[k];
+    const SensorFigures& s = w.summary[k];
     sensors.push_back({{"y", w.y[k]},
                        {"impact_t", s.impact_t ? json(*s.impact_t) : json(nullptr)},
                        {"peak", s.peak},

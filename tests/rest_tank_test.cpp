@@ -59,8 +59,10 @@ TEST(RestTank, ModifiedNoSlipWallsStayAtRest) { expect_at_rest(BoundaryKind::Mod
 // mDBC (English et al. 2022) leaves no gap: after 1 s the first fluid layer still sits half a
 // spacing from the floor and the side walls (within 0.1 dx), and a sensor on the wall face
 // reads the hydrostatic pressure within 1 %: the weight of the water above it per unit area,
-// g sum_{y_j > y} m_j / L, at two heights between particle layers (no-slip; slip within
-// 1.5 %: measured +1.07 % and +0.69 % against no-slip's +0.40 % and -0.14 %).
+// g sum_{y_j > y} m_j / L, at two heights between particle layers. No-slip meets 1 %
+// (measured +0.40 %, -0.14 %). Slip does not: +1.07 % and +0.69 %, and the bias stays over a
+// 3 s run (+1.2 % at y = 0.10 m averaged over 2-3 s), so it is a bias, not sloshing. Its bound
+// (1.5 %) guards against it growing; it is not the goal, which slip still misses.
 TEST(RestTank, ModifiedWallsKeepNoGapAndReadHydrostaticPressureOnTheFace) {
   for (BoundaryKind b : {BoundaryKind::ModifiedSlip, BoundaryKind::ModifiedNoSlip}) {
     CaseConfig c = rest_tank(b);

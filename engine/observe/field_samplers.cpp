@@ -26,9 +26,7 @@ WeightedSum pressure_sum(KernelKind kernel, double h, const ParticleStore& s, co
 
 std::optional<double> probe_pressure(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells,
                                      double x, double y, double min_coverage) {
-  const WeightedSum s = pressure_sum(kernel, h, fluid, cells, x, y);
-  if (s.den < min_coverage) return std::nullopt;
-  return s.num / s.den;
+  return sensor_pressure(kernel, h, fluid, cells, std::nullopt, x, y, 0.0, min_coverage);
 }
 
 std::optional<double> sensor_pressure(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells,

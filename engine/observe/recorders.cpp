@@ -17,7 +17,7 @@ void summarise(WallPressureSeries& s) {
     std::vector<std::optional<double>> column(n);
     for (std::size_t i = 0; i < n; ++i) column[i] = s.pressure[i][k];
     const SensorFigures f = sensor_figures(s.t, column, 0.1 * s.reference_pressure);
-    s.summary.push_back({f.impact_t, f.peak, f.noise_rms});
+    s.summary.push_back(f);
     if (s.cutoff_hz > 0 && n >= 2) {
       const auto low = low_pass(column, s.t[1] - s.t[0], s.cutoff_hz);
       for (std::size_t i = 0; i < n; ++i) s.filtered[i][k] = low[i];

@@ -44,7 +44,8 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
   // Reproducible sums: a static schedule gives each thread the same particles every run, the
   // partial arrays and the per-thread wall power are added in thread order (an OpenMP '+'
   // reduction combines in arrival order). Maxima are exact in any order.
-  std::vector<double> wall_power_by_thread(threads, 0.0);
+  std::vector<double>& wall_power_by_thread = wall_power_partials_;
+  wall_power_by_thread.assign(threads, 0.0);  // sized once: no allocation in the time step
   double max_accel2 = 0, max_mu = 0, max_c = 0;
   const bool push_only_walls = modified_walls(boundary_);
 #pragma omp parallel reduction(max : max_accel2, max_mu, max_c)

@@ -58,6 +58,7 @@ class SphRates {
   double gravity_;
   // Per-thread partial sums: pairs are visited once and both particles collect their share.
   mutable std::vector<Field> fluid_partials_, wall_partials_;
+  mutable std::vector<double> wall_power_partials_;
   mutable Field motion_vx_, motion_vy_;  // modified walls: their own velocity while the pair terms see the fluid's
 };
 

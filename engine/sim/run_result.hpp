@@ -6,6 +6,7 @@
 
 #include "engine/observe/cavities.hpp"
 #include "engine/observe/field_samplers.hpp"
+#include "engine/observe/sensor_signal.hpp"
 #include "engine/reference/buchner.hpp"
 #include "engine/reference/martin_moyce.hpp"
 #include "engine/scene/case_config.hpp"
@@ -27,12 +28,6 @@ struct ProbeSeries {
 struct HeightSeries {  // splash height or run-up: the highest water [m] against time
   std::vector<double> t, height;
 };
-struct SensorSummary {  // one wall sensor's series at a glance
-  std::optional<double> impact_t;  // first sample at or above 0.1 rho0 g H (H: highest water) [s]
-  double peak = 0;                  // [Pa]
-  double noise_rms = 0;             // RMS of the raw series minus its 10 ms running mean, after the impact [Pa];
-                                    // NaN (JSON null) for a list of sample times
-};
 struct WallPressureSeries {
   double x = 0;             // where the sensors sit
   std::vector<double> y, t;
@@ -40,7 +35,7 @@ struct WallPressureSeries {
   std::vector<std::vector<std::optional<double>>> pressure;  // [sample][height], raw
   double cutoff_hz = 0;     // > 0: `filtered` holds the series low-passed (zero-phase Butterworth, 2nd order each way)
   std::vector<std::vector<std::optional<double>>> filtered;  // [sample][height]
-  std::vector<SensorSummary> summary;                        // [height], of the raw series
+  std::vector<SensorFigures> summary;  // [height], of the raw series: impact at 0.1 rho0 g H (H: highest water), Pa
   double reference_pressure = 0;                             // rho0 g H [Pa], for normalising
 };
 struct CavitySeries {
