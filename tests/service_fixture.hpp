@@ -17,7 +17,10 @@ class TestServer {
  public:
   explicit TestServer(std::filesystem::path dir, std::size_t max_queue = 16, int workers = 1,
                       service::ServiceLimits limits = {})
-      : store_(std::move(dir)), jobs_(store_, max_queue, workers, 0.2), api_(jobs_, limits) {
+      : log_(service::console_logger("test-server")),
+        store_(std::move(dir), log_),
+        jobs_(store_, log_, max_queue, workers, 0.2),
+        api_(jobs_, limits, log_) {
     server_.new_task_queue = [] { return new httplib::ThreadPool(16); };
     api_.install(server_);
     port_ = server_.bind_to_any_port("127.0.0.1");
@@ -40,6 +43,7 @@ class TestServer {
   const service::HttpApi& api() const { return api_; }
 
  private:
+  service::Logger log_;
   service::JobStore store_;
   service::JobManager jobs_;
   service::HttpApi api_;

@@ -1,7 +1,7 @@
 // dambreak serve: the HTTP service. SIGINT and SIGTERM stop it cleanly: no new requests,
 // running jobs stopped and kept queued for the next start, every file written.
 #include <httplib.h>
-#include <spdlog/spdlog.h>
+#include <spdlog/logger.h>
 
 #include <csignal>
 #include <cstdlib>
@@ -65,9 +65,10 @@ int serve_command(const Args& args) {
   sigaddset(&signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
-  service::JobStore store(opt.data_dir);
-  service::JobManager jobs(store, opt.max_queue, opt.workers);
-  service::HttpApi api(jobs, opt.limits);
+  const service::Logger log = service::console_logger();
+  service::JobStore store(opt.data_dir, log);
+  service::JobManager jobs(store, log, opt.max_queue, opt.workers);
+  service::HttpApi api(jobs, opt.limits, log);
   httplib::Server server;
   server.new_task_queue = [n = opt.http_threads] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
   server.set_keep_alive_timeout(5);
@@ -76,12 +77,12 @@ int serve_command(const Args& args) {
 
   const int port = opt.port == 0 ? server.bind_to_any_port(opt.host) : (server.bind_to_port(opt.host, opt.port) ? opt.port : -1);
   if (port < 0) throw std::runtime_error("cannot listen on " + opt.host + ":" + std::to_string(opt.port));
-  spdlog::info("dambreak serving on http://{}:{} (data in {}, {} worker(s))", opt.host, port, opt.data_dir, opt.workers);
+  log->info("dambreak serving on http://{}:{} (data in {}, {} worker(s))", opt.host, port, opt.data_dir, opt.workers);
 
   std::thread stopper([&] {
     int sig = 0;
     sigwait(&signals, &sig);
-    spdlog::info("signal {}: stopping", sig);
+    log->info("signal {}: stopping", sig);
     server.stop();
   });
   server.listen_after_bind();
@@ -90,7 +91,7 @@ int serve_command(const Args& args) {
     pthread_kill(stopper.native_handle(), SIGTERM);  // wakes the stopper if the server ended by itself
     stopper.join();
   }
-  spdlog::info("stopped");
+  log->info("stopped");
   return 0;
 }
 

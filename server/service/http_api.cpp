@@ -9,7 +9,7 @@
 #include "server/service/http_api.hpp"
 #include "server/service/problem.hpp"
 
-#include <spdlog/spdlog.h>
+#include <spdlog/logger.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
@@ -82,7 +82,7 @@ json status_document(const Job& job) {
   return doc;
 }
 
-HttpApi::HttpApi(JobManager& jobs, ServiceLimits limits) : jobs_(jobs), limits_(limits) {
+HttpApi::HttpApi(JobManager& jobs, ServiceLimits limits, Logger log) : jobs_(jobs), limits_(limits), log_(std::move(log)) {
   auto bind = [this](auto method) { return [this, method](const httplib::Request& q, httplib::Response& s) { (this->*method)(q, s); }; };
   routes_ = {
       {"GET", "/health", "Liveness, workers and queue length",
@@ -150,7 +150,7 @@ void HttpApi::install(httplib::Server& server) const {
     else
       send_problem(res, {res.status, "Request not served", "the request could not be served (status " + std::to_string(res.status) + ")"}, req.path);
   });
-  server.set_exception_handler([](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
+  server.set_exception_handler([log = log_](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
     std::string what = "unknown error";
     try {
       std::rethrow_exception(ep);
@@ -158,11 +158,11 @@ void HttpApi::install(httplib::Server& server) const {
       what = e.what();
     } catch (...) {
     }
-    spdlog::error("{} {}: {}", req.method, req.path, what);
+    log->error("{} {}: {}", req.method, req.path, what);
     send_problem(res, {500, "Internal error", what, "", ""}, req.path);
   });
-  server.set_logger([](const httplib::Request& req, const httplib::Response& res) {
-    spdlog::info("{} {} -> {} ({} bytes)", req.method, req.path, res.status, res.body.size());
+  server.set_logger([log = log_](const httplib::Request& req, const httplib::Response& res) {
+    log->info("{} {} -> {} ({} bytes)", req.method, req.path, res.status, res.body.size());
   });
 }
 

@@ -36,7 +36,7 @@ struct Route {
 
 class HttpApi {
  public:
-  HttpApi(JobManager& jobs, ServiceLimits limits);
+  HttpApi(JobManager& jobs, ServiceLimits limits, Logger log);
   void install(httplib::Server& server) const;  // routes, error and exception handlers, logging
   const std::vector<Route>& routes() const { return routes_; }
   nlohmann::json openapi() const;
@@ -57,6 +57,7 @@ class HttpApi {
 
   JobManager& jobs_;
   ServiceLimits limits_;
+  Logger log_;
   std::vector<Route> routes_;
 };
 

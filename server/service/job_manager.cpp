@@ -1,6 +1,6 @@
 #include "server/service/job_manager.hpp"
 
-#include <spdlog/spdlog.h>
+#include <spdlog/logger.h>
 
 #include <cstdio>
 
@@ -11,8 +11,8 @@
 
 namespace dambreak::service {
 
-JobManager::JobManager(JobStore& store, std::size_t max_queue, int workers, double snapshot_interval)
-    : store_(store), max_queue_(max_queue), snapshot_interval_(snapshot_interval) {
+JobManager::JobManager(JobStore& store, Logger log, std::size_t max_queue, int workers, double snapshot_interval)
+    : store_(store), log_(std::move(log)), max_queue_(max_queue), snapshot_interval_(snapshot_interval) {
   for (StoredJob& stored : store_.load_all()) {
     JobRecord rec = stored.record;
     long number = 0;
@@ -21,21 +21,21 @@ JobManager::JobManager(JobStore& store, std::size_t max_queue, int workers, doub
     try {
       job = std::make_shared<Job>(rec.id, stored.case_json, api::parse_and_validate_case(stored.case_json));
     } catch (const std::exception& e) {
-      spdlog::warn("job {}: stored case no longer valid ({}); skipped", rec.id, e.what());
+      log_->warn("job {}: stored case no longer valid ({}); skipped", rec.id, e.what());
       continue;
     }
     if (rec.status == JobStatus::Running) {
       rec.status = JobStatus::Failed;
       rec.message = "interrupted: the server stopped while this job ran";
       rec.finished = rec.updated = utc_now();
-      spdlog::info("job {} {} ({})", rec.id, status_name(rec.status), rec.message);
+      log_->info("job {} {} ({})", rec.id, status_name(rec.status), rec.message);
     }
     job->update([&](JobRecord& r) { r = rec; });
     persist(*job);
     jobs_[rec.id] = job;
     if (rec.status == JobStatus::Accepted) queue_.push_back(job);
   }
-  if (!jobs_.empty()) spdlog::info("restored {} jobs from {} ({} queued again)", jobs_.size(), store_.root().string(), queue_.size());
+  if (!jobs_.empty()) log_->info("restored {} jobs from {} ({} queued again)", jobs_.size(), store_.root().string(), queue_.size());
   for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { work(); });
 }
 
@@ -70,7 +70,7 @@ std::shared_ptr<Job> JobManager::submit(nlohmann::json case_json, CaseConfig con
     jobs_[id] = job;
     queue_.push_back(job);
   }
-  spdlog::info("job {} accepted ({})", job->id, job->config.name);
+  log_->info("job {} accepted ({})", job->id, job->config.name);
   wake_.notify_one();
   return job;
 }
@@ -123,7 +123,7 @@ bool JobManager::dismiss(const std::shared_ptr<Job>& job) {
         r.finished = r.updated = utc_now();
       });
       persist(*job);
-      spdlog::info("job {} dismissed (queued)", job->id);
+      log_->info("job {} dismissed (queued)", job->id);
       return true;
     }
   }
@@ -167,7 +167,7 @@ void JobManager::run(const std::shared_ptr<Job>& job) {
     r.started = r.updated = utc_now();
   });
   persist(*job);
-  spdlog::info("job {} running", job->id);
+  log_->info("job {} running", job->id);
   const double dx = job->config.resolution.dx;
   try {
     Simulation sim(job->config);
@@ -223,7 +223,7 @@ void JobManager::run(const std::shared_ptr<Job>& job) {
   persist(*job);
   if (is_terminal(job->record().status)) job->set_results(nullptr);  // on disk now; read back on demand
   const JobRecord r = job->record();
-  spdlog::info("job {} {}{}{}", job->id, status_name(r.status), r.message.empty() ? "" : ": ", r.message);
+  log_->info("job {} {}{}{}", job->id, status_name(r.status), r.message.empty() ? "" : ": ", r.message);
 }
 
 }  // namespace dambreak::service

@@ -12,6 +12,7 @@
 
 #include "server/service/job.hpp"
 #include "server/service/job_store.hpp"
+#include "server/service/logger.hpp"
 
 namespace dambreak::service {
 
@@ -23,7 +24,7 @@ class JobManager {
  public:
   // Loads the jobs kept in the store: queued ones are queued again, running ones failed as
   // interrupted. Starts `workers` threads.
-  JobManager(JobStore& store, std::size_t max_queue, int workers, double snapshot_interval = 1.0);
+  JobManager(JobStore& store, Logger log, std::size_t max_queue, int workers, double snapshot_interval = 1.0);
   ~JobManager();
   JobManager(const JobManager&) = delete;
   JobManager& operator=(const JobManager&) = delete;
@@ -49,6 +50,7 @@ class JobManager {
   std::string next_id();
 
   JobStore& store_;
+  Logger log_;
   const std::size_t max_queue_;
   const double snapshot_interval_;
   mutable std::mutex mutex_;

@@ -1,6 +1,6 @@
 #include "server/service/job_store.hpp"
 
-#include <spdlog/spdlog.h>
+#include <spdlog/logger.h>
 
 #include <fstream>
 #include <sstream>
@@ -21,7 +21,7 @@ void write_atomically(const fs::path& file, const std::string& content) {
   fs::rename(tmp, file);
 }
 
-JobStore::JobStore(fs::path data_dir) : root_(std::move(data_dir)) { fs::create_directories(root_ / "jobs"); }
+JobStore::JobStore(fs::path data_dir, Logger log) : root_(std::move(data_dir)), log_(std::move(log)) { fs::create_directories(root_ / "jobs"); }
 
 void JobStore::save_case(const std::string& id, const nlohmann::json& case_json) const {
   fs::create_directories(dir(id));
@@ -56,13 +56,13 @@ std::vector<StoredJob> JobStore::load_all() const {
     auto record = read_json(d / "job.json");
     auto case_json = read_json(d / "case.json");
     if (!record || !case_json) {
-      spdlog::warn("skipping job folder {}: job.json or case.json unreadable", d.string());
+      log_->warn("skipping job folder {}: job.json or case.json unreadable", d.string());
       continue;
     }
     try {
       jobs.push_back({record_from_json(*record), *case_json});
     } catch (const std::exception& e) {
-      spdlog::warn("skipping job folder {}: {}", d.string(), e.what());
+      log_->warn("skipping job folder {}: {}", d.string(), e.what());
     }
   }
   return jobs;

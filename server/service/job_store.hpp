@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "server/service/job.hpp"
+#include "server/service/logger.hpp"
 
 namespace dambreak::service {
 
@@ -21,7 +22,7 @@ struct StoredJob {
 
 class JobStore {
  public:
-  explicit JobStore(std::filesystem::path data_dir);
+  JobStore(std::filesystem::path data_dir, Logger log);
   void save_case(const std::string& id, const nlohmann::json& case_json) const;
   void save_record(const JobRecord& record) const;
   void save_results(const std::string& id, const nlohmann::json& results) const;
@@ -32,6 +33,7 @@ class JobStore {
  private:
   std::filesystem::path dir(const std::string& id) const { return root_ / "jobs" / id; }
   std::filesystem::path root_;
+  Logger log_;
 };
 
 void write_atomically(const std::filesystem::path& file, const std::string& content);

@@ -11,8 +11,8 @@ namespace dambreak::service {
 struct Problem {
   int status;
   std::string title, detail;
-  std::string pointer;    // JSON pointer into the request body, if a body field is at fault
-  std::string parameter;  // query or path parameter at fault
+  std::string pointer = {};    // JSON pointer into the request body, if a body field is at fault
+  std::string parameter = {};  // query or path parameter at fault
 };
 
 inline void send_problem(httplib::Response& res, const Problem& p, const std::string& instance = "") {
