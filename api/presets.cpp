@@ -1,7 +1,9 @@
 #include "api/presets.hpp"
 
+#include <algorithm>
 #include <map>
 
+#include "api/json_input.hpp"
 #include "engine/scene/case_config.hpp"
 
 namespace dambreak::api {
@@ -123,6 +125,8 @@ void set_by_dotted_path(json& body, const std::string& dotted_key, json value) {
   std::string pointer = "/" + dotted_key;
   for (char& ch : pointer)
     if (ch == '.') ch = '/';
+  // Each segment may create a level: a path of 500,000 dots would nest the case that deep.
+  if (std::count(pointer.begin(), pointer.end(), '/') > 8) throw CaseError(pointer, "a dotted path has at most 8 segments");
   try {
     body[json::json_pointer(pointer)] = std::move(value);
   } catch (const json::exception& e) {
@@ -131,8 +135,12 @@ void set_by_dotted_path(json& body, const std::string& dotted_key, json value) {
 }
 
 void apply_override(json& body, const std::string& dotted_key, const std::string& value) {
-  json parsed = json::parse(value, nullptr, false);
-  if (parsed.is_discarded()) parsed = value;
+  json parsed;
+  try {
+    parsed = parse_json_input(value);
+  } catch (const JsonInputError&) {
+    parsed = value;  // not JSON: the text itself, as a string
+  }
   set_by_dotted_path(body, dotted_key, std::move(parsed));
 }
 

@@ -3,7 +3,8 @@ add_library(dambreak_service
   service/job_store.cpp
   service/job_manager.cpp
   service/http_api.cpp
-  service/logger.cpp)
+  service/logger.cpp
+  service/bearer_tokens.cpp)
 target_link_libraries(dambreak_service PUBLIC dambreak_api PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads)
 
 add_library(dambreak_cli cli/case_source.cpp cli/stability_command.cpp cli/stability_report.cpp cli/compare_command.cpp cli/study_command.cpp cli/render_command.cpp cli/report_command.cpp cli/report_sections.cpp)

@@ -12,7 +12,7 @@ const char* kUsage =
     "  dambreak run CASE.json [--set key=value ...] [--out RESULT.json] [--quiet]\n"
     "  dambreak run --preset NAME [--set key=value ...] [--out RESULT.json] [--quiet]\n"
     "  dambreak bench [--preset NAME] [--set key=value ...]\n"
-    "  dambreak serve [--host 127.0.0.1] [--port 8080] [--data-dir DIR] [--workers 1]\n"
+    "  dambreak serve [--host 127.0.0.1] [--port 8080] [--data-dir DIR] [--workers 1] [--token-file FILE] [--insecure]\n"
     "  dambreak stability [--fast] [--out docs/stability.md]\n"
     "  dambreak presets [NAME]\n"
     "  dambreak render RESULT.json DIR [--color p|rho|speed|vx|vy]\n"

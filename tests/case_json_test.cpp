@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "api/case_json.hpp"
+#include "api/json_input.hpp"
 #include "api/presets.hpp"
 
 namespace dambreak::api {
@@ -86,6 +87,91 @@ TEST(CaseJson, DefaultSoundSpeedIsPapers) {
   const CaseConfig c = parse_and_validate_case(preset("paper-obstacle-solid"));
   EXPECT_NEAR(sound_speed(c), std::sqrt(200 * 9.81 * 0.5), 1e-12);  // c = sqrt(200 g H), paper sec. 2.4
   EXPECT_NEAR(smoothing_length(c), 0.007, 1e-12);                     // paper's Table 1
+}
+
+std::string message_of_error(json body) {
+  try {
+    parse_and_validate_case(body);
+  } catch (const CaseError& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
+
+TEST(JsonInput, RefusesDeepNestingOverflowAndMalformedText) {
+  // 150,000 nested arrays once overflowed an HTTP thread's stack when the DOM was copied.
+  const std::string deep = std::string(150000, '[') + std::string(150000, ']');
+  try {
+    parse_json_input(deep);
+    ADD_FAILURE() << "deep nesting accepted";
+  } catch (const JsonInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("deeper than 64"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(parse_json_input(std::string(64, '[') + std::string(64, ']')));
+  EXPECT_THROW(parse_json_input(std::string(65, '[') + std::string(65, ']')), JsonInputError);
+  try {
+    parse_json_input(R"({"physics": {"c0": 1e400}})");
+    ADD_FAILURE() << "1e400 accepted";
+  } catch (const JsonInputError& e) {
+    EXPECT_NE(std::string(e.what()).find("overflow"), std::string::npos) << e.what();
+  }
+  try {
+    parse_json_input(R"({"tank": )");
+    ADD_FAILURE() << "truncated JSON accepted";
+  } catch (const JsonInputError& e) {
+    EXPECT_EQ(e.byte, 10u) << e.what();
+  }
+  EXPECT_EQ(parse_json_input(preset("ritter").dump()), preset("ritter"));
+}
+
+TEST(CaseJson, CountsAreLimitedAndNamed) {
+  json b = preset("paper-obstacle-solid");
+  b["outputs"]["gauges"] = {{"x", std::vector<double>(40000, 0.5)}, {"every", 0.01}};
+  EXPECT_EQ(field_of_error(b), "/outputs/gauges/x");
+  EXPECT_NE(message_of_error(b).find("has 40000 entries; at most 256 are allowed (max_gauges)"), std::string::npos) << message_of_error(b);
+  b["outputs"]["gauges"]["x"] = std::vector<double>(CountLimits::max_gauges, 0.5);
+  EXPECT_EQ(field_of_error(b), "(accepted)");
+
+  b = preset("paper-obstacle-solid");
+  b["outputs"]["probes"] = {{"points", json::array()}, {"every", 0.01}};
+  for (int i = 0; i < 257; ++i) b["outputs"]["probes"]["points"].push_back({{"x", 0.1}, {"y", 0.1}});
+  EXPECT_EQ(field_of_error(b), "/outputs/probes/points");
+  b = preset("paper-obstacle-solid");
+  b["water"] = json::array();
+  for (int i = 0; i < 17; ++i) b["water"].push_back({{"x_min", 0.01 * i}, {"x_max", 0.01 * i + 0.01}, {"depth", 0.1}});
+  EXPECT_EQ(field_of_error(b), "/water");
+  b = preset("paper-obstacle-solid");
+  b["obstacles"][0]["slots"] = json::array();
+  for (int i = 0; i < 33; ++i) b["obstacles"][0]["slots"].push_back({{"y_min", 0.001 * i}, {"y_max", 0.001 * i + 0.0005}});
+  EXPECT_EQ(field_of_error(b), "/obstacles/0/slots");
+  b = preset("paper-obstacle-solid");
+  b["outputs"]["frames"] = {{"times", std::vector<double>(10001, 0.1)}};
+  EXPECT_EQ(field_of_error(b), "/outputs/frames/times");
+  b["outputs"]["frames"] = {{"times", {0.1}}, {"fields", {"x", "y", "x"}}};
+  EXPECT_EQ(field_of_error(b), "/outputs/frames/fields/2");
+}
+
+TEST(CaseJson, SamplingFasterThanTheTimeStepIsRefusedBeforeTheRun) {
+  json b = preset("paper-obstacle-solid");
+  const double dt = acoustic_time_step(parse_and_validate_case(b));  // CFL h / c0
+  b["outputs"]["gauges"] = {{"x", {0.5}}, {"every", 1e-9}};
+  EXPECT_EQ(field_of_error(b), "/outputs/gauges/every");
+  EXPECT_NE(message_of_error(b).find("faster than the time step"), std::string::npos) << message_of_error(b);
+  b["outputs"]["gauges"]["every"] = dt;
+  EXPECT_EQ(field_of_error(b), "(accepted)");
+  // Listed times closer than a step, or listed twice, would force a step of zero length.
+  b["outputs"]["gauges"] = {{"x", {0.5}}, {"times", {0.3, 0.1, 0.3}}};
+  EXPECT_EQ(field_of_error(b), "/outputs/gauges/times");
+  b["outputs"]["gauges"]["times"] = {0.3, 0.1, 0.3 + 1.01 * dt};
+  EXPECT_EQ(field_of_error(b), "(accepted)");
+}
+
+TEST(CaseJson, DottedOverridePathsAreShallow) {
+  json b = preset("ritter");
+  std::string path = "a";
+  for (int i = 0; i < 100000; ++i) path += ".a";
+  EXPECT_THROW(set_by_dotted_path(b, path, 1), CaseError);
+  EXPECT_EQ(b, preset("ritter"));
 }
 
 }  // namespace

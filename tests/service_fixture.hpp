@@ -16,11 +16,11 @@ namespace dambreak::test {
 class TestServer {
  public:
   explicit TestServer(std::filesystem::path dir, std::size_t max_queue = 16, int workers = 1,
-                      service::ServiceLimits limits = {})
+                      service::ServiceLimits limits = {}, service::BearerTokens tokens = {})
       : log_(service::console_logger("test-server")),
         store_(std::move(dir), log_),
         jobs_(store_, log_, max_queue, workers, 0.2),
-        api_(jobs_, limits, log_) {
+        api_(jobs_, limits, log_, std::move(tokens)) {
     server_.new_task_queue = [] { return new httplib::ThreadPool(16); };
     api_.install(server_);
     port_ = server_.bind_to_any_port("127.0.0.1");

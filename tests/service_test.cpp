@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <atomic>
+#include <fstream>
 #include <regex>
 
 #include "service_fixture.hpp"
@@ -148,6 +149,79 @@ TEST(Service, BadInputGetsProblemJsonNamingTheField) {
   EXPECT_EQ(c.Get("/jobs?status=sleeping")->status, 400);
   // Nothing was queued by any of it.
   EXPECT_EQ(body_of(c.Get("/jobs"))["jobs"].size(), 0u);
+}
+
+// Bodies that once killed the server or got a 500 or a misleading detail.
+TEST(Service, HostileBodiesGetClearErrorsAndTheServerStaysUp) {
+  TestServer server(fresh_dir("hostile"));
+  auto c = server.client();
+  auto problem = [&](const httplib::Result& r, int status, const std::string& detail_part, const std::string& pointer) {
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, status) << r->body;
+    EXPECT_EQ(r->get_header_value("Content-Type"), "application/problem+json");
+    const json p = body_of(r);
+    EXPECT_NE(p["detail"].get<std::string>().find(detail_part), std::string::npos) << r->body;
+    EXPECT_EQ(p.value("pointer", ""), pointer) << r->body;
+  };
+  const std::string deep = std::string(150000, '[') + std::string(150000, ']');
+  problem(c.Post("/jobs", deep, "application/json"), 400, "nested deeper than 64", "/");
+  problem(c.Post("/jobs", R"({"preset": "ritter", "set": {"physics.c0": 1e400}})", "application/json"), 400, "overflow", "/");
+  problem(c.Post("/jobs", json{{"preset", "ritter"}, {"set", {{"resolution.dx", 1e-308}}}}.dump(), "application/json"), 422,
+          "unbounded", "/resolution/dx");
+  problem(c.Post("/jobs", json{{"preset", "ritter"}, {"set", {{"time.end", 1e308}}}}.dump(), "application/json"), 422,
+          "simulated time in seconds: 1e+308", "/time/end");
+  problem(c.Post("/jobs", json{{"preset", "ritter"}, {"set", {{"outputs.front.every", 1e-9}}}}.dump(), "application/json"), 422,
+          "faster than the time step", "/outputs/front/every");
+  // curl -d sends application/x-www-form-urlencoded, which cpp-httplib caps at 8 KiB.
+  json padded = body_of(c.Get("/presets/ritter"));
+  padded["name"] = std::string(9000, 'x');
+  problem(c.Post("/jobs", padded.dump(), "application/x-www-form-urlencoded"), 413, "Content-Type: application/json", "");
+  padded["name"] = "small enough as a form";
+  auto as_form = c.Post("/jobs", padded.dump(), "application/x-www-form-urlencoded");
+  EXPECT_EQ(as_form->status, 201) << as_form->body;  // the body is read as JSON whatever its type
+  problem(c.Get("/jobs/" + body_of(as_form)["jobID"].get<std::string>() + "/results/wall_pressure.svg?t=soon"), 400, "t must be", "");
+  EXPECT_EQ(c.Get("/health")->status, 200);
+}
+
+TEST(Service, BearerTokensGuardEveryRouteButHealth) {
+  const std::string token = "s3cret-token-0123456789";
+  TestServer server(fresh_dir("tokens"), 16, 1, {}, service::BearerTokens({token, "another-token-abcdefgh"}));
+  auto c = server.client();
+  EXPECT_EQ(c.Get("/health")->status, 200);
+  for (const char* path : {"/jobs", "/presets", "/openapi.json", "/no/such/route"}) {
+    auto r = c.Get(path);
+    EXPECT_EQ(r->status, 401) << path;
+    EXPECT_EQ(r->get_header_value("Content-Type"), "application/problem+json") << path;
+    EXPECT_EQ(r->get_header_value("WWW-Authenticate"), R"(Bearer realm="dambreak")") << path;
+  }
+  for (const std::string& wrong : {"Bearer " + token + "x", "Bearer " + token.substr(1), "Basic " + token, token, std::string("Bearer ")}) {
+    auto r = c.Get("/jobs", {{"Authorization", wrong}});
+    EXPECT_EQ(r->status, 401) << wrong;
+    EXPECT_NE(r->get_header_value("WWW-Authenticate").find("invalid_token"), std::string::npos) << wrong;
+  }
+  EXPECT_EQ(c.Post("/jobs", {{"Authorization", "Bearer wrong-token-0123456789"}}, small_paper_case().dump(), "application/json")->status, 401);
+  EXPECT_EQ(c.Get("/jobs", {{"Authorization", "Bearer " + token}})->status, 200);
+  EXPECT_EQ(c.Get("/jobs", {{"Authorization", "bearer another-token-abcdefgh"}})->status, 200);
+  c.set_bearer_token_auth(token);
+  EXPECT_EQ(c.Post("/jobs", small_paper_case().dump(), "application/json")->status, 201);
+}
+
+TEST(Service, TokenFilesAndLoopbackHosts) {
+  const auto dir = fresh_dir("token-file");
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "tokens") << "# comment\n\n  first-token-0123456789  \nsecond-token-0123456789\n";
+  const auto tokens = service::BearerTokens::from_file(dir / "tokens");
+  EXPECT_EQ(tokens.size(), 2u);
+  EXPECT_TRUE(tokens.accepts("Bearer first-token-0123456789"));
+  EXPECT_TRUE(tokens.accepts("Bearer second-token-0123456789"));
+  EXPECT_FALSE(tokens.accepts("Bearer # comment"));
+  std::ofstream(dir / "empty") << "# nothing\n";
+  EXPECT_THROW(service::BearerTokens::from_file(dir / "empty"), std::invalid_argument);
+  EXPECT_THROW(service::BearerTokens::from_file(dir / "missing"), std::invalid_argument);
+  EXPECT_THROW(service::BearerTokens({"short"}), std::invalid_argument);
+  for (const char* host : {"127.0.0.1", "127.1.2.3", "localhost", "::1"}) EXPECT_TRUE(service::is_loopback_host(host)) << host;
+  for (const char* host : {"0.0.0.0", "192.168.1.2", "::", "127.example.com", ""}) EXPECT_FALSE(service::is_loopback_host(host)) << host;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Service, CancelARunningJobKeepsItsResults) {

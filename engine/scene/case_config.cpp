@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace dambreak {
@@ -11,16 +12,41 @@ std::string idx(const char* list, std::size_t i) { return std::string("/") + lis
 void require(bool ok, const std::string& field, const std::string& message) {
   if (!ok) throw CaseError(field, message);
 }
-void check_schedule(const Schedule& s, const std::string& at, double t_end) {
+void require_count(std::size_t count, std::size_t limit, const std::string& field, const char* limit_name) {
+  require(count <= limit, field, "has " + std::to_string(count) + " entries; at most " + std::to_string(limit) +
+                                     " are allowed (" + limit_name + ")");
+}
+std::string seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g s", s);
+  return buf;
+}
+// Samples are taken at step ends, steps shortened to land on them; a step cannot exceed the
+// acoustic one, so samples closer than it would force ever shorter steps until the guard's
+// floor stops the run and blames the physics. Refused here instead.
+void check_schedule(const Schedule& s, const std::string& at, const CaseConfig& c) {
+  const double dt = acoustic_time_step(c);
   require(std::isfinite(s.every) && s.every >= 0, at + "/every", "sampling interval must be >= 0");
+  require(s.every == 0 || s.every >= dt, at + "/every",
+          "sampling every " + seconds(s.every) + " is faster than the time step (at most " + seconds(dt) +
+              " here, CFL h / c0) can follow: give every >= " + seconds(dt));
   require(s.every > 0 || !s.times.empty(), at, "give either 'every' > 0 or a list of 'times'");
+  require_count(s.times.size(), CountLimits::max_sample_times, at + "/times", "max_sample_times");
   for (std::size_t i = 0; i < s.times.size(); ++i)
-    require(std::isfinite(s.times[i]) && s.times[i] >= 0 && s.times[i] <= t_end,
+    require(std::isfinite(s.times[i]) && s.times[i] >= 0 && s.times[i] <= c.time.end,
             at + "/times/" + std::to_string(i), "sample time must lie in [0, time.end]");
+  std::vector<double> sorted = s.times;
+  std::sort(sorted.begin(), sorted.end());
+  for (std::size_t i = 1; i < sorted.size(); ++i)
+    require(sorted[i] - sorted[i - 1] >= dt, at + "/times",
+            "sample times " + seconds(sorted[i - 1]) + " and " + seconds(sorted[i]) + " lie closer together than the time step (at most " +
+                seconds(dt) + " here) can follow");
 }
 }  // namespace
 
 double smoothing_length(const CaseConfig& c) { return c.resolution.h_over_dx * c.resolution.dx; }
+
+double acoustic_time_step(const CaseConfig& c) { return c.time.cfl * smoothing_length(c) / sound_speed(c); }
 
 double wall_probe_x(const CaseConfig& c, WallSide wall) {
   const double inset = modified_walls(c.schemes.boundary) ? 0.0 : 2 * smoothing_length(c);
@@ -43,7 +69,25 @@ const WaterBlock& reservoir(const CaseConfig& c) {
                            [](const WaterBlock& a, const WaterBlock& b) { return a.depth < b.depth; });
 }
 
+namespace {
+// Counts first: the checks below visit every entry (water blocks pairwise).
+void check_counts(const CaseConfig& c) {
+  using L = CountLimits;
+  require_count(c.water.size(), L::max_water_blocks, "/water", "max_water_blocks");
+  require_count(c.obstacles.size(), L::max_obstacles, "/obstacles", "max_obstacles");
+  for (std::size_t i = 0; i < c.obstacles.size(); ++i)
+    require_count(c.obstacles[i].slots.size(), L::max_slots, idx("obstacles", i) + "/slots", "max_slots");
+  const auto& o = c.outputs;
+  if (o.gauges) require_count(o.gauges->x.size(), L::max_gauges, "/outputs/gauges/x", "max_gauges");
+  if (o.probes) require_count(o.probes->points.size(), L::max_probe_points, "/outputs/probes/points", "max_probe_points");
+  if (o.wall_pressure) require_count(o.wall_pressure->y.size(), L::max_wall_pressure_heights, "/outputs/wall_pressure/y", "max_wall_pressure_heights");
+  if (o.frames) require_count(o.frames->fields.size(), L::max_frame_fields, "/outputs/frames/fields", "max_frame_fields");
+  if (c.validation) require_count(c.validation->times.size(), L::max_validation_times, "/validation/times", "max_validation_times");
+}
+}  // namespace
+
 void validate_case(const CaseConfig& c) {
+  check_counts(c);
   const double dx = c.resolution.dx;
   require(std::isfinite(c.tank.length) && c.tank.length > 0, "/tank/length", "must be > 0");
   require(std::isfinite(c.tank.height) && c.tank.height > 0, "/tank/height", "must be > 0");
@@ -102,15 +146,15 @@ void validate_case(const CaseConfig& c) {
   require(std::isfinite(c.time.end) && c.time.end > 0, "/time/end", "must be > 0");
   require(std::isfinite(c.time.cfl) && c.time.cfl > 0 && c.time.cfl <= 1, "/time/cfl", "must lie in (0, 1]");
   const auto& o = c.outputs;
-  if (o.front) check_schedule(o.front->when, "/outputs/front", c.time.end);
+  if (o.front) check_schedule(o.front->when, "/outputs/front", c);
   if (o.gauges) {
-    check_schedule(o.gauges->when, "/outputs/gauges", c.time.end);
+    check_schedule(o.gauges->when, "/outputs/gauges", c);
     require(!o.gauges->x.empty(), "/outputs/gauges/x", "give at least one gauge position");
     for (std::size_t i = 0; i < o.gauges->x.size(); ++i)
       require(o.gauges->x[i] >= 0 && o.gauges->x[i] <= c.tank.length, "/outputs/gauges/x/" + std::to_string(i), "gauge must lie inside the tank");
   }
   if (o.probes) {
-    check_schedule(o.probes->when, "/outputs/probes", c.time.end);
+    check_schedule(o.probes->when, "/outputs/probes", c);
     require(!o.probes->points.empty(), "/outputs/probes/points", "give at least one probe point");
     for (std::size_t i = 0; i < o.probes->points.size(); ++i) {
       const auto& pt = o.probes->points[i];
@@ -119,24 +163,27 @@ void validate_case(const CaseConfig& c) {
     }
   }
   if (o.frames) {
-    check_schedule(o.frames->when, "/outputs/frames", c.time.end);
+    check_schedule(o.frames->when, "/outputs/frames", c);
     static const char* known[] = {"x", "y", "vx", "vy", "p", "rho"};
     for (std::size_t i = 0; i < o.frames->fields.size(); ++i)
       require(std::find_if(std::begin(known), std::end(known), [&](const char* k) { return o.frames->fields[i] == k; }) != std::end(known),
               "/outputs/frames/fields/" + std::to_string(i), "unknown field '" + o.frames->fields[i] + "' (x, y, vx, vy, p, rho)");
+    for (std::size_t i = 0; i < o.frames->fields.size(); ++i)
+      require(std::count(o.frames->fields.begin(), o.frames->fields.begin() + static_cast<long>(i), o.frames->fields[i]) == 0,
+              "/outputs/frames/fields/" + std::to_string(i), "field '" + o.frames->fields[i] + "' is listed twice");
   }
-  if (o.energy) check_schedule(o.energy->when, "/outputs/energy", c.time.end);
+  if (o.energy) check_schedule(o.energy->when, "/outputs/energy", c);
   if (o.splash) {
-    check_schedule(o.splash->when, "/outputs/splash", c.time.end);
+    check_schedule(o.splash->when, "/outputs/splash", c);
     require(o.splash->x_min < o.splash->x_max && o.splash->x_min >= 0 && o.splash->x_max <= c.tank.length, "/outputs/splash/x_range",
             "must be an interval inside the tank");
   }
   if (o.runup) {
-    check_schedule(o.runup->when, "/outputs/runup", c.time.end);
+    check_schedule(o.runup->when, "/outputs/runup", c);
     require(o.runup->distance > 0 && o.runup->distance < c.tank.length / 2, "/outputs/runup/distance", "must lie in (0, length / 2)");
   }
   if (o.wall_pressure) {
-    check_schedule(o.wall_pressure->when, "/outputs/wall_pressure", c.time.end);
+    check_schedule(o.wall_pressure->when, "/outputs/wall_pressure", c);
     require(!o.wall_pressure->y.empty(), "/outputs/wall_pressure/y", "give at least one height");
     const double d = o.wall_pressure->diameter, fc = o.wall_pressure->cutoff_hz, every = o.wall_pressure->when.every;
     require(std::isfinite(d) && d >= 0 && d <= c.tank.height, "/outputs/wall_pressure/diameter", "sensor diameter must lie in [0, tank.height] m");
@@ -148,7 +195,7 @@ void validate_case(const CaseConfig& c) {
       require(o.wall_pressure->y[i] >= 0 && o.wall_pressure->y[i] <= c.tank.height, "/outputs/wall_pressure/y/" + std::to_string(i),
               "must lie on the wall, in [0, tank.height]");
   }
-  if (o.cavities) check_schedule(o.cavities->when, "/outputs/cavities", c.time.end);
+  if (o.cavities) check_schedule(o.cavities->when, "/outputs/cavities", c);
   if (c.validation) {
     const auto& v = *c.validation;
     if (v.reference == ReferenceKind::Buchner) {

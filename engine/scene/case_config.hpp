@@ -157,11 +157,30 @@ struct CaseError : std::invalid_argument {
 // ratchets up).
 double wall_probe_x(const CaseConfig& config, WallSide wall);
 
-// Throws CaseError naming the first field that makes the case impossible.
+// The most entries each list of a case may hold: enough for any study, bounded so that one
+// request cannot ask for unbounded memory or work (40,000 gauges once took 500 MB). README
+// lists them by these names.
+struct CountLimits {
+  static constexpr std::size_t max_water_blocks = 16;
+  static constexpr std::size_t max_obstacles = 16;
+  static constexpr std::size_t max_slots = 32;                   // per obstacle
+  static constexpr std::size_t max_gauges = 256;
+  static constexpr std::size_t max_probe_points = 256;
+  static constexpr std::size_t max_wall_pressure_heights = 64;
+  static constexpr std::size_t max_sample_times = 10000;         // per listed schedule
+  static constexpr std::size_t max_validation_times = 64;
+  static constexpr std::size_t max_frame_fields = 6;             // each field once
+};
+
+// Throws CaseError naming the first field that makes the case impossible, or that asks for
+// more than CountLimits allows, or for samples closer together than the time step can follow.
 void validate_case(const CaseConfig& config);
 
 // Derived quantities every part agrees on.
 double smoothing_length(const CaseConfig& config);
+// The largest time step the acoustic limit allows, CFL h / c0 (Monaghan & Kos 1999): no step is
+// longer, so no sampling can be finer than this.
+double acoustic_time_step(const CaseConfig& config);
 double highest_water_level(const CaseConfig& config);
 double sound_speed(const CaseConfig& config);
 // The reservoir: the deepest block (the first of equal depths). Throws if there is no water.

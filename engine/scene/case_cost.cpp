@@ -13,7 +13,7 @@ CaseCost estimate_cost(const CaseConfig& c) {
   cost.particles += layers * (c.tank.length + 2 * layers * dx + 2 * c.tank.height) / dx;
   for (const auto& o : c.obstacles)
     cost.particles += dynamic ? o.width * o.height / (dx * dx) : 2 * (o.width + o.height) / dx;
-  cost.min_steps = std::ceil(c.time.end * sound_speed(c) / (c.time.cfl * h));
+  cost.min_steps = std::ceil(c.time.end / acoustic_time_step(c));
   auto samples = [&](const Schedule& s) { return s.every > 0 ? std::floor(c.time.end / s.every) + 1 : static_cast<double>(s.times.size()); };
   double fluid = 0;
   for (const auto& w : c.water) fluid += std::round((w.x_max - w.x_min) / dx) * std::round(w.depth / dx);

@@ -7,10 +7,6 @@
 
 namespace dambreak {
 
-namespace {
-double acoustic_step(const CaseConfig& c) { return c.time.cfl * smoothing_length(c) / sound_speed(c); }
-}  // namespace
-
 Simulation::Simulation(CaseConfig config)
     : cfg_(std::move(config)),
       scene_(build_scene(cfg_)),
@@ -19,7 +15,7 @@ Simulation::Simulation(CaseConfig config)
       rates_(cfg_, scene_.wall_spacing),
       integrator_(make_integrator(cfg_.schemes.integrator)),
       recorders_(cfg_, scene_.obstacle_solids),
-      guard_(cfg_, scene_, cfg_.guard.dt_floor_ratio * acoustic_step(cfg_)),
+      guard_(cfg_, scene_, cfg_.guard.dt_floor_ratio * acoustic_time_step(cfg_)),
       stores_{&scene_.fluid, &scene_.walls} {
   wall_cells_.rebuild(scene_.walls);
   rates_fn_ = [this] { compute_rates(); };

@@ -1,8 +1,10 @@
 #include "server/cli/case_source.hpp"
 
 #include <fstream>
+#include <iterator>
 #include <stdexcept>
 
+#include "api/json_input.hpp"
 #include "api/presets.hpp"
 
 namespace dambreak::cli {
@@ -41,8 +43,12 @@ nlohmann::json load_case_json(const CaseSource& s) {
   } else {
     std::ifstream in(s.file);
     if (!in) throw std::invalid_argument("cannot read case file '" + s.file + "'");
-    body = nlohmann::json::parse(in, nullptr, false);
-    if (body.is_discarded()) throw std::invalid_argument("case file '" + s.file + "' is not valid JSON");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    try {
+      body = api::parse_json_input(text);
+    } catch (const api::JsonInputError& e) {
+      throw std::invalid_argument("case file '" + s.file + "' is not a readable case: " + e.what());
+    }
   }
   for (const auto& [k, v] : s.overrides) api::apply_override(body, k, v);
   return body;

@@ -22,12 +22,34 @@ struct ServeOptions {
   int http_threads = 32;  // enough that slow clients cannot starve status polls
   std::size_t max_queue = 64;
   service::ServiceLimits limits;
+  std::string token_file;  // --token-file, else $DAMBREAK_TOKEN_FILE
+  bool insecure = false;   // serve beyond loopback without tokens
 };
+
+// Tokens from --token-file, $DAMBREAK_TOKEN_FILE or $DAMBREAK_TOKEN (in that order; the
+// Docker image takes a mounted file or the variable). None is allowed only on loopback or
+// with --insecure.
+service::BearerTokens tokens_for(const ServeOptions& o) {
+  service::BearerTokens tokens;
+  const char* file_env = std::getenv("DAMBREAK_TOKEN_FILE");
+  const char* token_env = std::getenv("DAMBREAK_TOKEN");
+  if (!o.token_file.empty()) tokens = service::BearerTokens::from_file(o.token_file);
+  else if (file_env && *file_env) tokens = service::BearerTokens::from_file(file_env);
+  else if (token_env && *token_env) tokens = service::BearerTokens({token_env});
+  if (tokens.empty() && !o.insecure && !service::is_loopback_host(o.host))
+    throw std::invalid_argument("--host " + o.host + " can be reached from other machines, and no token guards it: give --token-file FILE "
+                                "(or DAMBREAK_TOKEN_FILE / DAMBREAK_TOKEN), or --insecure to serve without authentication");
+  return tokens;
+}
 
 ServeOptions parse(const Args& args) {
   ServeOptions o;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
+    if (a == "--insecure") {
+      o.insecure = true;
+      continue;
+    }
     if (i + 1 >= args.size()) throw std::invalid_argument("unknown option or missing value: '" + a + "'");
     const std::string v = args[++i];
     auto number = [&](double lo, double hi) {
@@ -39,6 +61,7 @@ ServeOptions parse(const Args& args) {
     if (a == "--host") o.host = v;
     else if (a == "--port") o.port = static_cast<int>(number(0, 65535));
     else if (a == "--data-dir") o.data_dir = v;
+    else if (a == "--token-file") o.token_file = v;
     else if (a == "--workers") o.workers = static_cast<int>(number(1, 64));
     else if (a == "--http-threads") o.http_threads = static_cast<int>(number(2, 1024));
     else if (a == "--max-queue") o.max_queue = static_cast<std::size_t>(number(1, 1e6));
@@ -58,6 +81,8 @@ ServeOptions parse(const Args& args) {
 
 int serve_command(const Args& args) {
   const ServeOptions opt = parse(args);
+  service::BearerTokens tokens = tokens_for(opt);  // refuses to start unguarded beyond loopback
+  const std::size_t token_count = tokens.size();
   // Signals are taken by one thread with sigwait, so no handler runs inside library code.
   sigset_t signals;
   sigemptyset(&signals);
@@ -68,7 +93,7 @@ int serve_command(const Args& args) {
   const service::Logger log = service::console_logger();
   service::JobStore store(opt.data_dir, log);
   service::JobManager jobs(store, log, opt.max_queue, opt.workers);
-  service::HttpApi api(jobs, opt.limits, log);
+  service::HttpApi api(jobs, opt.limits, log, std::move(tokens));
   httplib::Server server;
   server.new_task_queue = [n = opt.http_threads] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
   server.set_keep_alive_timeout(5);
@@ -77,7 +102,8 @@ int serve_command(const Args& args) {
 
   const int port = opt.port == 0 ? server.bind_to_any_port(opt.host) : (server.bind_to_port(opt.host, opt.port) ? opt.port : -1);
   if (port < 0) throw std::runtime_error("cannot listen on " + opt.host + ":" + std::to_string(opt.port));
-  log->info("dambreak serving on http://{}:{} (data in {}, {} worker(s))", opt.host, port, opt.data_dir, opt.workers);
+  log->info("dambreak serving on http://{}:{} (data in {}, {} worker(s), {})", opt.host, port, opt.data_dir, opt.workers,
+            token_count ? std::to_string(token_count) + " bearer token(s)" : std::string("no authentication"));
 
   std::thread stopper([&] {
     int sig = 0;

@@ -1,6 +1,7 @@
 // Engine headers (Eigen) before httplib.h, whose macros upset Eigen's templates.
 #include "api/case_json.hpp"
 #include "api/comparison.hpp"
+#include "api/json_input.hpp"
 #include "api/render/pictures.hpp"
 #include "api/presets.hpp"
 #include "api/result_json.hpp"
@@ -14,6 +15,8 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <cmath>
+#include <cstdio>
 #include <regex>
 #include <sstream>
 
@@ -24,6 +27,14 @@ using nlohmann::json;
 namespace {
 
 std::string job_href(const std::string& id) { return "/jobs/" + id; }
+
+// A count or size for a message: whole below 1e15, else in exponent form, "unbounded" if infinite.
+std::string approximately(double v) {
+  if (!std::isfinite(v)) return "unbounded";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, v < 1e15 ? "%.0f" : "%.3g", v);
+  return buf;
+}
 
 // The results a case produces, and only those (by the name of their route).
 std::vector<std::string> outputs_of(const CaseConfig& c) {
@@ -82,7 +93,8 @@ json status_document(const Job& job) {
   return doc;
 }
 
-HttpApi::HttpApi(JobManager& jobs, ServiceLimits limits, Logger log) : jobs_(jobs), limits_(limits), log_(std::move(log)) {
+HttpApi::HttpApi(JobManager& jobs, ServiceLimits limits, Logger log, BearerTokens tokens)
+    : jobs_(jobs), limits_(limits), log_(std::move(log)), tokens_(std::move(tokens)) {
   auto bind = [this](auto method) { return [this, method](const httplib::Request& q, httplib::Response& s) { (this->*method)(q, s); }; };
   routes_ = {
       {"GET", "/health", "Liveness, workers and queue length",
@@ -141,9 +153,24 @@ void HttpApi::install(httplib::Server& server) const {
     else if (r.method == "DELETE") server.Delete(pattern, handler);
   }
   server.set_payload_max_length(limits_.max_body_bytes);
+  // Before routing, so an unknown path without a token learns nothing either.
+  server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+    if (tokens_.empty() || req.path == "/health" || tokens_.accepts(req.get_header_value("Authorization")))
+      return httplib::Server::HandlerResponse::Unhandled;
+    const bool given = req.has_header("Authorization");
+    res.set_header("WWW-Authenticate", given ? R"(Bearer realm="dambreak", error="invalid_token")" : R"(Bearer realm="dambreak")");
+    send_problem(res, {401, "Unauthorized", given ? "the bearer token is not one this server accepts"
+                                                  : "this server needs a bearer token: send Authorization: Bearer TOKEN"}, req.path);
+    return httplib::Server::HandlerResponse::Handled;
+  });
   server.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {
     if (!res.body.empty()) return;  // a handler already answered
-    if (res.status == 413)
+    if (res.status == 413 && req.get_header_value("Content-Type") == "application/x-www-form-urlencoded" &&
+        req.get_header_value<uint64_t>("Content-Length") <= limits_.max_body_bytes)
+      // cpp-httplib parses form bodies and caps them at 8 KiB, below this server's own limit.
+      send_problem(res, {413, "Form body too large", "this body came as application/x-www-form-urlencoded (curl -d's default), "
+                         "which the HTTP library takes only up to 8192 bytes; send the case as JSON: -H 'Content-Type: application/json'"}, req.path);
+    else if (res.status == 413)
       send_problem(res, {413, "Request body too large", "the body exceeds this server's limit of " + std::to_string(limits_.max_body_bytes) + " bytes"}, req.path);
     else if (res.status == 404)
       send_problem(res, {404, "Not found", "no route " + req.method + " " + req.path + " (see /openapi.json)"}, req.path);
@@ -167,14 +194,12 @@ void HttpApi::install(httplib::Server& server) const {
 }
 
 void HttpApi::post_job(const httplib::Request& req, httplib::Response& res) const {
-  const json body = json::parse(req.body, nullptr, false);
-  if (body.is_discarded()) {
-    try {
-      (void)json::parse(req.body);
-    } catch (const json::parse_error& e) {
-      send_problem(res, {400, "Malformed JSON", e.what(), "/"}, req.path);
-      return;
-    }
+  json body;
+  try {
+    body = api::parse_json_input(req.body);
+  } catch (const api::JsonInputError& e) {
+    send_problem(res, {400, "Malformed JSON", e.what(), "/"}, req.path);
+    return;
   }
   json case_json;
   CaseConfig config;
@@ -187,19 +212,18 @@ void HttpApi::post_job(const httplib::Request& req, httplib::Response& res) cons
     return;
   }
   const CaseCost cost = estimate_cost(config);
+  // Values may be far beyond any integer type (dx = 1e-308): printed, never converted.
   auto over = [&](double value, double limit, const char* what, const char* pointer, const char* flag) {
     if (value <= limit) return false;
-    std::ostringstream d;
-    d << "the case would need about " << static_cast<long long>(value) << " " << what << "; this server's limit is "
-      << static_cast<long long>(limit) << " (" << flag << ")";
-    send_problem(res, {422, "Case over a limit", d.str(), pointer}, req.path);
+    send_problem(res, {422, "Case over a limit", std::string(what) + ": " + approximately(value) + "; this server's limit is " +
+                                                     approximately(limit) + " (" + flag + ")", pointer}, req.path);
     return true;
   };
-  if (over(cost.particles, limits_.max_particles, "particles", "/resolution/dx", "--max-particles") ||
-      over(config.time.end, limits_.max_end_time, "simulated seconds", "/time/end", "--max-end-time") ||
-      over(cost.min_steps, limits_.max_steps, "time steps", "/time/end", "--max-steps") ||
-      over(cost.frames, limits_.max_frames, "frames", "/outputs/frames", "--max-frames") ||
-      over(cost.stored_bytes, limits_.max_stored_bytes, "bytes of results", "/outputs", "--max-stored-bytes"))
+  if (over(cost.particles, limits_.max_particles, "particles the case would need", "/resolution/dx", "--max-particles") ||
+      over(config.time.end, limits_.max_end_time, "simulated time in seconds", "/time/end", "--max-end-time") ||
+      over(cost.min_steps, limits_.max_steps, "time steps the case would need at least", "/time/end", "--max-steps") ||
+      over(cost.frames, limits_.max_frames, "frames the outputs ask for", "/outputs/frames", "--max-frames") ||
+      over(cost.stored_bytes, limits_.max_stored_bytes, "bytes of results the case would store", "/outputs", "--max-stored-bytes"))
     return;
   std::size_t open = 0;
   for (const auto& j : jobs_.list()) open += !is_terminal(j->record().status);
@@ -390,7 +414,19 @@ void HttpApi::get_plot(const httplib::Request& req, httplib::Response& res) cons
     if (plot == "front") svg = api::front_svg(r);
     else if (plot == "energy") svg = api::energy_svg(r);
     else if (plot == "pressure_history") svg = api::pressure_history_svg(r);
-    else if (plot == "wall_pressure") svg = api::wall_pressure_svg(r, req.has_param("t") ? std::atof(req.get_param_value("t").c_str()) : 0.9);
+    else if (plot == "wall_pressure") {
+      double t = 0.9;
+      if (req.has_param("t")) {
+        const std::string v = req.get_param_value("t");
+        char* end = nullptr;
+        t = std::strtod(v.c_str(), &end);
+        if (v.empty() || *end != '\0' || !std::isfinite(t)) {
+          send_problem(res, {400, "Invalid parameter", "t must be a finite number of seconds, not '" + v + "'", "", "t"}, req.path);
+          return;
+        }
+      }
+      svg = api::wall_pressure_svg(r, t);
+    }
     else {
       send_problem(res, {404, "Unknown plot", "plots: front, energy, wall_pressure, pressure_history", "", "plot"}, req.path);
       return;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "server/service/bearer_tokens.hpp"
 #include "server/service/job_manager.hpp"
 
 namespace dambreak::service {
@@ -36,7 +37,8 @@ struct Route {
 
 class HttpApi {
  public:
-  HttpApi(JobManager& jobs, ServiceLimits limits, Logger log);
+  // With tokens, every route but /health asks for one (401 otherwise).
+  HttpApi(JobManager& jobs, ServiceLimits limits, Logger log, BearerTokens tokens = {});
   void install(httplib::Server& server) const;  // routes, error and exception handlers, logging
   const std::vector<Route>& routes() const { return routes_; }
   nlohmann::json openapi() const;
@@ -58,6 +60,7 @@ class HttpApi {
   JobManager& jobs_;
   ServiceLimits limits_;
   Logger log_;
+  BearerTokens tokens_;
   std::vector<Route> routes_;
 };
 
