@@ -16,10 +16,10 @@ namespace dambreak::test {
 class TestServer {
  public:
   explicit TestServer(std::filesystem::path dir, std::size_t max_queue = 16, int workers = 1,
-                      service::ServiceLimits limits = {}, service::BearerTokens tokens = {})
+                      service::ServiceLimits limits = {}, service::BearerTokens tokens = {}, double memory_budget = 2e9)
       : log_(service::console_logger("test-server")),
         store_(std::move(dir), log_),
-        jobs_(store_, log_, max_queue, workers, 0.2),
+        jobs_(store_, log_, service::Admission{max_queue, memory_budget}, workers, 0.2),
         api_(jobs_, limits, log_, std::move(tokens)) {
     server_.new_task_queue = [] { return new httplib::ThreadPool(16); };
     api_.install(server_);

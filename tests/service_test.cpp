@@ -6,6 +6,9 @@
 #include <fstream>
 #include <regex>
 
+#include "api/case_json.hpp"
+#include "api/presets.hpp"
+#include "engine/scene/case_cost.hpp"
 #include "service_fixture.hpp"
 
 namespace dambreak::test {
@@ -222,6 +225,36 @@ TEST(Service, TokenFilesAndLoopbackHosts) {
   for (const char* host : {"127.0.0.1", "127.1.2.3", "localhost", "::1"}) EXPECT_TRUE(service::is_loopback_host(host)) << host;
   for (const char* host : {"0.0.0.0", "192.168.1.2", "::", "127.example.com", ""}) EXPECT_FALSE(service::is_loopback_host(host)) << host;
   std::filesystem::remove_all(dir);
+}
+
+// Open jobs' estimated peak memory is summed against the budget at submission: one case over
+// it alone is refused (422), one that would overfill it waits (503 with Retry-After).
+TEST(Service, MemoryBudgetAcrossOpenJobs) {
+  const json body{{"preset", "paper-obstacle-solid"}, {"set", {{"outputs.frames.times", {0.1, 0.2, 0.3, 0.4}}}}};
+  json framed_case = api::preset("paper-obstacle-solid");
+  api::set_by_dotted_path(framed_case, "outputs.frames.times", {0.1, 0.2, 0.3, 0.4});
+  const double each = estimate_cost(api::parse_and_validate_case(framed_case)).memory_bytes;
+  ASSERT_GT(each, 1e7);
+  const double budget = 2.5 * each;  // room for two, not three
+  TestServer server(fresh_dir("memory"), 16, 0, {}, {}, budget);  // no worker: jobs stay open
+  auto c = server.client();
+  const json only_front{{"front", {{"every", 0.01}}}};
+  auto alone = c.Post("/jobs", json{{"preset", "paper-obstacle-solid"}, {"set", {{"resolution.dx", 0.0009}, {"outputs", only_front}}}}.dump(), "application/json");
+  EXPECT_EQ(alone->status, 422) << alone->body;
+  EXPECT_NE(body_of(alone)["detail"].get<std::string>().find("--memory-budget"), std::string::npos) << alone->body;
+  EXPECT_EQ(body_of(alone)["pointer"], "/resolution/dx");
+  std::vector<std::string> ids;
+  for (int k = 0; k < 2; ++k) {
+    auto r = c.Post("/jobs", body.dump(), "application/json");
+    ASSERT_EQ(r->status, 201) << r->body;
+    ids.push_back(body_of(r)["jobID"]);
+  }
+  auto third = c.Post("/jobs", body.dump(), "application/json");
+  EXPECT_EQ(third->status, 503) << third->body;
+  EXPECT_EQ(body_of(third)["title"], "Memory budget full");
+  EXPECT_EQ(third->get_header_value("Retry-After"), "30");
+  EXPECT_EQ(c.Delete("/jobs/" + ids[0])->status, 200);  // a dismissed job frees its share
+  EXPECT_EQ(c.Post("/jobs", body.dump(), "application/json")->status, 201);
 }
 
 TEST(Service, CancelARunningJobKeepsItsResults) {

@@ -3,9 +3,13 @@
 // memory must level off (finished results live on disk, not in memory).
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <fstream>
 #include <random>
 
+#include "api/case_json.hpp"
+#include "api/presets.hpp"
+#include "engine/scene/case_cost.hpp"
 #include "service_fixture.hpp"
 
 namespace dambreak::test {
@@ -64,6 +68,49 @@ TEST(Soak, TwoHundredJobsEndAndMemoryLevelsOff) {
   const double early = rss[rss.size() / 4], late = rss.back();
   std::printf("soak: %zu jobs, all terminal; resident memory %.1f MiB after a quarter of the jobs, %.1f MiB at the end\n", total, early, late);
   EXPECT_LT(late, early * 1.25 + 8.0);  // levelled off: no growth with the number of jobs held
+}
+
+// The largest cases a budget admits, run together: the process's resident memory grows by no more
+// than the budget (and than the estimates it admitted them by); one more is refused while they run.
+TEST(Soak, LargestAcceptedCasesStayWithinTheMemoryBudget) {
+  auto case_with = [](std::vector<std::pair<std::string, json>> set) {
+    json c = api::preset("paper-obstacle-solid");
+    json body{{"preset", "paper-obstacle-solid"}, {"set", json::object()}};
+    for (auto& [k, v] : set) api::set_by_dotted_path(c, k, v), body["set"][k] = v;
+    return std::make_pair(body, estimate_cost(api::parse_and_validate_case(c)).memory_bytes);
+  };
+  // Results-heavy: 31 frames of every field in 0.05 s; particle-heavy: 250k particles for a few steps.
+  const auto framed = case_with({{"time.end", 0.048}, {"outputs.frames.times", nullptr}, {"outputs.frames.every", 0.0016},
+                                 {"outputs.frames.fields", {"x", "y", "vx", "vy", "p", "rho"}}});
+  const auto dense = case_with({{"resolution.dx", 0.0009}, {"time.end", 0.001}, {"outputs", {{"front", {{"every", 0.001}}}}}});
+  const double budget = framed.second + dense.second + 0.5 * framed.second;
+  const double before = resident_mib();
+  TestServer server(fresh_dir("budget"), 16, 2, {}, {}, budget);
+  auto c = server.client();
+  auto a = c.Post("/jobs", framed.first.dump(), "application/json");
+  auto b = c.Post("/jobs", dense.first.dump(), "application/json");
+  ASSERT_EQ(a->status, 201) << a->body;
+  ASSERT_EQ(b->status, 201) << b->body;
+  EXPECT_EQ(c.Post("/jobs", framed.first.dump(), "application/json")->status, 503);
+  std::atomic<bool> done{false};
+  double peak = before;
+  std::thread sampler([&] {
+    while (!done) {
+      peak = std::max(peak, resident_mib());
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+  });
+  const std::string sa = wait_for_job(c, body_of(a)["jobID"], 200)["status"];
+  const std::string sb = wait_for_job(c, body_of(b)["jobID"], 200)["status"];
+  done = true;
+  sampler.join();
+  EXPECT_EQ(sa, "successful");
+  EXPECT_EQ(sb, "successful");
+  const double grown = (peak - before) * (1 << 20), admitted = framed.second + dense.second;
+  std::printf("memory budget: %.0f MB; admitted jobs' estimates %.0f + %.0f MB; resident memory grew by at most %.0f MB\n", budget / 1e6,
+              framed.second / 1e6, dense.second / 1e6, grown / 1e6);
+  EXPECT_LT(grown, admitted);
+  EXPECT_LT(grown, budget);
 }
 
 }  // namespace

@@ -3,6 +3,8 @@
 #include <httplib.h>
 #include <spdlog/logger.h>
 
+#include <unistd.h>
+
 #include <csignal>
 #include <cstdlib>
 #include <stdexcept>
@@ -14,13 +16,18 @@
 namespace dambreak::cli {
 
 namespace {
+double half_the_physical_memory() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  return pages > 0 && page > 0 ? 0.5 * static_cast<double>(pages) * static_cast<double>(page) : 2e9;
+}
+
 struct ServeOptions {
   std::string host = "127.0.0.1";
   int port = 8080;
   std::string data_dir = "data";
   int workers = 1;
   int http_threads = 32;  // enough that slow clients cannot starve status polls
-  std::size_t max_queue = 64;
+  service::Admission admission{64, half_the_physical_memory()};
   service::ServiceLimits limits;
   std::string token_file;  // --token-file, else $DAMBREAK_TOKEN_FILE
   bool insecure = false;   // serve beyond loopback without tokens
@@ -64,7 +71,8 @@ ServeOptions parse(const Args& args) {
     else if (a == "--token-file") o.token_file = v;
     else if (a == "--workers") o.workers = static_cast<int>(number(1, 64));
     else if (a == "--http-threads") o.http_threads = static_cast<int>(number(2, 1024));
-    else if (a == "--max-queue") o.max_queue = static_cast<std::size_t>(number(1, 1e6));
+    else if (a == "--max-queue") o.admission.max_queue = static_cast<std::size_t>(number(1, 1e6));
+    else if (a == "--memory-budget") o.admission.memory_budget_bytes = number(1e7, 1e15);
     else if (a == "--max-particles") o.limits.max_particles = number(1, 1e9);
     else if (a == "--max-steps") o.limits.max_steps = number(1, 1e12);
     else if (a == "--max-frames") o.limits.max_frames = number(0, 1e6);
@@ -92,7 +100,7 @@ int serve_command(const Args& args) {
 
   const service::Logger log = service::console_logger();
   service::JobStore store(opt.data_dir, log);
-  service::JobManager jobs(store, log, opt.max_queue, opt.workers);
+  service::JobManager jobs(store, log, opt.admission, opt.workers);
   service::HttpApi api(jobs, opt.limits, log, std::move(tokens));
   httplib::Server server;
   server.new_task_queue = [n = opt.http_threads] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
@@ -102,7 +110,8 @@ int serve_command(const Args& args) {
 
   const int port = opt.port == 0 ? server.bind_to_any_port(opt.host) : (server.bind_to_port(opt.host, opt.port) ? opt.port : -1);
   if (port < 0) throw std::runtime_error("cannot listen on " + opt.host + ":" + std::to_string(opt.port));
-  log->info("dambreak serving on http://{}:{} (data in {}, {} worker(s), {})", opt.host, port, opt.data_dir, opt.workers,
+  log->info("dambreak serving on http://{}:{} (data in {}, {} worker(s), memory budget {} MB, {})", opt.host, port, opt.data_dir, opt.workers,
+            static_cast<long>(opt.admission.memory_budget_bytes / 1e6),
             token_count ? std::to_string(token_count) + " bearer token(s)" : std::string("no authentication"));
 
   std::thread stopper([&] {

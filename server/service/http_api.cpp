@@ -225,6 +225,13 @@ void HttpApi::post_job(const httplib::Request& req, httplib::Response& res) cons
       over(cost.frames, limits_.max_frames, "frames the outputs ask for", "/outputs/frames", "--max-frames") ||
       over(cost.stored_bytes, limits_.max_stored_bytes, "bytes of results the case would store", "/outputs", "--max-stored-bytes"))
     return;
+  if (cost.memory_bytes > jobs_.memory_budget()) {
+    const bool particles = cost.particle_memory_bytes > cost.memory_bytes / 2;  // which part to change
+    send_problem(res, {422, "Case over a limit", "memory the case would need at its peak: about " + approximately(cost.memory_bytes / 1e6) +
+                                                     " MB; this server's memory budget for all open jobs is " + approximately(jobs_.memory_budget() / 1e6) +
+                                                     " MB (--memory-budget)", particles ? "/resolution/dx" : "/outputs"}, req.path);
+    return;
+  }
   std::size_t open = 0;
   for (const auto& j : jobs_.list()) open += !is_terminal(j->record().status);
   if (open >= limits_.max_open_jobs) {
@@ -240,6 +247,9 @@ void HttpApi::post_job(const httplib::Request& req, httplib::Response& res) cons
   } catch (const QueueFull& e) {
     res.set_header("Retry-After", "30");
     send_problem(res, {503, "Queue full", e.what()}, req.path);
+  } catch (const OverMemoryBudget& e) {
+    res.set_header("Retry-After", "30");
+    send_problem(res, {503, "Memory budget full", e.what()}, req.path);
   }
 }
 

@@ -24,7 +24,7 @@ struct ServiceLimits {
   double max_steps = 20000000;     // lower bound on a case's time steps
   double max_frames = 500;         // frames one case may ask for
   double max_end_time = 100;       // simulated seconds of one case
-  double max_stored_bytes = 2e9;   // estimated size of one job's results
+  double max_stored_bytes = 2.5e8; // estimated size of one job's results
   std::size_t max_open_jobs = 256; // jobs accepted or running at once
   std::size_t max_body_bytes = 1 << 20;
   int http_nice = 19;              // nice increment of HTTP threads (0: same priority as the workers)

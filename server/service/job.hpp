@@ -7,6 +7,7 @@
 #include <string>
 
 #include "engine/scene/case_config.hpp"
+#include "engine/scene/case_cost.hpp"
 
 namespace dambreak::service {
 
@@ -33,10 +34,12 @@ JobRecord record_from_json(const nlohmann::json& j);
 
 struct Job {
   Job(std::string job_id, nlohmann::json case_body, CaseConfig case_config)
-      : id(std::move(job_id)), case_json(std::move(case_body)), config(std::move(case_config)) {}
+      : id(std::move(job_id)), case_json(std::move(case_body)), config(std::move(case_config)),
+        memory_bytes(estimate_cost(config).memory_bytes) {}
   const std::string id;
   const nlohmann::json case_json;  // the case as accepted (presets expanded)
   const CaseConfig config;
+  const double memory_bytes;       // estimated peak, counted against the memory budget while open
   std::atomic<bool> cancel{false};
 
   JobRecord record() const {

@@ -11,8 +11,8 @@
 
 namespace dambreak::service {
 
-JobManager::JobManager(JobStore& store, Logger log, std::size_t max_queue, int workers, double snapshot_interval)
-    : store_(store), log_(std::move(log)), max_queue_(max_queue), snapshot_interval_(snapshot_interval) {
+JobManager::JobManager(JobStore& store, Logger log, Admission admission, int workers, double snapshot_interval)
+    : store_(store), log_(std::move(log)), admission_(admission), snapshot_interval_(snapshot_interval) {
   for (StoredJob& stored : store_.load_all()) {
     JobRecord rec = stored.record;
     long number = 0;
@@ -52,7 +52,12 @@ std::shared_ptr<Job> JobManager::submit(nlohmann::json case_json, CaseConfig con
   {
     std::lock_guard lock(mutex_);
     if (stopping_) throw QueueFull("the server is shutting down");
-    if (queue_.size() >= max_queue_) throw QueueFull("the queue holds " + std::to_string(queue_.size()) + " jobs, its limit");
+    if (queue_.size() >= admission_.max_queue) throw QueueFull("the queue holds " + std::to_string(queue_.size()) + " jobs, its limit");
+    const double needed = estimate_cost(config).memory_bytes, committed = committed_locked();
+    if (committed + needed > admission_.memory_budget_bytes)
+      throw OverMemoryBudget("the open jobs hold an estimated " + std::to_string(static_cast<long>(committed / 1e6)) + " MB and this one needs " +
+                             std::to_string(static_cast<long>(needed / 1e6)) + " MB; the memory budget is " +
+                             std::to_string(static_cast<long>(admission_.memory_budget_bytes / 1e6)) + " MB (--memory-budget)");
     const std::string id = next_id();
     job = std::make_shared<Job>(id, std::move(case_json), std::move(config));
     job->update([&](JobRecord& r) {
@@ -73,6 +78,18 @@ std::shared_ptr<Job> JobManager::submit(nlohmann::json case_json, CaseConfig con
   log_->info("job {} accepted ({})", job->id, job->config.name);
   wake_.notify_one();
   return job;
+}
+
+double JobManager::committed_locked() const {
+  double sum = 0;
+  for (const auto& [_, job] : jobs_)
+    if (!is_terminal(job->record().status)) sum += job->memory_bytes;
+  return sum;
+}
+
+double JobManager::memory_committed() const {
+  std::lock_guard lock(mutex_);
+  return committed_locked();
 }
 
 std::shared_ptr<Job> JobManager::find(const std::string& id) const {

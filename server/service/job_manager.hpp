@@ -19,17 +19,28 @@ namespace dambreak::service {
 struct QueueFull : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+// The open jobs' estimated memory and this one's would exceed the budget (try again later).
+struct OverMemoryBudget : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// What the manager admits.
+struct Admission {
+  std::size_t max_queue = 64;        // jobs waiting
+  double memory_budget_bytes = 2e9;  // estimated peak memory (CaseCost::memory_bytes) summed over open jobs
+};
 
 class JobManager {
  public:
   // Loads the jobs kept in the store: queued ones are queued again, running ones failed as
   // interrupted. Starts `workers` threads.
-  JobManager(JobStore& store, Logger log, std::size_t max_queue, int workers, double snapshot_interval = 1.0);
+  JobManager(JobStore& store, Logger log, Admission admission, int workers, double snapshot_interval = 1.0);
   ~JobManager();
   JobManager(const JobManager&) = delete;
   JobManager& operator=(const JobManager&) = delete;
 
-  // Queues a validated case; throws QueueFull when max_queue jobs are waiting.
+  // Queues a validated case; throws QueueFull when max_queue jobs are waiting, OverMemoryBudget
+  // when the open jobs and this one would together exceed the memory budget.
   std::shared_ptr<Job> submit(nlohmann::json case_json, CaseConfig config);
   std::shared_ptr<Job> find(const std::string& id) const;
   std::vector<std::shared_ptr<Job>> list() const;  // oldest first
@@ -42,16 +53,19 @@ class JobManager {
   // (the last few kept in memory), so memory does not grow with the number of finished jobs.
   std::shared_ptr<const nlohmann::json> results(const Job& job) const;
   int workers() const { return static_cast<int>(threads_.size()); }
+  double memory_budget() const { return admission_.memory_budget_bytes; }
+  double memory_committed() const;  // summed estimates of the open jobs
 
  private:
   void work();
   void run(const std::shared_ptr<Job>& job);
   void persist(const Job& job) const;
   std::string next_id();
+  double committed_locked() const;  // memory_committed with mutex_ held
 
   JobStore& store_;
   Logger log_;
-  const std::size_t max_queue_;
+  const Admission admission_;
   const double snapshot_interval_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
