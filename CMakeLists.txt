@@ -23,8 +23,14 @@ if(DAMBREAK_SANITIZE)
   add_compile_options(-fsanitize=${DAMBREAK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all -g)
   add_link_options(-fsanitize=${DAMBREAK_SANITIZE})
 endif()
-# libFuzzer target on the case parser (clang only): -DDAMBREAK_FUZZ=ON with clang++.
-option(DAMBREAK_FUZZ "Build the case-parser fuzzer (needs clang)" OFF)
+# libFuzzer targets on the case parser and the whole request path (clang only): -DDAMBREAK_FUZZ=ON
+# with clang++. Every library is built with coverage and ASan + UBSan, so that the fuzzers see
+# and check the code they drive, not only their own file.
+option(DAMBREAK_FUZZ "Build the fuzzers (needs clang)" OFF)
+if(DAMBREAK_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 add_compile_options(-Wall -Wextra)
 # sqrt without errno: no hidden branch in the neighbour loops, which then vectorise.
 add_compile_options(-fno-math-errno)

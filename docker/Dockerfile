@@ -16,4 +16,6 @@ RUN apt-get update && apt-get install -y --no-install-recommends libcpp-httplib0
 COPY --from=build /src/build/dambreak /usr/local/bin/dambreak
 WORKDIR /data
 EXPOSE 8080
+# Listening beyond loopback, the server starts only with a bearer token: give one with
+# -e DAMBREAK_TOKEN=... or mount a token file and name it with -e DAMBREAK_TOKEN_FILE=/run/secrets/tokens.
 ENTRYPOINT ["dambreak", "serve", "--host", "0.0.0.0", "--data-dir", "/data"]

@@ -57,13 +57,16 @@ if(DAMBREAK_VALIDATION)
   gtest_discover_tests(validation_test PROPERTIES LABELS "validation" DISCOVERY_TIMEOUT 60)
 endif()
 
-# libFuzzer on the case parser (clang build, `cmake --preset fuzz`), 60 s by default.
+# libFuzzer on the case parser and on raw HTTP requests (clang build, `cmake --preset fuzz`),
+# 60 s each by default; finds are kept in fuzz/regressions/KIND and replayed first.
 if(DAMBREAK_FUZZ)
-  add_executable(case_parser_fuzz fuzz/case_parser_fuzz.cpp)
-  target_compile_options(case_parser_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_options(case_parser_fuzz PRIVATE -fsanitize=fuzzer,address,undefined)
+  set(DAMBREAK_FUZZ_SECONDS 60 CACHE STRING "Seconds of fuzzing in each fuzz test")
+  foreach(kind case_parser http_request)
+    add_executable(${kind}_fuzz fuzz/${kind}_fuzz.cpp)
+    target_link_options(${kind}_fuzz PRIVATE -fsanitize=fuzzer)
+    add_test(NAME fuzz_${kind} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${kind} $<TARGET_FILE:${kind}_fuzz> $<TARGET_FILE:dambreak> ${DAMBREAK_FUZZ_SECONDS})
+    set_tests_properties(fuzz_${kind} PROPERTIES LABELS "fuzz" TIMEOUT 600)
+  endforeach()
   target_link_libraries(case_parser_fuzz PRIVATE dambreak_api)
-  set(DAMBREAK_FUZZ_SECONDS 60 CACHE STRING "Seconds of fuzzing in the fuzz test")
-  add_test(NAME fuzz_case_parser COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh $<TARGET_FILE:case_parser_fuzz> $<TARGET_FILE:dambreak> ${DAMBREAK_FUZZ_SECONDS})
-  set_tests_properties(fuzz_case_parser PROPERTIES LABELS "fuzz" TIMEOUT 600)
+  target_link_libraries(http_request_fuzz PRIVATE dambreak_service)
 endif()

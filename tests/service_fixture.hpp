@@ -21,7 +21,7 @@ class TestServer {
         store_(std::move(dir), log_),
         jobs_(store_, log_, service::Admission{max_queue, memory_budget}, workers, 0.2),
         api_(jobs_, limits, log_, std::move(tokens)) {
-    server_.new_task_queue = [] { return new httplib::ThreadPool(16); };
+    service::configure_http_server(server_, 16);
     api_.install(server_);
     port_ = server_.bind_to_any_port("127.0.0.1");
     thread_ = std::thread([this] { server_.listen_after_bind(); });

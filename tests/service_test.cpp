@@ -183,6 +183,11 @@ TEST(Service, HostileBodiesGetClearErrorsAndTheServerStaysUp) {
   auto as_form = c.Post("/jobs", padded.dump(), "application/x-www-form-urlencoded");
   EXPECT_EQ(as_form->status, 201) << as_form->body;  // the body is read as JSON whatever its type
   problem(c.Get("/jobs/" + body_of(as_form)["jobID"].get<std::string>() + "/results/wall_pressure.svg?t=soon"), 400, "t must be", "");
+  // Found by the request fuzzer: a path echoed in a problem held invalid UTF-8, the JSON dump
+  // threw inside the exception handler and the process terminated.
+  auto bad_utf8 = c.Get("/jobs/job-00%D0%C801/results/wall_pressure");
+  ASSERT_TRUE(bad_utf8);
+  EXPECT_EQ(bad_utf8->status, 404) << bad_utf8->body;
   EXPECT_EQ(c.Get("/health")->status, 200);
 }
 

@@ -103,9 +103,7 @@ int serve_command(const Args& args) {
   service::JobManager jobs(store, log, opt.admission, opt.workers);
   service::HttpApi api(jobs, opt.limits, log, std::move(tokens));
   httplib::Server server;
-  server.new_task_queue = [n = opt.http_threads] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
-  server.set_keep_alive_timeout(5);
-  server.set_read_timeout(10);
+  service::configure_http_server(server, opt.http_threads);
   api.install(server);
 
   const int port = opt.port == 0 ? server.bind_to_any_port(opt.host) : (server.bind_to_port(opt.host, opt.port) ? opt.port : -1);

@@ -134,6 +134,12 @@ HttpApi::HttpApi(JobManager& jobs, ServiceLimits limits, Logger log, BearerToken
                        [this, p = std::string(part)](const httplib::Request& q, httplib::Response& s) { get_result_part(q, s, p); }});
 }
 
+void configure_http_server(httplib::Server& server, int http_threads) {
+  server.new_task_queue = [n = http_threads] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
+  server.set_keep_alive_timeout(5);
+  server.set_read_timeout(10);
+}
+
 void lower_thread_priority(int nice_increment) {
   thread_local bool done = false;
   if (done || nice_increment <= 0) return;

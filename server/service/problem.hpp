@@ -21,12 +21,13 @@ inline void send_problem(httplib::Response& res, const Problem& p, const std::st
   if (!p.pointer.empty()) j["pointer"] = p.pointer, j["errors"] = {{{"pointer", p.pointer}, {"detail", p.detail}}};
   if (!p.parameter.empty()) j["parameter"] = p.parameter;
   res.status = p.status;
-  res.set_content(j.dump(2), "application/problem+json");
+  // Paths and parameters echoed back may hold any bytes: invalid UTF-8 is replaced, not thrown.
+  res.set_content(j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace), "application/problem+json");
 }
 
 inline void send_json(httplib::Response& res, const nlohmann::json& body, int status = 200) {
   res.status = status;
-  res.set_content(body.dump(), "application/json");
+  res.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "application/json");
 }
 
 }  // namespace dambreak::service

@@ -6,13 +6,18 @@
 #include <string>
 
 #include "api/case_json.hpp"
+#include "api/json_input.hpp"
 #include "engine/scene/case_cost.hpp"
 #include "engine/scene/scene.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  const nlohmann::json body = nlohmann::json::parse(text, nullptr, false);
-  if (body.is_discarded()) return 0;
+  nlohmann::json body;
+  try {
+    body = dambreak::api::parse_json_input(text);  // as the server and the CLI read it
+  } catch (const dambreak::api::JsonInputError&) {
+    return 0;
+  }
   try {
     const dambreak::CaseConfig config = dambreak::api::parse_and_validate_case(body);
     const dambreak::CaseCost cost = dambreak::estimate_cost(config);
