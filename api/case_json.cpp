@@ -169,6 +169,7 @@ CaseConfig parse_case(const json& body) {
         s.shepard_every = r.integer("shepard_every", s.shepard_every);
         s.diffusion = r.choice("diffusion", kDiffusionNames, s.diffusion);
         s.delta = r.number("delta", s.delta);
+        s.shifting = r.choice("shifting", kShiftingNames, s.shifting);
         return s;
       }))
     c.schemes = *sc;
@@ -304,7 +305,8 @@ json case_to_json(const CaseConfig& c) {
                   {"boundary", to_name(kBoundaryNames, c.schemes.boundary)},
                   {"shepard_every", c.schemes.shepard_every},
                   {"diffusion", to_name(kDiffusionNames, c.schemes.diffusion)},
-                  {"delta", c.schemes.delta}};
+                  {"delta", c.schemes.delta},
+                  {"shifting", to_name(kShiftingNames, c.schemes.shifting)}};
   j["time"] = {{"end", c.time.end}, {"cfl", c.time.cfl}};
   json o = json::object();
   if (c.outputs.front) o["front"] = schedule_json(c.outputs.front->when);

@@ -7,6 +7,7 @@ add_library(dambreak_engine
   physics/tait_eos.cpp
   physics/sph_rates.cpp
   physics/modified_boundary.cpp
+  physics/particle_shifting.cpp
   physics/sps_stress.cpp
   integrators/beeman.cpp
   integrators/symplectic.cpp

@@ -10,6 +10,7 @@ function(dambreak_test name)
 endfunction()
 
 dambreak_test(kernels_test)
+dambreak_test(shifting_test)
 dambreak_test(cell_list_test)
 dambreak_test(integrators_test)
 dambreak_test(shallow_water_test)

@@ -8,13 +8,14 @@
 namespace dambreak {
 namespace {
 
-CaseConfig rest_tank(BoundaryKind boundary) {
+CaseConfig rest_tank(BoundaryKind boundary, ShiftingKind shifting = ShiftingKind::None) {
   CaseConfig c;
   c.name = "rest";
   c.tank = {0.5, 0.5};
   c.water = {{0.0, 0.5, 0.3}};
   c.resolution.dx = 0.02;
   c.schemes.boundary = boundary;
+  c.schemes.shifting = shifting;
   c.time.end = 1.0;
   c.outputs.probes = ProbeOutput{{{0.25, 0.10}, {0.25, 0.22}}, Schedule{0.05, {}}};
   c.outputs.energy = EnergyOutput{Schedule{0.1, {}}};
@@ -25,8 +26,9 @@ CaseConfig rest_tank(BoundaryKind boundary) {
 // the column then stands on a gap of one to two spacings.
 double repulsive_gap_allowance(BoundaryKind b) { return b == BoundaryKind::Repulsive ? 0.04 : 0.005; }
 
-void expect_at_rest(BoundaryKind boundary, double speed_tol, double pressure_tol, double gradient_tol) {
-  Simulation sim(rest_tank(boundary));
+void expect_at_rest(BoundaryKind boundary, double speed_tol, double pressure_tol, double gradient_tol,
+                    ShiftingKind shifting = ShiftingKind::None) {
+  Simulation sim(rest_tank(boundary, shifting));
   const RunResult r = sim.run();
   ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
   const double g = 9.81, H = 0.3, scale = std::sqrt(g * H);
@@ -52,6 +54,9 @@ void expect_at_rest(BoundaryKind boundary, double speed_tol, double pressure_tol
 // ripple; repulsive walls start with the settling described above.
 TEST(RestTank, DynamicWallsStayAtRest) { expect_at_rest(BoundaryKind::Dynamic, 0.02, 0.03, 0.03); }
 TEST(RestTank, RepulsiveWallsStayAtRest) { expect_at_rest(BoundaryKind::Repulsive, 0.05, 0.05, 0.05); }
+
+// Shifting moves particles by |v| dt: at rest it must not stir the water up.
+TEST(RestTank, DynamicWallsWithShiftingStayAtRest) { expect_at_rest(BoundaryKind::Dynamic, 0.02, 0.03, 0.03, ShiftingKind::Fickian); }
 
 TEST(RestTank, ModifiedSlipWallsStayAtRest) { expect_at_rest(BoundaryKind::ModifiedSlip, 0.02, 0.03, 0.03); }
 TEST(RestTank, ModifiedNoSlipWallsStayAtRest) { expect_at_rest(BoundaryKind::ModifiedNoSlip, 0.02, 0.03, 0.03); }

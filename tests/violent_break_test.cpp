@@ -8,8 +8,9 @@
 namespace dambreak {
 namespace {
 
-void expect_contained(const std::string& preset, const std::string& boundary) {
-  Simulation sim(test::preset_case(preset, {{"resolution.dx", "0.01"}, {"schemes.boundary", "\"" + boundary + "\""}}));
+void expect_contained(const std::string& preset, const std::string& boundary, const std::string& shifting = "none") {
+  Simulation sim(test::preset_case(preset, {{"resolution.dx", "0.01"}, {"schemes.boundary", "\"" + boundary + "\""},
+                                            {"schemes.shifting", "\"" + shifting + "\""}}));
   const RunResult r = sim.run();
   EXPECT_EQ(r.status, RunStatus::Completed) << r.message;
   EXPECT_EQ(r.stats.particles_lost, 0u);
@@ -35,6 +36,7 @@ TEST(ViolentBreak, SolidObstacleRepulsiveWalls) { expect_contained("paper-obstac
 TEST(ViolentBreak, PerforatedObstacleRepulsiveWalls) { expect_contained("paper-obstacle-perforated", "repulsive"); }
 TEST(ViolentBreak, SolidObstacleDynamicWalls) { expect_contained("paper-obstacle-solid", "dynamic"); }
 TEST(ViolentBreak, PerforatedObstacleDynamicWalls) { expect_contained("paper-obstacle-perforated", "dynamic"); }
+TEST(ViolentBreak, SolidObstacleDynamicWallsWithShifting) { expect_contained("paper-obstacle-solid", "dynamic", "fickian"); }
 TEST(ViolentBreak, SolidObstacleModifiedSlipWalls) { expect_contained("paper-obstacle-solid", "mdbc-slip"); }
 TEST(ViolentBreak, SolidObstacleModifiedNoSlipWalls) { expect_contained("paper-obstacle-solid", "mdbc-no-slip"); }
 

@@ -20,6 +20,7 @@ enum class BoundaryKind { Dynamic, Repulsive, ModifiedSlip, ModifiedNoSlip };
 inline bool layered_walls(BoundaryKind b) { return b != BoundaryKind::Repulsive; }
 inline bool modified_walls(BoundaryKind b) { return b == BoundaryKind::ModifiedSlip || b == BoundaryKind::ModifiedNoSlip; }
 enum class DiffusionKind { None, Molteni, Fourtakas };
+enum class ShiftingKind { None, Fickian };
 // Viscous term: Monaghan's artificial viscosity (the paper's eq. 6), laminar viscosity of a
 // Newtonian fluid in the form of Lo & Shao (2002) with kinematic viscosity nu, or laminar plus
 // the sub-particle-scale turbulence of Dalrymple & Rogers (2006).
@@ -72,6 +73,7 @@ struct Schemes {
   int shepard_every = 30;  // 0: never
   DiffusionKind diffusion = DiffusionKind::None;
   double delta = 0.1;      // density-diffusion coefficient
+  ShiftingKind shifting = ShiftingKind::None;  // particle shifting after each step (particle_shifting.hpp)
 };
 
 struct TimeControl {

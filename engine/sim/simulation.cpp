@@ -18,6 +18,7 @@ Simulation::Simulation(CaseConfig config)
       guard_(cfg_, scene_, cfg_.guard.dt_floor_ratio * acoustic_time_step(cfg_)),
       stores_{&scene_.fluid, &scene_.walls} {
   wall_cells_.rebuild(scene_.walls);
+  if (cfg_.schemes.shifting == ShiftingKind::Fickian) shifting_.emplace(cfg_.schemes.kernel, smoothing_length(cfg_));
   rates_fn_ = [this] { compute_rates(); };
   initial_energy_ = fluid_energy(scene_.fluid, rates_.eos(), cfg_.physics.gravity, 0).total();
   integrator_->start(stores_, rates_fn_);
@@ -53,7 +54,7 @@ bool Simulation::step() {
   wall_work_ += last_rates_.wall_power * dt;  // power at the step's (last) evaluation
   dt_min_ = steps_ == 1 ? dt : std::min(dt_min_, dt);
   dt_max_ = std::max(dt_max_, dt);
-  after_step();                                     // wall density floor, Shepard filter
+  after_step(dt);                                   // wall density floor, shifting, Shepard filter
   auto failure = guard_.check(scene_.fluid, dt, t_, steps_);
   if (!failure && steps_ % kEnergyCheckEvery == 0) {
     const double e = fluid_energy(scene_.fluid, rates_.eos(), cfg_.physics.gravity, t_).total();
@@ -71,9 +72,10 @@ bool Simulation::step() {
   return true;
 }
 
-void Simulation::after_step() {
+void Simulation::after_step(double dt) {
   // Walls never pull on the fluid: their density is kept at or above rho0 (as DualSPHysics does).
   scene_.walls.rho = scene_.walls.rho.max(cfg_.physics.rho0);
+  if (shifting_) shifting_->apply(dt, scene_.fluid, fluid_cells_, scene_.walls, wall_cells_);
   if (cfg_.schemes.shepard_every > 0 && steps_ % cfg_.schemes.shepard_every == 0) rates_.shepard(scene_.fluid, fluid_cells_, scratch_);
 }
 

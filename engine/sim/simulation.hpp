@@ -9,6 +9,7 @@
 #include "engine/integrators/integrator.hpp"
 #include "engine/neighbours/cell_list.hpp"
 #include "engine/observe/recorders.hpp"
+#include "engine/physics/particle_shifting.hpp"
 #include "engine/physics/sph_rates.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/sim/run_result.hpp"
@@ -47,7 +48,7 @@ class Simulation {
  private:
   double next_time_step() const;
   void compute_rates();
-  void after_step();
+  void after_step(double dt);
   void record();
   void finish(RunStatus status, std::string message);
 
@@ -55,6 +56,7 @@ class Simulation {
   Scene scene_;
   CellList fluid_cells_, wall_cells_;
   SphRates rates_;
+  std::optional<ParticleShifting> shifting_;
   std::unique_ptr<Integrator> integrator_;
   Recorders recorders_;
   StabilityGuard guard_;

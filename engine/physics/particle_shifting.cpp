@@ -1,0 +1,64 @@
+#include "engine/physics/particle_shifting.hpp"
+
+#include <cmath>
+
+namespace dambreak {
+
+namespace {
+struct ShiftSums {
+  double gcx = 0, gcy = 0, div = 0;
+};
+// Branch-free so the compiler vectorises over j: beyond the support the term is masked to zero,
+// and the self term (r = 0) adds nothing to either sum.
+template <class Kernel>
+void add_neighbours(const Kernel& k, double xi, double yi, const ParticleStore& s, IndexRange r, ShiftSums& out) {
+  const double support2 = k.support * k.support;
+  const double* __restrict x = s.x.data();
+  const double* __restrict y = s.y.data();
+  const double* __restrict vol = s.volume.data();
+  double gcx = 0, gcy = 0, div = 0;
+#pragma omp simd reduction(+ : gcx, gcy, div)
+  for (std::int32_t j = r.begin; j < r.end; ++j) {
+    const double dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
+    const double f = r2 < support2 ? k.grad_factor(r2) * vol[j] : 0.0;  // V_j grad_i W_ij = f (x_i - x_j)
+    gcx += f * dx, gcy += f * dy, div -= f * r2;
+  }
+  out.gcx += gcx, out.gcy += gcy, out.div += div;
+}
+}  // namespace
+
+template <class Kernel>
+void ParticleShifting::sums(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
+                            const CellList& wall_cells) {
+  const auto n = static_cast<Eigen::Index>(fluid.size());
+  if (gcx_.size() != n) gcx_.resize(n), gcy_.resize(n), div_.resize(n);
+#pragma omp parallel for schedule(static, 64)
+  for (Eigen::Index i = 0; i < n; ++i) {
+    ShiftSums s;
+    const double x = fluid.x[i], y = fluid.y[i];
+    fluid_cells.for_each_neighbour_range(x, y, [&](IndexRange r) { add_neighbours(k, x, y, fluid, r, s); });
+    wall_cells.for_each_neighbour_range(x, y, [&](IndexRange r) { add_neighbours(k, x, y, walls, r, s); });
+    gcx_[i] = s.gcx, gcy_[i] = s.gcy, div_[i] = s.div;
+  }
+}
+
+std::size_t ParticleShifting::apply(double dt, ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
+                                    const CellList& wall_cells) {
+  // The cells of the step's last evaluation: positions moved since by a fraction of h, which
+  // only shifts which pairs sit at the edge of the support, where the kernel gradient vanishes.
+  with_kernel(kernel_, h_, [&](const auto& k) { sums(k, fluid, fluid_cells, walls, wall_cells); });
+  std::size_t surface = 0;
+  const auto n = static_cast<Eigen::Index>(fluid.size());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (div_[i] < kSurfaceDivergence) {
+      ++surface;
+      continue;
+    }
+    const double scale = -kCoefficient * h_ * std::sqrt(fluid.vx[i] * fluid.vx[i] + fluid.vy[i] * fluid.vy[i]) * dt;
+    fluid.x[i] += scale * gcx_[i];
+    fluid.y[i] += scale * gcy_[i];
+  }
+  return surface;
+}
+
+}  // namespace dambreak
