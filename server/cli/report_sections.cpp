@@ -26,12 +26,14 @@ struct Variant {
   const char* label;
   const char* boundary;
   const char* viscosity;
+  const char* shifting = "none";
 };
 
 json run_variant(const char* preset, const Variant& v, const std::vector<std::pair<std::string, json>>& set) {
   json body = api::preset(preset);
   api::set_by_dotted_path(body, "schemes.boundary", v.boundary);
   api::set_by_dotted_path(body, "physics.viscosity", v.viscosity);
+  api::set_by_dotted_path(body, "schemes.shifting", v.shifting);
   for (const auto& [k, value] : set) api::set_by_dotted_path(body, k, value);
   std::cerr << preset << " " << v.label;
   for (const auto& [k, value] : set) std::cerr << " " << k << "=" << value.dump();
@@ -44,9 +46,11 @@ json run_variant(const char* preset, const Variant& v, const std::vector<std::pa
 std::string wall_pressure_section(bool quick) {
   const std::vector<Variant> variants = {{"dynamic walls, artificial viscosity (default)", "dynamic", "artificial"},
                                          {"mDBC slip walls, artificial viscosity", "mdbc-slip", "artificial"},
-                                         {"dynamic walls, laminar + SPS", "dynamic", "laminar-sps"}};
+                                         {"dynamic walls, laminar + SPS", "dynamic", "laminar-sps"},
+                                         {"dynamic walls, artificial viscosity, shifting", "dynamic", "artificial", "fickian"},
+                                         {"mDBC slip walls, artificial viscosity, shifting", "mdbc-slip", "artificial", "fickian"}};
   std::ostringstream md;
-  md << "### Buchner P1, by wall and viscosity\n\n"
+  md << "### Buchner P1, by wall, viscosity and shifting\n\n"
      << "T = t sqrt(g/H), P = p/(rho g H), H = 0.6 m; the data: impact (P first above 0.3) at T = 2.62, first peak 0.69, mean 0.55 "
         "over T in [3, 5]. The sensor sits on the wall face with mDBC walls, 2h into the water otherwise (README). Noise: RMS of "
         "the series (every 5 ms) minus its 10 ms running mean after the impact. Runs to t = 1.25 s (T = 5.06).\n\n"
@@ -69,9 +73,10 @@ std::string surge_front_section(bool quick) {
   const std::vector<Variant> variants = {{"artificial viscosity, dynamic floor (default)", "dynamic", "artificial"},
                                          {"laminar, dynamic (no-slip) floor", "dynamic", "laminar"},
                                          {"laminar + SPS, dynamic (no-slip) floor", "dynamic", "laminar-sps"},
-                                         {"artificial viscosity, mDBC slip floor", "mdbc-slip", "artificial"}};
+                                         {"artificial viscosity, mDBC slip floor", "mdbc-slip", "artificial"},
+                                         {"artificial viscosity, dynamic floor, shifting", "dynamic", "artificial", "fickian"}};
   std::ostringstream md;
-  md << "### Martin & Moyce front, by viscosity and floor\n\n"
+  md << "### Martin & Moyce front, by viscosity, floor and shifting\n\n"
      << "RMS of Z_sim - Z_exp over the n^2 = 2 table after the best clock shift (Z = z/a, T = t sqrt(2g/a)).\n\n"
      << "| dx | variant | status | RMS dZ | shift dT | points | wall [s] |\n|---|---|---|---|---|---|---|\n";
   const double a = 0.05715;
