@@ -5,6 +5,8 @@
 #include <atomic>
 #include <fstream>
 #include <regex>
+#include <sstream>
+#include <tuple>
 
 #include "api/case_json.hpp"
 #include "api/presets.hpp"
@@ -88,6 +90,22 @@ TEST(Service, ValidationResultsCarryTheirCost) {
   EXPECT_GT(v["cost"]["wall_seconds"].get<double>(), 0);
   ASSERT_EQ(v["profiles"].size(), 2u);
   EXPECT_LT(v["profiles"][1]["l1"].get<double>(), 0.05);
+  // As CSV: both profiles in long form, one row per x, the JSON's depths.
+  const std::string csv = c.Get("/jobs/" + id + "/results/validation?format=csv")->body;
+  std::stringstream lines(csv);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "t [s],x [m],depth_sim [m],depth_exact [m]");
+  std::size_t rows = 0;
+  for (; std::getline(lines, line); ++rows) {
+    const std::size_t p = rows < v["profiles"][0]["x"].size() ? 0 : 1, k = p == 0 ? rows : rows - v["profiles"][0]["x"].size();
+    double t = 0, x = 0, sim = 0, exact = 0;
+    ASSERT_EQ(std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf", &t, &x, &sim, &exact), 4) << line;
+    EXPECT_EQ(t, v["profiles"][p]["t"].get<double>());
+    EXPECT_EQ(sim, v["profiles"][p]["depth_sim"][k].get<double>());
+    EXPECT_EQ(exact, v["profiles"][p]["depth_exact"][k].get<double>());
+  }
+  EXPECT_EQ(rows, v["profiles"][0]["x"].size() + v["profiles"][1]["x"].size());
 }
 
 struct BadInput {
@@ -260,6 +278,62 @@ TEST(Service, MemoryBudgetAcrossOpenJobs) {
   EXPECT_EQ(third->get_header_value("Retry-After"), "30");
   EXPECT_EQ(c.Delete("/jobs/" + ids[0])->status, 200);  // a dismissed job frees its share
   EXPECT_EQ(c.Post("/jobs", body.dump(), "application/json")->status, 201);
+}
+
+// CSV of every time series: a header with units, and the JSON's numbers read back unchanged.
+TEST(Service, TimeSeriesAsCsvCarryTheJsonNumbers) {
+  TestServer server(fresh_dir("csv"));
+  auto c = server.client();
+  json body = small_paper_case();
+  body["set"]["outputs.gauges"] = {{"x", {0.2, 0.5}}, {"every", 0.01}};
+  body["set"]["outputs.probes"] = {{"points", {{{"x", 0.1}, {"y", 0.05}}, {{"x", 1.1}, {"y", 0.3}}}}, {"every", 0.01}};
+  const std::string id = submit(c, body);
+  ASSERT_EQ(wait_for_job(c, id)["status"], "successful");
+  auto split = [](const std::string& line) {
+    std::vector<std::string> cells;
+    std::stringstream in(line);
+    for (std::string cell; std::getline(in, cell, ',');) cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    return cells;
+  };
+  // part -> (JSON key of one column's values, which CSV column, matrix entry or -1)
+  const std::vector<std::tuple<std::string, std::string, int, int>> checks = {
+      {"front", "x", 1, -1}, {"gauges", "depth", 2, 1}, {"pressure", "pressure", 2, 1}, {"energy", "kinetic", 1, -1},
+      {"splash", "height", 1, -1}, {"runup", "height", 1, -1}, {"wall_pressure", "pressure", 3, 2}, {"cavities", "area", 1, -1}};
+  for (const auto& [part, key, column, entry] : checks) {
+    const json j = body_of(c.Get("/jobs/" + id + "/results/" + part));
+    auto r = c.Get("/jobs/" + id + "/results/" + part + "?format=csv");
+    ASSERT_EQ(r->status, 200) << part << ": " << r->body;
+    EXPECT_EQ(r->get_header_value("Content-Type"), "text/csv; charset=utf-8");
+    std::stringstream lines(r->body);
+    std::string header;
+    std::getline(lines, header);
+    EXPECT_EQ(header.rfind("t [s],", 0), 0u) << part << ": " << header;
+    std::size_t row = 0, nulls = 0;
+    for (std::string line; std::getline(lines, line); ++row) {
+      const auto cells = split(line);
+      ASSERT_EQ(cells.size(), split(header).size()) << part << " row " << row;
+      EXPECT_EQ(std::strtod(cells[0].c_str(), nullptr), j["t"][row].get<double>()) << part;
+      const json& v = entry < 0 ? j[key][row] : j[key][row][static_cast<std::size_t>(entry)];
+      if (v.is_null()) {
+        EXPECT_EQ(cells[static_cast<std::size_t>(column)], "") << part;
+        ++nulls;
+      } else {
+        EXPECT_EQ(std::strtod(cells[static_cast<std::size_t>(column)].c_str(), nullptr), v.get<double>()) << part << " row " << row;
+      }
+    }
+    EXPECT_EQ(row, j["t"].size()) << part;
+    EXPECT_GT(row, 5u) << part;
+  }
+  auto header_of = [&](const std::string& part) {
+    const std::string b = c.Get("/jobs/" + id + "/results/" + part, {{"Accept", "text/csv"}})->body;
+    return b.substr(0, b.find('\n'));
+  };
+  EXPECT_EQ(header_of("gauges"), "t [s],depth at x=0.2 [m],depth at x=0.5 [m]");
+  EXPECT_EQ(header_of("pressure"), "t [s],p at (x y)=(0.1 0.05) [Pa],p at (x y)=(1.1 0.3) [Pa]");
+  EXPECT_EQ(header_of("wall_pressure").substr(0, 25), "t [s],p at y=0.01 [Pa],p ");
+  EXPECT_EQ(c.Get("/jobs/" + id + "/results/stats?format=csv")->status, 400);
+  EXPECT_EQ(c.Get("/jobs/" + id + "/results/front?format=xml")->status, 400);
 }
 
 TEST(Service, CancelARunningJobKeepsItsResults) {

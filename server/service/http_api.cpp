@@ -1,6 +1,7 @@
 // Engine headers (Eigen) before httplib.h, whose macros upset Eigen's templates.
 #include "api/case_json.hpp"
 #include "api/comparison.hpp"
+#include "api/csv_series.hpp"
 #include "api/json_input.hpp"
 #include "api/render/pictures.hpp"
 #include "api/presets.hpp"
@@ -130,7 +131,8 @@ HttpApi::HttpApi(JobManager& jobs, ServiceLimits limits, Logger log, BearerToken
       {"GET", "/jobs/{id}/results/{plot}.svg", "A plot: front, energy, wall_pressure (?t=0.9), pressure_history", bind(&HttpApi::get_plot)},
   };
   for (const char* part : {"front", "gauges", "pressure", "energy", "splash", "runup", "wall_pressure", "cavities", "validation", "stats"})
-    routes_.push_back({"GET", std::string("/jobs/{id}/results/") + part, std::string("The ") + part + " results so far",
+    routes_.push_back({"GET", std::string("/jobs/{id}/results/") + part,
+                       std::string("The ") + part + " results so far" + (api::has_csv(part) ? " (CSV with ?format=csv or Accept: text/csv)" : ""),
                        [this, p = std::string(part)](const httplib::Request& q, httplib::Response& s) { get_result_part(q, s, p); }});
 }
 
@@ -341,8 +343,24 @@ void HttpApi::get_result_part(const httplib::Request& req, httplib::Response& re
     send_problem(res, {404, "Not produced", "this job's case does not ask for '" + part + "' (see its /results index)"}, req.path);
     return;
   }
+  // CSV on ?format=csv or Accept: text/csv; JSON otherwise.
+  const std::string format = req.has_param("format") ? req.get_param_value("format")
+                             : req.get_header_value("Accept").find("text/csv") != std::string::npos ? "csv" : "json";
+  if (format != "json" && format != "csv") {
+    send_problem(res, {400, "Invalid parameter", "format must be json or csv, not '" + format + "'", "", "format"}, req.path);
+    return;
+  }
+  if (format == "csv" && !api::has_csv(part)) {
+    send_problem(res, {400, "Invalid parameter", "'" + part + "' is not a time series and has no CSV form", "", "format"}, req.path);
+    return;
+  }
   const auto results = jobs_.results(*job);
   json body = results && results->contains(result_key(part)) ? (*results)[result_key(part)] : json::object();
+  if (format == "csv") {
+    res.set_header("X-Job-Status", status_name(job->record().status));
+    res.set_content(api::series_csv(part, body), "text/csv; charset=utf-8");
+    return;
+  }
   body["job_status"] = status_name(job->record().status);
   send_json(res, body);
 }

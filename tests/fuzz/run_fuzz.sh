@@ -42,7 +42,9 @@ case "$KIND" in
     request post-set 0 POST /jobs '{"preset": "ritter", "set": {"time.end": 0.1, "outputs.front.every": 0.01}}'
     for part in front gauges pressure energy splash runup wall_pressure cavities validation stats frames; do
       request "part-$part" 0 GET "/jobs/job-000001/results/$part"
+      request "csv-$part" 0 GET "/jobs/job-000001/results/$part?format=csv"
     done
+    request csv-accept 0 GET /jobs/job-000001/results/gauges '' 'Accept: text/csv' 
     request frame 0 GET '/jobs/job-000001/results/frames/1?fields=x,y,p'
     request frame-png 0 GET '/jobs/job-000001/results/frames/0.png?color=speed'
     for plot in front energy pressure_history; do request "plot-$plot" 0 GET "/jobs/job-000001/results/$plot.svg"; done
