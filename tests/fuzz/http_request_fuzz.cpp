@@ -18,6 +18,7 @@
 #include <cerrno>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
@@ -97,23 +98,37 @@ void remove_folder() {
   if (harness) std::filesystem::remove_all(harness->dir);
 }
 
+// A fresh connection to the server. Each closed one holds its address pair in TIME_WAIT for a
+// minute, and thousands a second would use up one source address's ports: the source walks
+// through 4096 addresses of 127.0.0.0/8. A refused attempt is retried from the next source
+// (seen once in a replay of two inputs); only five refusals in a row fail the run.
+int connect_to(int port) {
+  static unsigned next_source = 0;  // the fuzz target's own state; libFuzzer runs it on one thread
+  int error = 0;
+  for (int attempt = 0; attempt < 5; ++attempt) {
+    const int fd = socket(AF_INET, SOCK_STREAM, 0);
+    if (fd < 0) fail("no socket");
+    const unsigned k = next_source++ % 4096;
+    sockaddr_in source{};
+    source.sin_family = AF_INET;
+    source.sin_addr.s_addr = htonl((127u << 24) | ((1 + k / 256) << 16) | ((k % 256) << 8) | 1u);
+    sockaddr_in addr{};
+    addr.sin_family = AF_INET;
+    addr.sin_port = htons(static_cast<std::uint16_t>(port));
+    addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    if (bind(fd, reinterpret_cast<sockaddr*>(&source), sizeof source) == 0 &&
+        connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) == 0)
+      return fd;
+    error = errno;
+    close(fd);
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  fail((std::string("cannot connect to the server: ") + std::strerror(error)).c_str());
+}
+
 // Sends the bytes on a fresh connection, closes the write side, returns everything answered.
 std::string exchange(int port, const std::uint8_t* data, std::size_t size) {
-  const int fd = socket(AF_INET, SOCK_STREAM, 0);
-  if (fd < 0) fail("no socket");
-  // Each closed connection holds its address pair in TIME_WAIT for a minute: thousands a second
-  // would use up one source address's ports, so the source walks through 4096 of 127.0.0.0/8.
-  static unsigned next_source = 0;
-  const unsigned k = next_source++ % 4096;
-  sockaddr_in source{};
-  source.sin_family = AF_INET;
-  source.sin_addr.s_addr = htonl((127u << 24) | ((1 + k / 256) << 16) | ((k % 256) << 8) | 1u);
-  if (bind(fd, reinterpret_cast<sockaddr*>(&source), sizeof source) != 0) fail("cannot bind a source address");
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(static_cast<std::uint16_t>(port));
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (connect(fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0) fail("cannot connect to the server");
+  const int fd = connect_to(port);
   timeval timeout{5, 0};
   setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
   setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &timeout, sizeof timeout);
