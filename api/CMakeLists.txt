@@ -1,4 +1,4 @@
-add_library(dambreak_api case_json.cpp json_input.cpp csv_series.cpp result_json.cpp presets.cpp stability_suite.cpp comparison.cpp study.cpp
+add_library(dambreak_api case_json.cpp json_input.cpp formats/csv_series.cpp formats/vtk_frames.cpp result_json.cpp presets.cpp stability_suite.cpp comparison.cpp study.cpp
   render/png_image.cpp render/pictures.cpp)
 # libpng (Debian's libpng-dev) encodes the particle snapshots.
 find_package(PNG REQUIRED)

@@ -9,8 +9,8 @@
 namespace {
 const char* kUsage =
     "usage:\n"
-    "  dambreak run CASE.json [--set key=value ...] [--out RESULT.json] [--quiet]\n"
-    "  dambreak run --preset NAME [--set key=value ...] [--out RESULT.json] [--quiet]\n"
+    "  dambreak run CASE.json [--set key=value ...] [--out RESULT.json] [--vtk DIR] [--quiet]\n"
+    "  dambreak run --preset NAME [--set key=value ...] [--out RESULT.json] [--vtk DIR] [--quiet]\n"
     "  dambreak bench [--preset NAME] [--set key=value ...]\n"
     "  dambreak serve [--host 127.0.0.1] [--port 8080] [--data-dir DIR] [--workers 1] [--token-file FILE] [--insecure]\n"
     "  dambreak stability [--fast] [--out docs/stability.md]\n"

@@ -333,6 +333,13 @@ TEST(Service, TimeSeriesAsCsvCarryTheJsonNumbers) {
   EXPECT_EQ(header_of("pressure"), "t [s],p at (x y)=(0.1 0.05) [Pa],p at (x y)=(1.1 0.3) [Pa]");
   EXPECT_EQ(header_of("wall_pressure").substr(0, 25), "t [s],p at y=0.01 [Pa],p ");
   EXPECT_EQ(c.Get("/jobs/" + id + "/results/stats?format=csv")->status, 400);
+  // The ParaView form of a frame (its contents are checked by meshio in vtk_read_back).
+  auto vtu = c.Get("/jobs/" + id + "/results/frames/0.vtu");
+  ASSERT_EQ(vtu->status, 200);
+  const std::size_t particles = body_of(c.Get("/jobs/" + id + "/results/frames/0"))["particles"];
+  EXPECT_EQ(vtu->body.rfind("<?xml", 0), 0u);
+  EXPECT_NE(vtu->body.find("NumberOfPoints=\"" + std::to_string(particles) + "\""), std::string::npos);
+  EXPECT_EQ(c.Get("/jobs/" + id + "/results/frames/9.vtu")->status, 404);
   EXPECT_EQ(c.Get("/jobs/" + id + "/results/front?format=xml")->status, 400);
 }
 

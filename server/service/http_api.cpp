@@ -1,7 +1,8 @@
 // Engine headers (Eigen) before httplib.h, whose macros upset Eigen's templates.
 #include "api/case_json.hpp"
 #include "api/comparison.hpp"
-#include "api/csv_series.hpp"
+#include "api/formats/csv_series.hpp"
+#include "api/formats/vtk_frames.hpp"
 #include "api/json_input.hpp"
 #include "api/render/pictures.hpp"
 #include "api/presets.hpp"
@@ -127,6 +128,7 @@ HttpApi::HttpApi(JobManager& jobs, ServiceLimits limits, Logger log, BearerToken
       {"GET", "/compare", "Two jobs side by side (?a=ID&b=ID): observables at 0.25, 0.7, 0.9 s and energy dissipated",
        bind(&HttpApi::get_comparison)},
       {"GET", "/jobs/{id}/results/frames/{k}.png", "Frame k as a picture, coloured by ?color=p|rho|speed|vx|vy", bind(&HttpApi::get_frame_png)},
+      {"GET", "/jobs/{id}/results/frames/{k}.vtu", "Frame k for ParaView: VTK XML UnstructuredGrid, raw binary appended", bind(&HttpApi::get_frame_vtu)},
       {"GET", "/jobs/{id}/results/frames/{k}", "Frame k, fields selectable with ?fields=x,y,p", bind(&HttpApi::get_frame)},
       {"GET", "/jobs/{id}/results/{plot}.svg", "A plot: front, energy, wall_pressure (?t=0.9), pressure_history", bind(&HttpApi::get_plot)},
   };
@@ -398,13 +400,20 @@ std::optional<std::size_t> frame_index_or_404(const httplib::Request& req, httpl
 }
 }  // namespace
 
-void HttpApi::get_frame(const httplib::Request& req, httplib::Response& res) const {
+std::optional<HttpApi::FrameRequest> HttpApi::frame_or_404(const httplib::Request& req, httplib::Response& res) const {
   auto job = job_or_404(req, res);
-  if (!job) return;
-  const auto results = jobs_.results(*job);
+  if (!job) return std::nullopt;
+  auto results = jobs_.results(*job);
   const auto k = frame_index_or_404(req, res, results.get());
-  if (!k) return;
-  const json& frame = (*results)["frames"][*k];
+  if (!k) return std::nullopt;
+  return FrameRequest{std::move(job), std::move(results), *k};
+}
+
+void HttpApi::get_frame(const httplib::Request& req, httplib::Response& res) const {
+  const auto f = frame_or_404(req, res);
+  if (!f) return;
+  const auto& [job, results, k] = *f;
+  const json& frame = (*results)["frames"][k];
   json fields = frame["fields"];
   if (req.has_param("fields")) {
     json chosen = json::object();
@@ -423,16 +432,26 @@ void HttpApi::get_frame(const httplib::Request& req, httplib::Response& res) con
 }
 
 void HttpApi::get_frame_png(const httplib::Request& req, httplib::Response& res) const {
-  auto job = job_or_404(req, res);
-  if (!job) return;
-  const auto results = jobs_.results(*job);
-  const auto k = frame_index_or_404(req, res, results.get());
-  if (!k) return;
+  const auto f = frame_or_404(req, res);
+  if (!f) return;
+  const auto& [job, results, k] = *f;
   const std::string field = req.has_param("color") ? req.get_param_value("color") : "p";
   try {
-    res.set_content(api::frame_png(*results, *k, field, api::view_of_case(job->case_json)), "image/png");
+    res.set_content(api::frame_png(*results, k, field, api::view_of_case(job->case_json)), "image/png");
   } catch (const std::invalid_argument& e) {
     send_problem(res, {400, "Invalid parameter", e.what(), "", "color"}, req.path);
+  }
+}
+
+void HttpApi::get_frame_vtu(const httplib::Request& req, httplib::Response& res) const {
+  const auto f = frame_or_404(req, res);
+  if (!f) return;
+  const auto& [job, results, k] = *f;
+  try {
+    res.set_header("Content-Disposition", "attachment; filename=\"" + job->id + "_frame_" + std::to_string(k) + ".vtu\"");
+    res.set_content(api::frame_vtu(*results, k), "application/octet-stream");
+  } catch (const std::invalid_argument& e) {
+    send_problem(res, {404, "Not produced", e.what(), "", "k"}, req.path);
   }
 }
 

@@ -5,6 +5,7 @@
 #include <httplib.h>
 
 #include <functional>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -54,8 +55,15 @@ class HttpApi {
   void get_frame(const httplib::Request& req, httplib::Response& res) const;
   void get_comparison(const httplib::Request& req, httplib::Response& res) const;
   void get_frame_png(const httplib::Request& req, httplib::Response& res) const;
+  void get_frame_vtu(const httplib::Request& req, httplib::Response& res) const;
   void get_plot(const httplib::Request& req, httplib::Response& res) const;
   std::shared_ptr<Job> job_or_404(const httplib::Request& req, httplib::Response& res) const;
+  struct FrameRequest {  // the job, its results and the frame number {k} in the path
+    std::shared_ptr<Job> job;
+    std::shared_ptr<const nlohmann::json> results;
+    std::size_t k;
+  };
+  std::optional<FrameRequest> frame_or_404(const httplib::Request& req, httplib::Response& res) const;  // else a 404 is sent
 
   JobManager& jobs_;
   ServiceLimits limits_;

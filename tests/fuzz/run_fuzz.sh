@@ -47,6 +47,7 @@ case "$KIND" in
     request csv-accept 0 GET /jobs/job-000001/results/gauges '' 'Accept: text/csv' 
     request frame 0 GET '/jobs/job-000001/results/frames/1?fields=x,y,p'
     request frame-png 0 GET '/jobs/job-000001/results/frames/0.png?color=speed'
+    request frame-vtu 0 GET '/jobs/job-000001/results/frames/1.vtu'
     for plot in front energy pressure_history; do request "plot-$plot" 0 GET "/jobs/job-000001/results/$plot.svg"; done
     request plot-wall 0 GET '/jobs/job-000001/results/wall_pressure.svg?t=0.05'
     request compare 0 GET '/compare?a=job-000001&b=job-000001'

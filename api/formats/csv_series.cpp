@@ -1,4 +1,4 @@
-#include "api/csv_series.hpp"
+#include "api/formats/csv_series.hpp"
 
 #include <charconv>
 #include <sstream>

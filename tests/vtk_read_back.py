@@ -1,0 +1,40 @@
+#!/usr/bin/python3
+# ParaView files read back by an independent reader, meshio (Debian's python3-meshio; run with
+# /usr/bin/python3, which has it): `dambreak run --vtk DIR` on a short Martin & Moyce run, then
+# every frame's points and fields against the result JSON, the .pvd's times, and the walls file.
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import xml.etree.ElementTree as ET
+
+import meshio
+import numpy as np
+
+dambreak = sys.argv[1]
+with tempfile.TemporaryDirectory() as work:
+    out, vtk = os.path.join(work, "result.json"), os.path.join(work, "vtk")
+    subprocess.run([dambreak, "run", "--preset", "martin-moyce", "--set", "time.end=0.1",
+                    "--set", 'outputs.frames={"times": [0.0, 0.05, 0.1]}', "--out", out, "--vtk", vtk, "--quiet"], check=True)
+    result = json.load(open(out))
+    sets = ET.parse(os.path.join(vtk, "frames.pvd")).getroot().findall("./Collection/DataSet")
+    assert len(sets) == len(result["frames"]) == 3, (len(sets), len(result["frames"]))
+    values = 0
+    for ds, frame in zip(sets, result["frames"]):
+        assert float(ds.get("timestep")) == frame["t"], (ds.get("timestep"), frame["t"])
+        mesh = meshio.read(os.path.join(vtk, ds.get("file")))
+        fields = frame["fields"]
+        n = len(fields["x"])
+        assert mesh.points.shape == (n, 3), mesh.points.shape
+        assert np.array_equal(mesh.points[:, 0], np.array(fields["x"]))
+        assert np.array_equal(mesh.points[:, 1], np.array(fields["y"]))
+        assert not mesh.points[:, 2].any()
+        for name in ("vx", "vy", "p", "rho"):
+            assert np.array_equal(mesh.point_data[name], np.array(fields[name])), name
+        assert mesh.cells[0].type == "vertex" and len(mesh.cells[0].data) == n
+        values += n * 6
+    walls = meshio.read(os.path.join(vtk, "walls.vtu"))
+    assert walls.points.shape[0] == result["stats"]["wall_particles"], walls.points.shape
+    print(f"meshio {meshio.__version__} read {len(sets)} frames ({values} values, all equal to the JSON) and "
+          f"{walls.points.shape[0]} wall particles")
