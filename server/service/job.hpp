@@ -7,7 +7,6 @@
 #include <string>
 
 #include "engine/scene/case_config.hpp"
-#include "engine/scene/case_cost.hpp"
 
 namespace dambreak::service {
 
@@ -33,9 +32,9 @@ nlohmann::json record_json(const JobRecord& r);
 JobRecord record_from_json(const nlohmann::json& j);
 
 struct Job {
-  Job(std::string job_id, nlohmann::json case_body, CaseConfig case_config)
-      : id(std::move(job_id)), case_json(std::move(case_body)), config(std::move(case_config)),
-        memory_bytes(estimate_cost(config).memory_bytes) {}
+  // memory_bytes: estimate_cost(case_config).memory_bytes, which the manager has computed to admit it.
+  Job(std::string job_id, nlohmann::json case_body, CaseConfig case_config, double memory_estimate)
+      : id(std::move(job_id)), case_json(std::move(case_body)), config(std::move(case_config)), memory_bytes(memory_estimate) {}
   const std::string id;
   const nlohmann::json case_json;  // the case as accepted (presets expanded)
   const CaseConfig config;

@@ -7,6 +7,7 @@
 #include "api/case_json.hpp"
 #include "api/result_json.hpp"
 #include "engine/observe/recorders.hpp"
+#include "engine/scene/case_cost.hpp"
 #include "engine/sim/simulation.hpp"
 
 namespace dambreak::service {
@@ -19,7 +20,9 @@ JobManager::JobManager(JobStore& store, Logger log, Admission admission, int wor
     if (std::sscanf(rec.id.c_str(), "job-%ld", &number) == 1) next_number_ = std::max(next_number_, number + 1);
     std::shared_ptr<Job> job;
     try {
-      job = std::make_shared<Job>(rec.id, stored.case_json, api::parse_and_validate_case(stored.case_json));
+      CaseConfig config = api::parse_and_validate_case(stored.case_json);
+      const double memory = estimate_cost(config).memory_bytes;
+      job = std::make_shared<Job>(rec.id, stored.case_json, std::move(config), memory);
     } catch (const std::exception& e) {
       log_->warn("job {}: stored case no longer valid ({}); skipped", rec.id, e.what());
       continue;
@@ -59,7 +62,7 @@ std::shared_ptr<Job> JobManager::submit(nlohmann::json case_json, CaseConfig con
                              std::to_string(static_cast<long>(needed / 1e6)) + " MB; the memory budget is " +
                              std::to_string(static_cast<long>(admission_.memory_budget_bytes / 1e6)) + " MB (--memory-budget)");
     const std::string id = next_id();
-    job = std::make_shared<Job>(id, std::move(case_json), std::move(config));
+    job = std::make_shared<Job>(id, std::move(case_json), std::move(config), needed);
     job->update([&](JobRecord& r) {
       r.id = id;
       r.case_name = job->config.name;
