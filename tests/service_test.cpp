@@ -258,26 +258,31 @@ TEST(Service, MemoryBudgetAcrossOpenJobs) {
   api::set_by_dotted_path(framed_case, "outputs.frames.times", {0.1, 0.2, 0.3, 0.4});
   const double each = estimate_cost(api::parse_and_validate_case(framed_case)).memory_bytes;
   ASSERT_GT(each, 1e7);
-  const double budget = 2.5 * each;  // room for two, not three
-  TestServer server(fresh_dir("memory"), 16, 0, {}, {}, budget);  // no worker: jobs stay open
-  auto c = server.client();
-  const json only_front{{"front", {{"every", 0.01}}}};
-  auto alone = c.Post("/jobs", json{{"preset", "paper-obstacle-solid"}, {"set", {{"resolution.dx", 0.0009}, {"outputs", only_front}}}}.dump(), "application/json");
-  EXPECT_EQ(alone->status, 422) << alone->body;
-  EXPECT_NE(body_of(alone)["detail"].get<std::string>().find("--memory-budget"), std::string::npos) << alone->body;
-  EXPECT_EQ(body_of(alone)["pointer"], "/resolution/dx");
-  std::vector<std::string> ids;
-  for (int k = 0; k < 2; ++k) {
-    auto r = c.Post("/jobs", body.dump(), "application/json");
-    ASSERT_EQ(r->status, 201) << r->body;
-    ids.push_back(body_of(r)["jobID"]);
+  const double budget = 1.5 * each;  // room for one running job, not two
+  {
+    TestServer one_worker(fresh_dir("memory-queue"), 16, 0, {}, {}, budget);  // no worker: jobs stay queued
+    auto c = one_worker.client();
+    const json only_front{{"front", {{"every", 0.01}}}};
+    auto alone = c.Post("/jobs", json{{"preset", "paper-obstacle-solid"}, {"set", {{"resolution.dx", 0.0009}, {"outputs", only_front}}}}.dump(), "application/json");
+    EXPECT_EQ(alone->status, 422) << alone->body;
+    EXPECT_NE(body_of(alone)["detail"].get<std::string>().find("--memory-budget"), std::string::npos) << alone->body;
+    EXPECT_EQ(body_of(alone)["pointer"], "/resolution/dx");
+    // Queued jobs run one a worker: three that fit one at a time are all admitted.
+    for (int k = 0; k < 3; ++k) EXPECT_EQ(c.Post("/jobs", body.dump(), "application/json")->status, 201);
   }
-  auto third = c.Post("/jobs", body.dump(), "application/json");
-  EXPECT_EQ(third->status, 503) << third->body;
-  EXPECT_EQ(body_of(third)["title"], "Memory budget full");
-  EXPECT_EQ(third->get_header_value("Retry-After"), "30");
-  EXPECT_EQ(c.Delete("/jobs/" + ids[0])->status, 200);  // a dismissed job frees its share
-  EXPECT_EQ(c.Post("/jobs", body.dump(), "application/json")->status, 201);
+  TestServer two_workers(fresh_dir("memory-parallel"), 16, 2, {}, {}, budget);
+  auto c = two_workers.client();
+  auto first = c.Post("/jobs", body.dump(), "application/json");
+  ASSERT_EQ(first->status, 201) << first->body;
+  auto second = c.Post("/jobs", body.dump(), "application/json");  // would run beside the first
+  EXPECT_EQ(second->status, 503) << second->body;
+  EXPECT_EQ(body_of(second)["title"], "Memory budget full");
+  EXPECT_EQ(second->get_header_value("Retry-After"), "30");
+  EXPECT_EQ(c.Delete("/jobs/" + body_of(first)["jobID"].get<std::string>())->status, 200);  // a cancelled job frees its share
+  EXPECT_EQ(wait_for_job(c, body_of(first)["jobID"])["status"], "dismissed");
+  auto again = c.Post("/jobs", body.dump(), "application/json");
+  ASSERT_EQ(again->status, 201) << again->body;
+  c.Delete("/jobs/" + body_of(again)["jobID"].get<std::string>());
 }
 
 // CSV of every time series: a header with units, and the JSON's numbers read back unchanged.

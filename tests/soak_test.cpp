@@ -30,6 +30,7 @@ TEST(Soak, TwoHundredJobsEndAndMemoryLevelsOff) {
   std::vector<std::vector<std::string>> ids(kClients);
   std::vector<double> rss;
   std::mutex rss_mutex;
+  std::string refusal;  // the first refused submission, to say why a count fell short
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(240);
   std::vector<std::thread> clients;
   for (int k = 0; k < kClients; ++k)
@@ -40,7 +41,11 @@ TEST(Soak, TwoHundredJobsEndAndMemoryLevelsOff) {
       for (int n = 0; n < kJobsPerClient && std::chrono::steady_clock::now() < deadline; ++n) {
         const json body{{"preset", "martin-moyce"}, {"set", {{"time.end", 0.01 + 0.04 * u(gen)}, {"resolution.dx", 0.005715}}}};
         auto r = c.Post("/jobs", body.dump(), "application/json");
-        if (!r || r->status != 201) continue;
+        if (!r || r->status != 201) {
+          std::lock_guard lock(rss_mutex);
+          if (refusal.empty()) refusal = r ? std::to_string(r->status) + " " + r->body : "no answer";
+          continue;
+        }
         const std::string id = body_of(r)["jobID"];
         ids[k].push_back(id);
         c.Get(("/jobs/" + id).c_str());
@@ -62,7 +67,7 @@ TEST(Soak, TwoHundredJobsEndAndMemoryLevelsOff) {
       terminal += s == "successful" || s == "failed" || s == "dismissed";
     }
   rss.push_back(resident_mib());
-  EXPECT_EQ(total, static_cast<std::size_t>(kClients * kJobsPerClient));
+  EXPECT_EQ(total, static_cast<std::size_t>(kClients * kJobsPerClient)) << "first refusal: " << refusal;
   EXPECT_EQ(terminal, total);
   ASSERT_GE(rss.size(), 4u);
   const double early = rss[rss.size() / 4], late = rss.back();
@@ -83,7 +88,9 @@ TEST(Soak, LargestAcceptedCasesStayWithinTheMemoryBudget) {
   const auto framed = case_with({{"time.end", 0.048}, {"outputs.frames.times", nullptr}, {"outputs.frames.every", 0.0016},
                                  {"outputs.frames.fields", {"x", "y", "vx", "vy", "p", "rho"}}});
   const auto dense = case_with({{"resolution.dx", 0.0009}, {"time.end", 0.001}, {"outputs", {{"front", {{"every", 0.001}}}}}});
-  const double budget = framed.second + dense.second + 0.5 * framed.second;
+  // Both fit; a second results-heavy job, running beside the first on the other worker, would not.
+  const double budget = framed.second + dense.second + 0.5 * dense.second;
+  ASSERT_GT(2 * framed.second, budget);
   const double before = resident_mib();
   TestServer server(fresh_dir("budget"), 16, 2, {}, {}, budget);
   auto c = server.client();

@@ -238,7 +238,7 @@ void HttpApi::post_job(const httplib::Request& req, httplib::Response& res) cons
   if (cost.memory_bytes > jobs_.memory_budget()) {
     const bool particles = cost.particle_memory_bytes > cost.memory_bytes / 2;  // which part to change
     send_problem(res, {422, "Case over a limit", "memory the case would need at its peak: about " + approximately(cost.memory_bytes / 1e6) +
-                                                     " MB; this server's memory budget for all open jobs is " + approximately(jobs_.memory_budget() / 1e6) +
+                                                     " MB; this server's memory budget for the jobs that run at once is " + approximately(jobs_.memory_budget() / 1e6) +
                                                      " MB (--memory-budget)", particles ? "/resolution/dx" : "/outputs"}, req.path);
     return;
   }

@@ -2,7 +2,10 @@
 
 #include <spdlog/logger.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <functional>
+#include <numeric>
 
 #include "api/case_json.hpp"
 #include "api/result_json.hpp"
@@ -13,7 +16,7 @@
 namespace dambreak::service {
 
 JobManager::JobManager(JobStore& store, Logger log, Admission admission, int workers, double snapshot_interval)
-    : store_(store), log_(std::move(log)), admission_(admission), snapshot_interval_(snapshot_interval) {
+    : store_(store), log_(std::move(log)), admission_(admission), parallel_(std::max(workers, 1)), snapshot_interval_(snapshot_interval) {
   for (StoredJob& stored : store_.load_all()) {
     JobRecord rec = stored.record;
     long number = 0;
@@ -56,10 +59,11 @@ std::shared_ptr<Job> JobManager::submit(nlohmann::json case_json, CaseConfig con
     std::lock_guard lock(mutex_);
     if (stopping_) throw QueueFull("the server is shutting down");
     if (queue_.size() >= admission_.max_queue) throw QueueFull("the queue holds " + std::to_string(queue_.size()) + " jobs, its limit");
-    const double needed = estimate_cost(config).memory_bytes, committed = committed_locked();
-    if (committed + needed > admission_.memory_budget_bytes)
-      throw OverMemoryBudget("the open jobs hold an estimated " + std::to_string(static_cast<long>(committed / 1e6)) + " MB and this one needs " +
-                             std::to_string(static_cast<long>(needed / 1e6)) + " MB; the memory budget is " +
+    const double needed = estimate_cost(config).memory_bytes, committed = committed_locked(needed);
+    if (committed > admission_.memory_budget_bytes)
+      throw OverMemoryBudget("with this job (an estimated " + std::to_string(static_cast<long>(needed / 1e6)) + " MB), the " +
+                             std::to_string(parallel_) + " largest open jobs, which can run at once (one a worker), would hold an estimated " +
+                             std::to_string(static_cast<long>(committed / 1e6)) + " MB; the memory budget is " +
                              std::to_string(static_cast<long>(admission_.memory_budget_bytes / 1e6)) + " MB (--memory-budget)");
     const std::string id = next_id();
     job = std::make_shared<Job>(id, std::move(case_json), std::move(config), needed);
@@ -83,16 +87,17 @@ std::shared_ptr<Job> JobManager::submit(nlohmann::json case_json, CaseConfig con
   return job;
 }
 
-double JobManager::committed_locked() const {
-  double sum = 0;
+// A queued job holds only its case; it takes its estimate when a worker runs it, and at most one
+// job a worker runs at a time. So the peak is bounded by the largest `parallel_` estimates among
+// the open jobs, not by their sum, which would refuse a long queue of small jobs for no reason.
+double JobManager::committed_locked(double extra) const {
+  std::vector<double> open;
   for (const auto& [_, job] : jobs_)
-    if (!is_terminal(job->record().status)) sum += job->memory_bytes;
-  return sum;
-}
-
-double JobManager::memory_committed() const {
-  std::lock_guard lock(mutex_);
-  return committed_locked();
+    if (!is_terminal(job->record().status)) open.push_back(job->memory_bytes);
+  if (extra > 0) open.push_back(extra);
+  const auto take = std::min(open.size(), static_cast<std::size_t>(parallel_));
+  std::partial_sort(open.begin(), open.begin() + static_cast<std::ptrdiff_t>(take), open.end(), std::greater<>());
+  return std::accumulate(open.begin(), open.begin() + static_cast<std::ptrdiff_t>(take), 0.0);
 }
 
 std::shared_ptr<Job> JobManager::find(const std::string& id) const {

@@ -27,7 +27,7 @@ struct OverMemoryBudget : std::runtime_error {
 // What the manager admits.
 struct Admission {
   std::size_t max_queue = 64;        // jobs waiting
-  double memory_budget_bytes = 2e9;  // estimated peak memory (CaseCost::memory_bytes) summed over open jobs
+  double memory_budget_bytes = 2e9;  // estimated peak memory (CaseCost::memory_bytes) of the open jobs that can run at once
 };
 
 class JobManager {
@@ -40,7 +40,8 @@ class JobManager {
   JobManager& operator=(const JobManager&) = delete;
 
   // Queues a validated case; throws QueueFull when max_queue jobs are waiting, OverMemoryBudget
-  // when the open jobs and this one would together exceed the memory budget.
+  // when the largest open jobs that can run at once (one a worker), this one among them, would
+  // together exceed the memory budget.
   std::shared_ptr<Job> submit(nlohmann::json case_json, CaseConfig config);
   std::shared_ptr<Job> find(const std::string& id) const;
   std::vector<std::shared_ptr<Job>> list() const;  // oldest first
@@ -54,18 +55,20 @@ class JobManager {
   std::shared_ptr<const nlohmann::json> results(const Job& job) const;
   int workers() const { return static_cast<int>(threads_.size()); }
   double memory_budget() const { return admission_.memory_budget_bytes; }
-  double memory_committed() const;  // summed estimates of the open jobs
 
  private:
   void work();
   void run(const std::shared_ptr<Job>& job);
   void persist(const Job& job) const;
   std::string next_id();
-  double committed_locked() const;  // memory_committed with mutex_ held
+  // Summed estimates of the largest open jobs, one a worker, with a job of `extra` bytes among
+  // them; mutex_ held.
+  double committed_locked(double extra) const;
 
   JobStore& store_;
   Logger log_;
   const Admission admission_;
+  const int parallel_;  // jobs that can run at once: the workers (at least one)
   const double snapshot_interval_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
