@@ -52,6 +52,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(engine)
 add_subdirectory(api)
+add_subdirectory(orchestration)
 add_subdirectory(server)
 
 include(CTest)

@@ -1,5 +1,8 @@
-add_library(dambreak_api case_json.cpp json_input.cpp formats/csv_series.cpp formats/vtk_frames.cpp result_json.cpp presets.cpp stability_suite.cpp comparison.cpp study.cpp
-  render/png_image.cpp render/pictures.cpp)
+add_library(dambreak_api case_json.cpp json_input.cpp formats/csv_series.cpp formats/vtk_frames.cpp result_json.cpp presets.cpp stability_suite.cpp comparison.cpp
+  render/png_image.cpp render/pictures.cpp render/bitmap_font.cpp render/colour_scale.cpp render/frame_picture.cpp
+  render/gif_animation.cpp)
 # libpng (Debian's libpng-dev) encodes the particle snapshots.
 find_package(PNG REQUIRED)
-target_link_libraries(dambreak_api PUBLIC dambreak_engine nlohmann_json::nlohmann_json PNG::PNG)
+# giflib (Debian's libgif-dev) encodes the animations: small, and GIF plays in every browser.
+find_package(GIF REQUIRED)
+target_link_libraries(dambreak_api PUBLIC dambreak_engine nlohmann_json::nlohmann_json PNG::PNG GIF::GIF)

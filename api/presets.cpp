@@ -144,4 +144,24 @@ void apply_override(json& body, const std::string& dotted_key, const std::string
   set_by_dotted_path(body, dotted_key, std::move(parsed));
 }
 
+// The case a POST body describes: a case, or {"preset": NAME, "set": {"dotted.key": value}}.
+json case_from_body(const json& body) {
+  if (!body.is_object() || !body.contains("preset")) return body;
+  for (const auto& [key, _] : body.items())
+    if (key != "preset" && key != "set") throw CaseError("/" + key, "unknown field '" + key + "' beside 'preset' (only 'set' may go with it)");
+  if (!body["preset"].is_string()) throw CaseError("/preset", "must be the name of a preset");
+  json c = preset(body["preset"].get<std::string>());
+  if (body.contains("set")) {
+    if (!body["set"].is_object()) throw CaseError("/set", "must be an object of \"dotted.path\": value");
+    for (const auto& [key, value] : body["set"].items()) {
+      try {
+        set_by_dotted_path(c, key, value);
+      } catch (const CaseError& e) {
+        throw CaseError("/set/" + key, e.what());
+      }
+    }
+  }
+  return c;
+}
+
 }  // namespace dambreak::api

@@ -2,13 +2,14 @@ add_library(dambreak_service
   service/job.cpp
   service/job_store.cpp
   service/job_manager.cpp
+  service/study_manager.cpp
   service/http_api.cpp
   service/logger.cpp
   service/bearer_tokens.cpp)
-target_link_libraries(dambreak_service PUBLIC dambreak_api PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads)
+target_link_libraries(dambreak_service PUBLIC dambreak_orchestration PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads)
 
 add_library(dambreak_cli cli/case_source.cpp cli/stability_command.cpp cli/stability_report.cpp cli/compare_command.cpp cli/study_command.cpp cli/render_command.cpp cli/report_command.cpp cli/report_sections.cpp)
-target_link_libraries(dambreak_cli PUBLIC dambreak_api)
+target_link_libraries(dambreak_cli PUBLIC dambreak_orchestration)
 
 add_executable(dambreak main.cpp cli/run_command.cpp cli/bench_command.cpp cli/serve_command.cpp cli/presets_command.cpp)
 target_link_libraries(dambreak PRIVATE dambreak_service dambreak_cli)

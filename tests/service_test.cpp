@@ -10,6 +10,8 @@
 
 #include "api/case_json.hpp"
 #include "api/presets.hpp"
+#include "api/render/gif_animation.hpp"
+#include "api/render/png_image.hpp"
 #include "engine/scene/case_cost.hpp"
 #include "service_fixture.hpp"
 
@@ -346,6 +348,39 @@ TEST(Service, TimeSeriesAsCsvCarryTheJsonNumbers) {
   EXPECT_NE(vtu->body.find("NumberOfPoints=\"" + std::to_string(particles) + "\""), std::string::npos);
   EXPECT_EQ(c.Get("/jobs/" + id + "/results/frames/9.vtu")->status, 404);
   EXPECT_EQ(c.Get("/jobs/" + id + "/results/front?format=xml")->status, 400);
+}
+
+// Pictures over HTTP: a frame as PNG and every frame as a GIF, both decoded; bad parameters name
+// themselves; a job without frames has no animation.
+TEST(Service, FramePicturesAndAnimation) {
+  TestServer server(fresh_dir("pictures"));
+  auto c = server.client();
+  const std::string id = submit(c, small_paper_case());
+  ASSERT_EQ(wait_for_job(c, id)["status"], "successful");
+  auto png = c.Get("/jobs/" + id + "/results/frames/1.png?color=speed&scale=percentile&width=300");
+  ASSERT_EQ(png->status, 200) << png->body;
+  EXPECT_EQ(png->get_header_value("Content-Type"), "image/png");
+  const api::Image frame = api::decode_png(png->body);
+  auto gif = c.Get("/jobs/" + id + "/results/animation.gif?color=speed&scale=percentile&width=300&fps=5");
+  ASSERT_EQ(gif->status, 200) << gif->body;
+  EXPECT_EQ(gif->get_header_value("Content-Type"), "image/gif");
+  const api::DecodedGif anim = api::decode_gif(gif->body);
+  ASSERT_EQ(anim.frames.size(), 2u);
+  EXPECT_EQ(anim.delays_centiseconds[0], 20);
+  EXPECT_EQ(anim.width, frame.width);  // both frames reach the same height here, so one layout
+  for (const auto& [query, param] : std::vector<std::pair<std::string, std::string>>{
+           {"scale=log", "scale"}, {"width=abc", "width"}, {"width=99999", "width"}, {"color=temperature", "color"}, {"fps=0", "fps"}}) {
+    auto bad = c.Get("/jobs/" + id + "/results/animation.gif?" + query);
+    EXPECT_EQ(bad->status, 400) << query;
+    EXPECT_EQ(body_of(bad)["parameter"], param) << query << ": " << bad->body;
+  }
+  EXPECT_EQ(c.Get("/jobs/" + id + "/results/frames/0.png?scale=log")->status, 400);
+  json no_frames = small_paper_case(0.05);
+  no_frames["set"].erase("outputs.frames.times");
+  no_frames["set"]["outputs"] = {{"front", {{"every", 0.01}}}};
+  const std::string plain = submit(c, no_frames);
+  wait_for_job(c, plain);
+  EXPECT_EQ(c.Get("/jobs/" + plain + "/results/animation.gif")->status, 404);
 }
 
 TEST(Service, CancelARunningJobKeepsItsResults) {

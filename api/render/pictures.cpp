@@ -6,65 +6,12 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "api/render/png_image.hpp"
 #include "engine/reference/buchner.hpp"
 #include "engine/reference/martin_moyce.hpp"
 
 namespace dambreak::api {
 
 using nlohmann::json;
-
-std::string frame_png(const json& result, std::size_t k, const std::string& field, const TankView& view, int width) {
-  if (!result.contains("frames") || k >= result["frames"].size()) throw std::invalid_argument("no frame " + std::to_string(k));
-  const json& f = result["frames"][k]["fields"];
-  if (!f.contains("x") || !f.contains("y")) throw std::invalid_argument("the frame needs fields x and y");
-  const auto xs = f["x"].get<std::vector<double>>(), ys = f["y"].get<std::vector<double>>();
-  std::vector<double> values;
-  if (field == "speed") {
-    if (!f.contains("vx") || !f.contains("vy")) throw std::invalid_argument("speed needs fields vx and vy");
-    const auto vx = f["vx"].get<std::vector<double>>(), vy = f["vy"].get<std::vector<double>>();
-    for (std::size_t i = 0; i < vx.size(); ++i) values.push_back(std::hypot(vx[i], vy[i]));
-  } else {
-    if (!f.contains(field)) throw std::invalid_argument("the frame has no field '" + field + "'");
-    values = f[field].get<std::vector<double>>();
-  }
-  // Crop tall tanks to the water: up to 1.2 x the highest particle, at least half the length.
-  const double top_y = ys.empty() ? view.height : *std::max_element(ys.begin(), ys.end());
-  const double shown = std::min(view.height, std::max(1.2 * top_y, 0.5 * view.length));
-  const double scale = width / view.length;
-  const int height = std::max(1, static_cast<int>(std::ceil(shown * scale)));
-  Image image(width, height, {255, 255, 255});
-  const auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
-  const double lo = values.empty() ? 0 : *lo_it, hi = values.empty() ? 1 : *hi_it;
-  const int radius = std::max(1, static_cast<int>(std::lround(0.5 * view.dx * scale)));
-  for (std::size_t i = 0; i < xs.size(); ++i) {
-    const Rgb c = colour_map(hi > lo ? (values[i] - lo) / (hi - lo) : 0.5);
-    const int cx = static_cast<int>(xs[i] * scale), cy = height - 1 - static_cast<int>(ys[i] * scale);
-    for (int dy = -radius; dy <= radius; ++dy)
-      for (int dx = -radius; dx <= radius; ++dx)
-        if (dx * dx + dy * dy <= radius * radius) image.set(cx + dx, cy + dy, c);
-  }
-  for (const auto& b : view.solids)
-    for (int y = static_cast<int>(height - b[3] * scale); y < static_cast<int>(height - b[1] * scale); ++y)
-      for (int x = static_cast<int>(b[0] * scale); x < static_cast<int>(b[2] * scale); ++x) image.set(x, y, {128, 128, 128});
-  for (int x = 0; x < width; ++x) image.set(x, height - 1, {0, 0, 0});  // the floor
-  for (int y = 0; y < height; ++y) image.set(0, y, {0, 0, 0}), image.set(width - 1, y, {0, 0, 0});  // the walls
-  return encode_png(image);
-}
-
-TankView view_of_case(const json& c) {
-  TankView v{c["tank"]["length"], c["tank"]["height"], c["resolution"]["dx"], {}};
-  for (const auto& o : c.value("obstacles", json::array())) {
-    const double x0 = o["x_min"], x1 = x0 + o["width"].get<double>();
-    double y = 0;
-    for (const auto& s : o.value("slots", json::array())) {
-      v.solids.push_back({x0, y, x1, s["y_min"].get<double>()});
-      y = s["y_max"];
-    }
-    v.solids.push_back({x0, y, x1, o["height"].get<double>()});
-  }
-  return v;
-}
 
 std::string svg_plot(const PlotSpec& spec, const std::vector<Series>& series, int width, int height) {
   const double left = 70, right = 160, top = 40, bottom = 55;

@@ -1,23 +1,11 @@
 #pragma once
-// Pictures from a run's own result JSON: particle snapshots (PNG) coloured by a field, and line
-// plots (SVG) of fronts against data, wall pressure, energy, and error against run time.
-#include <array>
+// Line plots (SVG) from a run's own result JSON: fronts against data, wall pressure, energy, and
+// error against run time. Particle pictures are in frame_picture.hpp.
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 namespace dambreak::api {
-
-struct TankView {
-  double length, height, dx;  // the tank drawn, and the particle spacing (dot size)
-  std::vector<std::array<double, 4>> solids;  // obstacle parts (x_min, y_min, x_max, y_max), drawn grey
-};
-// The view of a case JSON's tank and obstacles (slots cut out).
-TankView view_of_case(const nlohmann::json& case_json);
-// Frame k of a result, particles as dots over the tank, coloured by `field` (p, rho, vx, vy, or
-// speed from vx and vy) from its minimum (blue) to maximum (red). Throws std::invalid_argument if
-// the frame lacks x, y or the field.
-std::string frame_png(const nlohmann::json& result, std::size_t k, const std::string& field, const TankView& view, int width = 960);
 
 struct Series {
   std::string label;

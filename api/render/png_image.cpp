@@ -3,6 +3,7 @@
 #include <png.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <stdexcept>
 
@@ -75,6 +76,11 @@ Rgb colour_map(double v) {
   v = std::clamp(v, 0.0, 1.0);
   auto channel = [&](double centre) { return static_cast<std::uint8_t>(255 * std::clamp(1.5 - std::abs(4 * v - centre), 0.0, 1.0)); };
   return {channel(3), channel(2), channel(1)};
+}
+
+Rgb level_colour(double v) {
+  const double level = std::round(std::clamp(v, 0.0, 1.0) * (kColourLevels - 1));
+  return colour_map(level / (kColourLevels - 1));
 }
 
 }  // namespace dambreak::api

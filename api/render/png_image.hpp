@@ -25,5 +25,9 @@ Image decode_png(const std::string& bytes);
 
 // Colour map from blue (0) through green to red (1): the "jet"-like map SPH plots use.
 Rgb colour_map(double value01);
+// The map at one of kColourLevels evenly spaced levels (values beyond 0..1 take the ends): what
+// particle pictures draw, so that a 256-colour GIF holds every colour of a frame exactly.
+constexpr int kColourLevels = 252;
+Rgb level_colour(double value01);
 
 }  // namespace dambreak::api

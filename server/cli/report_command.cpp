@@ -10,8 +10,9 @@
 
 #include "api/comparison.hpp"
 #include "api/presets.hpp"
+#include "api/render/frame_picture.hpp"
 #include "api/render/pictures.hpp"
-#include "api/study.hpp"
+#include "orchestration/study_report.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/report_sections.hpp"
 
@@ -70,11 +71,11 @@ int report_command(const Args& args) {
   for (std::size_t k = 0; k < solid["frames"].size(); ++k) {
     const std::string t = num(solid["frames"][k]["t"], "%.2f");
     for (const auto& [name, r] : {std::pair<std::string, const json*>{"solid", &solid}, {"perforated", &holes}})
-      write(figures / ("paper_" + name + "_" + t + ".png"), api::frame_png(*r, k, "p", api::view_of_case((*r)["case"]), 720));
+      write(figures / ("paper_" + name + "_" + t + ".png"), api::frame_png(*r, k, api::FrameStyle{"p", api::ScaleMode::Fixed, 720}, api::view_of_case((*r)["case"])));
     md << "| " << t << " | ![solid " << t << "](figures/paper_solid_" << t << ".png) | ![perforated " << t << "](figures/paper_perforated_" << t
        << ".png) |\n";
   }
-  md << "\nParticles coloured by pressure (blue: lowest, red: highest in that frame).\n\n";
+  md << "\nParticles coloured by pressure on a fixed scale, from 0 (blue) to rho g H of the highest water (red); the colour bar gives Pa.\n\n";
   // Fig. 9: pressure up the right wall near 0.9 s, both obstacles on one plot.
   auto profile = [](const json& r, const std::string& label, double at) {
     const json& w = r["wall_pressure"];
@@ -162,16 +163,16 @@ int report_command(const Args& args) {
   md << "## Error against run time\n\n";
   std::vector<api::Series> cost_curves;
   for (const char* name : {"ritter", "stoker"}) {
-    std::vector<api::StudyRun> runs;
+    std::vector<orchestration::StudyRun> runs;
     for (double dx : quick ? std::vector<double>{0.04, 0.02} : std::vector<double>{0.04, 0.02, 0.01}) {
       std::cerr << name << " dx " << dx << "\n";
       runs.push_back({json::object(), dx, run_case_json(with(api::preset(name), {{"resolution.dx", dx}}), true)});
     }
-    const json table = api::study_table(runs);
+    const json table = orchestration::study_table(runs);
     api::Series curve{name, {}, {}};
     for (const auto& r : table["runs"]) curve.x.push_back(r["wall_seconds"]), curve.y.push_back(r["errors"]["l1"]);
     cost_curves.push_back(curve);
-    md << "### " << name << "\n\n" << api::study_markdown(table) << "\n";
+    md << "### " << name << "\n\n" << orchestration::study_markdown(table) << "\n";
   }
   write(figures / "error_vs_runtime.svg",
         api::svg_plot({"Depth error against run time", "wall time [s]", "L1 / h0", true, true}, cost_curves));

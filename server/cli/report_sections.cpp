@@ -27,6 +27,7 @@ struct Variant {
   const char* boundary;
   const char* viscosity;
   const char* shifting = "none";
+  double alpha = 0.1;  // Monaghan's alpha (artificial viscosity only)
 };
 
 json run_variant(const char* preset, const Variant& v, const std::vector<std::pair<std::string, json>>& set) {
@@ -34,6 +35,7 @@ json run_variant(const char* preset, const Variant& v, const std::vector<std::pa
   api::set_by_dotted_path(body, "schemes.boundary", v.boundary);
   api::set_by_dotted_path(body, "physics.viscosity", v.viscosity);
   api::set_by_dotted_path(body, "schemes.shifting", v.shifting);
+  if (std::string(v.viscosity) == "artificial") api::set_by_dotted_path(body, "physics.alpha", v.alpha);
   for (const auto& [k, value] : set) api::set_by_dotted_path(body, k, value);
   std::cerr << preset << " " << v.label;
   for (const auto& [k, value] : set) std::cerr << " " << k << "=" << value.dump();
@@ -48,12 +50,13 @@ std::string wall_pressure_section(bool quick) {
                                          {"mDBC slip walls, artificial viscosity", "mdbc-slip", "artificial"},
                                          {"dynamic walls, laminar + SPS", "dynamic", "laminar-sps"},
                                          {"dynamic walls, artificial viscosity, shifting", "dynamic", "artificial", "fickian"},
-                                         {"mDBC slip walls, artificial viscosity, shifting", "mdbc-slip", "artificial", "fickian"}};
+                                         {"mDBC slip walls, artificial viscosity, shifting", "mdbc-slip", "artificial", "fickian"},
+                                         {"dynamic walls, artificial viscosity alpha 0.02, shifting", "dynamic", "artificial", "fickian", 0.02}};
   std::ostringstream md;
   md << "### Buchner P1, by wall, viscosity and shifting\n\n"
      << "T = t sqrt(g/H), P = p/(rho g H), H = 0.6 m; the data: impact (P first above 0.3) at T = 2.62, first peak 0.69, mean 0.55 "
         "over T in [3, 5]. The sensor sits on the wall face with mDBC walls, 2h into the water otherwise (README). Noise: RMS of "
-        "the series (every 5 ms) minus its 10 ms running mean after the impact. Runs to t = 1.25 s (T = 5.06).\n\n"
+        "the series (every 5 ms) minus its 10 ms running mean after the impact. Runs to t = 1.25 s (T = 5.06). Artificial viscosity has alpha = 0.1 unless the row says otherwise.\n\n"
      << "| dx [m] | variant | status | impact T | first peak | mean T 3-5 | lowest after impact | RMS dP | noise | wall [s] |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
   for (double dx : quick ? std::vector<double>{0.02} : std::vector<double>{0.02, 0.01})
@@ -74,7 +77,8 @@ std::string surge_front_section(bool quick) {
                                          {"laminar, dynamic (no-slip) floor", "dynamic", "laminar"},
                                          {"laminar + SPS, dynamic (no-slip) floor", "dynamic", "laminar-sps"},
                                          {"artificial viscosity, mDBC slip floor", "mdbc-slip", "artificial"},
-                                         {"artificial viscosity, dynamic floor, shifting", "dynamic", "artificial", "fickian"}};
+                                         {"artificial viscosity, dynamic floor, shifting", "dynamic", "artificial", "fickian"},
+                                         {"artificial viscosity alpha 0.02, dynamic floor, shifting", "dynamic", "artificial", "fickian", 0.02}};
   std::ostringstream md;
   md << "### Martin & Moyce front, by viscosity, floor and shifting\n\n"
      << "RMS of Z_sim - Z_exp over the n^2 = 2 table after the best clock shift (Z = z/a, T = t sqrt(2g/a)).\n\n"

@@ -1,62 +1,81 @@
-// dambreak study CASE --dx 0.04,0.02,0.01 [--integrator beeman,symplectic] [--kernel ...]
-// [--boundary ...] [--set key=value ...] [--out FILE.md]: error against run time.
+// dambreak study CASE (--dx 0.04,0.02,0.01 | --budget-seconds S [--rungs 3]) [--integrator a,b]
+// [--kernel ...] [--boundary ...] [--viscosity ...] [--shifting ...] [--set key=value ...]
+// [--out FILE.md] [--svg FILE.svg]: error against run time, the rungs run here one after another.
+// The request is read, planned and reported by the same code as POST /studies.
 #include <fstream>
 #include <iostream>
 #include <sstream>
 
-#include "api/study.hpp"
+#include "orchestration/study_plan.hpp"
+#include "orchestration/study_report.hpp"
 #include "server/cli/case_source.hpp"
 #include "server/cli/commands.hpp"
 
 namespace dambreak::cli {
 
 namespace {
-std::vector<std::string> split(const std::string& list) {
-  std::vector<std::string> out;
+nlohmann::json list_of(const std::string& list, bool numbers) {
+  nlohmann::json out = nlohmann::json::array();
   std::stringstream s(list);
-  for (std::string item; std::getline(s, item, ',');)
-    if (!item.empty()) out.push_back(item);
+  for (std::string item; std::getline(s, item, ',');) {
+    if (item.empty()) continue;
+    if (!numbers) {
+      out.push_back(item);
+      continue;
+    }
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != item.size()) throw std::invalid_argument("'" + item + "' is not a number");
+    out.push_back(v);
+  }
   return out;
 }
 }  // namespace
 
 int study_command(const Args& given) {
   Args args = given;
-  std::vector<std::string> dxs, integrators{""}, kernels{""}, boundaries{""};
-  std::string out;
+  nlohmann::json request = nlohmann::json::object(), variants = nlohmann::json::object();
+  std::string out, svg;
   Args rest;
   for (std::size_t i = 0; i < args.size(); ++i) {
     auto value = [&] {
       if (i + 1 >= args.size()) throw std::invalid_argument(args[i] + " needs a value");
       return args[++i];
     };
-    if (args[i] == "--dx") dxs = split(value());
-    else if (args[i] == "--integrator") integrators = split(value());
-    else if (args[i] == "--kernel") kernels = split(value());
-    else if (args[i] == "--boundary") boundaries = split(value());
-    else if (args[i] == "--out") out = value();
-    else rest.push_back(args[i]);
+    const std::string& a = args[i];
+    bool axis = false;
+    for (const auto& ax : orchestration::variant_axes())
+      if (a == std::string("--") + ax.key) variants[ax.key] = list_of(value(), false), axis = true;
+    if (axis) continue;
+    if (a == "--dx") request["dx"] = list_of(value(), true);
+    else if (a == "--budget-seconds") request["budget_seconds"] = list_of(value(), true).at(0);
+    else if (a == "--rungs") request["rungs"] = static_cast<int>(list_of(value(), true).at(0).get<double>());
+    else if (a == "--out") out = value();
+    else if (a == "--svg") svg = value();
+    else rest.push_back(a);
   }
   const CaseSource source = take_case_source(rest);
   if (!rest.empty()) throw std::invalid_argument("unknown option '" + rest.front() + "'");
-  if (dxs.size() < 2) throw std::invalid_argument("--dx needs at least two spacings, coarse to fine");
-  std::vector<api::StudyRun> runs;
-  for (const auto& integrator : integrators)
-    for (const auto& kernel : kernels)
-      for (const auto& boundary : boundaries)
-        for (const auto& dx : dxs) {
-          nlohmann::json body = load_case_json(source);
-          nlohmann::json variant = nlohmann::json::object();
-          if (!integrator.empty()) body["schemes"]["integrator"] = variant["integrator"] = integrator;
-          if (!kernel.empty()) body["schemes"]["kernel"] = variant["kernel"] = kernel;
-          if (!boundary.empty()) body["schemes"]["boundary"] = variant["boundary"] = boundary;
-          body["resolution"]["dx"] = std::stod(dx);
-          std::cerr << variant.dump() << " dx = " << dx << "\n";
-          runs.push_back({variant, std::stod(dx), run_case_json(body, true)});
-        }
-  const nlohmann::json table = api::study_table(runs);
+  request["case"] = load_case_json(source);
+  if (!variants.empty()) request["variants"] = variants;
+  const orchestration::StudySpec spec = orchestration::parse_study_spec(request);
+  const orchestration::StudyPlan plan = orchestration::plan_study(spec);
+  std::cerr << "plan: " << plan.summary.dump() << "\n";
+  std::vector<orchestration::StudyRun> runs;
+  for (const auto& rung : plan.rungs) {
+    std::cerr << rung.variant.dump() << " dx = " << rung.dx << " (predicted " << rung.predicted_seconds << " s)\n";
+    runs.push_back({rung.variant, rung.dx, run_case_json(rung.case_json, true), rung.predicted_seconds});
+  }
+  nlohmann::json table = orchestration::study_table(runs);
+  table["plan"] = plan.summary;
   std::cout << table.dump(2) << "\n";
-  if (!out.empty()) std::ofstream(out) << api::study_markdown(table);
+  if (!out.empty()) std::ofstream(out) << orchestration::study_markdown(table);
+  if (!svg.empty()) std::ofstream(svg) << orchestration::study_svg(table);
   return 0;
 }
 

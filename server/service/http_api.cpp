@@ -4,6 +4,7 @@
 #include "api/formats/csv_series.hpp"
 #include "api/formats/vtk_frames.hpp"
 #include "api/json_input.hpp"
+#include "api/render/frame_picture.hpp"
 #include "api/render/pictures.hpp"
 #include "api/presets.hpp"
 #include "api/result_json.hpp"
@@ -17,6 +18,7 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <regex>
@@ -29,6 +31,38 @@ using nlohmann::json;
 namespace {
 
 std::string job_href(const std::string& id) { return "/jobs/" + id; }
+
+// An integer query parameter in [lo, hi], `fallback` when absent; nullopt after a 400 naming it.
+std::optional<long> integer_param(const httplib::Request& req, httplib::Response& res, const char* name, long fallback, long lo, long hi) {
+  if (!req.has_param(name)) return fallback;
+  const std::string v = req.get_param_value(name);
+  char* end = nullptr;
+  errno = 0;
+  const long n = std::strtol(v.c_str(), &end, 10);
+  if (v.empty() || *end != '\0' || errno == ERANGE || n < lo || n > hi) {
+    send_problem(res, {400, "Invalid parameter", std::string(name) + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], not '" + v + "'", "", name}, req.path);
+    return std::nullopt;
+  }
+  return n;
+}
+
+// ?color, ?scale and ?width of a particle picture; nullopt after a 400 naming the bad one.
+std::optional<api::FrameStyle> frame_style_or_400(const httplib::Request& req, httplib::Response& res) {
+  api::FrameStyle style;
+  if (req.has_param("color")) style.field = req.get_param_value("color");
+  if (req.has_param("scale")) {
+    try {
+      style.scale = api::scale_mode(req.get_param_value("scale"));
+    } catch (const std::invalid_argument& e) {
+      send_problem(res, {400, "Invalid parameter", e.what(), "", "scale"}, req.path);
+      return std::nullopt;
+    }
+  }
+  const auto width = integer_param(req, res, "width", style.width, 100, 4000);
+  if (!width) return std::nullopt;
+  style.width = static_cast<int>(*width);
+  return style;
+}
 
 // A count or size for a message: whole below 1e15, else in exponent form, "unbounded" if infinite.
 std::string approximately(double v) {
@@ -63,25 +97,6 @@ std::string to_regex(const std::string& path) {
   return std::regex_replace(escaped, std::regex(R"(\{[a-z]+\})"), "([^/]+?)");
 }
 
-// The case a POST body describes: a case, or {"preset": NAME, "set": {"dotted.key": value}}.
-json case_from_body(const json& body) {
-  if (!body.is_object() || !body.contains("preset")) return body;
-  for (const auto& [key, _] : body.items())
-    if (key != "preset" && key != "set") throw CaseError("/" + key, "unknown field '" + key + "' beside 'preset' (only 'set' may go with it)");
-  if (!body["preset"].is_string()) throw CaseError("/preset", "must be the name of a preset");
-  json c = api::preset(body["preset"].get<std::string>());
-  if (body.contains("set")) {
-    if (!body["set"].is_object()) throw CaseError("/set", "must be an object of \"dotted.path\": value");
-    for (const auto& [key, value] : body["set"].items()) {
-      try {
-        api::set_by_dotted_path(c, key, value);
-      } catch (const CaseError& e) {
-        throw CaseError("/set/" + key, e.what());
-      }
-    }
-  }
-  return c;
-}
 
 }  // namespace
 
@@ -127,7 +142,11 @@ HttpApi::HttpApi(JobManager& jobs, ServiceLimits limits, Logger log, BearerToken
       {"GET", "/jobs/{id}/results/frames", "Times of the recorded frames", bind(&HttpApi::get_frames)},
       {"GET", "/compare", "Two jobs side by side (?a=ID&b=ID): observables at 0.25, 0.7, 0.9 s and energy dissipated",
        bind(&HttpApi::get_comparison)},
-      {"GET", "/jobs/{id}/results/frames/{k}.png", "Frame k as a picture, coloured by ?color=p|rho|speed|vx|vy", bind(&HttpApi::get_frame_png)},
+      {"GET", "/jobs/{id}/results/frames/{k}.png",
+       "Frame k as a picture, coloured by ?color=p|rho|speed|vx|vy on a ?scale=fixed|percentile colour scale, ?width=960 pixels across the tank",
+       bind(&HttpApi::get_frame_png)},
+      {"GET", "/jobs/{id}/results/animation.gif", "Every frame as a looping GIF at ?fps=10, with the PNG's color, scale and width",
+       bind(&HttpApi::get_animation)},
       {"GET", "/jobs/{id}/results/frames/{k}.vtu", "Frame k for ParaView: VTK XML UnstructuredGrid, raw binary appended", bind(&HttpApi::get_frame_vtu)},
       {"GET", "/jobs/{id}/results/frames/{k}", "Frame k, fields selectable with ?fields=x,y,p", bind(&HttpApi::get_frame)},
       {"GET", "/jobs/{id}/results/{plot}.svg", "A plot: front, energy, wall_pressure (?t=0.9), pressure_history", bind(&HttpApi::get_plot)},
@@ -203,6 +222,39 @@ void HttpApi::install(httplib::Server& server) const {
   });
 }
 
+std::optional<Problem> HttpApi::over_a_limit(const CaseConfig& config) const {
+  const CaseCost cost = estimate_cost(config);
+  // Values may be far beyond any integer type (dx = 1e-308): printed, never converted.
+  auto over = [&](double value, double limit, const char* what, const char* pointer, const char* flag) -> std::optional<Problem> {
+    if (value <= limit) return std::nullopt;
+    return Problem{422, "Case over a limit", std::string(what) + ": " + approximately(value) + "; this server's limit is " + approximately(limit) + " (" + flag + ")",
+                   pointer};
+  };
+  for (auto problem : {over(cost.particles, limits_.max_particles, "particles the case would need", "/resolution/dx", "--max-particles"),
+                       over(config.time.end, limits_.max_end_time, "simulated time in seconds", "/time/end", "--max-end-time"),
+                       over(cost.min_steps, limits_.max_steps, "time steps the case would need at least", "/time/end", "--max-steps"),
+                       over(cost.frames, limits_.max_frames, "frames the outputs ask for", "/outputs/frames", "--max-frames"),
+                       over(cost.stored_bytes, limits_.max_stored_bytes, "bytes of results the case would store", "/outputs", "--max-stored-bytes")})
+    if (problem) return problem;
+  if (cost.memory_bytes > jobs_.memory_budget()) {
+    const bool particles = cost.particle_memory_bytes > cost.memory_bytes / 2;  // which part to change
+    return Problem{422, "Case over a limit", "memory the case would need at its peak: about " + approximately(cost.memory_bytes / 1e6) +
+                                                 " MB; this server's memory budget for the jobs that run at once is " + approximately(jobs_.memory_budget() / 1e6) +
+                                                 " MB (--memory-budget)", particles ? "/resolution/dx" : "/outputs"};
+  }
+  return std::nullopt;
+}
+
+bool HttpApi::refuse_when_full(const httplib::Request& req, httplib::Response& res, std::size_t adding) const {
+  std::size_t open = 0;
+  for (const auto& j : jobs_.list()) open += !is_terminal(j->record().status);
+  if (open + adding <= limits_.max_open_jobs) return false;
+  res.set_header("Retry-After", "60");
+  send_problem(res, {503, "Too many open jobs", std::to_string(open) + " jobs are accepted or running" + (adding > 1 ? " and this asks for " + std::to_string(adding) + " more" : "") +
+                                                    "; this server's limit is " + std::to_string(limits_.max_open_jobs) + " (--max-open-jobs)"}, req.path);
+  return true;
+}
+
 void HttpApi::post_job(const httplib::Request& req, httplib::Response& res) const {
   json body;
   try {
@@ -214,42 +266,18 @@ void HttpApi::post_job(const httplib::Request& req, httplib::Response& res) cons
   json case_json;
   CaseConfig config;
   try {
-    case_json = case_from_body(body);
+    case_json = api::case_from_body(body);
     config = api::parse_and_validate_case(case_json);
   } catch (const CaseError& e) {
     const bool unknown_preset = e.field == "/preset" && std::string(e.what()).rfind("unknown preset", 0) == 0;
     send_problem(res, {unknown_preset ? 404 : 422, unknown_preset ? "Unknown preset" : "Invalid case", e.what(), e.field}, req.path);
     return;
   }
-  const CaseCost cost = estimate_cost(config);
-  // Values may be far beyond any integer type (dx = 1e-308): printed, never converted.
-  auto over = [&](double value, double limit, const char* what, const char* pointer, const char* flag) {
-    if (value <= limit) return false;
-    send_problem(res, {422, "Case over a limit", std::string(what) + ": " + approximately(value) + "; this server's limit is " +
-                                                     approximately(limit) + " (" + flag + ")", pointer}, req.path);
-    return true;
-  };
-  if (over(cost.particles, limits_.max_particles, "particles the case would need", "/resolution/dx", "--max-particles") ||
-      over(config.time.end, limits_.max_end_time, "simulated time in seconds", "/time/end", "--max-end-time") ||
-      over(cost.min_steps, limits_.max_steps, "time steps the case would need at least", "/time/end", "--max-steps") ||
-      over(cost.frames, limits_.max_frames, "frames the outputs ask for", "/outputs/frames", "--max-frames") ||
-      over(cost.stored_bytes, limits_.max_stored_bytes, "bytes of results the case would store", "/outputs", "--max-stored-bytes"))
-    return;
-  if (cost.memory_bytes > jobs_.memory_budget()) {
-    const bool particles = cost.particle_memory_bytes > cost.memory_bytes / 2;  // which part to change
-    send_problem(res, {422, "Case over a limit", "memory the case would need at its peak: about " + approximately(cost.memory_bytes / 1e6) +
-                                                     " MB; this server's memory budget for the jobs that run at once is " + approximately(jobs_.memory_budget() / 1e6) +
-                                                     " MB (--memory-budget)", particles ? "/resolution/dx" : "/outputs"}, req.path);
+  if (auto problem = over_a_limit(config)) {
+    send_problem(res, *problem, req.path);
     return;
   }
-  std::size_t open = 0;
-  for (const auto& j : jobs_.list()) open += !is_terminal(j->record().status);
-  if (open >= limits_.max_open_jobs) {
-    res.set_header("Retry-After", "60");
-    send_problem(res, {503, "Too many open jobs", std::to_string(open) + " jobs are accepted or running; this server's limit is " +
-                                                      std::to_string(limits_.max_open_jobs) + " (--max-open-jobs)"}, req.path);
-    return;
-  }
+  if (refuse_when_full(req, res, 1)) return;
   try {
     auto job = jobs_.submit(api::case_to_json(config), config);
     res.set_header("Location", job_href(job->id));
@@ -272,16 +300,9 @@ void HttpApi::list_jobs(const httplib::Request& req, httplib::Response& res) con
       return;
     }
   }
-  long limit = 100;
-  if (req.has_param("limit")) {
-    const std::string v = req.get_param_value("limit");
-    char* end = nullptr;
-    limit = std::strtol(v.c_str(), &end, 10);
-    if (v.empty() || *end != '\0' || limit < 1 || limit > 1000) {
-      send_problem(res, {400, "Invalid parameter", "limit must be an integer in [1, 1000]", "", "limit"}, req.path);
-      return;
-    }
-  }
+  const auto limit_param = integer_param(req, res, "limit", 100, 1, 1000);
+  if (!limit_param) return;
+  const long limit = *limit_param;
   const std::string after = req.has_param("next") ? req.get_param_value("next") : "";
   json list = json::array();
   std::string last;
@@ -432,12 +453,33 @@ void HttpApi::get_frame(const httplib::Request& req, httplib::Response& res) con
 }
 
 void HttpApi::get_frame_png(const httplib::Request& req, httplib::Response& res) const {
+  const auto style = frame_style_or_400(req, res);
+  if (!style) return;
   const auto f = frame_or_404(req, res);
   if (!f) return;
   const auto& [job, results, k] = *f;
-  const std::string field = req.has_param("color") ? req.get_param_value("color") : "p";
   try {
-    res.set_content(api::frame_png(*results, k, field, api::view_of_case(job->case_json)), "image/png");
+    res.set_content(api::frame_png(*results, k, *style, api::view_of_case(job->case_json)), "image/png");
+  } catch (const std::invalid_argument& e) {
+    send_problem(res, {400, "Invalid parameter", e.what(), "", "color"}, req.path);
+  }
+}
+
+void HttpApi::get_animation(const httplib::Request& req, httplib::Response& res) const {
+  const auto style = frame_style_or_400(req, res);
+  if (!style) return;
+  const auto fps = integer_param(req, res, "fps", 10, 1, 50);
+  if (!fps) return;
+  auto job = job_or_404(req, res);
+  if (!job) return;
+  const auto results = jobs_.results(*job);
+  if (!results || !results->contains("frames") || (*results)["frames"].empty()) {
+    send_problem(res, {404, "Not produced", "this job has no frames yet: ask for outputs.frames in the case", "", "id"}, req.path);
+    return;
+  }
+  try {
+    const int delay = static_cast<int>(std::lround(100.0 / static_cast<double>(*fps)));
+    res.set_content(api::animation_gif(*results, *style, api::view_of_case(job->case_json), delay), "image/gif");
   } catch (const std::invalid_argument& e) {
     send_problem(res, {400, "Invalid parameter", e.what(), "", "color"}, req.path);
   }

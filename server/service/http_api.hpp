@@ -12,6 +12,8 @@
 
 #include "server/service/bearer_tokens.hpp"
 #include "server/service/job_manager.hpp"
+#include "server/service/problem.hpp"
+#include "server/service/study_manager.hpp"
 
 namespace dambreak::service {
 
@@ -55,9 +57,14 @@ class HttpApi {
   void get_frame(const httplib::Request& req, httplib::Response& res) const;
   void get_comparison(const httplib::Request& req, httplib::Response& res) const;
   void get_frame_png(const httplib::Request& req, httplib::Response& res) const;
+  void get_animation(const httplib::Request& req, httplib::Response& res) const;
   void get_frame_vtu(const httplib::Request& req, httplib::Response& res) const;
   void get_plot(const httplib::Request& req, httplib::Response& res) const;
   std::shared_ptr<Job> job_or_404(const httplib::Request& req, httplib::Response& res) const;
+  // The 422 a case over one of this server's limits (or alone over the memory budget) gets.
+  std::optional<Problem> over_a_limit(const CaseConfig& config) const;
+  // Sends a 503 and returns true when `adding` more open jobs would pass --max-open-jobs.
+  bool refuse_when_full(const httplib::Request& req, httplib::Response& res, std::size_t adding) const;
   struct FrameRequest {  // the job, its results and the frame number {k} in the path
     std::shared_ptr<Job> job;
     std::shared_ptr<const nlohmann::json> results;

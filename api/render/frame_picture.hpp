@@ -1,0 +1,52 @@
+#pragma once
+// Particle pictures from a run's own result JSON: one frame as PNG, or every frame as an animated
+// GIF. Particles are dots over the tank, coloured on a fixed physical scale by default; each
+// picture carries axes in metres, the time, a colour bar with units, and the tank's walls and
+// obstacles.
+#include <array>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "api/render/colour_scale.hpp"
+#include "api/render/png_image.hpp"
+
+namespace dambreak::api {
+
+struct TankView {
+  double length, height, dx;  // the tank drawn, and the particle spacing (dot size)
+  std::vector<std::array<double, 4>> solids;  // obstacle parts (x_min, y_min, x_max, y_max), drawn grey
+  PhysicalScales scales;                      // the fixed colour scales
+};
+// The view of a case JSON's tank and obstacles (slots cut out). Throws CaseError for an invalid case.
+TankView view_of_case(const nlohmann::json& case_json);
+
+struct FrameStyle {
+  std::string field = "p";  // p, rho, speed (from vx and vy), vx, vy
+  ScaleMode scale = ScaleMode::Fixed;
+  int width = 960;  // pixels across the tank; the picture adds margins for the axes and the colour bar
+};
+
+// Where the tank lands in a picture; one layout serves every frame of an animation.
+struct FrameLayout {
+  int text_scale = 1;  // font pixels are text_scale x text_scale
+  int left = 0, top = 0, plot_width = 0, plot_height = 0;  // the tank's rectangle
+  int width = 0, height = 0;                               // the whole picture
+  int bar_left = 0, bar_width = 0;                         // the colour bar, beside the tank, as tall
+  double pixels_per_metre = 1, shown_height = 0;           // tall tanks are cropped above the water
+  std::pair<int, int> pixel(double x, double y) const;     // column and row of a point of the tank
+};
+// The layout for particles no higher than `highest`: the view up to 1.2 x that, at least half the
+// tank's length, at most its height.
+FrameLayout frame_layout(const TankView& view, double highest, int plot_width);
+
+// Frame k drawn in `layout`. Throws std::invalid_argument if there is no frame k or it lacks x, y
+// or the field.
+Image frame_image(const nlohmann::json& result, std::size_t k, const FrameStyle& style, const TankView& view, const FrameLayout& layout);
+std::string frame_png(const nlohmann::json& result, std::size_t k, const FrameStyle& style, const TankView& view);
+// Every frame in one layout, `delay` hundredths of a second apart, looping. Throws
+// std::invalid_argument if the result has no frames (or a frame lacks what the style needs).
+std::string animation_gif(const nlohmann::json& result, const FrameStyle& style, const TankView& view, int delay_centiseconds = 10);
+
+}  // namespace dambreak::api

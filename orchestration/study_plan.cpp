@@ -1,0 +1,141 @@
+#include "orchestration/study_plan.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "api/case_json.hpp"
+#include "engine/scene/case_cost.hpp"
+#include "engine/sim/simulation.hpp"
+
+namespace dambreak::orchestration {
+
+using nlohmann::json;
+
+namespace {
+
+double particle_steps(const json& case_json) {
+  const CaseCost cost = estimate_cost(api::parse_and_validate_case(case_json));
+  return cost.particles * cost.min_steps;
+}
+
+std::string seconds_text(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", s);
+  return buf;
+}
+
+// Rounds a spacing up to three significant digits: a ladder a person can read, never finer
+// (so never dearer) than the one the budget allows.
+double round_up(double dx) {
+  const double unit = std::pow(10, std::floor(std::log10(dx)) - 2);
+  return std::ceil(dx / unit - 1e-9) * unit;
+}
+
+}  // namespace
+
+Throughput measure_throughput(const json& case_json) {
+  json c = case_json;
+  c["outputs"] = json::object();
+  c.erase("validation");
+  const CaseConfig base = api::parse_and_validate_case(c);
+  const double particles = estimate_cost(base).particles;
+  c["resolution"]["dx"] = base.resolution.dx * std::sqrt(particles / 10000.0);
+  CaseConfig cfg;
+  try {
+    cfg = api::parse_and_validate_case(c);
+  } catch (const CaseError&) {  // too coarse for the geometry (a slot, a thin layer): calibrate at the case's own spacing
+    c["resolution"]["dx"] = base.resolution.dx;
+    cfg = api::parse_and_validate_case(c);
+  }
+  cfg.time.end = 100 * acoustic_time_step(cfg);
+  const CaseCost cost = estimate_cost(cfg);
+  Simulation sim(cfg);
+  const auto start = std::chrono::steady_clock::now();
+  sim.run();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return {cost.particles * cost.min_steps / std::max(wall, 1e-6), cost.particles, wall};
+}
+
+double predicted_seconds(const json& case_json, const Throughput& t) { return particle_steps(case_json) / t.particle_steps_per_second; }
+
+StudyPlan plan_study(const StudySpec& spec, const ThroughputMeter& measure) {
+  StudyPlan plan;
+  const std::vector<json> variants = variant_combinations(spec);
+  std::vector<Throughput> speed;
+  json speeds = json::array();
+  for (const json& v : variants) {
+    json calibration_case;
+    try {
+      calibration_case = rung_case(spec, v, spec.dx.empty() ? api::parse_and_validate_case(spec.base_case).resolution.dx : spec.dx.back());
+      speed.push_back(measure(calibration_case));
+    } catch (const CaseError& e) {
+      throw CaseError(v.empty() ? e.field : "/variants", (v.empty() ? "" : "variant " + v.dump() + ": ") + e.what());
+    }
+    speeds.push_back({{"variant", v}, {"particle_steps_per_second", speed.back().particle_steps_per_second},
+                      {"calibration_particles", speed.back().calibration_particles}, {"calibration_seconds", speed.back().calibration_seconds}});
+  }
+  std::vector<double> ladder = spec.dx;
+  if (spec.budget_seconds) {
+    const int n = spec.rungs;
+    auto ladder_of = [n](double fine) {
+      std::vector<double> l;
+      for (int k = n - 1; k >= 0; --k) l.push_back(fine * std::pow(2.0, k));
+      return l;
+    };
+    // Sequential wall time of every variant's ladder; infinite where a rung is invalid.
+    auto total = [&](double fine) -> double {
+      double sum = 0;
+      for (std::size_t v = 0; v < variants.size(); ++v)
+        for (double dx : ladder_of(fine)) {
+          try {
+            sum += predicted_seconds(rung_case(spec, variants[v], dx), speed[v]);
+          } catch (const CaseError&) {
+            return INFINITY;
+          }
+        }
+      return sum;
+    };
+    // The coarsest ladder worth running: at least 6 particles across the shallowest water.
+    const CaseConfig base = api::parse_and_validate_case(spec.base_case);
+    double shallowest = INFINITY;
+    for (const auto& w : base.water) shallowest = std::min(shallowest, w.depth);
+    const double coarsest_fine = shallowest / 6 / std::pow(2.0, n - 1);
+    const double cheapest = total(coarsest_fine);
+    if (!(cheapest <= *spec.budget_seconds))
+      throw CaseError("/budget_seconds", std::isfinite(cheapest)
+                                             ? "the coarsest ladder (finest dx " + seconds_text(coarsest_fine) + " m) would take about " +
+                                                   seconds_text(cheapest) + " s here; give at least that"
+                                             : "no ladder of " + std::to_string(n) + " rungs is valid for this case (6 particles across its shallowest water at the coarsest)");
+    double lo = std::log(coarsest_fine) - std::log(1000.0), hi = std::log(coarsest_fine);  // total(exp(hi)) fits
+    for (int it = 0; it < 50; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (total(std::exp(mid)) <= *spec.budget_seconds ? hi : lo) = mid;
+    }
+    double fine = round_up(std::exp(hi));
+    if (total(fine) > *spec.budget_seconds) fine = std::exp(hi);  // rounding crossed the budget: keep the exact value
+    ladder = ladder_of(fine);
+  }
+  double predicted_total = 0;
+  for (std::size_t v = 0; v < variants.size(); ++v)
+    for (std::size_t k = 0; k < ladder.size(); ++k) {
+      PlannedRung r{variants[v], ladder[k], rung_case(spec, variants[v], ladder[k]), 0};
+      try {
+        api::parse_and_validate_case(r.case_json);
+      } catch (const CaseError& e) {
+        throw CaseError(spec.budget_seconds ? "/budget_seconds" : "/dx/" + std::to_string(k),
+                        "the rung at dx " + seconds_text(r.dx) + " m" + (variants[v].empty() ? "" : " of variant " + variants[v].dump()) +
+                            " is not a valid case: " + e.field + ": " + e.what());
+      }
+      r.predicted_seconds = predicted_seconds(r.case_json, speed[v]);
+      predicted_total += r.predicted_seconds;
+      plan.rungs.push_back(std::move(r));
+    }
+  plan.summary = {{"throughput", speeds}, {"predicted_seconds", predicted_total}, {"ladder", ladder},
+                  {"model", "predicted wall time = particles x acoustic steps (CFL h / c0) / the throughput measured on this machine, rungs one after another"}};
+  if (spec.budget_seconds) plan.summary["budget_seconds"] = *spec.budget_seconds;
+  return plan;
+}
+
+}  // namespace dambreak::orchestration

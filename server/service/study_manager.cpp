@@ -1,0 +1,162 @@
+#include "server/service/study_manager.hpp"
+
+#include <spdlog/logger.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "api/case_json.hpp"
+#include "orchestration/study_report.hpp"
+#include "server/service/job_store.hpp"
+
+namespace dambreak::service {
+
+using nlohmann::json;
+
+namespace {
+bool interrupted(const Job& job) {
+  const JobRecord r = job.record();
+  return r.status == JobStatus::Failed && r.message.rfind("interrupted", 0) == 0;
+}
+}  // namespace
+
+StudyManager::StudyManager(JobManager& jobs, const std::filesystem::path& data_dir, Logger log)
+    : jobs_(jobs), dir_(data_dir / "studies"), log_(std::move(log)) {
+  std::filesystem::create_directories(dir_);
+  for (const auto& entry : std::filesystem::directory_iterator(dir_)) {
+    if (entry.path().extension() != ".json") continue;
+    try {
+      std::ifstream in(entry.path());
+      const json j = json::parse(in);
+      Study s{j.at("id"), j.at("created"), j.at("request"), j.at("plan"), {}, j.value("cancelled", false), std::nullopt};
+      if (j.contains("table") && !j["table"].is_null()) s.table = j["table"];
+      for (const auto& r : j.at("rungs"))
+        s.rungs.push_back({r.at("variant"), r.at("dx"), r.at("predicted_seconds"), r.at("case"), r.at("job"), r.value("attempts", 1)});
+      long number = 0;
+      if (std::sscanf(s.id.c_str(), "study-%ld", &number) == 1) next_number_ = std::max(next_number_, number + 1);
+      const std::string id = s.id;
+      studies_[id] = std::move(s);
+    } catch (const std::exception& e) {
+      log_->warn("study file {} unreadable ({}); skipped", entry.path().string(), e.what());
+    }
+  }
+  std::lock_guard lock(mutex_);
+  for (auto& [_, s] : studies_) resume(s);
+  if (!studies_.empty()) log_->info("restored {} studies from {}", studies_.size(), dir_.string());
+}
+
+void StudyManager::persist(const Study& s) const {
+  json rungs = json::array();
+  for (const Rung& r : s.rungs)
+    rungs.push_back({{"variant", r.variant}, {"dx", r.dx}, {"predicted_seconds", r.predicted_seconds}, {"case", r.case_json}, {"job", r.job_id}, {"attempts", r.attempts}});
+  const json j{{"id", s.id}, {"created", s.created}, {"request", s.request}, {"plan", s.plan}, {"rungs", rungs},
+               {"cancelled", s.cancelled}, {"table", s.table ? *s.table : json(nullptr)}};
+  write_atomically(dir_ / (s.id + ".json"), j.dump());
+}
+
+std::string StudyManager::submit_rung(const json& case_json) { return jobs_.submit(case_json, api::parse_and_validate_case(case_json))->id; }
+
+void StudyManager::resume(Study& s) {
+  if (s.cancelled || s.table) return;
+  bool changed = false;
+  for (Rung& r : s.rungs) {
+    const auto job = jobs_.find(r.job_id);
+    if (job && !interrupted(*job)) continue;
+    if (r.attempts >= kMaxAttempts) continue;  // stays failed: the study's table will say so
+    try {
+      r.job_id = submit_rung(r.case_json);
+      ++r.attempts;
+      changed = true;
+      log_->info("study {}: rung dx {} submitted again as {} (attempt {})", s.id, r.dx, r.job_id, r.attempts);
+    } catch (const std::exception& e) {
+      log_->warn("study {}: rung dx {} not resubmitted ({})", s.id, r.dx, e.what());
+    }
+  }
+  if (changed) persist(s);
+}
+
+std::string StudyManager::submit(const json& request, const orchestration::StudyPlan& plan) {
+  std::lock_guard lock(mutex_);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "study-%06ld", next_number_);
+  Study s{buf, utc_now(), request, plan.summary, {}, false, std::nullopt};
+  std::vector<std::shared_ptr<Job>> queued;
+  try {
+    for (const auto& r : plan.rungs) {
+      s.rungs.push_back({r.variant, r.dx, r.predicted_seconds, r.case_json, submit_rung(r.case_json), 1});
+      queued.push_back(jobs_.find(s.rungs.back().job_id));
+    }
+  } catch (...) {
+    for (const auto& job : queued)
+      if (job) jobs_.dismiss(job);
+    throw;
+  }
+  ++next_number_;
+  persist(s);
+  log_->info("study {} accepted: {} rungs", s.id, s.rungs.size());
+  const std::string id = s.id;
+  studies_[id] = std::move(s);
+  return id;
+}
+
+json StudyManager::document_locked(Study& s) {
+  json rungs = json::array();
+  std::size_t ended = 0, succeeded = 0, running = 0;
+  std::vector<orchestration::StudyRun> runs;
+  for (const Rung& r : s.rungs) {
+    const auto job = jobs_.find(r.job_id);
+    const JobRecord rec = job ? job->record() : JobRecord{};
+    const std::string status = job ? status_name(rec.status) : "failed";
+    ended += !job || is_terminal(rec.status), succeeded += job && rec.status == JobStatus::Successful, running += job && rec.status == JobStatus::Running;
+    json row{{"variant", r.variant}, {"dx", r.dx}, {"predicted_seconds", r.predicted_seconds}, {"jobID", r.job_id}, {"status", status},
+             {"progress", job ? rec.progress : 0.0}, {"attempts", r.attempts}, {"href", "/jobs/" + r.job_id}};
+    if (job && !rec.message.empty()) row["message"] = rec.message;
+    if (!job) row["message"] = "its job is gone from this server";
+    rungs.push_back(row);
+    if (!s.table && job && is_terminal(rec.status))
+      if (auto results = jobs_.results(*job)) runs.push_back({r.variant, r.dx, *results, r.predicted_seconds});
+  }
+  const bool all_ended = ended == s.rungs.size();
+  if (all_ended && !s.table && runs.size() == s.rungs.size()) {
+    s.table = orchestration::study_table(runs);
+    persist(s);
+  }
+  const std::string status = s.cancelled ? "dismissed" : !all_ended ? (running > 0 || ended > 0 ? "running" : "accepted")
+                                                   : succeeded == s.rungs.size() ? "successful" : "failed";
+  json doc{{"studyID", s.id}, {"status", status}, {"created", s.created}, {"request", s.request}, {"plan", s.plan}, {"rungs", rungs},
+           {"progress", s.rungs.empty() ? 100.0 : 100.0 * static_cast<double>(ended) / static_cast<double>(s.rungs.size())},
+           {"links", {{{"href", "/studies/" + s.id}, {"rel", "self"}}, {{"href", "/studies/" + s.id + "/plot.svg"}, {"rel", "plot"}, {"type", "image/svg+xml"}}}}};
+  if (status == "failed") doc["message"] = std::to_string(s.rungs.size() - succeeded) + " of " + std::to_string(s.rungs.size()) + " rungs did not succeed";
+  if (s.table) doc["result"] = *s.table;
+  return doc;
+}
+
+std::optional<json> StudyManager::document(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  auto it = studies_.find(id);
+  if (it == studies_.end()) return std::nullopt;
+  return document_locked(it->second);
+}
+
+std::vector<std::string> StudyManager::ids() const {
+  std::lock_guard lock(mutex_);
+  std::vector<std::string> out;
+  for (const auto& [id, _] : studies_) out.push_back(id);
+  return out;
+}
+
+bool StudyManager::cancel(const std::string& id) {
+  std::lock_guard lock(mutex_);
+  auto it = studies_.find(id);
+  if (it == studies_.end()) return false;
+  Study& s = it->second;
+  if (!s.table) {
+    s.cancelled = true;
+    persist(s);
+  }
+  for (const Rung& r : s.rungs)
+    if (auto job = jobs_.find(r.job_id)) jobs_.dismiss(job);
+  return true;
+}
+
+}  // namespace dambreak::service

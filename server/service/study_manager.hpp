@@ -1,0 +1,67 @@
+#pragma once
+// Studies over HTTP: each rung of a planned study is submitted to the JobManager as an ordinary
+// job (so rungs spread over the workers and show under /jobs); the study keeps their ids, reads
+// their statuses, and once every rung has ended builds its table once from their results. Kept
+// as one file per study under <data>/studies/, so a restart resumes it: rungs the stop
+// interrupted are submitted again.
+#include <filesystem>
+#include <map>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "orchestration/study_plan.hpp"
+#include "server/service/job_manager.hpp"
+#include "server/service/logger.hpp"
+
+namespace dambreak::service {
+
+class StudyManager {
+ public:
+  // Loads the studies kept under `data_dir`/studies and resubmits their interrupted rungs.
+  StudyManager(JobManager& jobs, const std::filesystem::path& data_dir, Logger log);
+  StudyManager(const StudyManager&) = delete;
+  StudyManager& operator=(const StudyManager&) = delete;
+
+  // Submits every rung as a job; if one is refused (QueueFull, OverMemoryBudget) dismisses those
+  // already queued and rethrows, so a study starts whole or not at all. Returns its id.
+  std::string submit(const nlohmann::json& request, const orchestration::StudyPlan& plan);
+  // The status document: status, plan, rungs with their jobs, and the table once every rung ended.
+  std::optional<nlohmann::json> document(const std::string& id);
+  std::vector<std::string> ids() const;  // oldest first
+  // Dismisses the rungs still queued or running. False for an unknown id.
+  bool cancel(const std::string& id);
+
+ private:
+  struct Rung {
+    nlohmann::json variant;
+    double dx = 0, predicted_seconds = 0;
+    nlohmann::json case_json;
+    std::string job_id;
+    int attempts = 1;
+  };
+  struct Study {
+    std::string id, created;
+    nlohmann::json request, plan;
+    std::vector<Rung> rungs;
+    bool cancelled = false;
+    std::optional<nlohmann::json> table;  // built once, when every rung has ended
+  };
+  static constexpr int kMaxAttempts = 3;  // submissions of one rung across restarts
+
+  void persist(const Study& s) const;
+  void resume(Study& s);  // resubmits interrupted rungs (mutex_ held)
+  nlohmann::json document_locked(Study& s);
+  std::string submit_rung(const nlohmann::json& case_json);  // the job id
+
+  JobManager& jobs_;
+  std::filesystem::path dir_;
+  Logger log_;
+  mutable std::mutex mutex_;
+  std::map<std::string, Study> studies_;
+  long next_number_ = 1;
+};
+
+}  // namespace dambreak::service
