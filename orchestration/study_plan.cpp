@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "api/case_json.hpp"
 #include "engine/scene/case_cost.hpp"
@@ -30,7 +31,9 @@ std::string seconds_text(double s) {
 // (so never dearer) than the one the budget allows.
 double round_up(double dx) {
   const double unit = std::pow(10, std::floor(std::log10(dx)) - 2);
-  return std::ceil(dx / unit - 1e-9) * unit;
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", std::ceil(dx / unit - 1e-9) * unit);  // printed and read back: 0.0564, not 0.056400000000000006
+  return std::strtod(buf, nullptr);
 }
 
 }  // namespace
@@ -60,8 +63,13 @@ Throughput measure_throughput(const json& case_json) {
 
 double predicted_seconds(const json& case_json, const Throughput& t) { return particle_steps(case_json) / t.particle_steps_per_second; }
 
-StudyPlan plan_study(const StudySpec& spec, const ThroughputMeter& measure) {
+StudyPlan plan_study(const StudySpec& spec, const ThroughputMeter& measure, PlanLimits limits) {
   StudyPlan plan;
+  try {
+    api::parse_and_validate_case(spec.base_case);
+  } catch (const CaseError& e) {
+    throw CaseError(e.field, std::string("the study's case is not valid: ") + e.what());
+  }
   const std::vector<json> variants = variant_combinations(spec);
   std::vector<Throughput> speed;
   json speeds = json::array();
@@ -81,7 +89,11 @@ StudyPlan plan_study(const StudySpec& spec, const ThroughputMeter& measure) {
     const int n = spec.rungs;
     auto ladder_of = [n](double fine) {
       std::vector<double> l;
-      for (int k = n - 1; k >= 0; --k) l.push_back(fine * std::pow(2.0, k));
+      for (int k = n - 1; k >= 0; --k) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.12g", fine * std::pow(2.0, k));  // no binary noise in the spacings shown
+        l.push_back(std::strtod(buf, nullptr));
+      }
       return l;
     };
     // Sequential wall time of every variant's ladder; infinite where a rung is invalid.
@@ -90,7 +102,9 @@ StudyPlan plan_study(const StudySpec& spec, const ThroughputMeter& measure) {
       for (std::size_t v = 0; v < variants.size(); ++v)
         for (double dx : ladder_of(fine)) {
           try {
-            sum += predicted_seconds(rung_case(spec, variants[v], dx), speed[v]);
+            const json c = rung_case(spec, variants[v], dx);
+            if (estimate_cost(api::parse_and_validate_case(c)).particles > limits.max_particles) return INFINITY;
+            sum += predicted_seconds(c, speed[v]);
           } catch (const CaseError&) {
             return INFINITY;
           }
@@ -107,7 +121,8 @@ StudyPlan plan_study(const StudySpec& spec, const ThroughputMeter& measure) {
       throw CaseError("/budget_seconds", std::isfinite(cheapest)
                                              ? "the coarsest ladder (finest dx " + seconds_text(coarsest_fine) + " m) would take about " +
                                                    seconds_text(cheapest) + " s here; give at least that"
-                                             : "no ladder of " + std::to_string(n) + " rungs is valid for this case (6 particles across its shallowest water at the coarsest)");
+                                             : "no ladder of " + std::to_string(n) + " rungs is valid for this case with at least 6 particles across its shallowest water at the coarsest" +
+                                                   (std::isfinite(limits.max_particles) ? " and at most " + seconds_text(limits.max_particles) + " particles at the finest" : ""));
     double lo = std::log(coarsest_fine) - std::log(1000.0), hi = std::log(coarsest_fine);  // total(exp(hi)) fits
     for (int it = 0; it < 50; ++it) {
       const double mid = 0.5 * (lo + hi);
@@ -116,6 +131,11 @@ StudyPlan plan_study(const StudySpec& spec, const ThroughputMeter& measure) {
     double fine = round_up(std::exp(hi));
     if (total(fine) > *spec.budget_seconds) fine = std::exp(hi);  // rounding crossed the budget: keep the exact value
     ladder = ladder_of(fine);
+    // Say which bound stopped the refinement: the budget, or the particle limit below it.
+    const double finer = fine / 1.05;
+    double finest_particles = 0;
+    for (const json& v : variants) finest_particles = std::max(finest_particles, estimate_cost(api::parse_and_validate_case(rung_case(spec, v, finer))).particles);
+    plan.summary["limited_by"] = finest_particles > limits.max_particles ? "max_particles" : "budget_seconds";
   }
   double predicted_total = 0;
   for (std::size_t v = 0; v < variants.size(); ++v)
@@ -132,8 +152,8 @@ StudyPlan plan_study(const StudySpec& spec, const ThroughputMeter& measure) {
       predicted_total += r.predicted_seconds;
       plan.rungs.push_back(std::move(r));
     }
-  plan.summary = {{"throughput", speeds}, {"predicted_seconds", predicted_total}, {"ladder", ladder},
-                  {"model", "predicted wall time = particles x acoustic steps (CFL h / c0) / the throughput measured on this machine, rungs one after another"}};
+  plan.summary["throughput"] = speeds, plan.summary["predicted_seconds"] = predicted_total, plan.summary["ladder"] = ladder;
+  plan.summary["model"] = "predicted wall time = particles x acoustic steps (CFL h / c0) / the throughput measured on this machine, rungs one after another";
   if (spec.budget_seconds) plan.summary["budget_seconds"] = *spec.budget_seconds;
   return plan;
 }

@@ -2,6 +2,7 @@
 // The rungs a study runs, each with its predicted wall time. A budget picks the finest ladder
 // (each spacing half the one before) whose rungs, run one after another, fit it, by a cost model
 // calibrated on this machine: the case itself, coarsened and shortened, run for a moment.
+#include <cmath>
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <vector>
@@ -33,8 +34,12 @@ struct StudyPlan {
 };
 
 using ThroughputMeter = std::function<Throughput(const nlohmann::json& case_json)>;
+// What a budget's ladder may not pass besides the budget: a server's particle limit.
+struct PlanLimits {
+  double max_particles = INFINITY;
+};
 // Throws CaseError (a pointer into the study request) for a rung case that is invalid, or a
 // budget too small for the coarsest ladder (the detail says what it would need).
-StudyPlan plan_study(const StudySpec& spec, const ThroughputMeter& measure = measure_throughput);
+StudyPlan plan_study(const StudySpec& spec, const ThroughputMeter& measure = measure_throughput, PlanLimits limits = {});
 
 }  // namespace dambreak::orchestration

@@ -20,7 +20,8 @@ class TestServer {
       : log_(service::console_logger("test-server")),
         store_(std::move(dir), log_),
         jobs_(store_, log_, service::Admission{max_queue, memory_budget}, workers, 0.2),
-        api_(jobs_, limits, log_, std::move(tokens)) {
+        studies_(jobs_, store_.root(), log_),
+        api_(jobs_, studies_, limits, log_, std::move(tokens)) {
     service::configure_http_server(server_, 16);
     api_.install(server_);
     port_ = server_.bind_to_any_port("127.0.0.1");
@@ -46,6 +47,7 @@ class TestServer {
   service::Logger log_;
   service::JobStore store_;
   service::JobManager jobs_;
+  service::StudyManager studies_;
   service::HttpApi api_;
   httplib::Server server_;
   int port_ = 0;

@@ -101,7 +101,8 @@ int serve_command(const Args& args) {
   const service::Logger log = service::console_logger();
   service::JobStore store(opt.data_dir, log);
   service::JobManager jobs(store, log, opt.admission, opt.workers);
-  service::HttpApi api(jobs, opt.limits, log, std::move(tokens));
+  service::StudyManager studies(jobs, store.root(), log);
+  service::HttpApi api(jobs, studies, opt.limits, log, std::move(tokens));
   httplib::Server server;
   service::configure_http_server(server, opt.http_threads);
   api.install(server);

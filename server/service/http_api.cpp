@@ -10,6 +10,8 @@
 #include "api/result_json.hpp"
 #include "engine/observe/recorders.hpp"
 #include "engine/scene/case_cost.hpp"
+#include "orchestration/study_plan.hpp"
+#include "orchestration/study_report.hpp"
 #include "server/service/http_api.hpp"
 #include "server/service/problem.hpp"
 
@@ -44,6 +46,36 @@ std::optional<long> integer_param(const httplib::Request& req, httplib::Response
     return std::nullopt;
   }
   return n;
+}
+
+// The request body as JSON; nullopt after a 400 saying what did not parse.
+std::optional<json> body_or_400(const httplib::Request& req, httplib::Response& res) {
+  try {
+    return api::parse_json_input(req.body);
+  } catch (const api::JsonInputError& e) {
+    send_problem(res, {400, "Malformed JSON", e.what(), "/"}, req.path);
+    return std::nullopt;
+  }
+}
+
+// A case or study the engine refused: 404 for an unknown preset, 422 naming the field otherwise.
+void send_case_error(const httplib::Request& req, httplib::Response& res, const CaseError& e, const char* title) {
+  const bool unknown_preset = e.field == "/preset" && std::string(e.what()).rfind("unknown preset", 0) == 0;
+  send_problem(res, {unknown_preset ? 404 : 422, unknown_preset ? "Unknown preset" : title, e.what(), e.field}, req.path);
+}
+
+// Runs a submission; a full queue or memory budget answers 503 with Retry-After.
+template <class Submit>
+void submit_or_503(const httplib::Request& req, httplib::Response& res, Submit&& submit) {
+  try {
+    submit();
+  } catch (const QueueFull& e) {
+    res.set_header("Retry-After", "30");
+    send_problem(res, {503, "Queue full", e.what()}, req.path);
+  } catch (const OverMemoryBudget& e) {
+    res.set_header("Retry-After", "30");
+    send_problem(res, {503, "Memory budget full", e.what()}, req.path);
+  }
 }
 
 // ?color, ?scale and ?width of a particle picture; nullopt after a 400 naming the bad one.
@@ -110,8 +142,8 @@ json status_document(const Job& job) {
   return doc;
 }
 
-HttpApi::HttpApi(JobManager& jobs, ServiceLimits limits, Logger log, BearerTokens tokens)
-    : jobs_(jobs), limits_(limits), log_(std::move(log)), tokens_(std::move(tokens)) {
+HttpApi::HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, Logger log, BearerTokens tokens)
+    : jobs_(jobs), studies_(studies), limits_(limits), log_(std::move(log)), tokens_(std::move(tokens)) {
   auto bind = [this](auto method) { return [this, method](const httplib::Request& q, httplib::Response& s) { (this->*method)(q, s); }; };
   routes_ = {
       {"GET", "/health", "Liveness, workers and queue length",
@@ -150,6 +182,12 @@ HttpApi::HttpApi(JobManager& jobs, ServiceLimits limits, Logger log, BearerToken
       {"GET", "/jobs/{id}/results/frames/{k}.vtu", "Frame k for ParaView: VTK XML UnstructuredGrid, raw binary appended", bind(&HttpApi::get_frame_vtu)},
       {"GET", "/jobs/{id}/results/frames/{k}", "Frame k, fields selectable with ?fields=x,y,p", bind(&HttpApi::get_frame)},
       {"GET", "/jobs/{id}/results/{plot}.svg", "A plot: front, energy, wall_pressure (?t=0.9), pressure_history", bind(&HttpApi::get_plot)},
+      {"POST", "/studies", "Error against run time: a case over a ladder of dx (or a budget_seconds the ladder must fit) and variants, each rung a job",
+       bind(&HttpApi::post_study)},
+      {"GET", "/studies", "List studies", bind(&HttpApi::list_studies)},
+      {"GET", "/studies/{id}", "A study's status, rungs and, once every rung ended, its table, orders and error estimates", bind(&HttpApi::get_study)},
+      {"DELETE", "/studies/{id}", "Cancel a study's queued and running rungs", bind(&HttpApi::delete_study)},
+      {"GET", "/studies/{id}/plot.svg", "Each error against wall time, log-log", bind(&HttpApi::get_study_plot)},
   };
   for (const char* part : {"front", "gauges", "pressure", "energy", "splash", "runup", "wall_pressure", "cavities", "validation", "stats"})
     routes_.push_back({"GET", std::string("/jobs/{id}/results/") + part,
@@ -256,21 +294,16 @@ bool HttpApi::refuse_when_full(const httplib::Request& req, httplib::Response& r
 }
 
 void HttpApi::post_job(const httplib::Request& req, httplib::Response& res) const {
-  json body;
-  try {
-    body = api::parse_json_input(req.body);
-  } catch (const api::JsonInputError& e) {
-    send_problem(res, {400, "Malformed JSON", e.what(), "/"}, req.path);
-    return;
-  }
+  const auto parsed = body_or_400(req, res);
+  if (!parsed) return;
+  const json& body = *parsed;
   json case_json;
   CaseConfig config;
   try {
     case_json = api::case_from_body(body);
     config = api::parse_and_validate_case(case_json);
   } catch (const CaseError& e) {
-    const bool unknown_preset = e.field == "/preset" && std::string(e.what()).rfind("unknown preset", 0) == 0;
-    send_problem(res, {unknown_preset ? 404 : 422, unknown_preset ? "Unknown preset" : "Invalid case", e.what(), e.field}, req.path);
+    send_case_error(req, res, e, "Invalid case");
     return;
   }
   if (auto problem = over_a_limit(config)) {
@@ -278,17 +311,11 @@ void HttpApi::post_job(const httplib::Request& req, httplib::Response& res) cons
     return;
   }
   if (refuse_when_full(req, res, 1)) return;
-  try {
+  submit_or_503(req, res, [&] {
     auto job = jobs_.submit(api::case_to_json(config), config);
     res.set_header("Location", job_href(job->id));
     send_json(res, status_document(*job), 201);
-  } catch (const QueueFull& e) {
-    res.set_header("Retry-After", "30");
-    send_problem(res, {503, "Queue full", e.what()}, req.path);
-  } catch (const OverMemoryBudget& e) {
-    res.set_header("Retry-After", "30");
-    send_problem(res, {503, "Memory budget full", e.what()}, req.path);
-  }
+  });
 }
 
 void HttpApi::list_jobs(const httplib::Request& req, httplib::Response& res) const {
@@ -569,6 +596,65 @@ json HttpApi::openapi() const {
   return {{"openapi", "3.0.3"},
           {"info", {{"title", "dambreak"}, {"version", "1.0"}, {"description", "2D SPH dam-break simulations as jobs (OGC API - Processes style)"}}},
           {"paths", paths}};
+}
+
+
+void HttpApi::post_study(const httplib::Request& req, httplib::Response& res) const {
+  const auto parsed = body_or_400(req, res);
+  if (!parsed) return;
+  const json& body = *parsed;
+  orchestration::StudySpec spec;
+  orchestration::StudyPlan plan;
+  try {
+    spec = orchestration::parse_study_spec(body);
+    plan = orchestration::plan_study(spec, orchestration::measure_throughput, {limits_.max_particles});
+  } catch (const CaseError& e) {
+    send_case_error(req, res, e, "Invalid study");
+    return;
+  }
+  const std::size_t ladder = plan.summary["ladder"].size();
+  for (std::size_t k = 0; k < plan.rungs.size(); ++k) {
+    const auto& rung = plan.rungs[k];
+    if (auto problem = over_a_limit(api::parse_and_validate_case(rung.case_json))) {
+      problem->detail = "the rung at dx " + approximately(rung.dx) + " m" + (rung.variant.empty() ? "" : " of variant " + rung.variant.dump()) +
+                        ": " + problem->detail;
+      problem->pointer = spec.budget_seconds ? "/budget_seconds" : "/dx/" + std::to_string(k % ladder);
+      send_problem(res, *problem, req.path);
+      return;
+    }
+  }
+  if (refuse_when_full(req, res, plan.rungs.size())) return;
+  submit_or_503(req, res, [&] {
+    const std::string id = studies_.submit(body, plan);
+    res.set_header("Location", "/studies/" + id);
+    send_json(res, *studies_.document(id), 201);
+  });
+}
+
+void HttpApi::list_studies(const httplib::Request&, httplib::Response& res) const {
+  json list = json::array();
+  for (const auto& id : studies_.ids())
+    if (auto doc = studies_.document(id))
+      list.push_back({{"studyID", id}, {"status", (*doc)["status"]}, {"progress", (*doc)["progress"]}, {"href", "/studies/" + id}});
+  send_json(res, {{"studies", list}});
+}
+
+void HttpApi::get_study(const httplib::Request& req, httplib::Response& res) const {
+  if (auto doc = studies_.document(req.matches[1])) return send_json(res, *doc);
+  send_problem(res, {404, "Unknown study", "no study '" + std::string(req.matches[1]) + "'", "", "id"}, req.path);
+}
+
+void HttpApi::delete_study(const httplib::Request& req, httplib::Response& res) const {
+  if (studies_.cancel(req.matches[1])) return send_json(res, *studies_.document(req.matches[1]));
+  send_problem(res, {404, "Unknown study", "no study '" + std::string(req.matches[1]) + "'", "", "id"}, req.path);
+}
+
+void HttpApi::get_study_plot(const httplib::Request& req, httplib::Response& res) const {
+  const auto doc = studies_.document(req.matches[1]);
+  if (!doc) return send_problem(res, {404, "Unknown study", "no study '" + std::string(req.matches[1]) + "'", "", "id"}, req.path);
+  if (!doc->contains("result"))
+    return send_problem(res, {404, "Not produced", "the study's table comes once every rung has ended (" + (*doc)["progress"].dump() + " % have)", "", "id"}, req.path);
+  res.set_content(orchestration::study_svg((*doc)["result"]), "image/svg+xml");
 }
 
 }  // namespace dambreak::service

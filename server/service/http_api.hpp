@@ -41,7 +41,7 @@ struct Route {
 class HttpApi {
  public:
   // With tokens, every route but /health asks for one (401 otherwise).
-  HttpApi(JobManager& jobs, ServiceLimits limits, Logger log, BearerTokens tokens = {});
+  HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, Logger log, BearerTokens tokens = {});
   void install(httplib::Server& server) const;  // routes, error and exception handlers, logging
   const std::vector<Route>& routes() const { return routes_; }
   nlohmann::json openapi() const;
@@ -60,6 +60,11 @@ class HttpApi {
   void get_animation(const httplib::Request& req, httplib::Response& res) const;
   void get_frame_vtu(const httplib::Request& req, httplib::Response& res) const;
   void get_plot(const httplib::Request& req, httplib::Response& res) const;
+  void post_study(const httplib::Request& req, httplib::Response& res) const;
+  void list_studies(const httplib::Request& req, httplib::Response& res) const;
+  void get_study(const httplib::Request& req, httplib::Response& res) const;
+  void delete_study(const httplib::Request& req, httplib::Response& res) const;
+  void get_study_plot(const httplib::Request& req, httplib::Response& res) const;
   std::shared_ptr<Job> job_or_404(const httplib::Request& req, httplib::Response& res) const;
   // The 422 a case over one of this server's limits (or alone over the memory budget) gets.
   std::optional<Problem> over_a_limit(const CaseConfig& config) const;
@@ -73,6 +78,7 @@ class HttpApi {
   std::optional<FrameRequest> frame_or_404(const httplib::Request& req, httplib::Response& res) const;  // else a 404 is sent
 
   JobManager& jobs_;
+  StudyManager& studies_;
   ServiceLimits limits_;
   Logger log_;
   BearerTokens tokens_;

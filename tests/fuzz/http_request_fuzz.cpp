@@ -38,7 +38,8 @@ struct Server {
       : log(std::make_shared<spdlog::logger>("fuzz", std::make_shared<spdlog::sinks::null_sink_mt>())),
         store(dir, log),
         jobs(store, log, service::Admission{16, 2e9}, 0),
-        api(jobs, limits(), log, std::move(tokens)) {
+        studies(jobs, store.root(), log),
+        api(jobs, studies, limits(), log, std::move(tokens)) {
     service::configure_http_server(http, 8);
     api.install(http);
     port = http.bind_to_any_port("127.0.0.1");
@@ -53,6 +54,7 @@ struct Server {
   service::Logger log;
   service::JobStore store;
   service::JobManager jobs;
+  service::StudyManager studies;
   service::HttpApi api;
   httplib::Server http;
   int port = 0;

@@ -48,6 +48,12 @@ case "$KIND" in
     request frame 0 GET '/jobs/job-000001/results/frames/1?fields=x,y,p'
     request frame-png 0 GET '/jobs/job-000001/results/frames/0.png?color=speed'
     request frame-vtu 0 GET '/jobs/job-000001/results/frames/1.vtu'
+    request animation 0 GET '/jobs/job-000001/results/animation.gif?color=p&scale=percentile&width=200&fps=5'
+    # Study requests that the parser refuses (a valid one would calibrate on the case, seconds under ASan).
+    request study-no-ladder 0 POST /studies '{"preset": "ritter", "variants": {"integrator": ["beeman"]}}'
+    request study-bad-dx 0 POST /studies '{"preset": "ritter", "dx": [0.02, 0.04]}'
+    request study-list 0 GET /studies
+    request study-one 0 GET /studies/study-000001
     for plot in front energy pressure_history; do request "plot-$plot" 0 GET "/jobs/job-000001/results/$plot.svg"; done
     request plot-wall 0 GET '/jobs/job-000001/results/wall_pressure.svg?t=0.05'
     request compare 0 GET '/compare?a=job-000001&b=job-000001'

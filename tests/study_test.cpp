@@ -1,0 +1,121 @@
+// The study's own arithmetic against closed forms and its request against bad input: Richardson
+// extrapolation recovers a known order and limit; a budget picks the finest ladder the cost model
+// says fits, and no finer; every malformed request names its field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "api/case_json.hpp"
+#include "engine/scene/case_cost.hpp"
+#include "orchestration/study_plan.hpp"
+#include "orchestration/study_report.hpp"
+
+namespace dambreak {
+namespace {
+
+using nlohmann::json;
+using orchestration::parse_study_spec;
+
+TEST(Study, RichardsonRecoversAKnownOrderAndLimit) {
+  auto q = [](double h) { return 2.0 + 3.0 * h * h; };  // converges at order 2 to 2
+  const json e = orchestration::richardson(q(0.04), q(0.02), q(0.01), 2.0);
+  EXPECT_NEAR(e["order"].get<double>(), 2.0, 1e-9);
+  EXPECT_NEAR(e["extrapolated"].get<double>(), 2.0, 1e-12);
+  EXPECT_NEAR(e["error_estimate"].get<double>(), 3.0 * 0.01 * 0.01, 1e-12);
+  auto first = [](double h) { return 1.0 - 0.5 * h; };  // order 1, at a ratio of 3
+  const json f = orchestration::richardson(first(0.09), first(0.03), first(0.01), 3.0);
+  EXPECT_NEAR(f["order"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(f["extrapolated"].get<double>(), 1.0, 1e-12);
+  // Oscillating differences, a diverging ladder and an order beyond 6 are refused, with the reason.
+  const json osc = orchestration::richardson(1.0, 1.2, 1.1, 2.0);
+  EXPECT_FALSE(osc.contains("extrapolated"));
+  EXPECT_NE(osc["reason"].get<std::string>().find("change sign"), std::string::npos);
+  const json diverging = orchestration::richardson(1.0, 1.1, 1.3, 2.0);
+  EXPECT_FALSE(diverging.contains("extrapolated"));
+  EXPECT_NE(diverging["reason"].get<std::string>().find("outside [0.5, 6]"), std::string::npos);
+  EXPECT_FALSE(orchestration::richardson(1.0, 1.0 - 1e-3, 1.0 - 1e-3 - 1e-9, 2.0).contains("extrapolated"));  // order 20
+}
+
+void expect_refused(const json& body, const std::string& pointer) {
+  try {
+    parse_study_spec(body);
+    ADD_FAILURE() << body.dump() << " was accepted";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.field, pointer) << body.dump() << ": " << e.what();
+  }
+}
+
+TEST(Study, MalformedRequestsNameTheirField) {
+  expect_refused(json::array(), "/");
+  expect_refused({{"dx", {0.02, 0.01}}}, "/case");
+  expect_refused({{"preset", "ritter"}, {"case", json::object()}, {"dx", {0.02, 0.01}}}, "/case");
+  expect_refused({{"preset", "ritter"}}, "/dx");
+  expect_refused({{"preset", "ritter"}, {"dx", {0.02, 0.01}}, {"budget_seconds", 10}}, "/dx");
+  expect_refused({{"preset", "ritter"}, {"dx", {0.02}}}, "/dx");
+  expect_refused({{"preset", "ritter"}, {"dx", {0.02, 0.03}}}, "/dx/1");
+  expect_refused({{"preset", "ritter"}, {"dx", {0.02, -0.01}}}, "/dx/1");
+  expect_refused({{"preset", "ritter"}, {"budget_seconds", 0}}, "/budget_seconds");
+  expect_refused({{"preset", "ritter"}, {"budget_seconds", 1e9}}, "/budget_seconds");
+  expect_refused({{"preset", "ritter"}, {"budget_seconds", 10}, {"rungs", 9}}, "/rungs");
+  expect_refused({{"preset", "ritter"}, {"dx", {0.02, 0.01}}, {"rungs", 3}}, "/rungs");
+  expect_refused({{"preset", "ritter"}, {"dx", {0.02, 0.01}}, {"variants", {{"colour", {"red"}}}}}, "/variants/colour");
+  expect_refused({{"preset", "ritter"}, {"dx", {0.02, 0.01}}, {"variants", {{"kernel", json::array()}}}}, "/variants/kernel");
+  expect_refused({{"preset", "ritter"}, {"dx", {0.02, 0.01}}, {"variants", {{"kernel", {1}}}}}, "/variants/kernel/0");
+  expect_refused({{"preset", "ritter"}, {"dx", {0.04, 0.02, 0.01}},
+                  {"variants", {{"kernel", {"a", "b", "c"}}, {"integrator", {"a", "b", "c", "d"}}}}}, "/variants");  // 36 runs
+  expect_refused({{"preset", "ritter"}, {"dx", {0.02, 0.01}}, {"colour", 1}}, "/colour");
+  expect_refused({{"preset", "nowhere"}, {"dx", {0.02, 0.01}}}, "/preset");
+  const auto spec = parse_study_spec({{"preset", "ritter"}, {"set", {{"time.end", 0.2}}}, {"dx", {0.04, 0.02}},
+                                      {"variants", {{"integrator", {"beeman", "symplectic"}}, {"kernel", {"wendland-c2"}}}}});
+  EXPECT_EQ(spec.base_case["time"]["end"], 0.2);
+  ASSERT_EQ(orchestration::variant_combinations(spec).size(), 2u);
+  EXPECT_EQ(orchestration::variant_combinations(spec)[1], (json{{"integrator", "symplectic"}, {"kernel", "wendland-c2"}}));
+  const json rung = orchestration::rung_case(spec, orchestration::variant_combinations(spec)[1], 0.02);
+  EXPECT_EQ(rung["schemes"]["integrator"], "symplectic");
+  EXPECT_EQ(rung["resolution"]["dx"], 0.02);
+}
+
+// With a fixed throughput the model is exact arithmetic: the ladder the budget picks fits it, and
+// one 5 % finer would not; a particle limit stops the ladder first when it binds.
+TEST(Study, ABudgetPicksTheFinestLadderThatFits) {
+  const orchestration::Throughput fixed{5e6, 10000, 1};
+  const auto meter = [&](const json&) { return fixed; };
+  const auto spec = parse_study_spec({{"preset", "ritter"}, {"budget_seconds", 10}});
+  const auto plan = orchestration::plan_study(spec, meter);
+  ASSERT_EQ(plan.rungs.size(), 3u);
+  EXPECT_EQ(plan.summary["limited_by"], "budget_seconds");
+  double total = 0, finer = 0;
+  for (const auto& r : plan.rungs) total += r.predicted_seconds;
+  for (const auto& r : plan.rungs) finer += orchestration::predicted_seconds(orchestration::rung_case(spec, {}, r.dx / 1.05), fixed);
+  EXPECT_LE(total, 10.0);
+  EXPECT_GT(finer, 10.0);
+  EXPECT_NEAR(plan.rungs[0].dx, 4 * plan.rungs[2].dx, 1e-12);
+  EXPECT_NEAR(plan.rungs[1].dx, 2 * plan.rungs[2].dx, 1e-12);
+  for (const auto& r : plan.rungs) EXPECT_FALSE(r.case_json["outputs"].contains("frames"));
+  // A particle limit below what the budget allows: the finest rung keeps under it.
+  const double finest = estimate_cost(api::parse_and_validate_case(plan.rungs.back().case_json)).particles, cap = 0.6 * finest;
+  const auto capped = orchestration::plan_study(spec, meter, {cap});
+  EXPECT_EQ(capped.summary["limited_by"], "max_particles");
+  EXPECT_LE(estimate_cost(api::parse_and_validate_case(capped.rungs.back().case_json)).particles, cap);
+  EXPECT_GT(capped.rungs.back().dx, plan.rungs.back().dx);
+  // A budget below the coarsest ladder is refused with what it would need.
+  try {
+    orchestration::plan_study(parse_study_spec({{"preset", "ritter"}, {"budget_seconds", 1e-6}}), meter);
+    ADD_FAILURE() << "a microsecond budget was accepted";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.field, "/budget_seconds");
+    EXPECT_NE(std::string(e.what()).find("give at least"), std::string::npos) << e.what();
+  }
+}
+
+// The real meter on this machine: a short run, a positive throughput, a prediction of the right order.
+TEST(Study, ThroughputIsMeasuredOnThisMachine) {
+  const auto spec = parse_study_spec({{"preset", "ritter"}, {"dx", {0.04, 0.02}}});
+  const auto t = orchestration::measure_throughput(spec.base_case);
+  EXPECT_GT(t.particle_steps_per_second, 1e4);
+  EXPECT_NEAR(t.calibration_particles, 10000, 3000);
+  EXPECT_LT(t.calibration_seconds, 5.0);
+}
+
+}  // namespace
+}  // namespace dambreak
