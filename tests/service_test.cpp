@@ -480,8 +480,9 @@ TEST(Service, StudiesCancelAndResumeAfterARestart) {
     cancelled = body_of(c.Post("/studies", body.dump(), "application/json"))["studyID"];
     auto d = c.Delete("/studies/" + cancelled);
     ASSERT_EQ(d->status, 200);
-    EXPECT_EQ(body_of(d)["status"], "dismissed");
-    for (const auto& rung : body_of(d)["rungs"]) EXPECT_EQ(body_of(c.Get("/jobs/" + rung["jobID"].get<std::string>()))["status"], "dismissed");
+    const json dismissed = body_of(d);  // held: a range-for over a temporary's member would dangle
+    EXPECT_EQ(dismissed["status"], "dismissed");
+    for (const auto& rung : dismissed["rungs"]) EXPECT_EQ(body_of(c.Get("/jobs/" + rung["jobID"].get<std::string>()))["status"], "dismissed");
     interrupted_job = body_of(c.Get("/studies/" + resumed))["rungs"][1]["jobID"];
   }
   // As if the server had died while that rung ran: its record says running.
