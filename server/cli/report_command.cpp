@@ -76,6 +76,11 @@ int report_command(const Args& args) {
        << ".png) |\n";
   }
   md << "\nParticles coloured by pressure on a fixed scale, from 0 (blue) to rho g H of the highest water (red); the colour bar gives Pa.\n\n";
+  // The same pictures as an animation (what GET /jobs/{id}/results/animation.gif serves), at dx 0.01, a frame every 0.05 s.
+  std::cerr << "paper-obstacle-solid, animated\n";
+  const json animated = run_case_json(with(api::preset("paper-obstacle-solid"), {{"resolution.dx", 0.01}, {"outputs.frames.times", nullptr}, {"outputs.frames.every", 0.05}}), true);
+  write(figures / "paper_solid_animation.gif", api::animation_gif(animated, api::FrameStyle{"p", api::ScaleMode::Fixed, 480}, api::view_of_case(animated["case"])));
+  md << "The solid obstacle at dx = 0.01 m, a frame every 0.05 s: ![animation](figures/paper_solid_animation.gif)\n\n";
   // Fig. 9: pressure up the right wall near 0.9 s, both obstacles on one plot.
   auto profile = [](const json& r, const std::string& label, double at) {
     const json& w = r["wall_pressure"];
