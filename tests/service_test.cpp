@@ -353,7 +353,9 @@ TEST(Service, TimeSeriesAsCsvCarryTheJsonNumbers) {
 // Pictures over HTTP: a frame as PNG and every frame as a GIF, both decoded; bad parameters name
 // themselves; a job without frames has no animation.
 TEST(Service, FramePicturesAndAnimation) {
-  TestServer server(fresh_dir("pictures"));
+  service::ServiceLimits limits;
+  limits.max_animation_pixels = 2e6;
+  TestServer server(fresh_dir("pictures"), 16, 1, limits);
   auto c = server.client();
   const std::string id = submit(c, small_paper_case());
   ASSERT_EQ(wait_for_job(c, id)["status"], "successful");
@@ -375,6 +377,10 @@ TEST(Service, FramePicturesAndAnimation) {
     EXPECT_EQ(body_of(bad)["parameter"], param) << query << ": " << bad->body;
   }
   EXPECT_EQ(c.Get("/jobs/" + id + "/results/frames/0.png?scale=log")->status, 400);
+  auto huge = c.Get("/jobs/" + id + "/results/animation.gif?width=4000");  // 2 frames of 4180 x 2076: over 2 M pixels
+  EXPECT_EQ(huge->status, 400);
+  EXPECT_EQ(body_of(huge)["parameter"], "width");
+  EXPECT_NE(body_of(huge)["detail"].get<std::string>().find("ask for width="), std::string::npos) << huge->body;
   json no_frames = small_paper_case(0.05);
   no_frames["set"].erase("outputs.frames.times");
   no_frames["set"]["outputs"] = {{"front", {{"every", 0.01}}}};

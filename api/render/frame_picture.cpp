@@ -168,12 +168,17 @@ std::string frame_png(const json& result, std::size_t k, const FrameStyle& style
   return encode_png(frame_image(result, k, style, view, frame_layout(view, highest(frame_fields(result, k)), style.width)));
 }
 
-std::string animation_gif(const json& result, const FrameStyle& style, const TankView& view, int delay_centiseconds) {
+FrameLayout animation_layout(const json& result, const FrameStyle& style, const TankView& view) {
   const std::size_t n = result.contains("frames") ? result["frames"].size() : 0;
   if (n == 0) throw std::invalid_argument("the result has no frames");
   double top = 0;
   for (std::size_t k = 0; k < n; ++k) top = std::max(top, highest(frame_fields(result, k)));
-  const FrameLayout layout = frame_layout(view, top, style.width);
+  return frame_layout(view, top, style.width);
+}
+
+std::string animation_gif(const json& result, const FrameStyle& style, const TankView& view, int delay_centiseconds) {
+  const FrameLayout layout = animation_layout(result, style, view);
+  const std::size_t n = result["frames"].size();
   GifWriter gif(layout.width, layout.height, delay_centiseconds);
   for (std::size_t k = 0; k < n; ++k) gif.add(frame_image(result, k, style, view, layout));
   return gif.finish();

@@ -45,6 +45,9 @@ FrameLayout frame_layout(const TankView& view, double highest, int plot_width);
 // or the field.
 Image frame_image(const nlohmann::json& result, std::size_t k, const FrameStyle& style, const TankView& view, const FrameLayout& layout);
 std::string frame_png(const nlohmann::json& result, std::size_t k, const FrameStyle& style, const TankView& view);
+// The one layout every frame of an animation shares: cropped to the highest particle of any frame.
+// Throws std::invalid_argument if the result has no frames.
+FrameLayout animation_layout(const nlohmann::json& result, const FrameStyle& style, const TankView& view);
 // Every frame in one layout, `delay` hundredths of a second apart, looping. Throws
 // std::invalid_argument if the result has no frames (or a frame lacks what the style needs).
 std::string animation_gif(const nlohmann::json& result, const FrameStyle& style, const TankView& view, int delay_centiseconds = 10);

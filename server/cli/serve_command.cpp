@@ -76,6 +76,7 @@ ServeOptions parse(const Args& args) {
     else if (a == "--max-particles") o.limits.max_particles = number(1, 1e9);
     else if (a == "--max-steps") o.limits.max_steps = number(1, 1e12);
     else if (a == "--max-frames") o.limits.max_frames = number(0, 1e6);
+    else if (a == "--max-animation-pixels") o.limits.max_animation_pixels = number(1e6, 1e12);
     else if (a == "--max-body-bytes") o.limits.max_body_bytes = static_cast<std::size_t>(number(1024, 1e9));
     else if (a == "--max-end-time") o.limits.max_end_time = number(1e-6, 1e9);
     else if (a == "--max-stored-bytes") o.limits.max_stored_bytes = number(1e3, 1e15);

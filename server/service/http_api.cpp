@@ -505,8 +505,28 @@ void HttpApi::get_animation(const httplib::Request& req, httplib::Response& res)
     return;
   }
   try {
+    const api::TankView view = api::view_of_case(job->case_json);
+    // About 70 ns a pixel here: the limit keeps one request's drawing to tens of seconds.
+    const api::FrameLayout layout = api::animation_layout(*results, *style, view);
+    const double frames = static_cast<double>((*results)["frames"].size()), pixels = frames * layout.width * layout.height;
+    if (pixels > limits_.max_animation_pixels) {
+      // Pixels grow about as width^2; the margins make that a little short, so step down until it fits.
+      api::FrameStyle smaller = *style;
+      smaller.width = std::max(100, static_cast<int>(style->width * std::sqrt(limits_.max_animation_pixels / pixels)));
+      auto pixels_at = [&] {
+        const api::FrameLayout l = api::animation_layout(*results, smaller, view);
+        return frames * l.width * l.height;
+      };
+      while (smaller.width > 100 && pixels_at() > limits_.max_animation_pixels) smaller.width = std::max(100, static_cast<int>(smaller.width * 0.95));
+      const std::string advice = pixels_at() > limits_.max_animation_pixels ? "even width=100 is over it: the job has too many frames for one animation"
+                                                                            : "ask for width=" + std::to_string(smaller.width) + " or less";
+      send_problem(res, {400, "Animation too large", approximately(frames) + " frames of " + std::to_string(layout.width) + " x " + std::to_string(layout.height) +
+                         " pixels make " + approximately(pixels / 1e6) + " M pixels; this server draws at most " + approximately(limits_.max_animation_pixels / 1e6) +
+                         " M in one animation (--max-animation-pixels): " + advice, "", "width"}, req.path);
+      return;
+    }
     const int delay = static_cast<int>(std::lround(100.0 / static_cast<double>(*fps)));
-    res.set_content(api::animation_gif(*results, *style, api::view_of_case(job->case_json), delay), "image/gif");
+    res.set_content(api::animation_gif(*results, *style, view, delay), "image/gif");
   } catch (const std::invalid_argument& e) {
     send_problem(res, {400, "Invalid parameter", e.what(), "", "color"}, req.path);
   }
@@ -607,6 +627,8 @@ void HttpApi::post_study(const httplib::Request& req, httplib::Response& res) co
   orchestration::StudyPlan plan;
   try {
     spec = orchestration::parse_study_spec(body);
+    // Refused before the calibration runs when its rungs could not be queued anyway.
+    if (refuse_when_full(req, res, orchestration::variant_combinations(spec).size() * (spec.dx.empty() ? spec.rungs : spec.dx.size()))) return;
     plan = orchestration::plan_study(spec, orchestration::measure_throughput, {limits_.max_particles});
   } catch (const CaseError& e) {
     send_case_error(req, res, e, "Invalid study");

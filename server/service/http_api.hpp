@@ -26,6 +26,7 @@ struct ServiceLimits {
   double max_particles = 300000;   // fluid + wall particles of one case
   double max_steps = 20000000;     // lower bound on a case's time steps
   double max_frames = 500;         // frames one case may ask for
+  double max_animation_pixels = 3e8;  // frames x pixels one animation.gif may draw
   double max_end_time = 100;       // simulated seconds of one case
   double max_stored_bytes = 2.5e8; // estimated size of one job's results
   std::size_t max_open_jobs = 256; // jobs accepted or running at once
