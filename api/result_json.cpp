@@ -112,6 +112,7 @@ json validation_json(const ValidationResult& v, const RunStats& s, double dx) {
     if (v.pressure_fit) {
       const auto& f = *v.pressure_fit;
       j["pressure_fit"] = {{"rms_dP", f.rms_dp}, {"points", f.points}, {"impact_T_sim", f.impact_sim}, {"impact_T_exp", f.impact_exp},
+                           {"rise_T_sim", f.rise_sim}, {"rise_T_exp", f.rise_exp},
                            {"peak_P_sim", f.peak_sim}, {"peak_P_exp", f.peak_exp},
                            {"mean_P_T3_5_sim", f.mean_sim}, {"mean_P_T3_5_exp", f.mean_exp},
                            {"lowest_P_after_impact_sim", f.lowest_after_impact_sim},

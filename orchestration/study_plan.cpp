@@ -44,7 +44,7 @@ Throughput measure_throughput(const json& case_json) {
   c.erase("validation");
   const CaseConfig base = api::parse_and_validate_case(c);
   const double particles = estimate_cost(base).particles;
-  c["resolution"]["dx"] = base.resolution.dx * std::sqrt(particles / 10000.0);
+  c["resolution"]["dx"] = base.resolution.dx * std::sqrt(particles / 5000.0);
   CaseConfig cfg;
   try {
     cfg = api::parse_and_validate_case(c);
@@ -52,7 +52,7 @@ Throughput measure_throughput(const json& case_json) {
     c["resolution"]["dx"] = base.resolution.dx;
     cfg = api::parse_and_validate_case(c);
   }
-  cfg.time.end = 100 * acoustic_time_step(cfg);
+  cfg.time.end = 60 * acoustic_time_step(cfg);
   const CaseCost cost = estimate_cost(cfg);
   Simulation sim(cfg);
   const auto start = std::chrono::steady_clock::now();

@@ -16,8 +16,8 @@ struct Throughput {
   double particle_steps_per_second = 0;
   double calibration_particles = 0, calibration_seconds = 0;
 };
-// Runs the case at about 10,000 particles for 100 acoustic steps, outputs off (a few tenths of a
-// second). Throws CaseError if even that case is invalid.
+// Runs the case at about 5,000 particles for 60 acoustic steps, outputs off (about 0.05 s here).
+// Throws CaseError if even that case is invalid.
 Throughput measure_throughput(const nlohmann::json& case_json);
 // The model's prediction for a case: its particles x acoustic steps (CaseCost) / throughput.
 double predicted_seconds(const nlohmann::json& case_json, const Throughput& throughput);

@@ -187,7 +187,8 @@ std::string study_markdown(const json& table) {
         md << "| " << e["variant"].dump() << " | " << e["dx"].get<double>() << " | | | | | | " << e["reason"].get<std::string>() << " |\n";
         continue;
       }
-      for (const auto& [name, q] : e["quantities"].items()) {
+      for (const auto& [name, quantity] : e["quantities"].items()) {
+        const json& q = quantity;  // a plain reference: clang 14 cannot capture a structured binding
         auto num = [&](const char* key) -> std::string {
           if (!q.contains(key) || !q[key].is_number()) return "";
           std::snprintf(buf, sizeof buf, "%.4g", q[key].get<double>());

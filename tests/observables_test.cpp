@@ -3,6 +3,7 @@
 
 #include "api/result_json.hpp"
 #include "engine/observe/cavities.hpp"
+#include "engine/reference/buchner.hpp"
 #include "engine/sim/simulation.hpp"
 #include "test_cases.hpp"
 
@@ -78,6 +79,24 @@ TEST(Observables, BuchnerWallPressure) {
 
 // The wall sensors as a client reads them: a face of finite diameter on mDBC walls, the raw and
 // the low-passed series of the same shape, and each sensor's impact, peak and noise.
+// The sustained rise ignores a first-contact spike and the rarefaction after it; the raw impact
+// does not. A synthetic series: a two-sample spike at T = 2.56, then a load from T = 3.0 on.
+TEST(Observables, BuchnerSustainedRiseIgnoresASpike) {
+  std::vector<FrontPoint> sim;
+  for (int k = 0; k <= 500; ++k) {
+    const double t = 0.01 * k;
+    double p = t >= 3.0 ? 0.55 : 0.0;
+    if (k == 256 || k == 257) p = 0.45;
+    if (k == 259) p = -0.3;
+    sim.push_back({t, p});
+  }
+  const PressureFit f = compare_pressure(sim);
+  EXPECT_NEAR(f.impact_sim, 2.56, 1e-9);
+  EXPECT_NEAR(f.rise_sim, 2.97, 0.02);  // the mean over [T, T + 0.04] passes 0.3 once 0.55 covers most of it
+  EXPECT_NEAR(f.rise_exp, f.impact_exp, 0.02);  // the data rise without a spike: both measures agree
+  EXPECT_NEAR(f.rise_exp, 2.62, 0.02);
+}
+
 TEST(Observables, WallSensorsServeRawFilteredAndFigures) {
   Simulation sim(test::preset_case("buchner", {{"schemes.boundary", "\"mdbc-slip\""}, {"time.end", "0.8"},
                                                {"outputs.wall_pressure", R"({"wall": "right", "y": [0.05, 0.16], "every": 0.002, "diameter": 0.03, "cutoff_hz": 50})"}}));

@@ -113,7 +113,7 @@ TEST(Study, ThroughputIsMeasuredOnThisMachine) {
   const auto spec = parse_study_spec({{"preset", "ritter"}, {"dx", {0.04, 0.02}}});
   const auto t = orchestration::measure_throughput(spec.base_case);
   EXPECT_GT(t.particle_steps_per_second, 1e4);
-  EXPECT_NEAR(t.calibration_particles, 10000, 3000);
+  EXPECT_NEAR(t.calibration_particles, 5000, 1500);
   EXPECT_LT(t.calibration_seconds, 5.0);
 }
 

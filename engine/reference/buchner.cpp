@@ -29,15 +29,24 @@ std::pair<double, double> impact_and_peak(const Range& r) {
   }
   return {impact, peak};
 }
-// Time average of the piecewise-linear series over [t0, t1] (trapezoids on a fine grid).
-template <class Range>
-double mean_over(const Range& r, double t0, double t1) {
-  const std::vector<FrontPoint> s(std::begin(r), std::end(r));
+// Time average of the piecewise-linear series over [t0, t1] (trapezoids on a grid of n intervals).
+double mean_of(const std::vector<FrontPoint>& s, double t0, double t1, int n) {
   if (s.empty()) return NAN;
-  const int n = 2000;
   double sum = 0;
   for (int k = 0; k <= n; ++k) sum += (k == 0 || k == n ? 0.5 : 1.0) * interpolate(s, t0 + (t1 - t0) * k / n);
   return sum / n;
+}
+template <class Range>
+double mean_over(const Range& r, double t0, double t1) {
+  return mean_of(std::vector<FrontPoint>(std::begin(r), std::end(r)), t0, t1, 2000);
+}
+// The first sample time from which the series' mean over the next `window` exceeds `level`.
+template <class Range>
+double sustained_rise(const Range& r, double level, double window) {
+  const std::vector<FrontPoint> s(std::begin(r), std::end(r));
+  for (const FrontPoint& p : s)
+    if (p.t_star + window <= s.back().t_star && mean_of(s, p.t_star, p.t_star + window, 40) > level) return p.t_star;
+  return NAN;
 }
 }  // namespace
 
@@ -54,6 +63,8 @@ PressureFit compare_pressure(const std::vector<FrontPoint>& sim) {
   fit.rms_dp = fit.points > 0 ? std::sqrt(sum / fit.points) : INFINITY;
   std::tie(fit.impact_sim, fit.peak_sim) = impact_and_peak(sim);
   std::tie(fit.impact_exp, fit.peak_exp) = impact_and_peak(buchner_p1());
+  fit.rise_sim = sustained_rise(sim, 0.3, 0.04);
+  fit.rise_exp = sustained_rise(buchner_p1(), 0.3, 0.04);
   fit.mean_sim = mean_over(sim, 3.0, 5.0);
   fit.mean_exp = mean_over(buchner_p1(), 3.0, 5.0);
   fit.lowest_after_impact_sim = INFINITY;

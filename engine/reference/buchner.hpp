@@ -15,7 +15,10 @@ std::span<const FrontPoint> buchner_p1();  // (T, P)
 struct PressureFit {
   double rms_dp = 0;                  // RMS of P_sim - P_exp at the experimental times covered
   int points = 0;
-  double impact_sim = 0, impact_exp = 0;  // T at which P first exceeds 0.3
+  double impact_sim = 0, impact_exp = 0;  // T at which P first exceeds 0.3 (one sample may do it)
+  // T at which the mean of P over the next 0.04 in T (10 ms at H = 0.6 m) first exceeds 0.3: the
+  // load that stays, not a first-contact spike and the rarefaction after it.
+  double rise_sim = 0, rise_exp = 0;
   double peak_sim = 0, peak_exp = 0;      // largest P before T = 3.5 (the first impact)
   double mean_sim = 0, mean_exp = 0;      // mean P over T in [3, 5] (the load after the impact)
   double lowest_after_impact_sim = 0;     // smallest P from the simulated impact on

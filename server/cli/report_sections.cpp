@@ -54,18 +54,19 @@ std::string wall_pressure_section(bool quick) {
                                          {"dynamic walls, artificial viscosity alpha 0.02, shifting", "dynamic", "artificial", "fickian", 0.02}};
   std::ostringstream md;
   md << "### Buchner P1, by wall, viscosity and shifting\n\n"
-     << "T = t sqrt(g/H), P = p/(rho g H), H = 0.6 m; the data: impact (P first above 0.3) at T = 2.62, first peak 0.69, mean 0.55 "
-        "over T in [3, 5]. The sensor sits on the wall face with mDBC walls, 2h into the water otherwise (README). Noise: RMS of "
+     << "T = t sqrt(g/H), P = p/(rho g H), H = 0.6 m; the data: impact (P first above 0.3) at T = 2.62, sustained rise (the mean over the "
+        "next 0.04 in T, 10 ms, first above 0.3) at T = 2.62, first peak 0.69, mean 0.55 over T in [3, 5]. A first-contact spike can set the "
+        "impact but not the sustained rise. The sensor sits on the wall face with mDBC walls, 2h into the water otherwise (README). Noise: RMS of "
         "the series (every 5 ms) minus its 10 ms running mean after the impact. Runs to t = 1.25 s (T = 5.06). Artificial viscosity has alpha = 0.1 unless the row says otherwise.\n\n"
-     << "| dx [m] | variant | status | impact T | first peak | mean T 3-5 | lowest after impact | RMS dP | noise | wall [s] |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|\n";
+     << "| dx [m] | variant | status | impact T | sustained rise T | first peak | mean T 3-5 | lowest after impact | RMS dP | noise | wall [s] |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (double dx : quick ? std::vector<double>{0.02} : std::vector<double>{0.02, 0.01})
     for (const Variant& v : variants) {
       const json r = run_variant("buchner", v, {{"resolution.dx", dx}, {"time.end", 1.25}});
       const json& f = r["validation"]["pressure_fit"];
       const json& s = r["wall_pressure"]["sensors"][0];
       md << "| " << dx << " | " << v.label << " | " << r["status"].get<std::string>() << " | " << fmt(f["impact_T_sim"], "%.2f") << " | "
-         << fmt(f["peak_P_sim"]) << " | " << fmt(f["mean_P_T3_5_sim"]) << " | " << fmt(f["lowest_P_after_impact_sim"]) << " | "
+         << fmt(f["rise_T_sim"], "%.2f") << " | " << fmt(f["peak_P_sim"]) << " | " << fmt(f["mean_P_T3_5_sim"]) << " | " << fmt(f["lowest_P_after_impact_sim"]) << " | "
          << fmt(f["rms_dP"]) << " | " << fmt(s["noise_rms_over_rho_g_H"]) << " | " << fmt(r["stats"]["wall_seconds"], "%.1f") << " |\n";
     }
   md << "\n";

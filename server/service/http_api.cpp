@@ -142,8 +142,8 @@ json status_document(const Job& job) {
   return doc;
 }
 
-HttpApi::HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, Logger log, BearerTokens tokens)
-    : jobs_(jobs), studies_(studies), limits_(limits), log_(std::move(log)), tokens_(std::move(tokens)) {
+HttpApi::HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, Logger log, BearerTokens tokens, orchestration::ThroughputMeter meter)
+    : jobs_(jobs), studies_(studies), limits_(limits), log_(std::move(log)), tokens_(std::move(tokens)), meter_(std::move(meter)) {
   auto bind = [this](auto method) { return [this, method](const httplib::Request& q, httplib::Response& s) { (this->*method)(q, s); }; };
   routes_ = {
       {"GET", "/health", "Liveness, workers and queue length",
@@ -628,8 +628,15 @@ void HttpApi::post_study(const httplib::Request& req, httplib::Response& res) co
   try {
     spec = orchestration::parse_study_spec(body);
     // Refused before the calibration runs when its rungs could not be queued anyway.
-    if (refuse_when_full(req, res, orchestration::variant_combinations(spec).size() * (spec.dx.empty() ? spec.rungs : spec.dx.size()))) return;
-    plan = orchestration::plan_study(spec, orchestration::measure_throughput, {limits_.max_particles});
+    const std::size_t rungs = orchestration::variant_combinations(spec).size() * (spec.dx.empty() ? spec.rungs : spec.dx.size());
+    if (refuse_when_full(req, res, rungs)) return;
+    if (jobs_.queued() + rungs > jobs_.max_queue()) {
+      res.set_header("Retry-After", "30");
+      send_problem(res, {503, "Queue full", std::to_string(jobs_.queued()) + " jobs are queued and the study needs " + std::to_string(rungs) +
+                                                " more; the queue holds " + std::to_string(jobs_.max_queue()) + " (--max-queue)"}, req.path);
+      return;
+    }
+    plan = orchestration::plan_study(spec, meter_, {limits_.max_particles});
   } catch (const CaseError& e) {
     send_case_error(req, res, e, "Invalid study");
     return;

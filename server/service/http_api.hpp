@@ -42,7 +42,9 @@ struct Route {
 class HttpApi {
  public:
   // With tokens, every route but /health asks for one (401 otherwise).
-  HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, Logger log, BearerTokens tokens = {});
+  // `meter` calibrates a study's cost model (the real one runs the case for a moment).
+  HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, Logger log, BearerTokens tokens = {},
+          orchestration::ThroughputMeter meter = orchestration::measure_throughput);
   void install(httplib::Server& server) const;  // routes, error and exception handlers, logging
   const std::vector<Route>& routes() const { return routes_; }
   nlohmann::json openapi() const;
@@ -83,6 +85,7 @@ class HttpApi {
   ServiceLimits limits_;
   Logger log_;
   BearerTokens tokens_;
+  orchestration::ThroughputMeter meter_;
   std::vector<Route> routes_;
 };
 

@@ -55,6 +55,7 @@ class JobManager {
   std::shared_ptr<const nlohmann::json> results(const Job& job) const;
   int workers() const { return static_cast<int>(threads_.size()); }
   double memory_budget() const { return admission_.memory_budget_bytes; }
+  std::size_t max_queue() const { return admission_.max_queue; }
 
  private:
   void work();

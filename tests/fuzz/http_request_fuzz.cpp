@@ -39,7 +39,9 @@ struct Server {
         store(dir, log),
         jobs(store, log, service::Admission{16, 2e9}, 0),
         studies(jobs, store.root(), log),
-        api(jobs, studies, limits(), log, std::move(tokens)) {
+        // A fixed throughput: the study's calibration runs the engine for a moment, seconds in this
+        // instrumented build (the first find of the study route); the request path is what is fuzzed.
+        api(jobs, studies, limits(), log, std::move(tokens), [](const nlohmann::json&) { return orchestration::Throughput{5e6, 5000, 0.05}; }) {
     service::configure_http_server(http, 8);
     api.install(http);
     port = http.bind_to_any_port("127.0.0.1");
