@@ -113,13 +113,17 @@ json StudyManager::document_locked(Study& s) {
     if (job && !rec.message.empty()) row["message"] = rec.message;
     if (!job) row["message"] = "its job is gone from this server";
     rungs.push_back(row);
-    if (!s.table && job && is_terminal(rec.status))
-      if (auto results = jobs_.results(*job)) runs.push_back({r.variant, r.dx, *results, r.predicted_seconds});
   }
   const bool all_ended = ended == s.rungs.size();
-  if (all_ended && !s.table && runs.size() == s.rungs.size()) {
-    s.table = orchestration::study_table(runs);
-    persist(s);
+  if (all_ended && !s.table) {  // read the rungs' results once, when the last has ended, never on each poll before
+    for (const Rung& r : s.rungs) {
+      const auto job = jobs_.find(r.job_id);
+      if (auto results = job ? jobs_.results(*job) : nullptr) runs.push_back({r.variant, r.dx, *results, r.predicted_seconds});
+    }
+    if (runs.size() == s.rungs.size()) {
+      s.table = orchestration::study_table(runs);
+      persist(s);
+    }
   }
   const std::string status = s.cancelled ? "dismissed" : !all_ended ? (running > 0 || ended > 0 ? "running" : "accepted")
                                                    : succeeded == s.rungs.size() ? "successful" : "failed";
