@@ -36,6 +36,9 @@ double round_up(double dx) {
   return std::strtod(buf, nullptr);
 }
 
+// A calibration runs in the request: never more than this many particles.
+constexpr double kMaxCalibrationParticles = 20000;
+
 }  // namespace
 
 Throughput measure_throughput(const json& case_json) {
@@ -49,6 +52,9 @@ Throughput measure_throughput(const json& case_json) {
   try {
     cfg = api::parse_and_validate_case(c);
   } catch (const CaseError&) {  // too coarse for the geometry (a slot, a thin layer): calibrate at the case's own spacing
+    if (particles > kMaxCalibrationParticles)
+      throw CaseError("/resolution/dx", "cannot calibrate the cost model: coarsened to about 5,000 particles the case is not valid, and at its own spacing it has " +
+                                            seconds_text(particles) + " particles (at most " + seconds_text(kMaxCalibrationParticles) + " for a calibration)");
     c["resolution"]["dx"] = base.resolution.dx;
     cfg = api::parse_and_validate_case(c);
   }
@@ -134,8 +140,15 @@ StudyPlan plan_study(const StudySpec& spec, const ThroughputMeter& measure, Plan
     // Say which bound stopped the refinement: the budget, or the particle limit below it.
     const double finer = fine / 1.05;
     double finest_particles = 0;
-    for (const json& v : variants) finest_particles = std::max(finest_particles, estimate_cost(api::parse_and_validate_case(rung_case(spec, v, finer))).particles);
-    plan.summary["limited_by"] = finest_particles > limits.max_particles ? "max_particles" : "budget_seconds";
+    bool finer_invalid = false;
+    for (const json& v : variants) {
+      try {
+        finest_particles = std::max(finest_particles, estimate_cost(api::parse_and_validate_case(rung_case(spec, v, finer))).particles);
+      } catch (const CaseError&) {  // a finer ladder is not a valid case: that, not the budget, stopped it
+        finer_invalid = true;
+      }
+    }
+    plan.summary["limited_by"] = finer_invalid ? "case" : finest_particles > limits.max_particles ? "max_particles" : "budget_seconds";
   }
   double predicted_total = 0;
   for (std::size_t v = 0; v < variants.size(); ++v)

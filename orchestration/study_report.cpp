@@ -13,28 +13,35 @@ using nlohmann::json;
 
 json validation_errors(const json& r) {
   json e = json::object();
-  if (!r.contains("validation")) return e;
+  if (!r.is_object() || !r.contains("validation") || !r["validation"].is_object()) return e;
   const json& v = r["validation"];
-  const std::string ref = v["reference"];
+  const std::string ref = v.value("reference", "");
+  auto number = [](const json& o, const char* key) { return o.is_object() && o.contains(key) && o[key].is_number() ? o[key].get<double>() : NAN; };
   if (ref == "ritter" || ref == "stoker") {
-    double l1 = 0, linf = 0, front = 0;
-    for (const auto& p : v["profiles"]) {
-      l1 += p["l1"].get<double>() / v["profiles"].size();
-      linf = std::max(linf, p["linf"].get<double>());
-      front = std::max(front, std::abs(p["front_error"].get<double>()));
+    const json profiles = v.value("profiles", json::array());
+    double l1 = profiles.empty() ? NAN : 0.0, linf = profiles.empty() ? NAN : 0.0, front = profiles.empty() ? NAN : 0.0;
+    for (const auto& p : profiles) {  // a null (unmeasured) entry makes that error NaN: left out below
+      l1 += number(p, "l1") / static_cast<double>(profiles.size());
+      linf = std::max(linf, number(p, "linf"));
+      front = std::max(front, std::abs(number(p, "front_error")));
     }
     e = {{"l1", l1}, {"linf", linf}, {"front", front}};
-  } else if (ref == "martin-moyce" && v.contains("clock_fit")) {
-    e = {{"rms_dZ", v["clock_fit"]["rms_dZ"]}};
-  } else if (ref == "buchner" && v.contains("pressure_fit")) {
-    e = {{"rms_dP", v["pressure_fit"]["rms_dP"]}};
+  } else if (ref == "martin-moyce") {
+    e = {{"rms_dZ", number(v.value("clock_fit", json()), "rms_dZ")}};
+  } else if (ref == "buchner") {
+    e = {{"rms_dP", number(v.value("pressure_fit", json()), "rms_dP")}};
   }
-  return e;
+  // An error that could not be measured (no sample covered the data) is stored as null: left out.
+  json measured = json::object();
+  for (const auto& [name, value] : e.items())
+    if (value.is_number() && std::isfinite(value.get<double>())) measured[name] = value;
+  return measured;
 }
 
 json study_quantities(const json& r) {
   json q = validation_errors(r);
-  if (r.contains("front") && r["front"].contains("x") && !r["front"]["x"].empty() && r["front"]["x"].back().is_number())
+  if (r.contains("front") && r["front"].is_object() && r["front"].contains("x") && r["front"]["x"].is_array() && !r["front"]["x"].empty() &&
+      r["front"]["x"].back().is_number())
     q["front_end"] = r["front"]["x"].back();
   return q;
 }
@@ -74,7 +81,7 @@ json self_convergence(const json& rows) {
     if (rows[k]["variant"] != rows[k - 1]["variant"]) continue;
     json d = json::object();
     for (const auto& [name, v] : rows[k]["quantities"].items())
-      if (rows[k - 1]["quantities"].contains(name)) d[name] = std::abs(v.get<double>() - rows[k - 1]["quantities"][name].get<double>());
+      if (rows[k - 1]["quantities"].contains(name)) d[name] = std::abs(v.get<double>() - rows[k - 1]["quantities"][name].get<double>());  // numbers only (study_quantities)
     out.push_back({{"variant", rows[k]["variant"]}, {"dx_coarse", rows[k - 1]["dx"]}, {"dx_fine", rows[k]["dx"]}, {"change", d}});
   }
   return out;
@@ -120,13 +127,14 @@ json estimates(const json& rows) {
 json study_table(const std::vector<StudyRun>& runs) {
   json rows = json::array(), orders = json::array();
   for (std::size_t k = 0; k < runs.size(); ++k) {
-    const json& s = runs[k].result["stats"];
+    // A rung whose results are gone (its job deleted) has neither: it stays a row, marked missing.
+    const json s = runs[k].result.is_object() ? runs[k].result.value("stats", json::object()) : json::object();
     rows.push_back({{"variant", runs[k].variant},
                     {"dx", runs[k].dx},
-                    {"status", runs[k].result["status"]},
-                    {"particles", s["fluid_particles"].get<double>() + s["wall_particles"].get<double>()},
-                    {"steps", s["steps"]},
-                    {"wall_seconds", s["wall_seconds"]},
+                    {"status", runs[k].result.is_object() ? runs[k].result.value("status", "missing") : "missing"},
+                    {"particles", s.value("fluid_particles", 0.0) + s.value("wall_particles", 0.0)},
+                    {"steps", s.value("steps", 0L)},
+                    {"wall_seconds", s.value("wall_seconds", 0.0)},
                     {"errors", validation_errors(runs[k].result)},
                     {"quantities", study_quantities(runs[k].result)}});
     if (runs[k].predicted_seconds >= 0) rows.back()["predicted_seconds"] = runs[k].predicted_seconds;

@@ -74,6 +74,7 @@ StudySpec parse_study_spec(const json& body) {
       const std::string pointer = "/variants/" + key;
       if (!is_axis(key)) throw CaseError(pointer, "unknown variant '" + key + "' (integrator, kernel, boundary, viscosity, shifting)");
       if (!values.is_array() || values.empty()) throw CaseError(pointer, "must be a non-empty list of names");
+      if (values.size() > kMaxStudyRuns) throw CaseError(pointer, "lists " + std::to_string(values.size()) + " names; at most " + std::to_string(kMaxStudyRuns));
       std::vector<std::string> names;
       for (std::size_t k = 0; k < values.size(); ++k) {
         if (!values[k].is_string()) throw CaseError(pointer + "/" + std::to_string(k), "must be a name");
@@ -82,10 +83,14 @@ StudySpec parse_study_spec(const json& body) {
       spec.variants.emplace_back(key, std::move(names));
     }
   }
+  // Each factor is at most kMaxStudyRuns and the product stops growing past it: no overflow.
   std::size_t runs = spec.dx.empty() ? static_cast<std::size_t>(spec.rungs) : spec.dx.size();
-  for (const auto& [_, names] : spec.variants) runs *= names.size();
-  if (runs > kMaxStudyRuns)
-    throw CaseError("/variants", "the study would run " + std::to_string(runs) + " cases; at most " + std::to_string(kMaxStudyRuns));
+  for (const auto& [_, names] : spec.variants) {
+    runs *= names.size();
+    if (runs > kMaxStudyRuns)
+      throw CaseError("/variants", "the study would run more than " + std::to_string(kMaxStudyRuns) + " cases (variant combinations x rungs); at most " +
+                                       std::to_string(kMaxStudyRuns));
+  }
   return spec;
 }
 

@@ -77,8 +77,6 @@ TEST(Observables, BuchnerWallPressure) {
   EXPECT_NEAR(f.impact_sim, f.impact_exp, 0.5);
 }
 
-// The wall sensors as a client reads them: a face of finite diameter on mDBC walls, the raw and
-// the low-passed series of the same shape, and each sensor's impact, peak and noise.
 // The sustained rise ignores a first-contact spike and the rarefaction after it; the raw impact
 // does not. A synthetic series: a two-sample spike at T = 2.56, then a load from T = 3.0 on.
 TEST(Observables, BuchnerSustainedRiseIgnoresASpike) {
@@ -97,6 +95,8 @@ TEST(Observables, BuchnerSustainedRiseIgnoresASpike) {
   EXPECT_NEAR(f.rise_exp, 2.62, 0.02);
 }
 
+// The wall sensors as a client reads them: a face of finite diameter on mDBC walls, the raw and
+// the low-passed series of the same shape, and each sensor's impact, peak and noise.
 TEST(Observables, WallSensorsServeRawFilteredAndFigures) {
   Simulation sim(test::preset_case("buchner", {{"schemes.boundary", "\"mdbc-slip\""}, {"time.end", "0.8"},
                                                {"outputs.wall_pressure", R"({"wall": "right", "y": [0.05, 0.16], "every": 0.002, "diameter": 0.03, "cutoff_hz": 50})"}}));

@@ -143,6 +143,30 @@ TEST(Pictures, FramesCarryTheirTimeAndAxes) {
   for (int k = 0; k < 35; ++k) EXPECT_EQ(glyph.pixels[static_cast<std::size_t>(k)].r == 0, one[k] == '#') << "pixel " << k;
 }
 
+// Values a diverging run can leave (null in stored JSON, NaN or far outside the tank in memory) are
+// not drawn and never become a pixel index; the others still are. A tall, narrow tank at a large
+// width is refused with PictureTooLarge rather than drawn 200,000 pixels high.
+TEST(Pictures, BadValuesAreSkippedAndHugePicturesRefused) {
+  json c = api::preset("paper-obstacle-solid");
+  api::set_by_dotted_path(c, "resolution.dx", 0.02);
+  json r{{"case", api::case_to_json(api::parse_and_validate_case(c))}};
+  const api::TankView view = api::view_of_case(r["case"]);
+  r["frames"] = json::array({{{"t", 0.1}, {"particles", 4},
+                              {"fields", {{"x", {0.3, nullptr, 1e300, 0.9}}, {"y", {0.1, 0.1, 0.1, 0.3}}, {"p", {100.0, 100.0, 100.0, std::nan("")}}}}}});
+  const api::Image img = api::decode_png(api::frame_png(r, 0, {"p", api::ScaleMode::Percentile, 400}, view));
+  const api::FrameLayout l = api::frame_layout(view, 0.3, 400);
+  const auto [px, py] = l.pixel(0.3, 0.1);
+  const api::Rgb drawn = img.pixels[static_cast<std::size_t>(py) * img.width + px];
+  EXPECT_FALSE(drawn.r == 255 && drawn.g == 255 && drawn.b == 255);  // the good particle is there
+  const auto [qx, qy] = l.pixel(0.9, 0.3);
+  const api::Rgb skipped = img.pixels[static_cast<std::size_t>(qy) * img.width + qx];
+  EXPECT_TRUE(skipped.r == 255 && skipped.g == 255 && skipped.b == 255);  // its pressure is NaN: not drawn
+  api::TankView tall = view;
+  tall.length = 0.4, tall.height = 20;
+  EXPECT_THROW(api::frame_layout(tall, 20, 4000), api::PictureTooLarge);
+  EXPECT_NO_THROW(api::frame_layout(tall, 20, 100));
+}
+
 // The animation: giflib reads back every frame, each equal pixel for pixel to the frame drawn
 // alone in the same layout, at the delay asked, looping.
 TEST(Pictures, AnimationHoldsEveryFrame) {

@@ -377,10 +377,12 @@ TEST(Service, FramePicturesAndAnimation) {
     EXPECT_EQ(body_of(bad)["parameter"], param) << query << ": " << bad->body;
   }
   EXPECT_EQ(c.Get("/jobs/" + id + "/results/frames/0.png?scale=log")->status, 400);
-  auto huge = c.Get("/jobs/" + id + "/results/animation.gif?width=4000");  // 2 frames of 4180 x 2076: over 2 M pixels
-  EXPECT_EQ(huge->status, 400);
-  EXPECT_EQ(body_of(huge)["parameter"], "width");
-  EXPECT_NE(body_of(huge)["detail"].get<std::string>().find("ask for width="), std::string::npos) << huge->body;
+  for (const std::string route : {"animation.gif", "frames/0.png"}) {  // 2 frames (or 1) of 4180 x 2076: over 2 M pixels
+    auto huge = c.Get("/jobs/" + id + "/results/" + route + "?width=4000");
+    EXPECT_EQ(huge->status, 400) << route;
+    EXPECT_EQ(body_of(huge)["parameter"], "width");
+    EXPECT_NE(body_of(huge)["detail"].get<std::string>().find("ask for width="), std::string::npos) << huge->body;
+  }
   json no_frames = small_paper_case(0.05);
   no_frames["set"].erase("outputs.frames.times");
   no_frames["set"]["outputs"] = {{"front", {{"every", 0.01}}}};

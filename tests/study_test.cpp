@@ -64,6 +64,12 @@ TEST(Study, MalformedRequestsNameTheirField) {
   expect_refused({{"preset", "ritter"}, {"dx", {0.04, 0.02, 0.01}},
                   {"variants", {{"kernel", {"a", "b", "c"}}, {"integrator", {"a", "b", "c", "d"}}}}}, "/variants");  // 36 runs
   expect_refused({{"preset", "ritter"}, {"dx", {0.02, 0.01}}, {"colour", 1}}, "/colour");
+  // Long lists are refused one by one and their product never overflows: five axes of 8192 names
+  // once wrapped the count of cases to zero.
+  expect_refused({{"preset", "ritter"}, {"dx", {0.02, 0.01}}, {"variants", {{"kernel", std::vector<std::string>(8192, "a")}}}}, "/variants/kernel");
+  json many = json::object();
+  for (const auto& axis : orchestration::variant_axes()) many[axis.key] = std::vector<std::string>(8, "a");
+  expect_refused({{"preset", "ritter"}, {"dx", {0.02, 0.01}}, {"variants", many}}, "/variants");
   expect_refused({{"preset", "nowhere"}, {"dx", {0.02, 0.01}}}, "/preset");
   const auto spec = parse_study_spec({{"preset", "ritter"}, {"set", {{"time.end", 0.2}}}, {"dx", {0.04, 0.02}},
                                       {"variants", {{"integrator", {"beeman", "symplectic"}}, {"kernel", {"wendland-c2"}}}}});
@@ -106,6 +112,25 @@ TEST(Study, ABudgetPicksTheFinestLadderThatFits) {
     EXPECT_EQ(e.field, "/budget_seconds");
     EXPECT_NE(std::string(e.what()).find("give at least"), std::string::npos) << e.what();
   }
+}
+
+// A rung's errors that could not be measured are null in its stored result: left out of the
+// table, its orders and estimates, never a type error.
+TEST(Study, UnmeasuredErrorsAreLeftOut) {
+  auto result = [](json rms) {
+    return json{{"status", "completed"}, {"stats", {{"fluid_particles", 100}, {"wall_particles", 50}, {"steps", 10}, {"wall_seconds", 0.1}}},
+                {"validation", {{"reference", "martin-moyce"}, {"clock_fit", {{"rms_dZ", rms}}}}}};
+  };
+  const std::vector<orchestration::StudyRun> runs = {{json::object(), 0.04, result(0.1)}, {json::object(), 0.02, result(nullptr)},
+                                                      {json::object(), 0.01, result(0.05)}, {json::object(), 0.005, json(nullptr)}};
+  const json table = orchestration::study_table(runs);
+  ASSERT_EQ(table["runs"].size(), 4u);
+  EXPECT_TRUE(table["runs"][1]["errors"].empty());
+  EXPECT_EQ(table["runs"][3]["status"], "missing");
+  EXPECT_EQ(table["orders"][0]["order"].size(), 1u);  // coarse has rms_dZ, the fine one none: no order
+  EXPECT_TRUE(table["orders"][0]["order"]["rms_dZ"].is_null());
+  EXPECT_NO_THROW(orchestration::study_markdown(table));
+  EXPECT_NO_THROW(orchestration::study_svg(table));
 }
 
 // The real meter on this machine: a short run, a positive throughput, a prediction of the right order.

@@ -28,6 +28,7 @@ ColourScale colour_scale(const std::string& field, ScaleMode mode, const Physica
   else if (field == "vx" || field == "vy") c = {-s.wave_speed, s.wave_speed, field + " [m/s]"};
   else if (field == "rho") c = {s.rho0, s.rho_at_h, "rho [kg/m^3]"};
   else throw std::invalid_argument("cannot colour by '" + field + "' (p, rho, speed, vx, vy)");
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }), values.end());  // NaN breaks the sort
   if (mode == ScaleMode::Percentile && !values.empty()) {
     std::sort(values.begin(), values.end());
     c.lo = percentile(values, 0.02), c.hi = percentile(values, 0.98);

@@ -25,22 +25,32 @@ const json& frame_fields(const json& result, std::size_t k) {
   return f;
 }
 
+// A column of a frame; null (a value the JSON could not hold, e.g. from a diverging run) reads NaN.
+std::vector<double> numbers(const json& column) {
+  std::vector<double> out;
+  if (!column.is_array()) return out;
+  out.reserve(column.size());
+  for (const auto& v : column) out.push_back(v.is_number() ? v.get<double>() : NAN);
+  return out;
+}
+
 std::vector<double> field_values(const json& f, const std::string& field) {
   if (field == "speed") {
     if (!f.contains("vx") || !f.contains("vy")) throw std::invalid_argument("speed needs fields vx and vy");
-    const auto vx = f["vx"].get<std::vector<double>>(), vy = f["vy"].get<std::vector<double>>();
+    const auto vx = numbers(f["vx"]), vy = numbers(f["vy"]);
     std::vector<double> speed;
     for (std::size_t i = 0; i < vx.size() && i < vy.size(); ++i) speed.push_back(std::hypot(vx[i], vy[i]));
     return speed;
   }
   if (field != "p" && field != "rho" && field != "vx" && field != "vy") throw std::invalid_argument("cannot colour by '" + field + "' (p, rho, speed, vx, vy)");
   if (!f.contains(field)) throw std::invalid_argument("the frame has no field '" + field + "'");
-  return f[field].get<std::vector<double>>();
+  return numbers(f[field]);
 }
 
 double highest(const json& f) {
   double top = 0;
-  for (const auto& y : f["y"]) top = std::max(top, y.get<double>());
+  for (double y : numbers(f["y"]))
+    if (std::isfinite(y)) top = std::max(top, y);
   return top;
 }
 
@@ -68,8 +78,9 @@ void draw_axes(Image& img, const FrameLayout& l, const TankView& view) {
     draw_text(img, std::clamp(px - text_width(label, s) / 2, 0, img.width - text_width(label, s)), l.top + l.plot_height + 5 * s, label, kBlack, s);
   }
   const std::string x_unit = "x [m]";
+  const double y_step = tick_step(l.shown_height, 8);  // a tall narrow tank needs its own
   draw_text(img, l.left + l.plot_width - text_width(x_unit, s), l.top + l.plot_height + 14 * s, x_unit, kBlack, s);
-  for (double y = 0; y <= l.shown_height + 1e-9; y += step) {
+  for (double y = 0; y <= l.shown_height + 1e-9; y += y_step) {
     const auto [px, py] = l.pixel(0, y);
     for (int d = 1; d <= 3 * s; ++d) img.set(l.left - d, py, kBlack);
     const std::string label = number(y);
@@ -124,7 +135,11 @@ FrameLayout frame_layout(const TankView& view, double top_y, int plot_width) {
   l.shown_height = std::min(view.height, std::max(1.2 * top_y, 0.5 * view.length));
   l.pixels_per_metre = plot_width / view.length;
   l.plot_width = plot_width;
-  l.plot_height = std::max(1, static_cast<int>(std::ceil(l.shown_height * l.pixels_per_metre)));
+  const double plot_height = std::ceil(l.shown_height * l.pixels_per_metre);
+  if (!(plot_height <= kMaxPictureSide))
+    throw PictureTooLarge("the tank drawn " + std::to_string(plot_width) + " pixels across would be " + number(plot_height, "%.0f") +
+                          " tall (at most " + std::to_string(kMaxPictureSide) + "): ask for a smaller width");
+  l.plot_height = std::max(1, static_cast<int>(plot_height));
   l.left = text_width("0.00", s) + 10 * s, l.top = 14 * s;
   l.bar_left = l.left + plot_width + 12 * s, l.bar_width = 10 * s;
   l.width = l.bar_left + l.bar_width + 4 * s + text_width("-0.0000e+00", s) + 4 * s;
@@ -134,13 +149,15 @@ FrameLayout frame_layout(const TankView& view, double top_y, int plot_width) {
 
 Image frame_image(const json& result, std::size_t k, const FrameStyle& style, const TankView& view, const FrameLayout& l) {
   const json& f = frame_fields(result, k);
-  const auto xs = f["x"].get<std::vector<double>>(), ys = f["y"].get<std::vector<double>>();
+  const auto xs = numbers(f["x"]), ys = numbers(f["y"]);
   const std::vector<double> values = field_values(f, style.field);
   const ColourScale scale = colour_scale(style.field, style.scale, view.scales, values);
   Image img(l.width, l.height, kWhite);
   auto in_tank = [&](int x, int y) { return x >= l.left && x < l.left + l.plot_width && y >= l.top && y < l.top + l.plot_height; };
   const int radius = std::max(1, static_cast<int>(std::lround(0.5 * view.dx * l.pixels_per_metre)));
   for (std::size_t i = 0; i < xs.size() && i < ys.size() && i < values.size(); ++i) {
+    // Outside the tank (or not a number): not drawn, and never cast to a pixel index.
+    if (!(xs[i] >= 0 && xs[i] <= view.length && ys[i] >= 0 && ys[i] <= l.shown_height) || !std::isfinite(values[i])) continue;
     const Rgb c = level_colour(scale.position(values[i]));
     const auto [cx, cy] = l.pixel(xs[i], ys[i]);
     for (int dy = -radius; dy <= radius; ++dy)
@@ -165,15 +182,25 @@ Image frame_image(const json& result, std::size_t k, const FrameStyle& style, co
 }
 
 std::string frame_png(const json& result, std::size_t k, const FrameStyle& style, const TankView& view) {
-  return encode_png(frame_image(result, k, style, view, frame_layout(view, highest(frame_fields(result, k)), style.width)));
+  return encode_png(frame_image(result, k, style, view, picture_layout(result, k, style, view)));
 }
 
-FrameLayout animation_layout(const json& result, const FrameStyle& style, const TankView& view) {
+double highest_particle(const json& result) {
   const std::size_t n = result.contains("frames") ? result["frames"].size() : 0;
   if (n == 0) throw std::invalid_argument("the result has no frames");
   double top = 0;
   for (std::size_t k = 0; k < n; ++k) top = std::max(top, highest(frame_fields(result, k)));
-  return frame_layout(view, top, style.width);
+  return top;
+}
+
+double highest_particle(const json& result, std::size_t k) { return highest(frame_fields(result, k)); }
+
+FrameLayout animation_layout(const json& result, const FrameStyle& style, const TankView& view) {
+  return frame_layout(view, highest_particle(result), style.width);
+}
+
+FrameLayout picture_layout(const json& result, std::size_t k, const FrameStyle& style, const TankView& view) {
+  return frame_layout(view, highest(frame_fields(result, k)), style.width);
 }
 
 std::string animation_gif(const json& result, const FrameStyle& style, const TankView& view, int delay_centiseconds) {

@@ -4,6 +4,7 @@
 // picture carries axes in metres, the time, a colour bar with units, and the tank's walls and
 // obstacles.
 #include <array>
+#include <stdexcept>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <utility>
@@ -37,9 +38,21 @@ struct FrameLayout {
   double pixels_per_metre = 1, shown_height = 0;           // tall tanks are cropped above the water
   std::pair<int, int> pixel(double x, double y) const;     // column and row of a point of the tank
 };
+// A picture whose tank would be drawn taller than kMaxPictureSide pixels (a tall, narrow tank at a
+// large width): the caller asks for a smaller width.
+constexpr int kMaxPictureSide = 20000;
+struct PictureTooLarge : std::invalid_argument {
+  using std::invalid_argument::invalid_argument;
+};
 // The layout for particles no higher than `highest`: the view up to 1.2 x that, at least half the
-// tank's length, at most its height.
+// tank's length, at most its height. Throws PictureTooLarge, or std::invalid_argument for a width
+// outside [100, 4000].
 FrameLayout frame_layout(const TankView& view, double highest, int plot_width);
+// Frame k's own layout (the PNG's), and the highest particle of any frame (the animation's crop;
+// throws std::invalid_argument if there is no frame).
+FrameLayout picture_layout(const nlohmann::json& result, std::size_t k, const FrameStyle& style, const TankView& view);
+double highest_particle(const nlohmann::json& result);
+double highest_particle(const nlohmann::json& result, std::size_t k);  // in frame k
 
 // Frame k drawn in `layout`. Throws std::invalid_argument if there is no frame k or it lacks x, y
 // or the field.

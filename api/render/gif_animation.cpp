@@ -31,7 +31,13 @@ int write_bytes(GifFileType* gif, const GifByteType* data, int length) {
 
 struct GifWriter::State {
   std::string bytes;
-  GifFileType* gif = nullptr;
+  GifFileType* gif = nullptr;  // closed by ~State, also when the writer's constructor throws
+  ~State() {
+    if (gif) {
+      int error = 0;
+      EGifCloseFile(gif, &error);
+    }
+  }
   int width, height, delay;
   std::vector<Rgb> colours = palette();
   std::unordered_map<std::uint32_t, GifPixelType> index;  // exact colours, and the nearest entry of others once met
@@ -71,12 +77,7 @@ GifWriter::GifWriter(int width, int height, int delay_centiseconds) : state_(std
     fail("loop extension", s.gif->Error);
 }
 
-GifWriter::~GifWriter() {
-  if (state_ && state_->gif) {
-    int error = 0;
-    EGifCloseFile(state_->gif, &error);
-  }
-}
+GifWriter::~GifWriter() = default;
 
 void GifWriter::add(const Image& frame) {
   State& s = *state_;

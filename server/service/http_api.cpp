@@ -479,14 +479,56 @@ void HttpApi::get_frame(const httplib::Request& req, httplib::Response& res) con
   send_json(res, {{"t", frame["t"]}, {"particles", frame["particles"]}, {"fields", fields}});
 }
 
+// The frames of this job carry no positions (outputs.frames.fields without x and y): nothing to draw.
+bool frames_without_positions(const httplib::Request& req, httplib::Response& res, const json& results) {
+  const json& fields = results["frames"][0]["fields"];
+  if (fields.contains("x") && fields.contains("y")) return false;
+  send_problem(res, {404, "Not produced", "this job's frames have no x and y to draw (outputs.frames.fields)", "", "id"}, req.path);
+  return true;
+}
+
+bool HttpApi::picture_too_large(const httplib::Request& req, httplib::Response& res, const api::TankView& view, const api::FrameStyle& style,
+                                double top, double frames) const {
+  // About 70 ns a pixel here: the limit keeps one request's drawing to tens of seconds.
+  auto pixels_at = [&](int width) {
+    const api::FrameLayout l = api::frame_layout(view, top, width);
+    return frames * l.width * l.height;
+  };
+  std::string detail;
+  try {
+    const double pixels = pixels_at(style.width);
+    if (pixels <= limits_.max_animation_pixels) return false;
+    detail = approximately(frames) + (frames > 1 ? " frames make " : " frame makes ") + approximately(pixels / 1e6) +
+             " M pixels; this server draws at most " + approximately(limits_.max_animation_pixels / 1e6) + " M in one request (--max-animation-pixels)";
+  } catch (const api::PictureTooLarge& e) {
+    detail = e.what();
+  }
+  // Pixels grow about as width^2 (the margins do not), so step down until it fits.
+  int width = style.width;
+  auto fits = [&](int w) {
+    try {
+      return pixels_at(w) <= limits_.max_animation_pixels;
+    } catch (const api::PictureTooLarge&) {
+      return false;
+    }
+  };
+  while (width > 100 && !fits(width)) width = std::max(100, static_cast<int>(width * 0.9));
+  send_problem(res, {400, "Picture too large", detail + ": " + (fits(width) ? "ask for width=" + std::to_string(width) + " or less" :
+                                                                             "even width=100 is over it (too many frames, or a tank too tall for its length)"), "", "width"}, req.path);
+  return true;
+}
+
 void HttpApi::get_frame_png(const httplib::Request& req, httplib::Response& res) const {
   const auto style = frame_style_or_400(req, res);
   if (!style) return;
   const auto f = frame_or_404(req, res);
   if (!f) return;
   const auto& [job, results, k] = *f;
+  if (frames_without_positions(req, res, *results)) return;
   try {
-    res.set_content(api::frame_png(*results, k, *style, api::view_of_case(job->case_json)), "image/png");
+    const api::TankView view = api::view_of_case(job->case_json);
+    if (picture_too_large(req, res, view, *style, api::highest_particle(*results, k), 1)) return;
+    res.set_content(api::frame_png(*results, k, *style, view), "image/png");
   } catch (const std::invalid_argument& e) {
     send_problem(res, {400, "Invalid parameter", e.what(), "", "color"}, req.path);
   }
@@ -504,27 +546,10 @@ void HttpApi::get_animation(const httplib::Request& req, httplib::Response& res)
     send_problem(res, {404, "Not produced", "this job has no frames yet: ask for outputs.frames in the case", "", "id"}, req.path);
     return;
   }
+  if (frames_without_positions(req, res, *results)) return;
   try {
     const api::TankView view = api::view_of_case(job->case_json);
-    // About 70 ns a pixel here: the limit keeps one request's drawing to tens of seconds.
-    const api::FrameLayout layout = api::animation_layout(*results, *style, view);
-    const double frames = static_cast<double>((*results)["frames"].size()), pixels = frames * layout.width * layout.height;
-    if (pixels > limits_.max_animation_pixels) {
-      // Pixels grow about as width^2; the margins make that a little short, so step down until it fits.
-      api::FrameStyle smaller = *style;
-      smaller.width = std::max(100, static_cast<int>(style->width * std::sqrt(limits_.max_animation_pixels / pixels)));
-      auto pixels_at = [&] {
-        const api::FrameLayout l = api::animation_layout(*results, smaller, view);
-        return frames * l.width * l.height;
-      };
-      while (smaller.width > 100 && pixels_at() > limits_.max_animation_pixels) smaller.width = std::max(100, static_cast<int>(smaller.width * 0.95));
-      const std::string advice = pixels_at() > limits_.max_animation_pixels ? "even width=100 is over it: the job has too many frames for one animation"
-                                                                            : "ask for width=" + std::to_string(smaller.width) + " or less";
-      send_problem(res, {400, "Animation too large", approximately(frames) + " frames of " + std::to_string(layout.width) + " x " + std::to_string(layout.height) +
-                         " pixels make " + approximately(pixels / 1e6) + " M pixels; this server draws at most " + approximately(limits_.max_animation_pixels / 1e6) +
-                         " M in one animation (--max-animation-pixels): " + advice, "", "width"}, req.path);
-      return;
-    }
+    if (picture_too_large(req, res, view, *style, api::highest_particle(*results), static_cast<double>((*results)["frames"].size()))) return;
     const int delay = static_cast<int>(std::lround(100.0 / static_cast<double>(*fps)));
     res.set_content(api::animation_gif(*results, *style, view, delay), "image/gif");
   } catch (const std::invalid_argument& e) {
@@ -625,10 +650,20 @@ void HttpApi::post_study(const httplib::Request& req, httplib::Response& res) co
   const json& body = *parsed;
   orchestration::StudySpec spec;
   orchestration::StudyPlan plan;
+  // A rung over one of this server's limits refuses the whole study, with the rung's place in it.
+  auto over_for_rung = [&](const json& rung_case, const json& variant, double dx, const std::string& pointer) {
+    auto problem = over_a_limit(api::parse_and_validate_case(rung_case));
+    if (!problem) return false;
+    problem->detail = "the rung at dx " + approximately(dx) + " m" + (variant.empty() ? "" : " of variant " + variant.dump()) + ": " + problem->detail;
+    problem->pointer = pointer;
+    send_problem(res, *problem, req.path);
+    return true;
+  };
   try {
     spec = orchestration::parse_study_spec(body);
     // Refused before the calibration runs when its rungs could not be queued anyway.
-    const std::size_t rungs = orchestration::variant_combinations(spec).size() * (spec.dx.empty() ? spec.rungs : spec.dx.size());
+    const auto variants = orchestration::variant_combinations(spec);
+    const std::size_t rungs = variants.size() * (spec.dx.empty() ? static_cast<std::size_t>(spec.rungs) : spec.dx.size());
     if (refuse_when_full(req, res, rungs)) return;
     if (jobs_.queued() + rungs > jobs_.max_queue()) {
       res.set_header("Retry-After", "30");
@@ -636,6 +671,18 @@ void HttpApi::post_study(const httplib::Request& req, httplib::Response& res) co
                                                 " more; the queue holds " + std::to_string(jobs_.max_queue()) + " (--max-queue)"}, req.path);
       return;
     }
+    // A given ladder is checked against the limits before anything runs, the calibration included.
+    for (const json& v : variants)
+      for (std::size_t k = 0; k < spec.dx.size(); ++k) {
+        json c = orchestration::rung_case(spec, v, spec.dx[k]);
+        try {
+          api::parse_and_validate_case(c);
+        } catch (const CaseError& e) {
+          throw CaseError(v.empty() ? "/dx/" + std::to_string(k) : "/variants", "the rung at dx " + approximately(spec.dx[k]) + " m" +
+                                                                                    (v.empty() ? "" : " of variant " + v.dump()) + " is not a valid case: " + e.field + ": " + e.what());
+        }
+        if (over_for_rung(c, v, spec.dx[k], "/dx/" + std::to_string(k))) return;
+      }
     plan = orchestration::plan_study(spec, meter_, {limits_.max_particles});
   } catch (const CaseError& e) {
     send_case_error(req, res, e, "Invalid study");
@@ -644,13 +691,7 @@ void HttpApi::post_study(const httplib::Request& req, httplib::Response& res) co
   const std::size_t ladder = plan.summary["ladder"].size();
   for (std::size_t k = 0; k < plan.rungs.size(); ++k) {
     const auto& rung = plan.rungs[k];
-    if (auto problem = over_a_limit(api::parse_and_validate_case(rung.case_json))) {
-      problem->detail = "the rung at dx " + approximately(rung.dx) + " m" + (rung.variant.empty() ? "" : " of variant " + rung.variant.dump()) +
-                        ": " + problem->detail;
-      problem->pointer = spec.budget_seconds ? "/budget_seconds" : "/dx/" + std::to_string(k % ladder);
-      send_problem(res, *problem, req.path);
-      return;
-    }
+    if (over_for_rung(rung.case_json, rung.variant, rung.dx, spec.budget_seconds ? "/budget_seconds" : "/dx/" + std::to_string(k % ladder))) return;
   }
   if (refuse_when_full(req, res, plan.rungs.size())) return;
   submit_or_503(req, res, [&] {

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "api/render/frame_picture.hpp"
 #include "server/service/bearer_tokens.hpp"
 #include "server/service/job_manager.hpp"
 #include "server/service/problem.hpp"
@@ -71,6 +72,10 @@ class HttpApi {
   std::shared_ptr<Job> job_or_404(const httplib::Request& req, httplib::Response& res) const;
   // The 422 a case over one of this server's limits (or alone over the memory budget) gets.
   std::optional<Problem> over_a_limit(const CaseConfig& config) const;
+  // Sends a 400 naming `width` (and the width that fits) and returns true when `frames` pictures
+  // whose particles reach `top` would pass --max-animation-pixels or the largest side.
+  bool picture_too_large(const httplib::Request& req, httplib::Response& res, const api::TankView& view, const api::FrameStyle& style,
+                         double top, double frames) const;
   // Sends a 503 and returns true when `adding` more open jobs would pass --max-open-jobs.
   bool refuse_when_full(const httplib::Request& req, httplib::Response& res, std::size_t adding) const;
   struct FrameRequest {  // the job, its results and the frame number {k} in the path

@@ -118,12 +118,11 @@ json StudyManager::document_locked(Study& s) {
   if (all_ended && !s.table) {  // read the rungs' results once, when the last has ended, never on each poll before
     for (const Rung& r : s.rungs) {
       const auto job = jobs_.find(r.job_id);
-      if (auto results = job ? jobs_.results(*job) : nullptr) runs.push_back({r.variant, r.dx, *results, r.predicted_seconds});
+      const auto results = job ? jobs_.results(*job) : nullptr;
+      runs.push_back({r.variant, r.dx, results ? *results : json(nullptr), r.predicted_seconds});  // null: a row marked missing
     }
-    if (runs.size() == s.rungs.size()) {
-      s.table = orchestration::study_table(runs);
-      persist(s);
-    }
+    s.table = orchestration::study_table(runs);  // kept: the results are never read again
+    persist(s);
   }
   const std::string status = s.cancelled ? "dismissed" : !all_ended ? (running > 0 || ended > 0 ? "running" : "accepted")
                                                    : succeeded == s.rungs.size() ? "successful" : "failed";
