@@ -3,6 +3,7 @@ add_library(dambreak_service
   service/job_store.cpp
   service/job_manager.cpp
   service/study_manager.cpp
+  service/calibration_thread.cpp
   service/http_api.cpp
   service/logger.cpp
   service/bearer_tokens.cpp)

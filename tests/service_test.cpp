@@ -411,6 +411,7 @@ TEST(Service, StudyRunsItsRungsAsJobs) {
   auto c = server.client();
   const json body{{"preset", "ritter"}, {"set", {{"time.end", 0.3}, {"validation.times", {0.3}}}}, {"dx", {0.08, 0.04, 0.02}}, {"variants", {{"integrator", {"beeman", "symplectic"}}}}};
   auto r = c.Post("/studies", body.dump(), "application/json");
+  ASSERT_TRUE(r) << "no answer to POST /studies";
   ASSERT_EQ(r->status, 201) << r->body;
   const json accepted = body_of(r);
   const std::string id = accepted["studyID"];

@@ -143,7 +143,7 @@ json status_document(const Job& job) {
 }
 
 HttpApi::HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, Logger log, BearerTokens tokens, orchestration::ThroughputMeter meter)
-    : jobs_(jobs), studies_(studies), limits_(limits), log_(std::move(log)), tokens_(std::move(tokens)), meter_(std::move(meter)) {
+    : jobs_(jobs), studies_(studies), limits_(limits), log_(std::move(log)), tokens_(std::move(tokens)), calibration_(std::move(meter)) {
   auto bind = [this](auto method) { return [this, method](const httplib::Request& q, httplib::Response& s) { (this->*method)(q, s); }; };
   routes_ = {
       {"GET", "/health", "Liveness, workers and queue length",
@@ -683,7 +683,7 @@ void HttpApi::post_study(const httplib::Request& req, httplib::Response& res) co
         }
         if (over_for_rung(c, v, spec.dx[k], "/dx/" + std::to_string(k))) return;
       }
-    plan = orchestration::plan_study(spec, meter_, {limits_.max_particles});
+    plan = orchestration::plan_study(spec, [this](const json& c) { return calibration_.measure(c); }, {limits_.max_particles});
   } catch (const CaseError& e) {
     send_case_error(req, res, e, "Invalid study");
     return;

@@ -12,6 +12,7 @@
 
 #include "api/render/frame_picture.hpp"
 #include "server/service/bearer_tokens.hpp"
+#include "server/service/calibration_thread.hpp"
 #include "server/service/job_manager.hpp"
 #include "server/service/problem.hpp"
 #include "server/service/study_manager.hpp"
@@ -90,7 +91,7 @@ class HttpApi {
   ServiceLimits limits_;
   Logger log_;
   BearerTokens tokens_;
-  orchestration::ThroughputMeter meter_;
+  mutable CalibrationThread calibration_;  // runs meter() off the HTTP threads' low priority
   std::vector<Route> routes_;
 };
 
