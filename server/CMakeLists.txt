@@ -9,7 +9,7 @@ add_library(dambreak_service
   service/bearer_tokens.cpp)
 target_link_libraries(dambreak_service PUBLIC dambreak_orchestration PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads)
 
-add_library(dambreak_cli cli/case_source.cpp cli/stability_command.cpp cli/stability_report.cpp cli/compare_command.cpp cli/study_command.cpp cli/render_command.cpp cli/report_command.cpp cli/report_sections.cpp)
+add_library(dambreak_cli cli/case_source.cpp cli/option_values.cpp cli/stability_command.cpp cli/stability_report.cpp cli/compare_command.cpp cli/study_command.cpp cli/render_command.cpp cli/report_command.cpp cli/report_sections.cpp)
 target_link_libraries(dambreak_cli PUBLIC dambreak_orchestration)
 
 add_executable(dambreak main.cpp cli/run_command.cpp cli/bench_command.cpp cli/serve_command.cpp cli/presets_command.cpp)

@@ -133,13 +133,15 @@ TEST(Study, UnmeasuredErrorsAreLeftOut) {
   EXPECT_NO_THROW(orchestration::study_svg(table));
 }
 
-// The real meter on this machine: a short run, a positive throughput, a prediction of the right order.
-TEST(Study, ThroughputIsMeasuredOnThisMachine) {
+// The real meter: it runs the case coarsened to about 5,000 particles and reports a throughput
+// consistent with what it ran (no bound on the time it took: timings are not unit tests).
+TEST(Study, ThroughputIsMeasuredOnTheCaseItself) {
   const auto spec = parse_study_spec({{"preset", "ritter"}, {"dx", {0.04, 0.02}}});
   const auto t = orchestration::measure_throughput(spec.base_case);
-  EXPECT_GT(t.particle_steps_per_second, 1e4);
   EXPECT_NEAR(t.calibration_particles, 5000, 1500);
-  EXPECT_LT(t.calibration_seconds, 5.0);
+  ASSERT_GT(t.calibration_seconds, 0);
+  EXPECT_GT(t.particle_steps_per_second, 0);
+  EXPECT_NEAR(t.particle_steps_per_second * t.calibration_seconds, t.calibration_particles * 60, 0.02 * t.calibration_particles * 60);  // 60 acoustic steps (61 if rounding adds one)
 }
 
 }  // namespace

@@ -8,23 +8,9 @@
 #include "api/render/frame_picture.hpp"
 #include "api/render/pictures.hpp"
 #include "server/cli/commands.hpp"
+#include "server/cli/option_values.hpp"
 
 namespace dambreak::cli {
-
-namespace {
-int integer_option(const std::string& name, const std::string& value, int lo, int hi) {
-  std::size_t used = 0;
-  int n = 0;
-  try {
-    n = std::stoi(value, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != value.size() || n < lo || n > hi)
-    throw std::invalid_argument(name + " must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], not '" + value + "'");
-  return n;
-}
-}  // namespace
 
 int render_command(const Args& args) {
   const std::string usage = "usage: dambreak render RESULT.json DIR [--color p|rho|speed|vx|vy] [--scale fixed|percentile] [--width 960] [--animate] [--fps 10]";

@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "server/cli/commands.hpp"
+#include "server/cli/option_values.hpp"
 #include "server/service/http_api.hpp"
 
 namespace dambreak::cli {
@@ -59,12 +60,7 @@ ServeOptions parse(const Args& args) {
     }
     if (i + 1 >= args.size()) throw std::invalid_argument("unknown option or missing value: '" + a + "'");
     const std::string v = args[++i];
-    auto number = [&](double lo, double hi) {
-      char* end = nullptr;
-      const double x = std::strtod(v.c_str(), &end);
-      if (v.empty() || *end != '\0' || x < lo || x > hi) throw std::invalid_argument(a + " must be a number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-      return x;
-    };
+    auto number = [&](double lo, double hi) { return number_option(a, v, lo, hi); };
     if (a == "--host") o.host = v;
     else if (a == "--port") o.port = static_cast<int>(number(0, 65535));
     else if (a == "--data-dir") o.data_dir = v;

@@ -2,6 +2,7 @@
 // [--kernel ...] [--boundary ...] [--viscosity ...] [--shifting ...] [--set key=value ...]
 // [--out FILE.md] [--svg FILE.svg]: error against run time, the rungs run here one after another.
 // The request is read, planned and reported by the same code as POST /studies.
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -10,11 +11,12 @@
 #include "orchestration/study_report.hpp"
 #include "server/cli/case_source.hpp"
 #include "server/cli/commands.hpp"
+#include "server/cli/option_values.hpp"
 
 namespace dambreak::cli {
 
 namespace {
-nlohmann::json list_of(const std::string& list, bool numbers) {
+nlohmann::json list_of(const std::string& option, const std::string& list, bool numbers) {
   nlohmann::json out = nlohmann::json::array();
   std::stringstream s(list);
   for (std::string item; std::getline(s, item, ',');) {
@@ -23,15 +25,7 @@ nlohmann::json list_of(const std::string& list, bool numbers) {
       out.push_back(item);
       continue;
     }
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size()) throw std::invalid_argument("'" + item + "' is not a number");
-    out.push_back(v);
+    out.push_back(number_option(option, item, -INFINITY, INFINITY));  // ranges are the study request's to check
   }
   return out;
 }
@@ -50,11 +44,11 @@ int study_command(const Args& given) {
     const std::string& a = args[i];
     bool axis = false;
     for (const auto& ax : orchestration::variant_axes())
-      if (a == std::string("--") + ax.key) variants[ax.key] = list_of(value(), false), axis = true;
+      if (a == std::string("--") + ax.key) variants[ax.key] = list_of(a, value(), false), axis = true;
     if (axis) continue;
-    if (a == "--dx") request["dx"] = list_of(value(), true);
-    else if (a == "--budget-seconds") request["budget_seconds"] = list_of(value(), true).at(0);
-    else if (a == "--rungs") request["rungs"] = static_cast<int>(list_of(value(), true).at(0).get<double>());
+    if (a == "--dx") request["dx"] = list_of(a, value(), true);
+    else if (a == "--budget-seconds") request["budget_seconds"] = number_option(a, value(), -INFINITY, INFINITY);
+    else if (a == "--rungs") request["rungs"] = integer_option(a, value(), 2, 6);
     else if (a == "--out") out = value();
     else if (a == "--svg") svg = value();
     else rest.push_back(a);
