@@ -1,7 +1,8 @@
 add_library(dambreak_service
   service/job.cpp
   service/job_store.cpp
-  service/job_manager.cpp
+  service/local_job_manager.cpp
+  service/job_runner.cpp
   service/study_manager.cpp
   service/calibration_thread.cpp
   service/http_api.cpp

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "server/service/http_api.hpp"
+#include "server/service/local_job_manager.hpp"
 
 namespace dambreak::test {
 
@@ -46,7 +47,7 @@ class TestServer {
  private:
   service::Logger log_;
   service::JobStore store_;
-  service::JobManager jobs_;
+  service::LocalJobManager jobs_;
   service::StudyManager studies_;
   service::HttpApi api_;
   httplib::Server server_;

@@ -13,6 +13,7 @@
 #include "server/cli/commands.hpp"
 #include "server/cli/option_values.hpp"
 #include "server/service/http_api.hpp"
+#include "server/service/local_job_manager.hpp"
 
 namespace dambreak::cli {
 
@@ -97,7 +98,7 @@ int serve_command(const Args& args) {
 
   const service::Logger log = service::console_logger();
   service::JobStore store(opt.data_dir, log);
-  service::JobManager jobs(store, log, opt.admission, opt.workers);
+  service::LocalJobManager jobs(store, log, opt.admission, opt.workers);
   service::StudyManager studies(jobs, store.root(), log);
   service::HttpApi api(jobs, studies, opt.limits, log, std::move(tokens));
   httplib::Server server;

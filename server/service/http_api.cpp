@@ -248,6 +248,11 @@ void HttpApi::install(httplib::Server& server) const {
     std::string what = "unknown error";
     try {
       std::rethrow_exception(ep);
+    } catch (const StoreUnavailable& e) {  // the database is down, say: not the request's fault, and not for ever
+      log->warn("{} {}: {}", req.method, req.path, e.what());
+      res.set_header("Retry-After", "5");
+      send_problem(res, {503, "Store unavailable", std::string("the job store cannot be reached: ") + e.what()}, req.path);
+      return;
     } catch (const std::exception& e) {
       what = e.what();
     } catch (...) {

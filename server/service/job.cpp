@@ -41,7 +41,7 @@ std::string utc_now() {
 }
 
 nlohmann::json record_json(const JobRecord& r) {
-  auto time_or_null = [](const std::string& s) { return s.empty() ? nlohmann::json(nullptr) : nlohmann::json(s); };
+  auto text_or_null = [](const std::string& s) { return s.empty() ? nlohmann::json(nullptr) : nlohmann::json(s); };
   return {{"jobID", r.id},
           {"case", r.case_name},
           {"status", status_name(r.status)},
@@ -50,10 +50,12 @@ nlohmann::json record_json(const JobRecord& r) {
           {"end_time", r.end_time},
           {"steps", r.steps},
           {"created", r.created},
-          {"started", time_or_null(r.started)},
-          {"finished", time_or_null(r.finished)},
+          {"started", text_or_null(r.started)},
+          {"finished", text_or_null(r.finished)},
           {"updated", r.updated},
-          {"message", r.message}};
+          {"message", r.message},
+          {"server", text_or_null(r.server)},
+          {"attempts", r.attempts}};
 }
 
 JobRecord record_from_json(const nlohmann::json& j) {
@@ -68,6 +70,8 @@ JobRecord record_from_json(const nlohmann::json& j) {
   r.steps = j.value("steps", 0L);
   r.created = str("created"), r.started = str("started"), r.finished = str("finished"), r.updated = str("updated");
   r.message = str("message");
+  r.server = str("server");
+  r.attempts = j.value("attempts", 0);
   return r;
 }
 

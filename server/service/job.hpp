@@ -26,6 +26,8 @@ struct JobRecord {  // the persisted status document, less its links
   long steps = 0;
   std::string created, started, finished, updated;  // ISO 8601 UTC; empty: not yet
   std::string message;        // the reason when failed or dismissed
+  std::string server;         // the server that runs it or ran it last (shared stores); empty: none
+  int attempts = 0;           // runs started, counting those a dead server left unfinished
 };
 
 nlohmann::json record_json(const JobRecord& r);

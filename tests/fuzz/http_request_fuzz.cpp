@@ -28,6 +28,7 @@
 #include "api/case_json.hpp"
 #include "api/presets.hpp"
 #include "server/service/http_api.hpp"
+#include "server/service/local_job_manager.hpp"
 
 namespace {
 
@@ -55,7 +56,7 @@ struct Server {
   }
   service::Logger log;
   service::JobStore store;
-  service::JobManager jobs;
+  service::LocalJobManager jobs;
   service::StudyManager studies;
   service::HttpApi api;
   httplib::Server http;
@@ -67,7 +68,7 @@ struct Server {
 void run_one_job(const std::filesystem::path& dir) {
   auto log = std::make_shared<spdlog::logger>("setup", std::make_shared<spdlog::sinks::null_sink_mt>());
   service::JobStore store(dir, log);
-  service::JobManager jobs(store, log, service::Admission{}, 1, 0.05);
+  service::LocalJobManager jobs(store, log, service::Admission{}, 1, 0.05);
   nlohmann::json c = api::preset("paper-obstacle-solid");
   api::set_by_dotted_path(c, "resolution.dx", 0.02);
   api::set_by_dotted_path(c, "time.end", 0.1);

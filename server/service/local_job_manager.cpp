@@ -1,4 +1,4 @@
-#include "server/service/job_manager.hpp"
+#include "server/service/local_job_manager.hpp"
 
 #include <spdlog/logger.h>
 
@@ -9,13 +9,14 @@
 
 #include "api/case_json.hpp"
 #include "api/result_json.hpp"
+#include "server/service/job_runner.hpp"
 #include "engine/observe/recorders.hpp"
-#include "engine/scene/case_cost.hpp"
 #include "engine/sim/simulation.hpp"
+#include "engine/scene/case_cost.hpp"
 
 namespace dambreak::service {
 
-JobManager::JobManager(JobStore& store, Logger log, Admission admission, int workers, double snapshot_interval)
+LocalJobManager::LocalJobManager(JobStore& store, Logger log, Admission admission, int workers, double snapshot_interval)
     : store_(store), log_(std::move(log)), admission_(admission), parallel_(std::max(workers, 1)), snapshot_interval_(snapshot_interval) {
   for (StoredJob& stored : store_.load_all()) {
     JobRecord rec = stored.record;
@@ -45,15 +46,15 @@ JobManager::JobManager(JobStore& store, Logger log, Admission admission, int wor
   for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { work(); });
 }
 
-JobManager::~JobManager() { shutdown(); }
+LocalJobManager::~LocalJobManager() { shutdown(); }
 
-std::string JobManager::next_id() {
+std::string LocalJobManager::next_id() {
   char buf[32];
   std::snprintf(buf, sizeof buf, "job-%06ld", next_number_++);
   return buf;
 }
 
-std::shared_ptr<Job> JobManager::submit(nlohmann::json case_json, CaseConfig config) {
+std::shared_ptr<Job> LocalJobManager::submit(nlohmann::json case_json, CaseConfig config) {
   std::shared_ptr<Job> job;
   {
     std::lock_guard lock(mutex_);
@@ -90,7 +91,7 @@ std::shared_ptr<Job> JobManager::submit(nlohmann::json case_json, CaseConfig con
 // A queued job holds only its case; it takes its estimate when a worker runs it, and at most one
 // job a worker runs at a time. So the peak is bounded by the largest `parallel_` estimates among
 // the open jobs, not by their sum, which would refuse a long queue of small jobs for no reason.
-double JobManager::committed_locked(double extra) const {
+double LocalJobManager::committed_locked(double extra) const {
   std::vector<double> open;
   for (const auto& [_, job] : jobs_)
     if (!is_terminal(job->record().status)) open.push_back(job->memory_bytes);
@@ -100,20 +101,20 @@ double JobManager::committed_locked(double extra) const {
   return std::accumulate(open.begin(), open.begin() + static_cast<std::ptrdiff_t>(take), 0.0);
 }
 
-std::shared_ptr<Job> JobManager::find(const std::string& id) const {
+std::shared_ptr<Job> LocalJobManager::find(const std::string& id) const {
   std::lock_guard lock(mutex_);
   auto it = jobs_.find(id);
   return it == jobs_.end() ? nullptr : it->second;
 }
 
-std::vector<std::shared_ptr<Job>> JobManager::list() const {
+std::vector<std::shared_ptr<Job>> LocalJobManager::list() const {
   std::lock_guard lock(mutex_);
   std::vector<std::shared_ptr<Job>> out;
   for (const auto& [_, job] : jobs_) out.push_back(job);
   return out;
 }
 
-std::shared_ptr<const nlohmann::json> JobManager::results(const Job& job) const {
+std::shared_ptr<const nlohmann::json> LocalJobManager::results(const Job& job) const {
   if (auto live = job.results()) return live;
   std::lock_guard lock(cache_mutex_);
   for (auto it = cache_.begin(); it != cache_.end(); ++it)
@@ -131,12 +132,12 @@ std::shared_ptr<const nlohmann::json> JobManager::results(const Job& job) const 
   return shared;
 }
 
-std::size_t JobManager::queued() const {
+std::size_t LocalJobManager::queued() const {
   std::lock_guard lock(mutex_);
   return queue_.size();
 }
 
-bool JobManager::dismiss(const std::shared_ptr<Job>& job) {
+bool LocalJobManager::dismiss(const std::shared_ptr<Job>& job) {
   {
     std::lock_guard lock(mutex_);
     auto it = std::find(queue_.begin(), queue_.end(), job);
@@ -157,7 +158,7 @@ bool JobManager::dismiss(const std::shared_ptr<Job>& job) {
   return true;
 }
 
-void JobManager::shutdown() {
+void LocalJobManager::shutdown() {
   {
     std::lock_guard lock(mutex_);
     if (stopping_) return;
@@ -170,7 +171,7 @@ void JobManager::shutdown() {
   threads_.clear();
 }
 
-void JobManager::work() {
+void LocalJobManager::work() {
   for (;;) {
     std::shared_ptr<Job> job;
     {
@@ -184,68 +185,27 @@ void JobManager::work() {
   }
 }
 
-void JobManager::persist(const Job& job) const { store_.save_record(job.record()); }
+void LocalJobManager::persist(const Job& job) const { store_.save_record(job.record()); }
 
-void JobManager::run(const std::shared_ptr<Job>& job) {
-  job->update([](JobRecord& r) {
-    r.status = JobStatus::Running;
-    r.started = r.updated = utc_now();
-  });
-  persist(*job);
+void LocalJobManager::run(const std::shared_ptr<Job>& job) {
+  job->update([](JobRecord& r) { ++r.attempts; });
   log_->info("job {} running", job->id);
-  const double dx = job->config.resolution.dx;
+  RunHooks hooks;
+  hooks.snapshot = [&](const Job& j, const nlohmann::json& results) { store_.save_results(j.id, results); };
+  hooks.progress = [&](const Job& j) { persist(j); };
+  hooks.finish = [&](const Job& j, const nlohmann::json* results) {
+    if (results) store_.save_results(j.id, *results);
+    persist(j);
+  };
+  hooks.server_stopping = [&] {
+    std::lock_guard lock(mutex_);
+    return stopping_;
+  };
   try {
-    Simulation sim(job->config);
-    auto publish = [&](const RunResult& result) {
-      auto snapshot = std::make_shared<const nlohmann::json>(api::result_json(result, dx));
-      store_.save_results(job->id, *snapshot);
-      job->set_results(std::move(snapshot));
-    };
-    RunControl control;
-    control.progress_interval = snapshot_interval_;
-    control.cancel = &job->cancel;
-    control.on_progress = [&](const Progress& p) {
-      publish(sim.result());
-      job->update([&](JobRecord& r) {
-        r.progress = p.t_end > 0 ? 100.0 * p.t / p.t_end : 100.0;
-        r.simulated_time = p.t;
-        r.steps = p.steps;
-        r.updated = utc_now();
-      });
-      persist(*job);
-    };
-    const RunResult result = sim.run(control);
-    publish(result);
-    bool stopping;
-    {
-      std::lock_guard lock(mutex_);
-      stopping = stopping_;
-    }
-    job->update([&](JobRecord& r) {
-      if (result.status == RunStatus::Cancelled && stopping) {  // server shutdown: run again at the next start
-        r.status = JobStatus::Accepted;
-        r.message = "queued again: the server stopped while this job ran";
-        r.started.clear();
-      } else {
-        r.status = result.status == RunStatus::Completed ? JobStatus::Successful
-                   : result.status == RunStatus::Cancelled ? JobStatus::Dismissed
-                                                            : JobStatus::Failed;
-        r.message = result.status == RunStatus::Cancelled ? "dismissed while running: " + result.message : result.message;
-        r.finished = utc_now();
-      }
-      r.progress = result.stats.simulated_time / std::max(1e-300, job->config.time.end) * 100.0;
-      r.simulated_time = result.stats.simulated_time;
-      r.steps = result.stats.steps;
-      r.updated = utc_now();
-    });
-  } catch (const std::exception& e) {
-    job->update([&](JobRecord& r) {
-      r.status = JobStatus::Failed;
-      r.message = std::string("could not run: ") + e.what();
-      r.finished = r.updated = utc_now();
-    });
+    run_job(*job, snapshot_interval_, hooks);
+  } catch (const std::exception& e) {  // the files could not be written: the job's end is not on disk
+    log_->error("job {}: {}", job->id, e.what());
   }
-  persist(*job);
   if (is_terminal(job->record().status)) job->set_results(nullptr);  // on disk now; read back on demand
   const JobRecord r = job->record();
   log_->info("job {} {}{}{}", job->id, status_name(r.status), r.message.empty() ? "" : ": ", r.message);
