@@ -10,9 +10,12 @@ add_library(dambreak_service
   service/bearer_tokens.cpp)
 target_link_libraries(dambreak_service PUBLIC dambreak_orchestration PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads)
 
+add_library(dambreak_postgres postgres/connection.cpp postgres/migrations.cpp postgres/pg_job_manager.cpp)
+target_link_libraries(dambreak_postgres PUBLIC dambreak_service PkgConfig::LIBPQ)
+
 add_library(dambreak_cli cli/case_source.cpp cli/option_values.cpp cli/stability_command.cpp cli/stability_report.cpp cli/compare_command.cpp cli/study_command.cpp cli/render_command.cpp cli/report_command.cpp cli/report_sections.cpp)
 target_link_libraries(dambreak_cli PUBLIC dambreak_orchestration)
 
 add_executable(dambreak main.cpp cli/run_command.cpp cli/bench_command.cpp cli/serve_command.cpp cli/presets_command.cpp)
-target_link_libraries(dambreak PRIVATE dambreak_service dambreak_cli)
+target_link_libraries(dambreak PRIVATE dambreak_service dambreak_postgres dambreak_cli)
 set_target_properties(dambreak PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -27,16 +27,20 @@ dambreak_test(viscosity_test)
 dambreak_test(observables_test)
 dambreak_test(pictures_test)
 dambreak_test(service_test)
-target_link_libraries(service_test PRIVATE dambreak_service)
+target_link_libraries(service_test PRIVATE dambreak_service dambreak_postgres)
+target_compile_definitions(service_test PRIVATE DAMBREAK_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+dambreak_test(shared_store_test)
+target_link_libraries(shared_store_test PRIVATE dambreak_service dambreak_postgres)
+target_compile_definitions(shared_store_test PRIVATE DAMBREAK_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # Soak: 200 jobs from several clients over loopback, bounded in time (label soak).
 add_executable(soak_test soak_test.cpp)
-target_link_libraries(soak_test PRIVATE dambreak_test_support dambreak_service)
+target_link_libraries(soak_test PRIVATE dambreak_test_support dambreak_service dambreak_postgres)
 gtest_discover_tests(soak_test PROPERTIES LABELS "soak" DISCOVERY_TIMEOUT 60 TIMEOUT 400)
 
 # Benchmark, not a test: slowdown of a running job while 8 clients poll it.
 add_executable(poll_slowdown_bench bench/poll_slowdown.cpp)
-target_link_libraries(poll_slowdown_bench PRIVATE dambreak_service)
+target_link_libraries(poll_slowdown_bench PRIVATE dambreak_service dambreak_postgres)
 
 # Quick subset of the stability sweep (label stability).
 add_executable(stability_test stability_test.cpp)

@@ -1,28 +1,40 @@
 #pragma once
-// A real server in the test process: file store, job manager, HTTP API and cpp-httplib server
-// on an ephemeral loopback port, talked to with a real HTTP client.
+// A real server in the test process: a job store (files, or a PostgreSQL database shared with
+// other servers), its job manager, HTTP API and cpp-httplib server on an ephemeral loopback
+// port, talked to with a real HTTP client.
 #include <httplib.h>
 
+#include <atomic>
 #include <chrono>
 #include <filesystem>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <thread>
 
+#include "server/postgres/pg_job_manager.hpp"
 #include "server/service/http_api.hpp"
 #include "server/service/local_job_manager.hpp"
 
 namespace dambreak::test {
 
+// Where a test server keeps its jobs: a folder (the file store), or a PostgreSQL database. The
+// folder holds the studies with either store.
+struct TestStore {
+  TestStore(std::filesystem::path folder) : dir(std::move(folder)) {}  // NOLINT: a folder is a file store
+  TestStore(std::filesystem::path folder, std::string url) : dir(std::move(folder)), database(std::move(url)) {}
+  std::filesystem::path dir;
+  std::string database;  // empty: the file store in dir
+};
+
 class TestServer {
  public:
-  explicit TestServer(std::filesystem::path dir, std::size_t max_queue = 16, int workers = 1,
+  explicit TestServer(TestStore store, std::size_t max_queue = 16, int workers = 1,
                       service::ServiceLimits limits = {}, service::BearerTokens tokens = {}, double memory_budget = 2e9)
       : log_(service::console_logger("test-server")),
-        store_(std::move(dir), log_),
-        jobs_(store_, log_, service::Admission{max_queue, memory_budget}, workers, 0.2),
-        studies_(jobs_, store_.root(), log_),
-        api_(jobs_, studies_, limits, log_, std::move(tokens)) {
+        where_(std::move(store)),
+        jobs_(make_jobs(service::Admission{max_queue, memory_budget}, workers)),
+        studies_(*jobs_, where_.dir, log_),
+        api_(*jobs_, studies_, limits, log_, std::move(tokens)) {
     service::configure_http_server(server_, 16);
     api_.install(server_);
     port_ = server_.bind_to_any_port("127.0.0.1");
@@ -34,7 +46,7 @@ class TestServer {
     if (!thread_.joinable()) return;
     server_.stop();
     thread_.join();
-    jobs_.shutdown();
+    jobs_->shutdown();
   }
   int port() const { return port_; }
   httplib::Client client() const {
@@ -43,11 +55,22 @@ class TestServer {
     return c;
   }
   const service::HttpApi& api() const { return api_; }
+  service::JobManager& jobs() { return *jobs_; }
 
  private:
+  std::unique_ptr<service::JobManager> make_jobs(service::Admission admission, int workers) {
+    if (where_.database.empty()) {
+      files_ = std::make_unique<service::JobStore>(where_.dir, log_);
+      return std::make_unique<service::LocalJobManager>(*files_, log_, admission, workers, 0.2);
+    }
+    static std::atomic<int> servers{0};  // each test server a name of its own, as each process has
+    pg::SharedQueue shared{where_.database, "test-" + std::to_string(::getpid()) + "-" + std::to_string(++servers), 2.0, 3};
+    return std::make_unique<pg::PgJobManager>(shared, log_, admission, workers, 0.2);
+  }
   service::Logger log_;
-  service::JobStore store_;
-  service::LocalJobManager jobs_;
+  TestStore where_;
+  std::unique_ptr<service::JobStore> files_;
+  std::unique_ptr<service::JobManager> jobs_;
   service::StudyManager studies_;
   service::HttpApi api_;
   httplib::Server server_;

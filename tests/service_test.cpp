@@ -13,12 +13,30 @@
 #include "api/render/gif_animation.hpp"
 #include "api/render/png_image.hpp"
 #include "engine/scene/case_cost.hpp"
+#include "postgres_cluster.hpp"
 #include "service_fixture.hpp"
 
 namespace dambreak::test {
 namespace {
 
 using nlohmann::json;
+
+// The API suite runs once on each store: the file store, and PostgreSQL shared by servers
+// (skipped, saying why, where PostgreSQL's server is not installed).
+class Service : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override {
+    if (GetParam() != "postgresql" || test_cluster().available()) return;
+    if (test_cluster().not_installed()) GTEST_SKIP() << "PostgreSQL store not tested: " << test_cluster().why_not();
+    FAIL() << test_cluster().why_not();
+  }
+  TestStore store(const std::string& name) const {
+    const auto dir = fresh_dir(name + "-" + GetParam());
+    if (GetParam() == "files") return dir;
+    return {dir, test_cluster().database(name)};
+  }
+};
+INSTANTIATE_TEST_SUITE_P(Store, Service, ::testing::Values("files", "postgresql"), [](const auto& info) { return info.param; });
 
 // A small paper case with every output, about 1 s of work.
 json small_paper_case(double end = 0.3) {
@@ -32,8 +50,8 @@ std::string submit(httplib::Client& c, const json& body) {
   return body_of(r)["jobID"];
 }
 
-TEST(Service, SubmitPollAndReadEveryResult) {
-  TestServer server(fresh_dir("results"));
+TEST_P(Service, SubmitPollAndReadEveryResult) {
+  TestServer server(store("results"));
   auto c = server.client();
   const std::string id = submit(c, small_paper_case());
   const json doc = wait_for_job(c, id);
@@ -82,8 +100,8 @@ TEST(Service, SubmitPollAndReadEveryResult) {
   EXPECT_EQ(c.Get(("/jobs/" + id + "/results/frames/7").c_str())->status, 404);
 }
 
-TEST(Service, ValidationResultsCarryTheirCost) {
-  TestServer server(fresh_dir("validation"));
+TEST_P(Service, ValidationResultsCarryTheirCost) {
+  TestServer server(store("validation"));
   auto c = server.client();
   const std::string id = submit(c, {{"preset", "stoker"}, {"set", {{"resolution.dx", 0.04}}}});
   ASSERT_EQ(wait_for_job(c, id)["status"], "successful");
@@ -117,11 +135,11 @@ struct BadInput {
   std::string pointer;
 };
 
-TEST(Service, BadInputGetsProblemJsonNamingTheField) {
+TEST_P(Service, BadInputGetsProblemJsonNamingTheField) {
   service::ServiceLimits limits;
   limits.max_particles = 50000;
   limits.max_body_bytes = 4096;
-  TestServer server(fresh_dir("bad"), 16, 1, limits);
+  TestServer server(store("bad"), 16, 1, limits);
   auto c = server.client();
   json ritter = body_of(c.Get("/presets/ritter"));
   auto with = [&](const std::string& pointer, json value) {
@@ -175,8 +193,8 @@ TEST(Service, BadInputGetsProblemJsonNamingTheField) {
 }
 
 // Bodies that once killed the server or got a 500 or a misleading detail.
-TEST(Service, HostileBodiesGetClearErrorsAndTheServerStaysUp) {
-  TestServer server(fresh_dir("hostile"));
+TEST_P(Service, HostileBodiesGetClearErrorsAndTheServerStaysUp) {
+  TestServer server(store("hostile"));
   auto c = server.client();
   auto problem = [&](const httplib::Result& r, int status, const std::string& detail_part, const std::string& pointer) {
     ASSERT_TRUE(r);
@@ -211,9 +229,9 @@ TEST(Service, HostileBodiesGetClearErrorsAndTheServerStaysUp) {
   EXPECT_EQ(c.Get("/health")->status, 200);
 }
 
-TEST(Service, BearerTokensGuardEveryRouteButHealth) {
+TEST_P(Service, BearerTokensGuardEveryRouteButHealth) {
   const std::string token = "s3cret-token-0123456789";
-  TestServer server(fresh_dir("tokens"), 16, 1, {}, service::BearerTokens({token, "another-token-abcdefgh"}));
+  TestServer server(store("tokens"), 16, 1, {}, service::BearerTokens({token, "another-token-abcdefgh"}));
   auto c = server.client();
   EXPECT_EQ(c.Get("/health")->status, 200);
   for (const char* path : {"/jobs", "/presets", "/openapi.json", "/no/such/route"}) {
@@ -234,7 +252,7 @@ TEST(Service, BearerTokensGuardEveryRouteButHealth) {
   EXPECT_EQ(c.Post("/jobs", small_paper_case().dump(), "application/json")->status, 201);
 }
 
-TEST(Service, TokenFilesAndLoopbackHosts) {
+TEST(BearerTokens, FilesAndLoopbackHosts) {
   const auto dir = fresh_dir("token-file");
   std::filesystem::create_directories(dir);
   std::ofstream(dir / "tokens") << "# comment\n\n  first-token-0123456789  \nsecond-token-0123456789\n";
@@ -254,7 +272,7 @@ TEST(Service, TokenFilesAndLoopbackHosts) {
 
 // Open jobs' estimated peak memory is summed against the budget at submission: one case over
 // it alone is refused (422), one that would overfill it waits (503 with Retry-After).
-TEST(Service, MemoryBudgetAcrossOpenJobs) {
+TEST(FileStore, MemoryBudgetAcrossOpenJobs) {
   const json body{{"preset", "paper-obstacle-solid"}, {"set", {{"outputs.frames.times", {0.1, 0.2, 0.3, 0.4}}}}};
   json framed_case = api::preset("paper-obstacle-solid");
   api::set_by_dotted_path(framed_case, "outputs.frames.times", {0.1, 0.2, 0.3, 0.4});
@@ -288,8 +306,8 @@ TEST(Service, MemoryBudgetAcrossOpenJobs) {
 }
 
 // CSV of every time series: a header with units, and the JSON's numbers read back unchanged.
-TEST(Service, TimeSeriesAsCsvCarryTheJsonNumbers) {
-  TestServer server(fresh_dir("csv"));
+TEST_P(Service, TimeSeriesAsCsvCarryTheJsonNumbers) {
+  TestServer server(store("csv"));
   auto c = server.client();
   json body = small_paper_case();
   body["set"]["outputs.gauges"] = {{"x", {0.2, 0.5}}, {"every", 0.01}};
@@ -352,10 +370,10 @@ TEST(Service, TimeSeriesAsCsvCarryTheJsonNumbers) {
 
 // Pictures over HTTP: a frame as PNG and every frame as a GIF, both decoded; bad parameters name
 // themselves; a job without frames has no animation.
-TEST(Service, FramePicturesAndAnimation) {
+TEST_P(Service, FramePicturesAndAnimation) {
   service::ServiceLimits limits;
   limits.max_animation_pixels = 2e6;
-  TestServer server(fresh_dir("pictures"), 16, 1, limits);
+  TestServer server(store("pictures"), 16, 1, limits);
   auto c = server.client();
   const std::string id = submit(c, small_paper_case());
   ASSERT_EQ(wait_for_job(c, id)["status"], "successful");
@@ -406,8 +424,8 @@ json wait_for_study(httplib::Client& c, const std::string& id, double seconds = 
 
 // A study end to end over HTTP: its rungs are ordinary jobs, spread over the workers; once they
 // end the study holds the table, orders, self-convergence and Richardson estimates, and its plot.
-TEST(Service, StudyRunsItsRungsAsJobs) {
-  TestServer server(fresh_dir("study"), 16, 2);
+TEST_P(Service, StudyRunsItsRungsAsJobs) {
+  TestServer server(store("study"), 16, 2);
   auto c = server.client();
   const json body{{"preset", "ritter"}, {"set", {{"time.end", 0.3}, {"validation.times", {0.3}}}}, {"dx", {0.08, 0.04, 0.02}}, {"variants", {{"integrator", {"beeman", "symplectic"}}}}};
   auto r = c.Post("/studies", body.dump(), "application/json");
@@ -460,10 +478,10 @@ TEST(Service, StudyRunsItsRungsAsJobs) {
 }
 
 // A rung over this server's particle limit refuses the whole study before anything runs.
-TEST(Service, StudyOverALimitIsRefusedWhole) {
+TEST_P(Service, StudyOverALimitIsRefusedWhole) {
   service::ServiceLimits limits;
   limits.max_particles = 5000;
-  TestServer server(fresh_dir("study-limit"), 16, 0, limits);
+  TestServer server(store("study-limit"), 16, 0, limits);
   auto c = server.client();
   auto r = c.Post("/studies", json{{"preset", "ritter"}, {"dx", {0.04, 0.01}}}.dump(), "application/json");
   EXPECT_EQ(r->status, 422) << r->body;
@@ -478,7 +496,7 @@ TEST(Service, StudyOverALimitIsRefusedWhole) {
 
 // Cancelling a study dismisses its rungs; a restart resumes a study, submitting again a rung the
 // stop interrupted, and leaves a cancelled one cancelled.
-TEST(Service, StudiesCancelAndResumeAfterARestart) {
+TEST(FileStore, StudiesCancelAndResumeAfterARestart) {
   const auto dir = fresh_dir("study-restart");
   const json body{{"preset", "ritter"}, {"set", {{"time.end", 0.3}, {"validation.times", {0.3}}}}, {"dx", {0.08, 0.04, 0.02}}};
   std::string resumed, cancelled, interrupted_job;
@@ -510,8 +528,8 @@ TEST(Service, StudiesCancelAndResumeAfterARestart) {
   EXPECT_EQ(body_of(c.Get("/studies/" + cancelled))["status"], "dismissed");
 }
 
-TEST(Service, CancelARunningJobKeepsItsResults) {
-  TestServer server(fresh_dir("cancel"));
+TEST_P(Service, CancelARunningJobKeepsItsResults) {
+  TestServer server(store("cancel"));
   auto c = server.client();
   const std::string id = submit(c, small_paper_case(5.0));
   for (int i = 0; i < 200 && body_of(c.Get(("/jobs/" + id).c_str()))["status"] != "running"; ++i)
@@ -528,8 +546,8 @@ TEST(Service, CancelARunningJobKeepsItsResults) {
   EXPECT_EQ(c.Delete(("/jobs/" + id).c_str())->status, 409);  // already ended
 }
 
-TEST(Service, DismissAQueuedJobAndAFullQueue) {
-  TestServer server(fresh_dir("queue"), 1);
+TEST_P(Service, DismissAQueuedJobAndAFullQueue) {
+  TestServer server(store("queue"), 1);
   auto c = server.client();
   const std::string running = submit(c, small_paper_case(5.0));
   for (int i = 0; i < 200 && body_of(c.Get(("/jobs/" + running).c_str()))["status"] != "running"; ++i)
@@ -544,18 +562,18 @@ TEST(Service, DismissAQueuedJobAndAFullQueue) {
   EXPECT_EQ(wait_for_job(c, running, 10)["status"], "dismissed");
 }
 
-TEST(Service, ResultsSurviveARestart) {
-  const auto dir = fresh_dir("restart");
+TEST_P(Service, ResultsSurviveARestart) {
+  const TestStore where = store("restart");
   std::string id;
   json before;
   {
-    TestServer server(dir);
+    TestServer server(where);
     auto c = server.client();
     id = submit(c, {{"preset", "stoker"}, {"set", {{"resolution.dx", 0.04}}}});
     ASSERT_EQ(wait_for_job(c, id)["status"], "successful");
     before = body_of(c.Get(("/jobs/" + id + "/results/validation").c_str()));
   }
-  TestServer again(dir);
+  TestServer again(where);
   auto c = again.client();
   EXPECT_EQ(body_of(c.Get(("/jobs/" + id).c_str()))["status"], "successful");
   EXPECT_EQ(body_of(c.Get(("/jobs/" + id + "/results/validation").c_str())), before);
@@ -563,8 +581,8 @@ TEST(Service, ResultsSurviveARestart) {
   EXPECT_GT(next, id);  // ids keep counting up
 }
 
-TEST(Service, SeveralClientsAtOnce) {
-  TestServer server(fresh_dir("clients"), 64, 2);
+TEST_P(Service, SeveralClientsAtOnce) {
+  TestServer server(store("clients"), 64, 2);
   std::vector<std::thread> clients;
   std::atomic<int> ok{0};
   for (int k = 0; k < 4; ++k)
@@ -585,8 +603,8 @@ TEST(Service, SeveralClientsAtOnce) {
   EXPECT_EQ(body_of(c.Get("/jobs?status=successful"))["jobs"].size(), 4u);
 }
 
-TEST(Service, ComparesTwoJobs) {
-  TestServer server(fresh_dir("compare"), 16, 2);
+TEST_P(Service, ComparesTwoJobs) {
+  TestServer server(store("compare"), 16, 2);
   auto c = server.client();
   const json set{{"resolution.dx", 0.02}, {"time.end", 1.0}};
   const std::string solid = submit(c, {{"preset", "paper-obstacle-solid"}, {"set", set}});
@@ -603,8 +621,8 @@ TEST(Service, ComparesTwoJobs) {
   EXPECT_EQ(c.Get(("/compare?a=" + solid + "&b=job-424242").c_str())->status, 404);
 }
 
-TEST(Service, OpenApiDescribesEveryRoute) {
-  TestServer server(fresh_dir("openapi"));
+TEST_P(Service, OpenApiDescribesEveryRoute) {
+  TestServer server(store("openapi"));
   auto c = server.client();
   const std::string id = submit(c, small_paper_case(0.25));
   wait_for_job(c, id);

@@ -7,11 +7,14 @@
 
 #include <csignal>
 #include <cstdlib>
+#include <memory>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
 #include "server/cli/commands.hpp"
 #include "server/cli/option_values.hpp"
+#include "server/postgres/pg_job_manager.hpp"
 #include "server/service/http_api.hpp"
 #include "server/service/local_job_manager.hpp"
 
@@ -26,7 +29,9 @@ double half_the_physical_memory() {
 struct ServeOptions {
   std::string host = "127.0.0.1";
   int port = 8080;
-  std::string data_dir = "data";
+  std::string data_dir = "data";  // the file store, and where studies are kept with either store
+  std::string database;           // --store postgresql://... or $DAMBREAK_DATABASE_URL: the shared store
+  pg::SharedQueue shared;         // its server name, lease and attempts
   int workers = 1;
   int http_threads = 32;  // enough that slow clients cannot starve status polls
   service::Admission admission{64, half_the_physical_memory()};
@@ -53,6 +58,8 @@ service::BearerTokens tokens_for(const ServeOptions& o) {
 
 ServeOptions parse(const Args& args) {
   ServeOptions o;
+  if (const char* url = std::getenv("DAMBREAK_DATABASE_URL"); url && *url) o.database = url;  // --store overrides it
+  o.shared.server_name = pg::default_server_name();
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     if (a == "--insecure") {
@@ -65,6 +72,14 @@ ServeOptions parse(const Args& args) {
     if (a == "--host") o.host = v;
     else if (a == "--port") o.port = static_cast<int>(number(0, 65535));
     else if (a == "--data-dir") o.data_dir = v;
+    else if (a == "--store") {
+      if (v.rfind("files:", 0) == 0 && v.size() > 6) o.data_dir = v.substr(6), o.database.clear();
+      else if (v.rfind("postgresql://", 0) == 0 || v.rfind("postgres://", 0) == 0) o.database = v;
+      else throw std::invalid_argument("--store takes files:DIR or postgresql://..., not '" + v + "'");
+    }
+    else if (a == "--server-name") o.shared.server_name = v;
+    else if (a == "--lease-seconds") o.shared.lease_seconds = number(0.5, 3600);
+    else if (a == "--max-attempts") o.shared.max_attempts = static_cast<int>(number(1, 100));
     else if (a == "--token-file") o.token_file = v;
     else if (a == "--workers") o.workers = static_cast<int>(number(1, 64));
     else if (a == "--http-threads") o.http_threads = static_cast<int>(number(2, 1024));
@@ -97,9 +112,18 @@ int serve_command(const Args& args) {
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
   const service::Logger log = service::console_logger();
-  service::JobStore store(opt.data_dir, log);
-  service::LocalJobManager jobs(store, log, opt.admission, opt.workers);
-  service::StudyManager studies(jobs, store.root(), log);
+  std::optional<service::JobStore> files;
+  std::unique_ptr<service::JobManager> manager;
+  if (opt.database.empty()) {
+    files.emplace(opt.data_dir, log);
+    manager = std::make_unique<service::LocalJobManager>(*files, log, opt.admission, opt.workers);
+  } else {
+    pg::SharedQueue shared = opt.shared;
+    shared.conninfo = opt.database;
+    manager = std::make_unique<pg::PgJobManager>(shared, log, opt.admission, opt.workers);
+  }
+  service::JobManager& jobs = *manager;
+  service::StudyManager studies(jobs, opt.data_dir, log);
   service::HttpApi api(jobs, studies, opt.limits, log, std::move(tokens));
   httplib::Server server;
   service::configure_http_server(server, opt.http_threads);
@@ -107,7 +131,8 @@ int serve_command(const Args& args) {
 
   const int port = opt.port == 0 ? server.bind_to_any_port(opt.host) : (server.bind_to_port(opt.host, opt.port) ? opt.port : -1);
   if (port < 0) throw std::runtime_error("cannot listen on " + opt.host + ":" + std::to_string(opt.port));
-  log->info("dambreak serving on http://{}:{} (data in {}, {} worker(s), memory budget {} MB, {})", opt.host, port, opt.data_dir, opt.workers,
+  log->info("dambreak serving on http://{}:{} (jobs in {}, {} worker(s), memory budget {} MB, {})", opt.host, port,
+            opt.database.empty() ? opt.data_dir : pg::redacted(opt.database), opt.workers,
             static_cast<long>(opt.admission.memory_budget_bytes / 1e6),
             token_count ? std::to_string(token_count) + " bearer token(s)" : std::string("no authentication"));
 

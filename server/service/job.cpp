@@ -1,6 +1,7 @@
 #include "server/service/job.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 
 namespace dambreak::service {
@@ -38,6 +39,12 @@ std::string utc_now() {
   char out[48];
   std::snprintf(out, sizeof out, "%s.%03dZ", buf, static_cast<int>(ms));
   return out;
+}
+
+std::string job_id(long number) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "job-%06ld", number);
+  return buf;
 }
 
 nlohmann::json record_json(const JobRecord& r) {

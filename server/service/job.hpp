@@ -68,5 +68,6 @@ struct Job {
 };
 
 std::string utc_now();
+std::string job_id(long number);  // job-000001: both stores number jobs so
 
 }  // namespace dambreak::service

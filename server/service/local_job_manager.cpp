@@ -48,11 +48,7 @@ LocalJobManager::LocalJobManager(JobStore& store, Logger log, Admission admissio
 
 LocalJobManager::~LocalJobManager() { shutdown(); }
 
-std::string LocalJobManager::next_id() {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "job-%06ld", next_number_++);
-  return buf;
-}
+std::string LocalJobManager::next_id() { return job_id(next_number_++); }
 
 std::shared_ptr<Job> LocalJobManager::submit(nlohmann::json case_json, CaseConfig config) {
   std::shared_ptr<Job> job;
