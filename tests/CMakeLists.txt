@@ -55,6 +55,8 @@ set_tests_properties(cli_run_martin_moyce PROPERTIES LABELS "unit")
 # The service as a process: the README's curl session as written, and recovery after kill -9.
 add_test(NAME serve_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_process_test.sh $<TARGET_FILE:dambreak> ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(serve_process PROPERTIES LABELS "unit" RUN_SERIAL TRUE TIMEOUT 300)
+add_test(NAME shared_store_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shared_store_process_test.sh $<TARGET_FILE:dambreak> ${CMAKE_CURRENT_SOURCE_DIR}/postgres_cluster.sh)
+set_tests_properties(shared_store_process PROPERTIES LABELS "unit" RUN_SERIAL TRUE TIMEOUT 400 SKIP_RETURN_CODE 77)
 # ParaView frames read back by meshio (python3-meshio, for /usr/bin/python3).
 add_test(NAME vtk_read_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_read_back.py $<TARGET_FILE:dambreak>)
 set_tests_properties(vtk_read_back PROPERTIES LABELS "unit" TIMEOUT 120)

@@ -81,7 +81,7 @@ ServeOptions parse(const Args& args) {
     else if (a == "--lease-seconds") o.shared.lease_seconds = number(0.5, 3600);
     else if (a == "--max-attempts") o.shared.max_attempts = static_cast<int>(number(1, 100));
     else if (a == "--token-file") o.token_file = v;
-    else if (a == "--workers") o.workers = static_cast<int>(number(1, 64));
+    else if (a == "--workers") o.workers = static_cast<int>(number(0, 64));
     else if (a == "--http-threads") o.http_threads = static_cast<int>(number(2, 1024));
     else if (a == "--max-queue") o.admission.max_queue = static_cast<std::size_t>(number(1, 1e6));
     else if (a == "--memory-budget") o.admission.memory_budget_bytes = number(1e7, 1e15);
@@ -96,6 +96,8 @@ ServeOptions parse(const Args& args) {
     else if (a == "--http-nice") o.limits.http_nice = static_cast<int>(number(0, 19));
     else throw std::invalid_argument("unknown option '" + a + "'");
   }
+  if (o.workers == 0 && o.database.empty())  // its jobs would never run
+    throw std::invalid_argument("--workers 0 serves HTTP only, which needs a shared store whose other servers run the jobs (--store postgresql://...)");
   return o;
 }
 }  // namespace
