@@ -49,6 +49,7 @@ echo "| --- | --- | --- | --- |"
 batch "1 server, 2 OpenMP threads" 2 1
 batch "1 server, 1 OpenMP thread" 1 1
 batch "2 servers, 1 OpenMP thread each" 1 2
+batch "2 servers, 2 OpenMP threads each" 2 2
 echo
 
 echo "## (2) kill -9 of the server running a job, default lease (5 s)"
