@@ -31,7 +31,9 @@ declare -A pid
 start() {  # name port
   mkdir -p "$1"
   # One OpenMP thread each: two servers on two cores, as two machines would each use their own.
-  OMP_NUM_THREADS=1 "$DAMBREAK" serve --port "$2" --store "$url" --data-dir "$1" --server-name "$1" --lease-seconds 2 --workers 1 >> "$1/serve.log" 2>&1 &
+  # HTTP at the workers' priority: this test checks behaviour, and its polls would otherwise wait
+  # behind two busy workers (nice 19 is for a server whose clients must not slow its runs).
+  OMP_NUM_THREADS=1 "$DAMBREAK" serve --port "$2" --store "$url" --data-dir "$1" --server-name "$1" --lease-seconds 2 --workers 1 --http-nice 0 >> "$1/serve.log" 2>&1 &
   pid[$1]=$!
   for _ in $(seq 1 200); do curl -sf "http://127.0.0.1:$2/health" > /dev/null && return 0; sleep 0.05; done
   echo "server $1 did not come up" >&2; cat "$1/serve.log" >&2; return 1

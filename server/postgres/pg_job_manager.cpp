@@ -278,6 +278,7 @@ std::shared_ptr<Job> PgJobManager::claim() {
   }
   std::lock_guard lock(mutex_);
   running_[job->id] = {job, job->record().attempts};
+  if (stopping_) job->cancel = true;  // shutdown began during the claim: queued again at once, not run to the end
   return job;
 }
 
