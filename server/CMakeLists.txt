@@ -4,13 +4,14 @@ add_library(dambreak_service
   service/local_job_manager.cpp
   service/job_runner.cpp
   service/study_manager.cpp
+  service/study_store.cpp
   service/calibration_thread.cpp
   service/http_api.cpp
   service/logger.cpp
   service/bearer_tokens.cpp)
 target_link_libraries(dambreak_service PUBLIC dambreak_orchestration PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads)
 
-add_library(dambreak_postgres postgres/connection.cpp postgres/migrations.cpp postgres/pg_job_manager.cpp)
+add_library(dambreak_postgres postgres/connection.cpp postgres/migrations.cpp postgres/pg_job_manager.cpp postgres/pg_study_store.cpp)
 target_link_libraries(dambreak_postgres PUBLIC dambreak_service PkgConfig::LIBPQ)
 
 add_library(dambreak_cli cli/case_source.cpp cli/option_values.cpp cli/stability_command.cpp cli/stability_report.cpp cli/compare_command.cpp cli/study_command.cpp cli/render_command.cpp cli/report_command.cpp cli/report_sections.cpp)

@@ -12,13 +12,14 @@
 #include <thread>
 
 #include "server/postgres/pg_job_manager.hpp"
+#include "server/postgres/pg_study_store.hpp"
 #include "server/service/http_api.hpp"
 #include "server/service/local_job_manager.hpp"
 
 namespace dambreak::test {
 
-// Where a test server keeps its jobs: a folder (the file store), or a PostgreSQL database. The
-// folder holds the studies with either store.
+// Where a test server keeps its jobs and studies: a folder (the file store), or a PostgreSQL
+// database shared with other servers.
 struct TestStore {
   TestStore(std::filesystem::path folder) : dir(std::move(folder)) {}  // NOLINT: a folder is a file store
   TestStore(std::filesystem::path folder, std::string url) : dir(std::move(folder)), database(std::move(url)) {}
@@ -33,7 +34,8 @@ class TestServer {
       : log_(service::console_logger("test-server")),
         where_(std::move(store)),
         jobs_(make_jobs(service::Admission{max_queue, memory_budget}, workers)),
-        studies_(*jobs_, where_.dir, log_),
+        study_store_(make_study_store()),
+        studies_(*jobs_, *study_store_, log_),
         api_(*jobs_, studies_, limits, log_, std::move(tokens)) {
     service::configure_http_server(server_, 16);
     api_.install(server_);
@@ -67,10 +69,15 @@ class TestServer {
     pg::SharedQueue shared{where_.database, "test-" + std::to_string(::getpid()) + "-" + std::to_string(++servers), 2.0, 3};
     return std::make_unique<pg::PgJobManager>(shared, log_, admission, workers, 0.2);
   }
+  std::unique_ptr<service::StudyStore> make_study_store() {
+    if (where_.database.empty()) return std::make_unique<service::FileStudyStore>(where_.dir, log_);
+    return std::make_unique<pg::PgStudyStore>(where_.database);
+  }
   service::Logger log_;
   TestStore where_;
   std::unique_ptr<service::JobStore> files_;
   std::unique_ptr<service::JobManager> jobs_;
+  std::unique_ptr<service::StudyStore> study_store_;
   service::StudyManager studies_;
   service::HttpApi api_;
   httplib::Server server_;

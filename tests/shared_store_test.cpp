@@ -53,16 +53,16 @@ TEST_F(SharedStore, MigrationsRunOnceInOrderAndANewerSchemaIsRefused) {
   {
     TestServer upgraded(where);  // upgrades it on start
     pg::Connection c(where.database);
-    EXPECT_EQ(c.exec("SELECT string_agg(version::text, ',' ORDER BY version) FROM dambreak_schema").text(0, 0), "1,2");
+    EXPECT_EQ(c.exec("SELECT string_agg(version::text, ',' ORDER BY version) FROM dambreak_schema").text(0, 0), "1,2,3");
     EXPECT_EQ(c.exec("SELECT count(*) FROM pg_indexes WHERE indexname = 'dambreak_jobs_queued'").integer(0, 0), 1);
-    EXPECT_EQ(pg::migrate(c), 2);  // again: nothing to do
+    EXPECT_EQ(pg::migrate(c), 3);  // again: nothing to do
     c.exec("INSERT INTO dambreak_schema (version, description) VALUES (99, 'from a newer server')");
   }
   try {
     TestServer old(where);
     FAIL() << "a server started on a newer schema";
   } catch (const service::StoreUnavailable& e) {
-    EXPECT_NE(std::string(e.what()).find("newer than this server's 2"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("newer than this server's 3"), std::string::npos) << e.what();
   }
 }
 
@@ -153,6 +153,32 @@ TEST_F(SharedStore, AStaleHolderCannotOverwriteTheJobsNextRun) {
   EXPECT_EQ(done["status"], "successful") << done.dump();
   EXPECT_EQ(done["attempts"], 3);
   EXPECT_NE(done["server"], "thief/1");
+}
+
+TEST_F(SharedStore, AStudyPlannedByOneServerIsAnsweredAndCancelledByAnother) {
+  const TestStore where = store("studies");
+  TestServer a(where, 16, 1), b(TestStore{fresh_dir("studies-b"), where.database}, 16, 1);
+  auto ca = a.client(), cb = b.client();
+  const json request{{"preset", "ritter"}, {"set", {{"time.end", 0.1}, {"validation.times", {0.1}}}}, {"dx", {0.08, 0.04}}};
+  auto posted = ca.Post("/studies", request.dump(), "application/json");
+  ASSERT_EQ(posted->status, 201) << posted->body;
+  const std::string done_id = body_of(posted)["studyID"];
+  const std::string cancelled_id = body_of(ca.Post("/studies", request.dump(), "application/json"))["studyID"];
+  EXPECT_NE(done_id, cancelled_id);
+  ASSERT_EQ(cb.Delete("/studies/" + cancelled_id)->status, 200);  // through the server that did not plan it
+  EXPECT_EQ(body_of(ca.Get("/studies/" + cancelled_id))["status"], "dismissed");
+  json doc;
+  for (int i = 0; i < 600; ++i) {  // the rungs run on either server; the other server answers
+    doc = body_of(cb.Get("/studies/" + done_id));
+    if (doc["status"] == "successful" || doc["status"] == "failed") break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_EQ(doc["status"], "successful") << doc.dump();
+  EXPECT_EQ(doc["result"]["runs"].size(), 2u);
+  EXPECT_EQ(body_of(ca.Get("/studies/" + done_id))["result"], doc["result"]);
+  EXPECT_EQ(cb.Get("/studies/" + done_id + "/plot.svg")->status, 200);
+  EXPECT_EQ(body_of(cb.Get("/studies"))["studies"].size(), 2u);
+  EXPECT_EQ(cb.Get("/studies/study-00%D0%C801")->status, 404);
 }
 
 TEST_F(SharedStore, CancellingOnOneServerStopsTheRunOnAnother) {

@@ -15,6 +15,7 @@
 #include "server/cli/commands.hpp"
 #include "server/cli/option_values.hpp"
 #include "server/postgres/pg_job_manager.hpp"
+#include "server/postgres/pg_study_store.hpp"
 #include "server/service/http_api.hpp"
 #include "server/service/local_job_manager.hpp"
 
@@ -29,7 +30,7 @@ double half_the_physical_memory() {
 struct ServeOptions {
   std::string host = "127.0.0.1";
   int port = 8080;
-  std::string data_dir = "data";  // the file store, and where studies are kept with either store
+  std::string data_dir = "data";  // the file store (jobs and studies)
   std::string database;           // --store postgresql://... or $DAMBREAK_DATABASE_URL: the shared store
   pg::SharedQueue shared;         // its server name, lease and attempts
   int workers = 1;
@@ -116,16 +117,19 @@ int serve_command(const Args& args) {
   const service::Logger log = service::console_logger();
   std::optional<service::JobStore> files;
   std::unique_ptr<service::JobManager> manager;
+  std::unique_ptr<service::StudyStore> study_store;
   if (opt.database.empty()) {
     files.emplace(opt.data_dir, log);
     manager = std::make_unique<service::LocalJobManager>(*files, log, opt.admission, opt.workers);
+    study_store = std::make_unique<service::FileStudyStore>(opt.data_dir, log);
   } else {
     pg::SharedQueue shared = opt.shared;
     shared.conninfo = opt.database;
     manager = std::make_unique<pg::PgJobManager>(shared, log, opt.admission, opt.workers);
+    study_store = std::make_unique<pg::PgStudyStore>(opt.database);
   }
   service::JobManager& jobs = *manager;
-  service::StudyManager studies(jobs, opt.data_dir, log);
+  service::StudyManager studies(jobs, *study_store, log);
   service::HttpApi api(jobs, studies, opt.limits, log, std::move(tokens));
   httplib::Server server;
   service::configure_http_server(server, opt.http_threads);

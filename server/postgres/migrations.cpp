@@ -42,6 +42,13 @@ CREATE TABLE dambreak_results (
 CREATE INDEX dambreak_jobs_queued ON dambreak_jobs (number) WHERE status = 'accepted';
 CREATE INDEX dambreak_jobs_leased ON dambreak_jobs (lease_until) WHERE status = 'running';
 )sql"},
+      {3, "studies, so that any server answers any study", R"sql(
+CREATE SEQUENCE dambreak_study_number;
+CREATE TABLE dambreak_studies (
+  number bigint PRIMARY KEY,
+  id text NOT NULL UNIQUE,
+  body text NOT NULL);                    -- the study document (request, plan, rungs, table), written whole
+)sql"},
   };
   return all;
 }

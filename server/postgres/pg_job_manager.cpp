@@ -156,9 +156,7 @@ std::shared_ptr<Job> PgJobManager::submit(nlohmann::json case_json, CaseConfig c
 std::shared_ptr<Job> PgJobManager::find(const std::string& id) const {
   // Only job-<digits> can name a job; anything else (invalid UTF-8 from a URL, say) is unknown
   // without asking the database, which would refuse such text as an error.
-  if (id.size() < 5 || id.size() > 24 || id.rfind("job-", 0) != 0 ||
-      !std::all_of(id.begin() + 4, id.end(), [](char ch) { return ch >= '0' && ch <= '9'; }))
-    return nullptr;
+  if (!service::is_numbered_id(id, "job-")) return nullptr;
   {
     std::lock_guard lock(mutex_);
     if (auto it = running_.find(id); it != running_.end()) return it->second.job;  // ours: the live record

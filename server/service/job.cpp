@@ -47,6 +47,11 @@ std::string job_id(long number) {
   return buf;
 }
 
+bool is_numbered_id(const std::string& id, const std::string& prefix) {
+  return id.size() > prefix.size() && id.size() <= prefix.size() + 20 && id.compare(0, prefix.size(), prefix) == 0 &&
+         id.find_first_not_of("0123456789", prefix.size()) == std::string::npos;
+}
+
 nlohmann::json record_json(const JobRecord& r) {
   auto text_or_null = [](const std::string& s) { return s.empty() ? nlohmann::json(nullptr) : nlohmann::json(s); };
   return {{"jobID", r.id},

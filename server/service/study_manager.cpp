@@ -3,11 +3,9 @@
 #include <spdlog/logger.h>
 
 #include <cstdio>
-#include <fstream>
 
 #include "api/case_json.hpp"
 #include "orchestration/study_report.hpp"
-#include "server/service/job_store.hpp"
 
 namespace dambreak::service {
 
@@ -20,29 +18,30 @@ bool interrupted(const Job& job) {
 }
 }  // namespace
 
-StudyManager::StudyManager(JobManager& jobs, const std::filesystem::path& data_dir, Logger log)
-    : jobs_(jobs), dir_(data_dir / "studies"), log_(std::move(log)) {
-  std::filesystem::create_directories(dir_);
-  for (const auto& entry : std::filesystem::directory_iterator(dir_)) {
-    if (entry.path().extension() != ".json") continue;
+StudyManager::Study StudyManager::from_json(const json& j) {
+  Study s{j.at("id"), j.at("created"), j.at("request"), j.at("plan"), {}, j.value("cancelled", false), std::nullopt};
+  if (j.contains("table") && !j["table"].is_null()) s.table = j["table"];
+  for (const auto& r : j.at("rungs"))
+    s.rungs.push_back({r.at("variant"), r.at("dx"), r.at("predicted_seconds"), r.at("case"), r.at("job"), r.value("attempts", 1)});
+  return s;
+}
+
+StudyManager::StudyManager(JobManager& jobs, StudyStore& store, Logger log) : jobs_(jobs), store_(store), log_(std::move(log)) {
+  for (const json& j : store_.load_all()) {
     try {
-      std::ifstream in(entry.path());
-      const json j = json::parse(in);
-      Study s{j.at("id"), j.at("created"), j.at("request"), j.at("plan"), {}, j.value("cancelled", false), std::nullopt};
-      if (j.contains("table") && !j["table"].is_null()) s.table = j["table"];
-      for (const auto& r : j.at("rungs"))
-        s.rungs.push_back({r.at("variant"), r.at("dx"), r.at("predicted_seconds"), r.at("case"), r.at("job"), r.value("attempts", 1)});
-      long number = 0;
-      if (std::sscanf(s.id.c_str(), "study-%ld", &number) == 1) next_number_ = std::max(next_number_, number + 1);
+      Study s = from_json(j);
       const std::string id = s.id;
       studies_[id] = std::move(s);
     } catch (const std::exception& e) {
-      log_->warn("study file {} unreadable ({}); skipped", entry.path().string(), e.what());
+      log_->warn("a stored study is unreadable ({}); skipped", e.what());
     }
   }
   std::lock_guard lock(mutex_);
-  for (auto& [_, s] : studies_) resume(s);
-  if (!studies_.empty()) log_->info("restored {} studies from {}", studies_.size(), dir_.string());
+  // A shared store's jobs are run again by the job store itself when a server dies, and two
+  // servers resuming one study would submit its rung twice.
+  if (!store_.shared())
+    for (auto& [_, s] : studies_) resume(s);
+  if (!studies_.empty()) log_->info("restored {} studies", studies_.size());
 }
 
 void StudyManager::persist(const Study& s) const {
@@ -51,7 +50,17 @@ void StudyManager::persist(const Study& s) const {
     rungs.push_back({{"variant", r.variant}, {"dx", r.dx}, {"predicted_seconds", r.predicted_seconds}, {"case", r.case_json}, {"job", r.job_id}, {"attempts", r.attempts}});
   const json j{{"id", s.id}, {"created", s.created}, {"request", s.request}, {"plan", s.plan}, {"rungs", rungs},
                {"cancelled", s.cancelled}, {"table", s.table ? *s.table : json(nullptr)}};
-  write_atomically(dir_ / (s.id + ".json"), j.dump());
+  store_.save(s.id, j);
+}
+
+StudyManager::Study* StudyManager::find_locked(const std::string& id) {
+  if (store_.shared()) {  // another server may have cancelled it, built its table, or created it
+    const auto j = store_.load(id);
+    if (!j) return nullptr;
+    studies_[id] = from_json(*j);
+  }
+  auto it = studies_.find(id);
+  return it == studies_.end() ? nullptr : &it->second;
 }
 
 std::string StudyManager::submit_rung(const json& case_json) { return jobs_.submit(case_json, api::parse_and_validate_case(case_json))->id; }
@@ -77,9 +86,7 @@ void StudyManager::resume(Study& s) {
 
 std::string StudyManager::submit(const json& request, const orchestration::StudyPlan& plan) {
   std::lock_guard lock(mutex_);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "study-%06ld", next_number_);
-  Study s{buf, utc_now(), request, plan.summary, {}, false, std::nullopt};
+  Study s{store_.next_id(), utc_now(), request, plan.summary, {}, false, std::nullopt};
   std::vector<std::shared_ptr<Job>> queued;
   try {
     for (const auto& r : plan.rungs) {
@@ -91,7 +98,6 @@ std::string StudyManager::submit(const json& request, const orchestration::Study
       if (job) jobs_.dismiss(job);
     throw;
   }
-  ++next_number_;
   persist(s);
   log_->info("study {} accepted: {} rungs", s.id, s.rungs.size());
   const std::string id = s.id;
@@ -136,23 +142,28 @@ json StudyManager::document_locked(Study& s) {
 
 std::optional<json> StudyManager::document(const std::string& id) {
   std::lock_guard lock(mutex_);
-  auto it = studies_.find(id);
-  if (it == studies_.end()) return std::nullopt;
-  return document_locked(it->second);
+  Study* s = find_locked(id);
+  if (!s) return std::nullopt;
+  return document_locked(*s);
 }
 
 std::vector<std::string> StudyManager::ids() const {
   std::lock_guard lock(mutex_);
   std::vector<std::string> out;
+  if (store_.shared()) {
+    for (const json& j : store_.load_all())
+      if (j.contains("id") && j["id"].is_string()) out.push_back(j["id"]);
+    return out;
+  }
   for (const auto& [id, _] : studies_) out.push_back(id);
   return out;
 }
 
 bool StudyManager::cancel(const std::string& id) {
   std::lock_guard lock(mutex_);
-  auto it = studies_.find(id);
-  if (it == studies_.end()) return false;
-  Study& s = it->second;
+  Study* found = find_locked(id);
+  if (!found) return false;
+  Study& s = *found;
   if (!s.table) {
     s.cancelled = true;
     persist(s);

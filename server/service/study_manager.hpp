@@ -2,9 +2,8 @@
 // Studies over HTTP: each rung of a planned study is submitted to the JobManager as an ordinary
 // job (so rungs spread over the workers and show under /jobs); the study keeps their ids, reads
 // their statuses, and once every rung has ended builds its table once from their results. Kept
-// as one file per study under <data>/studies/, so a restart resumes it: rungs the stop
-// interrupted are submitted again.
-#include <filesystem>
+// in a StudyStore (files under <data>/studies/, or the database servers share), so a restart
+// resumes it: with the file store, rungs the stop interrupted are submitted again.
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -15,13 +14,14 @@
 #include "orchestration/study_plan.hpp"
 #include "server/service/job_manager.hpp"
 #include "server/service/logger.hpp"
+#include "server/service/study_store.hpp"
 
 namespace dambreak::service {
 
 class StudyManager {
  public:
-  // Loads the studies kept under `data_dir`/studies and resubmits their interrupted rungs.
-  StudyManager(JobManager& jobs, const std::filesystem::path& data_dir, Logger log);
+  // Loads the studies kept in `store` and, unless the store is shared, resubmits their interrupted rungs.
+  StudyManager(JobManager& jobs, StudyStore& store, Logger log);
   StudyManager(const StudyManager&) = delete;
   StudyManager& operator=(const StudyManager&) = delete;
 
@@ -51,17 +51,18 @@ class StudyManager {
   };
   static constexpr int kMaxAttempts = 3;  // submissions of one rung across restarts
 
+  static Study from_json(const nlohmann::json& j);  // throws for a document missing a field
   void persist(const Study& s) const;
+  Study* find_locked(const std::string& id);  // read again from a shared store; null when unknown (mutex_ held)
   void resume(Study& s);  // resubmits interrupted rungs (mutex_ held)
   nlohmann::json document_locked(Study& s);
   std::string submit_rung(const nlohmann::json& case_json);  // the job id
 
   JobManager& jobs_;
-  std::filesystem::path dir_;
+  StudyStore& store_;
   Logger log_;
   mutable std::mutex mutex_;
   std::map<std::string, Study> studies_;
-  long next_number_ = 1;
 };
 
 }  // namespace dambreak::service

@@ -39,7 +39,8 @@ struct Server {
       : log(std::make_shared<spdlog::logger>("fuzz", std::make_shared<spdlog::sinks::null_sink_mt>())),
         store(dir, log),
         jobs(store, log, service::Admission{16, 2e9}, 0),
-        studies(jobs, store.root(), log),
+        study_store(dir, log),
+        studies(jobs, study_store, log),
         // A fixed throughput: the study's calibration runs the engine for a moment, seconds in this
         // instrumented build (the first find of the study route); the request path is what is fuzzed.
         api(jobs, studies, limits(), log, std::move(tokens), [](const nlohmann::json&) { return orchestration::Throughput{5e6, 5000, 0.05}; }) {
@@ -57,6 +58,7 @@ struct Server {
   service::Logger log;
   service::JobStore store;
   service::LocalJobManager jobs;
+  service::FileStudyStore study_store;
   service::StudyManager studies;
   service::HttpApi api;
   httplib::Server http;
