@@ -19,5 +19,5 @@ EXPOSE 8080
 # Listening beyond loopback, the server starts only with a bearer token: give one with
 # -e DAMBREAK_TOKEN=... or mount a token file and name it with -e DAMBREAK_TOKEN_FILE=/run/secrets/tokens.
 # With -e DAMBREAK_DATABASE_URL=postgresql://... the jobs live in that database, shared with other
-# servers (docker/compose.yaml); /data then keeps only the studies this server planned.
+# servers (docker/compose.yaml), studies included; /data is then unused.
 ENTRYPOINT ["dambreak", "serve", "--host", "0.0.0.0", "--data-dir", "/data"]

@@ -30,8 +30,6 @@ services:
         condition: service_healthy
     ports:
       - "8081:8080"
-    volumes:
-      - studies-a:/data
     restart: unless-stopped
 
   server-b:
@@ -39,10 +37,6 @@ services:
     command: ["--server-name", "server-b"]
     ports:
       - "8082:8080"
-    volumes:
-      - studies-b:/data
 
 volumes:
   pgdata:
-  studies-a:
-  studies-b:
