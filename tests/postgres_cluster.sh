@@ -5,6 +5,7 @@
 #   postgres_cluster.sh start DIR   prints the connection URL; exits 3, the reason on stderr,
 #                                   where PostgreSQL's server is not installed
 #   postgres_cluster.sh stop DIR    stops it at once and removes DIR
+#   postgres_cluster.sh down DIR     stops it (fast), keeping its data; `up DIR` starts it again
 set -euo pipefail
 cmd=$1
 dir=$2
@@ -26,12 +27,18 @@ case $cmd in
       { cat "$dir/server.log" >&2; exit 1; }
     echo "postgresql://dambreak@/postgres?host=$dir"
     ;;
+  down)
+    as_owner "$bindir/pg_ctl" -D "$dir/data" -m fast -w stop > /dev/null
+    ;;
+  up)
+    as_owner "$bindir/pg_ctl" -D "$dir/data" -o "-k $dir -c listen_addresses= -F -c max_connections=300" -w -t 60 -l "$dir/server.log" start > /dev/null
+    ;;
   stop)
     [ -d "$dir/data" ] && as_owner "$bindir/pg_ctl" -D "$dir/data" -m immediate -w stop > /dev/null 2>&1 || true
     rm -rf "$dir"
     ;;
   *)
-    echo "usage: $0 start|stop DIR" >&2
+    echo "usage: $0 start|stop|down|up DIR" >&2
     exit 2
     ;;
 esac

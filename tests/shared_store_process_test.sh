@@ -5,7 +5,9 @@
 #   job completes on the other (the time from the death to the job running there is printed);
 #   (3) a job cancelled through the server not running it; (4) a restart of both (SIGTERM) with
 #   jobs queued and running; (5) every job terminal, none lost, both servers answering alike, and
-#   the results equal to the file store's for the same case (wall-clock time and speed aside).
+#   the results equal to the file store's for the same case (wall-clock time and speed aside);
+#   (6) the database stopped for longer than a lease while a job runs, then started again: the
+#   servers answer 503 meanwhile, and the job runs again and completes.
 # Exits 77 (skipped) where PostgreSQL's server is not installed.
 set -euo pipefail
 DAMBREAK=$1
@@ -151,3 +153,14 @@ walk(a, b, "")' "$got" "$want"
   done
 done
 echo "results equal to the file store's for the same case (3 jobs, read from both servers)"
+
+# (6) the database away for longer than a lease while a job runs
+outage_job=$(post $A "$long")
+wait_for $A "$outage_job" "d['status'] == 'running' and d['steps'] > 0"
+"$CLUSTER" down "$work/pg"
+code=$(curl -s -o /dev/null -w '%{http_code}' "http://127.0.0.1:$B/jobs/$outage_job")
+[ "$code" = 503 ] || { echo "with the database down, a status read answered $code, not 503" >&2; exit 1; }
+sleep 3
+"$CLUSTER" up "$work/pg"
+wait_for $B "$outage_job" "d['status'] == 'successful' and d['attempts'] == 2"
+echo "database down 3 s mid-run: 503 meanwhile, then the job ran again and completed (attempts 2)"

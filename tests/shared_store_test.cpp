@@ -129,7 +129,7 @@ TEST_F(SharedStore, ADeadServersJobRunsAgainUntilItsLastAttempt) {
   EXPECT_EQ(ran["attempts"], 2);
   const json failed = wait_for_job(c, interrupted);
   EXPECT_EQ(failed["status"], "failed") << failed.dump();
-  EXPECT_NE(failed["message"].get<std::string>().find("interrupted: server dead/1 stopped while this job ran (attempt 3 of 3)"), std::string::npos)
+  EXPECT_NE(failed["message"].get<std::string>().find("interrupted: server dead/1 stopped, or lost the database, while this job ran (attempt 3 of 3)"), std::string::npos)
       << failed.dump();
   EXPECT_EQ(wait_for_job(c, cancelled)["status"], "dismissed");
 }

@@ -57,14 +57,15 @@ JobRecord record_from_row(const Result& r, int row) {
   return rec;
 }
 
-// A queued job's lease expired (its server died): queued again with an attempt left, else failed
-// as interrupted; dismissed if its cancellation was asked for.
+// A running job's lease expired (its server died, or could not reach the database to renew it):
+// queued again with an attempt left, else failed as interrupted; dismissed if its cancellation
+// was asked for.
 constexpr const char* kReapExpired = R"sql(
 UPDATE dambreak_jobs SET
   status = CASE WHEN cancel_requested THEN 'dismissed' WHEN attempts >= $1 THEN 'failed' ELSE 'accepted' END,
-  message = CASE WHEN cancel_requested THEN 'dismissed: its server stopped while it ran'
-                 WHEN attempts >= $1 THEN 'interrupted: server ' || coalesce(server, '?') || ' stopped while this job ran (attempt ' || attempts || ' of ' || $1 || ')'
-                 ELSE 'queued again: server ' || coalesce(server, '?') || ' stopped while this job ran (attempt ' || attempts || ' of ' || $1 || ')' END,
+  message = CASE WHEN cancel_requested THEN 'dismissed: its server stopped, or lost the database, while it ran'
+                 WHEN attempts >= $1 THEN 'interrupted: server ' || coalesce(server, '?') || ' stopped, or lost the database, while this job ran (attempt ' || attempts || ' of ' || $1 || ')'
+                 ELSE 'queued again: server ' || coalesce(server, '?') || ' stopped, or lost the database, while this job ran (attempt ' || attempts || ' of ' || $1 || ')' END,
   finished = CASE WHEN cancel_requested OR attempts >= $1 THEN $2 END,
   started = CASE WHEN cancel_requested OR attempts >= $1 THEN started END,
   server = CASE WHEN cancel_requested OR attempts >= $1 THEN server END,
