@@ -157,10 +157,12 @@ echo "results equal to the file store's for the same case (3 jobs, read from bot
 # (6) the database away for longer than a lease while a job runs
 outage_job=$(post $A "$long")
 wait_for $A "$outage_job" "d['status'] == 'running' and d['steps'] > 0"
+# Read through the server not running it (the one running it answers from its live record).
+reader=$([ "$(doc $A "$outage_job" | field "['server']")" = a ] && echo $B || echo $A)
 "$CLUSTER" down "$work/pg"
-code=$(curl -s -o /dev/null -w '%{http_code}' "http://127.0.0.1:$B/jobs/$outage_job")
+code=$(curl -s -o /dev/null -w '%{http_code}' "http://127.0.0.1:$reader/jobs/$outage_job")
 [ "$code" = 503 ] || { echo "with the database down, a status read answered $code, not 503" >&2; exit 1; }
 sleep 3
 "$CLUSTER" up "$work/pg"
-wait_for $B "$outage_job" "d['status'] == 'successful' and d['attempts'] == 2"
+wait_for $reader "$outage_job" "d['status'] == 'successful' and d['attempts'] == 2"
 echo "database down 3 s mid-run: 503 meanwhile, then the job ran again and completed (attempts 2)"
