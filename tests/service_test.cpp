@@ -528,6 +528,23 @@ TEST(FileStore, StudiesCancelAndResumeAfterARestart) {
   EXPECT_EQ(body_of(c.Get("/studies/" + cancelled))["status"], "dismissed");
 }
 
+// Found by the request fuzzer: wall_pressure.svg of a job with no sample yet read past the
+// empty series and the server crashed. Every plot of a queued job answers, and the server stays up.
+TEST_P(Service, PlotsOfJobsWithNoSampleYet) {
+  TestServer server(store("no-sample"), 16, 0);  // no worker: the jobs stay queued
+  auto c = server.client();
+  for (const char* preset : {"buchner", "martin-moyce", "ritter", "paper-obstacle-solid"}) {
+    const std::string id = submit(c, {{"preset", preset}});
+    for (const char* plot : {"front", "energy", "wall_pressure", "pressure_history"}) {
+      auto r = c.Get("/jobs/" + id + "/results/" + plot + ".svg?t=0.05");
+      ASSERT_TRUE(r) << preset << " " << plot << ": no answer";
+      EXPECT_TRUE(r->status == 200 || r->status == 404) << preset << " " << plot << ": " << r->status << " " << r->body;
+      if (r->status == 200) EXPECT_NE(r->body.find("<svg"), std::string::npos) << preset << " " << plot;
+    }
+  }
+  EXPECT_EQ(c.Get("/health")->status, 200);
+}
+
 TEST_P(Service, CancelARunningJobKeepsItsResults) {
   TestServer server(store("cancel"));
   auto c = server.client();

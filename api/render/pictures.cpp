@@ -112,12 +112,17 @@ std::string energy_svg(const json& r) {
 
 std::string wall_pressure_svg(const json& r, double at) {
   const json& w = need(r, "wall_pressure");
+  const json& t = w.at("t");
+  // No sample yet (a queued job, or one that has just started): an empty plot that says so. The
+  // request fuzzer found the indexing below reading past an empty series and the server crashing.
+  if (t.empty()) return svg_plot({"Pressure up the right wall", "p [kPa]", "y [m]"}, {{"no sample yet", {}, {}}});
   std::size_t best = 0;
-  for (std::size_t k = 1; k < w["t"].size(); ++k)
-    if (std::abs(w["t"][k].get<double>() - at) < std::abs(w["t"][best].get<double>() - at)) best = k;
-  Series s{"t = " + std::to_string(w["t"][best].get<double>()).substr(0, 5) + " s", {}, {}};
-  for (std::size_t m = 0; m < w["y"].size(); ++m)
-    if (!w["pressure"][best][m].is_null()) s.x.push_back(w["pressure"][best][m].get<double>() / 1000.0), s.y.push_back(w["y"][m].get<double>());
+  for (std::size_t k = 1; k < t.size(); ++k)
+    if (std::abs(t[k].get<double>() - at) < std::abs(t[best].get<double>() - at)) best = k;
+  Series s{"t = " + std::to_string(t[best].get<double>()).substr(0, 5) + " s", {}, {}};
+  const json& row = w.at("pressure").at(best);
+  for (std::size_t m = 0; m < w.at("y").size() && m < row.size(); ++m)
+    if (row[m].is_number()) s.x.push_back(row[m].get<double>() / 1000.0), s.y.push_back(w["y"][m].get<double>());
   return svg_plot({"Pressure up the right wall", "p [kPa]", "y [m]"}, {s});
 }
 
@@ -132,10 +137,11 @@ std::string pressure_history_svg(const json& r) {
   const json& w = need(r, "wall_pressure");
   std::vector<Series> s;
   const auto t = w["t"].get<std::vector<double>>();
-  for (std::size_t m = 0; m < w["y"].size(); ++m) {
+  const json& pressure = w.at("pressure");
+  for (std::size_t m = 0; m < w.at("y").size(); ++m) {
     Series one{"y = " + std::to_string(w["y"][m].get<double>()).substr(0, 5) + " m", {}, {}};
-    for (std::size_t k = 0; k < t.size(); ++k)
-      if (!w["pressure"][k][m].is_null()) one.x.push_back(t[k]), one.y.push_back(w["pressure"][k][m].get<double>() / 1000.0);
+    for (std::size_t k = 0; k < t.size() && k < pressure.size(); ++k)
+      if (m < pressure[k].size() && pressure[k][m].is_number()) one.x.push_back(t[k]), one.y.push_back(pressure[k][m].get<double>() / 1000.0);
     s.push_back(one);
   }
   return svg_plot({"Pressure on the right wall", "t [s]", "p [kPa]"}, s);
