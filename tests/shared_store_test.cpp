@@ -157,7 +157,8 @@ TEST_F(SharedStore, AStaleHolderCannotOverwriteTheJobsNextRun) {
 
 TEST_F(SharedStore, AStudyPlannedByOneServerIsAnsweredAndCancelledByAnother) {
   const TestStore where = store("studies");
-  TestServer a(where, 16, 1), b(TestStore{fresh_dir("studies-b"), where.database}, 16, 1);
+  // No workers yet: the rungs stay queued until the cancellation has been checked.
+  TestServer a(where, 16, 0), b(TestStore{fresh_dir("studies-b"), where.database}, 16, 0);
   auto ca = a.client(), cb = b.client();
   const json request{{"preset", "ritter"}, {"set", {{"time.end", 0.1}, {"validation.times", {0.1}}}}, {"dx", {0.08, 0.04}}};
   auto posted = ca.Post("/studies", request.dump(), "application/json");
@@ -167,6 +168,7 @@ TEST_F(SharedStore, AStudyPlannedByOneServerIsAnsweredAndCancelledByAnother) {
   EXPECT_NE(done_id, cancelled_id);
   ASSERT_EQ(cb.Delete("/studies/" + cancelled_id)->status, 200);  // through the server that did not plan it
   EXPECT_EQ(body_of(ca.Get("/studies/" + cancelled_id))["status"], "dismissed");
+  TestServer runner(TestStore{fresh_dir("studies-runner"), where.database}, 16, 1);  // now the rungs run, on a third server
   json doc;
   for (int i = 0; i < 600; ++i) {  // the rungs run on either server; the other server answers
     doc = body_of(cb.Get("/studies/" + done_id));
