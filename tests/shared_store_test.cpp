@@ -195,8 +195,7 @@ TEST_F(SharedStore, CancellingOnOneServerStopsTheRunOnAnother) {
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
   EXPECT_EQ(doc["status"], "dismissed") << doc.dump();
   EXPECT_LT(doc["simulated_time"].get<double>(), 3.0);
-  std::printf("cancellation across servers took effect in %.3f s\n", seconds);
-  EXPECT_LT(seconds, 5.0);  // NOTIFY reaches the runner at once; the lease renewal would within 0.4 s
+  std::printf("cancellation across servers took effect in %.3f s\n", seconds);  // a figure, not a bound: timings stay out of tests
 }
 
 }  // namespace

@@ -41,11 +41,13 @@ std::string utc_now() {
   return out;
 }
 
-std::string job_id(long number) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "job-%06ld", number);
-  return buf;
+std::string numbered_id(const std::string& prefix, long number) {
+  char digits[32];
+  std::snprintf(digits, sizeof digits, "%06ld", number);
+  return prefix + digits;
 }
+
+std::string job_id(long number) { return numbered_id("job-", number); }
 
 bool is_numbered_id(const std::string& id, const std::string& prefix) {
   return id.size() > prefix.size() && id.size() <= prefix.size() + 20 && id.compare(0, prefix.size(), prefix) == 0 &&

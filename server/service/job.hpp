@@ -68,6 +68,7 @@ struct Job {
 };
 
 std::string utc_now();
+std::string numbered_id(const std::string& prefix, long number);  // prefix + at least 6 digits: job-000001
 std::string job_id(long number);  // job-000001: both stores number jobs so
 // True for `prefix` followed by 1 to 20 digits (job-000001, study-000001): what a store can hold.
 bool is_numbered_id(const std::string& id, const std::string& prefix);

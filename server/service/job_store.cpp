@@ -34,7 +34,6 @@ void JobStore::save_results(const std::string& id, const nlohmann::json& results
   write_atomically(dir(id) / "result.json", results.dump());
 }
 
-namespace {
 std::optional<nlohmann::json> read_json(const fs::path& file) {
   std::ifstream in(file);
   if (!in) return std::nullopt;
@@ -42,7 +41,6 @@ std::optional<nlohmann::json> read_json(const fs::path& file) {
   if (j.is_discarded()) return std::nullopt;
   return j;
 }
-}  // namespace
 
 std::optional<nlohmann::json> JobStore::load_results(const std::string& id) const { return read_json(dir(id) / "result.json"); }
 

@@ -37,5 +37,7 @@ class JobStore {
 };
 
 void write_atomically(const std::filesystem::path& file, const std::string& content);
+// The JSON a file holds; nullopt when it is missing or does not parse.
+std::optional<nlohmann::json> read_json(const std::filesystem::path& file);
 
 }  // namespace dambreak::service

@@ -9,10 +9,9 @@
 
 #include "api/case_json.hpp"
 #include "api/result_json.hpp"
-#include "server/service/job_runner.hpp"
 #include "engine/observe/recorders.hpp"
-#include "engine/sim/simulation.hpp"
 #include "engine/scene/case_cost.hpp"
+#include "server/service/job_runner.hpp"
 
 namespace dambreak::service {
 

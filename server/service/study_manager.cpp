@@ -27,6 +27,10 @@ StudyManager::Study StudyManager::from_json(const json& j) {
 }
 
 StudyManager::StudyManager(JobManager& jobs, StudyStore& store, Logger log) : jobs_(jobs), store_(store), log_(std::move(log)) {
+  // A shared store's studies are read when asked for (another server may change them), and its
+  // jobs are run again by the job store itself when a server dies: two servers resuming one
+  // study would submit its rung twice. Nothing to load or resume here.
+  if (store_.shared()) return;
   for (const json& j : store_.load_all()) {
     try {
       Study s = from_json(j);
@@ -37,10 +41,7 @@ StudyManager::StudyManager(JobManager& jobs, StudyStore& store, Logger log) : jo
     }
   }
   std::lock_guard lock(mutex_);
-  // A shared store's jobs are run again by the job store itself when a server dies, and two
-  // servers resuming one study would submit its rung twice.
-  if (!store_.shared())
-    for (auto& [_, s] : studies_) resume(s);
+  for (auto& [_, s] : studies_) resume(s);
   if (!studies_.empty()) log_->info("restored {} studies", studies_.size());
 }
 

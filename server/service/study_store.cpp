@@ -4,17 +4,13 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <fstream>
 
+#include "server/service/job.hpp"
 #include "server/service/job_store.hpp"
 
 namespace dambreak::service {
 
-std::string study_id(long number) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "study-%06ld", number);
-  return buf;
-}
+std::string study_id(long number) { return numbered_id("study-", number); }
 
 FileStudyStore::FileStudyStore(const std::filesystem::path& data_dir, Logger log) : dir_(data_dir / "studies"), log_(std::move(log)) {
   std::filesystem::create_directories(dir_);
@@ -29,11 +25,8 @@ std::string FileStudyStore::next_id() { return study_id(next_number_++); }
 void FileStudyStore::save(const std::string& id, const nlohmann::json& study) { write_atomically(dir_ / (id + ".json"), study.dump()); }
 
 std::optional<nlohmann::json> FileStudyStore::load(const std::string& id) const {
-  std::ifstream in(dir_ / (id + ".json"));
-  if (!in) return std::nullopt;
-  nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-  if (j.is_discarded()) return std::nullopt;
-  return j;
+  if (!is_numbered_id(id, "study-")) return std::nullopt;  // no other name is a file here ("../x", say)
+  return read_json(dir_ / (id + ".json"));
 }
 
 std::vector<nlohmann::json> FileStudyStore::load_all() const {
@@ -43,13 +36,12 @@ std::vector<nlohmann::json> FileStudyStore::load_all() const {
   std::sort(files.begin(), files.end());
   std::vector<nlohmann::json> out;
   for (const auto& f : files) {
-    std::ifstream in(f);
-    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded() || !j.is_object()) {
+    auto j = read_json(f);
+    if (!j || !j->is_object()) {
       log_->warn("study file {} unreadable; skipped", f.string());
       continue;
     }
-    out.push_back(std::move(j));
+    out.push_back(std::move(*j));
   }
   return out;
 }
