@@ -6,6 +6,7 @@
 #include <set>
 
 #include "engine/neighbours/cell_list.hpp"
+#include "engine/neighbours/lane_chunks.hpp"
 
 namespace dambreak {
 namespace {
@@ -39,7 +40,7 @@ TEST(CellList, ForwardRangesVisitEveryPairOnce) {
   Pairs found;
   std::size_t visits = 0;
   for (std::int32_t i = 0; i < static_cast<std::int32_t>(s.size()); ++i)
-    cells.for_each_forward_range(i, [&](IndexRange r) {
+    cells.for_each_forward_range(i, s.x[i], s.y[i], [&](IndexRange r) {
       for (std::int32_t j = r.begin; j < r.end; ++j) {
         const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j];
         if (dx * dx + dy * dy < radius * radius) found.insert(std::minmax(s.id[i], s.id[j])), ++visits;
@@ -56,8 +57,8 @@ TEST(CellList, FullRangesFindAllNeighboursOfAPoint) {
   CellList cells(CellGrid::covering(0, 0, 1, 1, radius));
   cells.rebuild(s);
   std::mt19937 gen(3);
-  std::uniform_real_distribution<double> u(0, 1);
-  for (int probe = 0; probe < 200; ++probe) {
+  std::uniform_real_distribution<double> u(-0.1, 1.1);  // some beyond the grid, in its clamped border cells
+  for (int probe = 0; probe < 400; ++probe) {
     const double px = u(gen), py = u(gen);
     std::set<int> expected, found;
     for (std::size_t j = 0; j < s.size(); ++j)
@@ -84,6 +85,32 @@ TEST(CellList, RebuildKeepsFieldsTogether) {
   // Sorted: cell keys never decrease along the store.
   for (std::size_t i = 1; i < s.size(); ++i)
     EXPECT_LE(cells.grid().cell(s.x[i - 1], s.y[i - 1]), cells.grid().cell(s.x[i], s.y[i]));
+}
+
+TEST(LaneChunks, EveryIndexOfARangeIsOneLiveLaneAndDeadLanesStayInTheStore) {
+  for (const std::int32_t n : {1, 5, kLanes, kLanes + 3, 50}) {
+    for (std::int32_t begin = 0; begin <= n; ++begin)
+      for (std::int32_t end = begin; end <= n; ++end) {
+        std::vector<int> live(static_cast<std::size_t>(n), 0);
+        bool in_store = true, lane_in_range = true;
+        for_each_lane(IndexRange{begin, end}, n, [&](int l, std::int32_t j, bool is_live) {
+          in_store = in_store && j >= 0 && j < n;
+          lane_in_range = lane_in_range && l >= 0 && l < kLanes;
+          if (is_live && j >= 0 && j < n) ++live[static_cast<std::size_t>(j)];
+        });
+        ASSERT_TRUE(in_store) << "n " << n << " [" << begin << ", " << end << ")";
+        ASSERT_TRUE(lane_in_range);
+        for (std::int32_t j = 0; j < n; ++j)
+          ASSERT_EQ(live[static_cast<std::size_t>(j)], j >= begin && j < end ? 1 : 0) << "n " << n << " j " << j;
+      }
+  }
+}
+
+TEST(LaneChunks, LaneSumsAddUpInLaneOrder) {
+  LaneSums s;
+  for (int l = 0; l < kLanes; ++l) s.ax[l] = l + 1, s.mu_max[l] = l == 3 ? 7.0 : 1.0;
+  EXPECT_EQ(s.total_ax(), kLanes * (kLanes + 1) / 2);
+  EXPECT_EQ(s.max_mu(), 7.0);
 }
 
 }  // namespace

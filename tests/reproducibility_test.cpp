@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "api/result_json.hpp"
-#include "engine/physics/threads.hpp"
+#include "engine/parallel/threads.hpp"
 #include "engine/sim/simulation.hpp"
 #include "test_cases.hpp"
 

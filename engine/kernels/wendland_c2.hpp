@@ -10,6 +10,8 @@ struct WendlandC2 {
   double h;
   double alpha_d = 7.0 / (4.0 * std::numbers::pi * h * h);
   double support = 2.0 * h;
+  double half_inv_h = 0.5 / h;                       // multiplied, not divided, in the pair loops
+  double grad_scale = -5.0 * alpha_d / (h * h);
 
   explicit WendlandC2(double smoothing_length) : h(smoothing_length) {}
 
@@ -22,8 +24,8 @@ struct WendlandC2 {
   // grad_i W_ij = factor(r^2) * (x_i - x_j): dW/dq = -5 q (1 - q/2)^3, so dW/dr / r = -5 alpha_D (1-q/2)^3 / h^2
   // needs no division by r. Branch-free for r < 2h; the caller masks r >= 2h.
   double grad_factor(double r2) const {
-    const double s = 1.0 - 0.5 * std::sqrt(r2) / h;
-    return -5.0 * alpha_d / (h * h) * s * s * s;
+    const double s = 1.0 - half_inv_h * std::sqrt(r2);
+    return grad_scale * s * s * s;
   }
 };
 

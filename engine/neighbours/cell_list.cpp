@@ -1,4 +1,5 @@
 #include "engine/neighbours/cell_list.hpp"
+#include "engine/parallel/threads.hpp"
 
 namespace dambreak {
 
@@ -7,20 +8,27 @@ void CellList::rebuild(ParticleStore& store) {
   const auto cells = static_cast<std::size_t>(grid_.cell_count());
   start_.assign(cells + 1, 0);  // no allocation after the first call: sizes do not change
   key_.resize(static_cast<std::size_t>(n));
-  bool sorted = true;
-  for (std::int32_t i = 0; i < n; ++i) {
-    key_[i] = grid_.cell(store.x[i], store.y[i]);
-    ++start_[key_[i] + 1];
-    if (i > 0 && key_[i] < key_[i - 1]) sorted = false;
+  // The keys in parallel (the floor and clamp of every position); counting and placing, a few
+  // integer operations a particle, stay serial.
+  int unsorted = 0;
+#pragma omp parallel reduction(+ : unsorted) if (n >= kParallelMin)
+  {
+#pragma omp for schedule(static)
+    for (std::int32_t i = 0; i < n; ++i) key_[i] = grid_.cell(store.x[i], store.y[i]);
+#pragma omp for schedule(static)
+    for (std::int32_t i = 1; i < n; ++i) unsorted += key_[i] < key_[i - 1];
   }
+  for (std::int32_t i = 0; i < n; ++i) ++start_[key_[i] + 1];
   for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
-  if (sorted) return;  // already in cell order: nothing to move
+  if (unsorted == 0) return;  // already in cell order: nothing to move
   order_.resize(static_cast<std::size_t>(n));
   fill_.assign(start_.begin(), start_.end() - 1);
   for (std::int32_t i = 0; i < n; ++i) order_[fill_[key_[i]]++] = i;  // stable counting sort
   store.permute(order_);
-  for (std::size_t c = 0; c < cells; ++c)  // keys in the new order
-    for (std::int32_t k = start_[c]; k < start_[c + 1]; ++k) key_[static_cast<std::size_t>(k)] = static_cast<std::int32_t>(c);
+  sorted_key_.resize(static_cast<std::size_t>(n));
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+  for (std::int32_t k = 0; k < n; ++k) sorted_key_[k] = key_[order_[k]];  // keys in the new order
+  key_.swap(sorted_key_);
 }
 
 }  // namespace dambreak

@@ -2,6 +2,8 @@
 
 #include <utility>
 
+#include "engine/parallel/threads.hpp"
+
 namespace dambreak {
 
 namespace {
@@ -50,11 +52,21 @@ std::size_t ParticleStore::add_field() {
 
 void ParticleStore::permute(const std::vector<std::int32_t>& order) {
   const auto n = static_cast<Eigen::Index>(order.size());
-  if (scratch_.size() != n) scratch_.resize(n);
-  for_each_field(*this, [&](Field& a) {
-    for (Eigen::Index k = 0; k < n; ++k) scratch_[k] = a[order[k]];
-    a.swap(scratch_);
-  });
+  std::vector<Field*> fields;
+  fields.reserve(16 + extra.size());
+  for_each_field(*this, [&](Field& a) { fields.push_back(&a); });
+  scratch_.resize(static_cast<std::size_t>(max_threads()));
+  const auto count = static_cast<std::int64_t>(fields.size());
+  // One field per thread at a time: each thread gathers into its own scratch array and swaps it
+  // in (a pointer swap), so the fields move in parallel with no copy back.
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+  for (std::int64_t f = 0; f < count; ++f) {
+    Field& scratch = scratch_[static_cast<std::size_t>(thread_index())];
+    if (scratch.size() != n) scratch.resize(n);
+    Field& a = *fields[static_cast<std::size_t>(f)];
+    for (Eigen::Index k = 0; k < n; ++k) scratch[k] = a[order[k]];
+    a.swap(scratch);
+  }
   scratch_id_.resize(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) scratch_id_[k] = id[order[k]];
   id.swap(scratch_id_);

@@ -45,7 +45,7 @@ struct ParticleStore {
   void permute(const std::vector<std::int32_t>& order);
 
  private:
-  Field scratch_;
+  std::vector<Field> scratch_;  // one per thread (permute)
   std::vector<std::int32_t> scratch_id_;
 };
 

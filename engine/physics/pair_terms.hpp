@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "engine/neighbours/cell_list.hpp"
+#include "engine/neighbours/lane_chunks.hpp"
 #include "engine/particles/particle_store.hpp"
 
 namespace dambreak {
@@ -22,10 +23,6 @@ struct PairConstants {
 
 struct ParticleI {  // the particle i of the pairs
   double x, y, vx, vy, rho, p_over_rho2, c, mass, volume;
-};
-
-struct PairSums {  // what particle i collects
-  double ax = 0, ay = 0, drho = 0, mu_max = 0;
 };
 
 struct RateAccumulators {  // what the particles j collect (one set per thread)
@@ -48,7 +45,7 @@ enum class Diffusion { Off, Plain, Hydrostatic };
 // With kJMomentum false (dynamic wall particles j) only drho_j is collected for j.
 template <Diffusion kDiffusion, bool kJMomentum, bool kLaminar, class Kernel>
 inline void add_pair_terms(const Kernel k, const PairConstants pc, const ParticleI pi, const ParticleStore& s,
-                           IndexRange r, PairSums& out, const RateAccumulators& acc) {
+                           IndexRange r, LaneSums& out, const RateAccumulators& acc) {
   // Everything the loop reads is a local value or a restrict pointer: no alias versioning.
   double* __restrict acc_ax = acc.ax;
   double* __restrict acc_ay = acc.ay;
@@ -62,11 +59,9 @@ inline void add_pair_terms(const Kernel k, const PairConstants pc, const Particl
   const double* __restrict vol = s.volume.data();
   const double* __restrict c = s.c.data();
   const double* __restrict m = s.mass.data();
-  double ax = 0, ay = 0, drho = 0, mu_max = 0;
-#pragma omp simd reduction(+ : ax, ay, drho) reduction(max : mu_max)
-  for (std::int32_t j = r.begin; j < r.end; ++j) {
+  for_each_lane(r, static_cast<std::int32_t>(s.size()), [&](int l, std::int32_t j, bool live) __attribute__((always_inline)) {
     const double dx = pi.x - x[j], dy = pi.y - y[j], r2 = dx * dx + dy * dy;
-    const double inside = r2 < pc.support2 ? 1.0 : 0.0;
+    const double inside = live && r2 < pc.support2 ? 1.0 : 0.0;
     const double f = inside * k.grad_factor(std::min(r2, pc.support2));  // grad_i W_ij = f (x_i - x_j)
     const double dvx = pi.vx - vx[j], dvy = pi.vy - vy[j], vr = dvx * dx + dvy * dy;
     // One division for both 1 / (r^2 + eta^2) and 1 / (rho_i + rho_j).
@@ -77,18 +72,18 @@ inline void add_pair_terms(const Kernel k, const PairConstants pc, const Particl
     if constexpr (kLaminar) lam = pc.four_nu * f * r2 * inv;  // times v_ij: a_i += m_j lam v_ij, a_j -= m_i lam v_ij
     else visc = vr < 0.0 ? (-pc.alpha * 0.5 * (pi.c + c[j]) * mu + pc.beta * mu * mu) * 2.0 * inv * r2e : 0.0;
     const double force = (pi.p_over_rho2 + pr2[j] + visc) * f;  // a_i -= m_j force x_ij, a_j += m_i force x_ij
-    ax -= m[j] * force * dx;
-    ay -= m[j] * force * dy;
-    if constexpr (kLaminar) ax += m[j] * lam * dvx, ay += m[j] * lam * dvy;
+    out.ax[l] -= m[j] * force * dx;
+    out.ay[l] -= m[j] * force * dy;
+    if constexpr (kLaminar) out.ax[l] += m[j] * lam * dvx, out.ay[l] += m[j] * lam * dvy;
     const double fvr = f * vr;
-    drho += pi.rho * vol[j] * fvr;
+    out.drho[l] += pi.rho * vol[j] * fvr;
     double drho_j = rho[j] * pi.volume * fvr;
-    mu_max = std::max(mu_max, inside * std::abs(mu));
+    out.mu_max[l] = std::max(out.mu_max[l], inside * std::abs(mu));
     if constexpr (kDiffusion != Diffusion::Off) {
       double drho_ji = rho[j] - pi.rho;
       if constexpr (kDiffusion == Diffusion::Hydrostatic) drho_ji -= pc.hydrostatic_drho * dy;
       const double d = pc.delta_h_c0 * 2.0 * drho_ji * (-f * r2) * inv_r2e;
-      drho += d * vol[j];
+      out.drho[l] += d * vol[j];
       drho_j -= d * pi.volume;
     }
     if constexpr (kJMomentum) {
@@ -97,8 +92,7 @@ inline void add_pair_terms(const Kernel k, const PairConstants pc, const Particl
       if constexpr (kLaminar) acc_ax[j] -= pi.mass * lam * dvx, acc_ay[j] -= pi.mass * lam * dvy;
     }
     acc_drho[j] += drho_j;
-  }
-  out.ax += ax, out.ay += ay, out.drho += drho, out.mu_max = std::max(out.mu_max, mu_max);
+  });
 }
 
 // The SPS stress term (sps_stress.hpp) over the fluid pairs (i, j), j in r, each pair once:
@@ -109,24 +103,21 @@ struct StressI {
 template <class Kernel>
 inline void add_sps_terms(const Kernel k, double support2, const ParticleI pi, const StressI ti, const ParticleStore& s,
                           const double* __restrict txx, const double* __restrict txy, const double* __restrict tyy, IndexRange r,
-                          PairSums& out, const RateAccumulators& acc) {
+                          LaneSums& out, const RateAccumulators& acc) {
   double* __restrict acc_ax = acc.ax;
   double* __restrict acc_ay = acc.ay;
   const double* __restrict x = s.x.data();
   const double* __restrict y = s.y.data();
   const double* __restrict m = s.mass.data();
-  double ax = 0, ay = 0;
-#pragma omp simd reduction(+ : ax, ay)
-  for (std::int32_t j = r.begin; j < r.end; ++j) {
+  for_each_lane(r, static_cast<std::int32_t>(s.size()), [&](int l, std::int32_t j, bool live) __attribute__((always_inline)) {
     const double dx = pi.x - x[j], dy = pi.y - y[j], r2 = dx * dx + dy * dy;
-    const double f = (r2 < support2 ? 1.0 : 0.0) * k.grad_factor(std::min(r2, support2));
+    const double f = (live && r2 < support2 ? 1.0 : 0.0) * k.grad_factor(std::min(r2, support2));
     const double gx = f * dx, gy = f * dy;
     const double sxx = ti.xx + txx[j], sxy = ti.xy + txy[j], syy = ti.yy + tyy[j];
     const double fx = sxx * gx + sxy * gy, fy = sxy * gx + syy * gy;
-    ax += m[j] * fx, ay += m[j] * fy;
+    out.ax[l] += m[j] * fx, out.ay[l] += m[j] * fy;
     acc_ax[j] -= pi.mass * fx, acc_ay[j] -= pi.mass * fy;
-  }
-  out.ax += ax, out.ay += ay;
+  });
 }
 
 // Monaghan & Kos (1999) repulsive force of wall particles on fluid particle i, per unit mass:
@@ -139,7 +130,7 @@ struct RepulsiveConstants {
 };
 
 inline void add_repulsive_force(const RepulsiveConstants& rc, const ParticleI& pi, const ParticleStore& w,
-                                IndexRange r, PairSums& out) {
+                                IndexRange r, LaneSums& out) {
   const double* __restrict x = w.x.data();
   const double* __restrict y = w.y.data();
   const double* __restrict vx = w.vx.data();
@@ -150,21 +141,18 @@ inline void add_repulsive_force(const RepulsiveConstants& rc, const ParticleI& p
   const double z = pi.y - rc.still_level;  // elevation above the still-water level
   const double eps_z = z >= 0 ? 0.02 : (-z < rc.still_level ? -z / rc.still_level + 0.02 : 1.0);
   const double pi_over_db = M_PI / rc.wall_spacing;
-  double ax = 0, ay = 0;
-#pragma omp simd reduction(+ : ax, ay)
-  for (std::int32_t j = r.begin; j < r.end; ++j) {
+  for_each_lane(r, static_cast<std::int32_t>(w.size()), [&](int l, std::int32_t j, bool live) __attribute__((always_inline)) {
     const double dx = pi.x - x[j], dy = pi.y - y[j];
     const double psi = dx * nx[j] + dy * ny[j];               // distance off the wall
     const double xi = std::abs(dy * nx[j] - dx * ny[j]);      // distance along the wall
-    const bool near = psi > 0.0 && psi < two_h && xi < rc.wall_spacing;
+    const bool near = live && psi > 0.0 && psi < two_h && xi < rc.wall_spacing;
     const double q = std::clamp(psi / two_h, 1e-6, 1.0);
     const double u_perp = (pi.vx - vx[j]) * nx[j] + (pi.vy - vy[j]) * ny[j];
     const double eps_u = u_perp > 0.0 ? 0.0 : std::min(1.0, 20.0 * std::abs(u_perp) / rc.c0);
     const double force = near ? a * (1.0 - q) / std::sqrt(q) * 0.5 * (1.0 + std::cos(pi_over_db * xi)) * (eps_z + eps_u) : 0.0;
-    ax += force * nx[j];
-    ay += force * ny[j];
-  }
-  out.ax += ax, out.ay += ay;
+    out.ax[l] += force * nx[j];
+    out.ay[l] += force * ny[j];
+  });
 }
 
 // Contact force of modified dynamic walls. Their pressure keeps the fluid half a spacing off the
@@ -187,26 +175,23 @@ struct ContactConstants {
 };
 
 inline void add_contact_force(const ContactConstants& cc, const ParticleI& pi, const ParticleStore& w, IndexRange r,
-                              PairSums& out) {
+                              LaneSums& out) {
   const double* __restrict x = w.x.data();
   const double* __restrict y = w.y.data();
   const double* __restrict ox = w.nx.data();
   const double* __restrict oy = w.ny.data();
   const double first_layer2 = 0.36 * cc.dx * cc.dx, pi_over_dx = M_PI / cc.dx;
-  double ax = 0, ay = 0;
-#pragma omp simd reduction(+ : ax, ay)
-  for (std::int32_t j = r.begin; j < r.end; ++j) {
+  for_each_lane(r, static_cast<std::int32_t>(w.size()), [&](int l, std::int32_t j, bool live) __attribute__((always_inline)) {
     const double o2 = ox[j] * ox[j] + oy[j] * oy[j];
     const double inv = o2 > 0 ? 1.0 / std::sqrt(o2) : 0.0, nx = ox[j] * inv, ny = oy[j] * inv;
     const double dx = pi.x - x[j] - ox[j], dy = pi.y - y[j] - oy[j];
     const double psi = dx * nx + dy * ny, xi = std::abs(dy * nx - dx * ny);
-    const bool near = o2 > 0 && o2 < first_layer2 && psi < 0.0 && xi < cc.dx;
+    const bool near = live && o2 > 0 && o2 < first_layer2 && psi < 0.0 && xi < cc.dx;
     const double s = std::min(1.0, -psi / (0.5 * cc.dx));
     const double force = near ? cc.a * s * 0.5 * (1.0 + std::cos(pi_over_dx * xi)) : 0.0;
-    ax += force * nx;
-    ay += force * ny;
-  }
-  out.ax += ax, out.ay += ay;
+    out.ax[l] += force * nx;
+    out.ay[l] += force * ny;
+  });
 }
 
 }  // namespace dambreak

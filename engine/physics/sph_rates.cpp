@@ -1,6 +1,6 @@
 #include "engine/physics/sph_rates.hpp"
 
-#include "engine/physics/threads.hpp"
+#include "engine/parallel/threads.hpp"
 
 #include <cmath>
 
@@ -59,11 +59,11 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
     for (Eigen::Index i = 0; i < nf; ++i) {
       const ParticleI pi{fluid.x[i], fluid.y[i], fluid.vx[i], fluid.vy[i], fluid.rho[i],
                          fluid.p_rho2[i], fluid.c[i], fluid.mass[i], fluid.volume[i]};
-      PairSums sums;
-      fluid_cells.for_each_forward_range(static_cast<std::int32_t>(i), [&](IndexRange r) {
+      LaneSums sums;
+      fluid_cells.for_each_forward_range(static_cast<std::int32_t>(i), pi.x, pi.y, [&](IndexRange r) {
         add_pair_terms<kDiffusion, true, kLaminar>(k, pair_, pi, fluid, r, sums, fa);
       });
-      PairSums by_walls;  // kept apart to account for the work the walls do on the fluid
+      LaneSums by_walls;  // kept apart to account for the work the walls do on the fluid
       // Modified walls push and never pull: a fluid particle in tension (p < 0, the stretched
       // tongue of a dam break) is not drawn into the wall, whose own pressure is >= 0.
       ParticleI pw = pi;
@@ -74,10 +74,11 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
         if constexpr (kRepulsive) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
         else if (push_only_walls) add_contact_force(contact_, pi, walls, r, by_walls);
       });
-      wall_power += pi.mass * (by_walls.ax * pi.vx + by_walls.ay * pi.vy);
-      fa.ax[i] += sums.ax + by_walls.ax, fa.ay[i] += sums.ay + by_walls.ay, fa.drho[i] += sums.drho + by_walls.drho;
-      sums.mu_max = std::max(sums.mu_max, by_walls.mu_max);
-      max_mu = std::max(max_mu, sums.mu_max);
+      const double wall_ax = by_walls.total_ax(), wall_ay = by_walls.total_ay();
+      wall_power += pi.mass * (wall_ax * pi.vx + wall_ay * pi.vy);
+      fa.ax[i] += sums.total_ax() + wall_ax, fa.ay[i] += sums.total_ay() + wall_ay;
+      fa.drho[i] += sums.total_drho() + by_walls.total_drho();
+      max_mu = std::max({max_mu, sums.max_mu(), by_walls.max_mu()});
       max_c = std::max(max_c, pi.c);
     }  // implied barrier
     wall_power_by_thread[t] = wall_power;
@@ -89,11 +90,11 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
         const ParticleI pi{fluid.x[i], fluid.y[i], fluid.vx[i], fluid.vy[i], fluid.rho[i],
                            fluid.p_rho2[i], fluid.c[i], fluid.mass[i], fluid.volume[i]};
         const StressI ti{sps_.txx[i], sps_.txy[i], sps_.tyy[i]};
-        PairSums sums;
-        fluid_cells.for_each_forward_range(static_cast<std::int32_t>(i), [&](IndexRange r) {
+        LaneSums sums;
+        fluid_cells.for_each_forward_range(static_cast<std::int32_t>(i), pi.x, pi.y, [&](IndexRange r) {
           add_sps_terms(k, pair_.support2, pi, ti, fluid, sps_.txx.data(), sps_.txy.data(), sps_.tyy.data(), r, sums, fa);
         });
-        fa.ax[i] += sums.ax, fa.ay[i] += sums.ay;
+        fa.ax[i] += sums.total_ax(), fa.ay[i] += sums.total_ay();
       }  // implied barrier: all partial sums are complete
     }
 #pragma omp for schedule(static)

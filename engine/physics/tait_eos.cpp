@@ -1,4 +1,5 @@
 #include "engine/physics/tait_eos.hpp"
+#include "engine/parallel/threads.hpp"
 
 namespace dambreak {
 
@@ -12,7 +13,7 @@ void TaitEos::update(ParticleStore& s) const {
   const double* __restrict rho = s.rho.data();
   const double* __restrict m = s.mass.data();
   if (gamma == 7.0) {
-#pragma omp simd
+#pragma omp parallel for simd schedule(static) if (n >= kParallelMin)
     for (Eigen::Index i = 0; i < n; ++i) {
       const double r = rho[i] * inv_rho0, r2 = r * r, r3 = r2 * r;
       p[i] = bb * (r3 * r3 * r - 1.0);
@@ -22,6 +23,7 @@ void TaitEos::update(ParticleStore& s) const {
       vol[i] = m[i] * inv;
     }
   } else {
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
     for (Eigen::Index i = 0; i < n; ++i) {
       const double r = rho[i] * inv_rho0;
       p[i] = bb * (std::pow(r, gamma) - 1.0);

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
+
+#include "engine/parallel/threads.hpp"
 
 namespace dambreak {
 
@@ -38,14 +41,22 @@ std::optional<std::string> StabilityGuard::check_energy(double created, double t
 
 std::optional<std::string> StabilityGuard::check(const ParticleStore& f, double dt, double t, long step) {
   const auto n = static_cast<Eigen::Index>(f.size());
-  double lo = f.rho.minCoeff(), hi = f.rho.maxCoeff();
-  if (std::isfinite(lo) && std::isfinite(hi))
-    max_deviation_ = std::max(max_deviation_, std::max(hi / rho0_ - 1.0, 1.0 - lo / rho0_));
-  const bool finite = f.x.allFinite() && f.y.allFinite() && f.vx.allFinite() && f.vy.allFinite() && f.rho.allFinite();
-  const bool contained = f.x.minCoeff() >= x_lo_ && f.x.maxCoeff() <= x_hi_ && f.y.minCoeff() >= y_lo_;
-  bool clear_of_obstacles = true;
-  for (const Box& b : obstacles_)
-    clear_of_obstacles = clear_of_obstacles && !((f.x > b.x_min) && (f.x < b.x_max) && (f.y > b.y_min) && (f.y < b.y_max)).any();
+  // One pass in parallel over what every step checks; the culprit is looked for only on failure.
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo, x_min = lo, x_max = -lo, y_min = lo;
+  int non_finite = 0, in_obstacle = 0;
+  const double *x = f.x.data(), *y = f.y.data(), *vx = f.vx.data(), *vy = f.vy.data(), *rho = f.rho.data();
+#pragma omp parallel for schedule(static) reduction(min : lo, x_min, y_min) reduction(max : hi, x_max) \
+    reduction(+ : non_finite, in_obstacle) if (n >= kParallelMin)
+  for (Eigen::Index i = 0; i < n; ++i) {
+    lo = std::min(lo, rho[i]), hi = std::max(hi, rho[i]);
+    x_min = std::min(x_min, x[i]), x_max = std::max(x_max, x[i]), y_min = std::min(y_min, y[i]);
+    non_finite += !(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(vx[i]) && std::isfinite(vy[i]) && std::isfinite(rho[i]));
+    for (const Box& b : obstacles_) in_obstacle += b.contains(x[i], y[i]);
+  }
+  const bool finite = non_finite == 0;
+  if (finite) max_deviation_ = std::max(max_deviation_, std::max(hi / rho0_ - 1.0, 1.0 - lo / rho0_));
+  const bool contained = x_min >= x_lo_ && x_max <= x_hi_ && y_min >= y_lo_;
+  const bool clear_of_obstacles = in_obstacle == 0;
   const bool in_band = lo >= rho_lo_ && hi <= rho_hi_;
   if (finite && contained && clear_of_obstacles && in_band && dt >= dt_floor_) return std::nullopt;
 

@@ -7,6 +7,11 @@
 
 namespace dambreak {
 
+// Below this many particles an O(N) pass (sorting, the equation of state, the integrator's
+// update, the guard) runs on one thread: starting a team costs more than it saves (measured:
+// Martin & Moyce's 1,868 particles ran 1.8x slower with those passes parallel).
+inline constexpr long kParallelMin = 4096;
+
 inline int max_threads() {
 #ifdef _OPENMP
   return omp_get_max_threads();

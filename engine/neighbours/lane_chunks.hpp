@@ -1,0 +1,53 @@
+#pragma once
+// Neighbour ranges visited as whole SIMD vectors. A row of cells holds a few dozen particles,
+// so a plain loop over it spends as long in its scalar remainder as in its vectors (measured:
+// most of the pair loop's samples). Here every range is cut into chunks of kLanes consecutive
+// indices; a chunk that would run past the store's end is shifted back to end there, and the
+// lanes outside the range are dead (the caller zeroes what they contribute). A store smaller
+// than one chunk is visited one index at a time.
+#include <algorithm>
+#include <cstdint>
+
+#include "engine/neighbours/cell_list.hpp"
+
+namespace dambreak {
+
+inline constexpr int kLanes = 8;  // doubles in one AVX-512 register; two AVX2 or four SSE2 registers
+
+// Per-lane partial sums of what particle i collects; added up once, in lane order, at the end of i.
+struct LaneSums {
+  double ax[kLanes] = {}, ay[kLanes] = {}, drho[kLanes] = {}, mu_max[kLanes] = {};
+  double total_ax() const { return total(ax); }
+  double total_ay() const { return total(ay); }
+  double total_drho() const { return total(drho); }
+  double max_mu() const { return *std::max_element(mu_max, mu_max + kLanes); }
+
+ private:
+  static double total(const double (&a)[kLanes]) {
+    double s = 0;
+    for (double v : a) s += v;
+    return s;
+  }
+};
+
+// Calls lane(l, j, live) for every index j of r: l is the lane (0 <= l < kLanes), live is false
+// for the dead lanes of a chunk, whose j is a valid index of the store (of size n) but not of r.
+// Always inlined, and so must the lane be (the callers mark theirs): a lane called as a function
+// cannot be vectorised, and GCC stops inlining in the large rate functions (measured: 2x slower).
+template <class Lane>
+[[gnu::always_inline]] inline void for_each_lane(IndexRange r, std::int32_t n, Lane&& lane) {
+  if (n < kLanes) {
+    for (std::int32_t j = r.begin; j < r.end; ++j) lane(0, j, true);
+    return;
+  }
+  for (std::int32_t b = r.begin; b < r.end; b += kLanes) {
+    const std::int32_t first = std::min(b, n - kLanes), end = std::min(r.end, b + kLanes);
+#pragma omp simd
+    for (int l = 0; l < kLanes; ++l) {
+      const std::int32_t j = first + l;
+      lane(l, j, j >= b && j < end);
+    }
+  }
+}
+
+}  // namespace dambreak
