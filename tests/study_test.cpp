@@ -7,6 +7,8 @@
 
 #include "api/case_json.hpp"
 #include "engine/scene/case_cost.hpp"
+#include "api/presets.hpp"
+#include "orchestration/scaling_ladder.hpp"
 #include "orchestration/study_plan.hpp"
 #include "orchestration/study_report.hpp"
 
@@ -142,6 +144,34 @@ TEST(Study, ThroughputIsMeasuredOnTheCaseItself) {
   ASSERT_GT(t.calibration_seconds, 0);
   EXPECT_GT(t.particle_steps_per_second, 0);
   EXPECT_NEAR(t.particle_steps_per_second * t.calibration_seconds, t.calibration_particles * 60, 0.02 * t.calibration_particles * 60);  // 60 acoustic steps (61 if rounding adds one)
+}
+
+// bench --scaling: every preset and the paper case at 4x, 16x and 64x its particles, each rung
+// cut to the same particle-steps (CaseCost's estimate), outputs off, never run past its own end.
+TEST(Scaling, EveryRungCostsTheSameParticleStepsWithItsOutputsOff) {
+  const double budget = 5e7;
+  const auto ladder = orchestration::scaling_ladder(budget);
+  ASSERT_EQ(ladder.size(), api::preset_names().size() + 3);
+  const double paper_dx = api::preset("paper-obstacle-solid")["resolution"]["dx"].get<double>();
+  for (std::size_t k = 0; k < ladder.size(); ++k) {
+    const json& body = ladder[k].case_json;
+    EXPECT_FALSE(body.contains("outputs")) << ladder[k].label;
+    EXPECT_FALSE(body.contains("validation")) << ladder[k].label;
+    const CaseConfig config = api::parse_and_validate_case(body);
+    const CaseCost cost = estimate_cost(config);
+    const double preset_end = api::parse_and_validate_case(api::preset(k < api::preset_names().size() ? api::preset_names()[k]
+                                                                                                       : "paper-obstacle-solid"))
+                                  .time.end;
+    EXPECT_LE(config.time.end, preset_end) << ladder[k].label;
+    if (config.time.end < preset_end) {  // cut: within a step of the budget
+      EXPECT_NEAR(cost.particles * cost.min_steps, budget, cost.particles + 0.02 * budget) << ladder[k].label;
+    }
+  }
+  for (int k = 0; k < 3; ++k) {
+    const CaseConfig refined = api::parse_and_validate_case(ladder[api::preset_names().size() + k].case_json);
+    EXPECT_DOUBLE_EQ(refined.resolution.dx, paper_dx / (2 << k));
+  }
+  EXPECT_GT(estimate_cost(api::parse_and_validate_case(ladder.back().case_json)).particles, 5e5);
 }
 
 }  // namespace

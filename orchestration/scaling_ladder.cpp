@@ -1,0 +1,59 @@
+#include "orchestration/scaling_ladder.hpp"
+
+#include <algorithm>
+
+#include "api/case_json.hpp"
+#include "api/presets.hpp"
+#include "engine/neighbours/cell_grid.hpp"
+#include "engine/neighbours/lane_chunks.hpp"
+#include "engine/parallel/threads.hpp"
+#include "engine/scene/case_cost.hpp"
+
+namespace dambreak::orchestration {
+
+namespace {
+constexpr const char* kPaperCase = "paper-obstacle-solid";
+
+ScalingRung rung(std::string label, nlohmann::json body, double particle_steps) {
+  body.erase("outputs");
+  body.erase("validation");
+  const CaseConfig config = api::parse_and_validate_case(body);
+  const CaseCost cost = estimate_cost(config);
+  // min_steps is the acoustic step count of the whole run: scale the end time to the budget.
+  const double steps = std::max(10.0, particle_steps / cost.particles);
+  body["time"]["end"] = std::min(config.time.end, config.time.end * steps / cost.min_steps);
+  api::parse_and_validate_case(body);
+  return {std::move(label), std::move(body)};
+}
+}  // namespace
+
+std::vector<ScalingRung> scaling_ladder(double particle_steps) {
+  std::vector<ScalingRung> ladder;
+  for (const std::string& name : api::preset_names()) ladder.push_back(rung(name, api::preset(name), particle_steps));
+  const nlohmann::json paper = api::preset(kPaperCase);
+  const double dx = paper["resolution"]["dx"].get<double>();
+  for (const int refine : {2, 4, 8}) {  // 4x, 16x and 64x the particles
+    nlohmann::json body = paper;
+    body["resolution"]["dx"] = dx / refine;
+    ladder.push_back(rung(std::string(kPaperCase) + " dx/" + std::to_string(refine), std::move(body), particle_steps));
+  }
+  return ladder;
+}
+
+nlohmann::json engine_levers() {
+#if defined(__AVX512F__)
+  const char* isa = "AVX-512";
+#elif defined(__AVX2__)
+  const char* isa = "AVX2";
+#else
+  const char* isa = "SSE2";
+#endif
+  return {{"threads", max_threads()},
+          {"vector_isa", isa},
+          {"simd_chunk_lanes", kLanes},
+          {"pair_precision", "double"},
+          {"cell_columns_per_support", CellGrid::kColumnsPerRadius},
+          {"parallel_passes_from_particles", kParallelMin}};
+}
+
+}  // namespace dambreak::orchestration
