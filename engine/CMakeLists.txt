@@ -6,6 +6,7 @@ add_library(dambreak_engine
   scene/case_cost.cpp
   physics/tait_eos.cpp
   physics/sph_rates.cpp
+  parallel/block_partials.cpp
   physics/modified_boundary.cpp
   physics/particle_shifting.cpp
   physics/sps_stress.cpp

@@ -1,7 +1,11 @@
-// The same case on the same number of threads gives the same result, byte for byte (wall time
-// and throughput aside): the parallel sums are added in a fixed order. A violent case, so that
-// a difference in the last bit of one sum grows into a visible one within the run.
+// The same case gives the same result, byte for byte (wall time and throughput aside), on every
+// run and on any number of threads: the pair sums are kept per block of particles, not per
+// thread, and added in block order, whichever thread ran which block (dynamic scheduling). A
+// violent case, so that a difference in the last bit of one sum grows into a visible one.
 #include <gtest/gtest.h>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 #include "api/result_json.hpp"
 #include "engine/parallel/threads.hpp"
@@ -20,14 +24,34 @@ std::string result_bytes(const CaseConfig& config) {
   return r.dump();
 }
 
+CaseConfig violent_case() {
+  return test::preset_case("paper-obstacle-solid", {{"resolution.dx", "0.01"}, {"time.end", "0.45"},
+                                                    {"outputs.frames", R"({"times": [0.45]})"},
+                                                    {"outputs.energy", R"({"every": 0.05})"}});
+}
+
 TEST(Reproducibility, TwoRunsOfAViolentCaseAreBitIdentical) {
   ASSERT_GE(max_threads(), 1);
-  const CaseConfig c = test::preset_case("paper-obstacle-solid", {{"resolution.dx", "0.01"}, {"time.end", "0.45"},
-                                                                 {"outputs.frames", R"({"times": [0.45]})"},
-                                                                 {"outputs.energy", R"({"every": 0.05})"}});
+  const CaseConfig c = violent_case();
   const std::string first = result_bytes(c), second = result_bytes(c);
   EXPECT_GT(first.size(), 10000u);
   EXPECT_TRUE(first == second) << "results differ between two runs on " << max_threads() << " threads";
+}
+
+TEST(Reproducibility, OneThreadAndThreeGiveTheSameBytes) {
+#ifndef _OPENMP
+  GTEST_SKIP() << "built without OpenMP: one thread only";
+#else
+  const int threads = omp_get_max_threads();
+  const CaseConfig c = violent_case();
+  omp_set_num_threads(1);
+  const std::string one = result_bytes(c);
+  omp_set_num_threads(3);  // more threads than this machine's cores, and an odd number
+  const std::string three = result_bytes(c);
+  omp_set_num_threads(threads);
+  EXPECT_GT(one.size(), 10000u);
+  EXPECT_TRUE(one == three) << "results differ between one thread and three";
+#endif
 }
 
 }  // namespace

@@ -158,9 +158,11 @@ TEST_F(SharedStore, AStaleHolderCannotOverwriteTheJobsNextRun) {
   wait_until(c, id, [](const json& d) { return d["status"] == "running" && d["steps"].get<long>() > 0; });
   // Another server takes the job over (as after a network partition outlasting the lease).
   pg::Connection db(where.database);
-  db.exec("UPDATE dambreak_jobs SET server = 'thief/1', attempts = attempts + 1, lease_until = now() + interval '1 second' WHERE id = $1", {id});
+  // The thief's lease outlasts two of our renewals (every second) with room to spare on a loaded
+  // machine (with a 1 s lease the check below raced the reaper under ctest -j2).
+  db.exec("UPDATE dambreak_jobs SET server = 'thief/1', attempts = attempts + 1, lease_until = now() + interval '4 seconds' WHERE id = $1", {id});
   // Our run notices within a lease renewal, stops, and writes nothing more: the row stays the thief's.
-  std::this_thread::sleep_for(std::chrono::milliseconds(900));
+  std::this_thread::sleep_for(std::chrono::milliseconds(2200));
   const json taken = body_of(c.Get("/jobs/" + id));
   EXPECT_EQ(taken["server"], "thief/1") << taken.dump();
   EXPECT_EQ(taken["status"], "running") << taken.dump();

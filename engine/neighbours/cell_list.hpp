@@ -23,6 +23,13 @@ class CellList {
   void rebuild(ParticleStore& store);
   const CellGrid& grid() const { return grid_; }
   std::int32_t cell_of(std::int32_t i) const { return key_[static_cast<std::size_t>(i)]; }  // after rebuild()
+  int row_of(std::int32_t i) const { return cell_of(i) / grid_.nx; }
+  // The particles of rows [first, last] (clamped to the grid), one contiguous range; after rebuild().
+  IndexRange rows(int first, int last) const {
+    if (start_.empty()) return {0, 0};  // never built: no particles
+    first = std::clamp(first, 0, grid_.ny), last = std::clamp(last + 1, first, grid_.ny);
+    return {start_[static_cast<std::size_t>(first * grid_.nx)], start_[static_cast<std::size_t>(last * grid_.nx)]};
+  }
 
   // Calls f(IndexRange) for each of the (up to) three rows of cells around (x, y): in each, the
   // columns that the search radius reaches from (x, y).

@@ -20,6 +20,14 @@ inline int max_threads() {
 #endif
 }
 
+inline int team_size() {  // threads of the current parallel region (1 outside one)
+#ifdef _OPENMP
+  return omp_get_num_threads();
+#else
+  return 1;
+#endif
+}
+
 inline int thread_index() {
 #ifdef _OPENMP
   return omp_get_thread_num();

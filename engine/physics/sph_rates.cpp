@@ -2,6 +2,8 @@
 
 #include "engine/parallel/threads.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 
 namespace dambreak {
@@ -27,93 +29,109 @@ SphRates::SphRates(const CaseConfig& cfg, double wall_spacing)
 }
 
 namespace {
-void ensure_partials(std::vector<Field>& partials, std::size_t count, Eigen::Index n) {
-  partials.resize(count);
-  for (Field& f : partials)
-    if (f.size() != n) f.resize(n);
-}
+// Blocks of about this many fluid particles, at most kMaxBlocks: enough for two threads to even
+// out a core slowed for a moment, few enough that the windows' overlap (up to two rows of cells a
+// block) stays small beside the store.
+constexpr std::int32_t kBlockParticles = 512, kMaxBlocks = 64;
 }  // namespace
+
+void SphRates::plan_blocks(std::int32_t nf, const CellList& fluid_cells, std::int32_t nw, const CellList& wall_cells) const {
+  const std::int32_t count = std::clamp(nf / kBlockParticles, 1, kMaxBlocks);
+  blocks_.resize(static_cast<std::size_t>(count));
+  std::vector<Window> fluid_windows(blocks_.size()), wall_windows(blocks_.size());
+  for (std::int32_t b = 0; b < count; ++b) {
+    const auto u = static_cast<std::size_t>(b);
+    const std::int32_t lo = static_cast<std::int32_t>(static_cast<std::int64_t>(nf) * b / count);
+    const std::int32_t hi = static_cast<std::int32_t>(static_cast<std::int64_t>(nf) * (b + 1) / count);
+    blocks_[u] = {lo, hi};
+    if (lo == hi) {  // no particles (only when nf == 0)
+      fluid_windows[u] = {lo, lo}, wall_windows[u] = b > 0 ? wall_windows[u - 1] : Window{};
+      continue;
+    }
+    // Forward pairs reach no further than the end of the row above a block's last particle, wall
+    // pairs no further than the rows next to its first and last; dead SIMD lanes up to a chunk
+    // beyond either end.
+    const int first_row = fluid_cells.row_of(lo), last_row = fluid_cells.row_of(hi - 1);
+    fluid_windows[u] = {std::max(0, lo - kLanes), std::min(nf, fluid_cells.rows(last_row + 1, last_row + 1).end + kLanes)};
+    const IndexRange near = wall_cells.rows(first_row - 1, last_row + 1);
+    wall_windows[u] = {std::max(0, near.begin - kLanes), std::min(nw, near.end + kLanes)};
+  }
+  fluid_partials_.plan(fluid_windows, 3);
+  wall_partials_.plan(wall_windows, 1);
+  block_wall_power_.assign(blocks_.size(), 0.0);
+}
 
 template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
 RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
                                    const CellList& wall_cells) const {
-  const auto nf = static_cast<Eigen::Index>(fluid.size()), nw = static_cast<Eigen::Index>(walls.size());
-  const auto threads = static_cast<std::size_t>(max_threads());
-  ensure_partials(fluid_partials_, 3 * threads, nf);
-  ensure_partials(wall_partials_, threads, nw);
-  // Reproducible sums: a static schedule gives each thread the same particles every run, the
-  // partial arrays and the per-thread wall power are added in thread order (an OpenMP '+'
-  // reduction combines in arrival order). Maxima are exact in any order.
-  std::vector<double>& wall_power_by_thread = wall_power_partials_;
-  wall_power_by_thread.assign(threads, 0.0);  // sized once: no allocation in the time step
+  const auto nf = static_cast<std::int32_t>(fluid.size()), nw = static_cast<std::int32_t>(walls.size());
+  plan_blocks(nf, fluid_cells, nw, wall_cells);
+  // Reproducible sums on any schedule and thread count: each block of particles i sums into its
+  // own buffers (BlockPartials), which are added in block order, and so is the walls' power.
+  // Maxima are exact in any order.
   double max_accel2 = 0, max_mu = 0, max_c = 0;
   const bool push_only_walls = modified_walls(boundary_);
+  const auto block_count = static_cast<std::int64_t>(blocks_.size());
 #pragma omp parallel reduction(max : max_accel2, max_mu, max_c)
   {
-    const auto t = static_cast<std::size_t>(thread_index());
-    const RateAccumulators fa{fluid_partials_[3 * t].setZero().data(), fluid_partials_[3 * t + 1].setZero().data(),
-                              fluid_partials_[3 * t + 2].setZero().data()};
-    const RateAccumulators wa{nullptr, nullptr, wall_partials_[t].setZero().data()};
-    double wall_power = 0;
-#pragma omp for schedule(static, 64)
-    for (Eigen::Index i = 0; i < nf; ++i) {
-      const ParticleI pi{fluid.x[i], fluid.y[i], fluid.vx[i], fluid.vy[i], fluid.rho[i],
-                         fluid.p_rho2[i], fluid.c[i], fluid.mass[i], fluid.volume[i]};
-      LaneSums sums;
-      fluid_cells.for_each_forward_range(static_cast<std::int32_t>(i), pi.x, pi.y, [&](IndexRange r) {
-        add_pair_terms<kDiffusion, true, kLaminar>(k, pair_, pi, fluid, r, sums, fa);
-      });
-      LaneSums by_walls;  // kept apart to account for the work the walls do on the fluid
-      // Modified walls push and never pull: a fluid particle in tension (p < 0, the stretched
-      // tongue of a dam break) is not drawn into the wall, whose own pressure is >= 0.
-      ParticleI pw = pi;
-      if (push_only_walls) pw.p_over_rho2 = std::max(0.0, pi.p_over_rho2);
-      wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) {
-        // Repulsive walls are slip walls: no viscous term of either kind.
-        add_pair_terms<Diffusion::Off, false, kLaminar && !kRepulsive>(k, kRepulsive ? slip_pair_ : pair_, pw, walls, r, by_walls, wa);
-        if constexpr (kRepulsive) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
-        else if (push_only_walls) add_contact_force(contact_, pi, walls, r, by_walls);
-      });
-      const double wall_ax = by_walls.total_ax(), wall_ay = by_walls.total_ay();
-      wall_power += pi.mass * (wall_ax * pi.vx + wall_ay * pi.vy);
-      fa.ax[i] += sums.total_ax() + wall_ax, fa.ay[i] += sums.total_ay() + wall_ay;
-      fa.drho[i] += sums.total_drho() + by_walls.total_drho();
-      max_mu = std::max({max_mu, sums.max_mu(), by_walls.max_mu()});
-      max_c = std::max(max_c, pi.c);
-    }  // implied barrier
-    wall_power_by_thread[t] = wall_power;
-    // Laminar + SPS: the SPS stress over the same pairs, a pass of its own (not one more variant
-    // of the pass above: that would compile every combination once more).
-    if (turbulent_) {
-#pragma omp for schedule(static, 64)
-      for (Eigen::Index i = 0; i < nf; ++i) {
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t b = 0; b < block_count; ++b) {
+      const auto u = static_cast<std::size_t>(b);
+      fluid_partials_.zero(u), wall_partials_.zero(u);
+      const RateAccumulators fa{fluid_partials_.field(u, 0), fluid_partials_.field(u, 1), fluid_partials_.field(u, 2)};
+      const RateAccumulators wa{nullptr, nullptr, wall_partials_.field(u, 0)};
+      double wall_power = 0;
+      for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
         const ParticleI pi{fluid.x[i], fluid.y[i], fluid.vx[i], fluid.vy[i], fluid.rho[i],
                            fluid.p_rho2[i], fluid.c[i], fluid.mass[i], fluid.volume[i]};
-        const StressI ti{sps_.txx[i], sps_.txy[i], sps_.tyy[i]};
         LaneSums sums;
-        fluid_cells.for_each_forward_range(static_cast<std::int32_t>(i), pi.x, pi.y, [&](IndexRange r) {
-          add_sps_terms(k, pair_.support2, pi, ti, fluid, sps_.txx.data(), sps_.txy.data(), sps_.tyy.data(), r, sums, fa);
+        fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) {
+          add_pair_terms<kDiffusion, true, kLaminar>(k, pair_, pi, fluid, r, sums, fa);
         });
-        fa.ax[i] += sums.total_ax(), fa.ay[i] += sums.total_ay();
-      }  // implied barrier: all partial sums are complete
-    }
+        LaneSums by_walls;  // kept apart to account for the work the walls do on the fluid
+        // Modified walls push and never pull: a fluid particle in tension (p < 0, the stretched
+        // tongue of a dam break) is not drawn into the wall, whose own pressure is >= 0.
+        ParticleI pw = pi;
+        if (push_only_walls) pw.p_over_rho2 = std::max(0.0, pi.p_over_rho2);
+        wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) {
+          // Repulsive walls are slip walls: no viscous term of either kind.
+          add_pair_terms<Diffusion::Off, false, kLaminar && !kRepulsive>(k, kRepulsive ? slip_pair_ : pair_, pw, walls, r, by_walls, wa);
+          if constexpr (kRepulsive) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
+          else if (push_only_walls) add_contact_force(contact_, pi, walls, r, by_walls);
+        });
+        const double wall_ax = by_walls.total_ax(), wall_ay = by_walls.total_ay();
+        wall_power += pi.mass * (wall_ax * pi.vx + wall_ay * pi.vy);
+        fa.ax[i] += sums.total_ax() + wall_ax, fa.ay[i] += sums.total_ay() + wall_ay;
+        fa.drho[i] += sums.total_drho() + by_walls.total_drho();
+        max_mu = std::max({max_mu, sums.max_mu(), by_walls.max_mu()});
+        max_c = std::max(max_c, pi.c);
+      }
+      block_wall_power_[u] = wall_power;
+      // Laminar + SPS: the SPS stress over the same pairs, a pass of its own (not one more variant
+      // of the pass above: that would compile every combination once more).
+      if (turbulent_) {
+        for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
+          const ParticleI pi{fluid.x[i], fluid.y[i], fluid.vx[i], fluid.vy[i], fluid.rho[i],
+                             fluid.p_rho2[i], fluid.c[i], fluid.mass[i], fluid.volume[i]};
+          const StressI ti{sps_.txx[i], sps_.txy[i], sps_.tyy[i]};
+          LaneSums sums;
+          fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) {
+            add_sps_terms(k, pair_.support2, pi, ti, fluid, sps_.txx.data(), sps_.txy.data(), sps_.tyy.data(), r, sums, fa);
+          });
+          fa.ax[i] += sums.total_ax(), fa.ay[i] += sums.total_ay();
+        }
+      }
+    }  // implied barrier: every block's buffers are complete
+    fluid_partials_.reduce(0, nf, fluid.ax.data(), 0.0);
+    fluid_partials_.reduce(1, nf, fluid.ay.data(), -gravity_);
+    fluid_partials_.reduce(2, nf, fluid.drho.data(), 0.0);
+    wall_partials_.reduce(0, nw, walls.drho.data(), 0.0);
+#pragma omp barrier
 #pragma omp for schedule(static)
-    for (Eigen::Index i = 0; i < nf; ++i) {
-      double ax = 0, ay = -gravity_, drho = 0;
-      for (std::size_t u = 0; u < threads; ++u)
-        ax += fluid_partials_[3 * u][i], ay += fluid_partials_[3 * u + 1][i], drho += fluid_partials_[3 * u + 2][i];
-      fluid.ax[i] = ax, fluid.ay[i] = ay, fluid.drho[i] = drho;
-      max_accel2 = std::max(max_accel2, ax * ax + ay * ay);
-    }
-#pragma omp for schedule(static)
-    for (Eigen::Index i = 0; i < nw; ++i) {
-      double drho = 0;
-      for (std::size_t u = 0; u < threads; ++u) drho += wall_partials_[u][i];
-      walls.drho[i] = drho;
-    }
+    for (std::int32_t i = 0; i < nf; ++i) max_accel2 = std::max(max_accel2, fluid.ax[i] * fluid.ax[i] + fluid.ay[i] * fluid.ay[i]);
   }
   double wall_power = 0;
-  for (double w : wall_power_by_thread) wall_power += w;
+  for (double w : block_wall_power_) wall_power += w;
   return {std::sqrt(max_accel2), max_mu, max_c, wall_power};
 }
 

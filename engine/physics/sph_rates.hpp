@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/neighbours/cell_list.hpp"
+#include "engine/parallel/block_partials.hpp"
 #include "engine/particles/particle_store.hpp"
 #include "engine/physics/modified_boundary.hpp"
 #include "engine/physics/pair_terms.hpp"
@@ -56,9 +57,12 @@ class SphRates {
   ContactConstants contact_;
   mutable SpsStress sps_;  // laminar + SPS only: per-particle stress of the current evaluation
   double gravity_;
-  // Per-thread partial sums: pairs are visited once and both particles collect their share.
-  mutable std::vector<Field> fluid_partials_, wall_partials_;
-  mutable std::vector<double> wall_power_partials_;
+  // Blocks of fluid particles and their partial sums: pairs are visited once and both particles
+  // collect their share, in the buffers of the block of particle i (any thread may run a block).
+  void plan_blocks(std::int32_t nf, const CellList& fluid_cells, std::int32_t nw, const CellList& wall_cells) const;
+  mutable std::vector<Window> blocks_;
+  mutable BlockPartials fluid_partials_, wall_partials_;
+  mutable std::vector<double> block_wall_power_;
   mutable Field motion_vx_, motion_vy_;  // modified walls: their own velocity while the pair terms see the fluid's
 };
 

@@ -138,9 +138,9 @@ int report_command(const Args& args) {
                 cmp["b"]["at"][2]["mean_wall_force"], true)
      << verdict("the perforated obstacle dissipates more energy", cmp["a"]["energy"]["dissipated_fraction"],
                 cmp["b"]["energy"]["dissipated_fraction"], false)
-     << "\nThe peak pressure in the window is one particle's impact. Runs are now reproducible (the same case on the same "
-        "thread count gives the same bytes), but the peak still moves with anything that changes the last bit of a sum "
-        "(another thread count, another compiler), since the flow is chaotic after the first impact: before the sums were "
+     << "\nThe peak pressure in the window is one particle's impact. Runs are now reproducible (the same case gives the same "
+        "bytes on every run and any thread count), but the peak still moves with anything that changes the last bit of a sum "
+        "(another compiler, another build's instruction set), since the flow is chaotic after the first impact: before the sums were "
         "ordered, two runs of this code gave 3337 against 2149 Pa and 2268 against 2397 Pa. The wall force averaged over the "
         "window is the measure judged.\n"
      << "\nEnclosed air is measured over the whole tank: with holes, the jets through the slots run under the overflow "
