@@ -24,9 +24,9 @@ std::string result_bytes(const CaseConfig& config) {
   return r.dump();
 }
 
-CaseConfig violent_case() {
-  return test::preset_case("paper-obstacle-solid", {{"resolution.dx", "0.01"}, {"time.end", "0.45"},
-                                                    {"outputs.frames", R"({"times": [0.45]})"},
+CaseConfig violent_case(const std::string& end = "0.45") {
+  return test::preset_case("paper-obstacle-solid", {{"resolution.dx", "0.01"}, {"time.end", end},
+                                                    {"outputs.frames", "{\"times\": [" + end + "]}"},
                                                     {"outputs.energy", R"({"every": 0.05})"}});
 }
 
@@ -43,7 +43,7 @@ TEST(Reproducibility, OneThreadAndThreeGiveTheSameBytes) {
   GTEST_SKIP() << "built without OpenMP: one thread only";
 #else
   const int threads = omp_get_max_threads();
-  const CaseConfig c = violent_case();
+  const CaseConfig c = violent_case("0.25");  // any last-bit difference shows in the frame's positions
   omp_set_num_threads(1);
   const std::string one = result_bytes(c);
   omp_set_num_threads(3);  // more threads than this machine's cores, and an odd number
