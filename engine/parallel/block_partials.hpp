@@ -7,6 +7,7 @@
 // window, and reduce() adds, for each j, the buffers of the blocks whose windows hold it, in
 // block order.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace dambreak {
@@ -22,9 +23,10 @@ class BlockPartials {
   // The block's array for one field, shifted so that it is indexed by the store's own j.
   double* field(std::size_t block, int f) { return data_.data() + offset_[block] * fields_ + f * size(block) - windows_[block].lo; }
   void zero(std::size_t block);
-  // out[j] = start + the sum over the blocks whose windows hold j, in block order, of their field
-  // f at j, for j in [0, n); shared by the calling team (inside a parallel region) or run alone.
-  void reduce(int f, std::int32_t n, double* out, double start) const;
+  // out[f][j] = start[f] + the sum over the blocks whose windows hold j, in block order, of their
+  // field f at j, for every field f and j in [0, n); shared by the calling team (inside a parallel
+  // region) or run alone.
+  void reduce(std::int32_t n, std::span<double* const> out, std::span<const double> start) const;
 
  private:
   std::int64_t size(std::size_t block) const { return windows_[block].hi - windows_[block].lo; }

@@ -3,6 +3,7 @@
 #include "engine/parallel/threads.hpp"
 
 #include <algorithm>
+#include <array>
 
 #include <cmath>
 
@@ -122,10 +123,10 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
         }
       }
     }  // implied barrier: every block's buffers are complete
-    fluid_partials_.reduce(0, nf, fluid.ax.data(), 0.0);
-    fluid_partials_.reduce(1, nf, fluid.ay.data(), -gravity_);
-    fluid_partials_.reduce(2, nf, fluid.drho.data(), 0.0);
-    wall_partials_.reduce(0, nw, walls.drho.data(), 0.0);
+    const std::array<double*, 3> fluid_rates{fluid.ax.data(), fluid.ay.data(), fluid.drho.data()};
+    fluid_partials_.reduce(nf, fluid_rates, std::array{0.0, -gravity_, 0.0});
+    const std::array<double*, 1> wall_rates{walls.drho.data()};
+    wall_partials_.reduce(nw, wall_rates, std::array{0.0});
 #pragma omp barrier
 #pragma omp for schedule(static)
     for (std::int32_t i = 0; i < nf; ++i) max_accel2 = std::max(max_accel2, fluid.ax[i] * fluid.ax[i] + fluid.ay[i] * fluid.ay[i]);
