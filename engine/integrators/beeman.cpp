@@ -44,15 +44,35 @@ class Beeman final : public Integrator {
   // Saves the state and the rates a1 = a(t), then moves to Beeman's position and the predicted
   // velocity and density. One pass over the particles, in parallel.
   void predict(ParticleStore& s, double dt, double dp) {
-    const auto n = static_cast<std::int64_t>(s.size());
-    double *x = s.x.data(), *y = s.y.data(), *vx = s.vx.data(), *vy = s.vy.data(), *rho = s.rho.data();
-    const double *ax = s.ax.data(), *ay = s.ay.data(), *dr = s.drho.data();
-    const double *ax0 = f(s, kAx0).data(), *ay0 = f(s, kAy0).data(), *dr0 = f(s, kDrho0).data();
-    double *vx0 = f(s, kVx).data(), *vy0 = f(s, kVy).data(), *rho0 = f(s, kRho).data();
-    double *ax1 = f(s, kAx1).data(), *ay1 = f(s, kAy1).data(), *dr1 = f(s, kDrho1).data();
+    double* const state[] = {s.x.data(), s.y.data(), s.vx.data(), s.vy.data(), s.rho.data()};
+    const double* const rates[] = {s.ax.data(), s.ay.data(), s.drho.data(), f(s, kAx0).data(), f(s, kAy0).data(), f(s, kDrho0).data()};
+    double* const saved[] = {f(s, kVx).data(), f(s, kVy).data(), f(s, kRho).data(), f(s, kAx1).data(), f(s, kAy1).data(), f(s, kDrho1).data()};
+    for_each_stretch(static_cast<std::int64_t>(s.size()), [&](std::int64_t lo, std::int64_t hi) {
+      predict_stretch(lo, hi, dt, dp, state, rates, saved);
+    });
+  }
+  static void predict_stretch(std::int64_t lo, std::int64_t hi, double dt, double dp, double* const (&state)[5],
+                              const double* const (&rates)[6], double* const (&saved)[6]) {
+    double* __restrict x = state[0];
+    double* __restrict y = state[1];
+    double* __restrict vx = state[2];
+    double* __restrict vy = state[3];
+    double* __restrict rho = state[4];
+    const double* __restrict ax = rates[0];
+    const double* __restrict ay = rates[1];
+    const double* __restrict dr = rates[2];
+    const double* __restrict ax0 = rates[3];
+    const double* __restrict ay0 = rates[4];
+    const double* __restrict dr0 = rates[5];
+    double* __restrict vx0 = saved[0];
+    double* __restrict vy0 = saved[1];
+    double* __restrict rho0 = saved[2];
+    double* __restrict ax1 = saved[3];
+    double* __restrict ay1 = saved[4];
+    double* __restrict dr1 = saved[5];
     const double kx = dt / (6 * dp), kv = dt / (2 * dp);
-#pragma omp parallel for simd schedule(static) if (n >= kParallelMin)
-    for (std::int64_t i = 0; i < n; ++i) {
+#pragma omp simd
+    for (std::int64_t i = lo; i < hi; ++i) {
       vx0[i] = vx[i], vy0[i] = vy[i], rho0[i] = rho[i];
       ax1[i] = ax[i], ay1[i] = ay[i], dr1[i] = dr[i];
       x[i] += dt * vx[i] + dt * dt * (0.5 * ax[i] + kx * (ax[i] - ax0[i]));
@@ -65,20 +85,22 @@ class Beeman final : public Integrator {
   // v(t+dt) = v + dt (a1 + a2)/2 - c dt^3/6, with c the parabola's curvature; the same for rho.
   void correct(ParticleStore& s, double dt, double dp) {
     const auto n = static_cast<std::int64_t>(s.size());
-    double *vx = s.vx.data(), *vy = s.vy.data(), *rho = s.rho.data();
-    const double *ax2 = s.ax.data(), *ay2 = s.ay.data(), *dr2 = s.drho.data();
-    const double *vx0 = f(s, kVx).data(), *vy0 = f(s, kVy).data(), *rho0 = f(s, kRho).data();
-    const double *ax0 = f(s, kAx0).data(), *ay0 = f(s, kAy0).data(), *dr0 = f(s, kDrho0).data();
-    const double *ax1 = f(s, kAx1).data(), *ay1 = f(s, kAy1).data(), *dr1 = f(s, kDrho1).data();
-    const auto corrected = [dt, dp](double start, double a0, double a1, double a2) {
-      return start + (0.5 * dt) * (a1 + a2) - (dt * dt * dt / 6.0) * (((a2 - a1) / dt + (a0 - a1) / dp) / (dt + dp));
-    };
-#pragma omp parallel for simd schedule(static) if (n >= kParallelMin)
-    for (std::int64_t i = 0; i < n; ++i) {
-      vx[i] = corrected(vx0[i], ax0[i], ax1[i], ax2[i]);
-      vy[i] = corrected(vy0[i], ay0[i], ay1[i], ay2[i]);
-      rho[i] = corrected(rho0[i], dr0[i], dr1[i], dr2[i]);
-    }
+    const std::pair<Field*, int> fields[] = {{&s.vx, kVx}, {&s.vy, kVy}, {&s.rho, kRho}};
+    const Field* rates[] = {&s.ax, &s.ay, &s.drho};
+    const int first_rates[] = {kAx0, kAy0, kDrho0}, second_rates[] = {kAx1, kAy1, kDrho1};
+    for_each_stretch(n, [&](std::int64_t lo, std::int64_t hi) {
+      for (int k = 0; k < 3; ++k)
+        correct_stretch(lo, hi, dt, dp, fields[k].first->data(), f(s, fields[k].second).data(), f(s, first_rates[k]).data(),
+                        f(s, second_rates[k]).data(), rates[k]->data());
+    });
+  }
+  static void correct_stretch(std::int64_t lo, std::int64_t hi, double dt, double dp, double* __restrict out,
+                              const double* __restrict start, const double* __restrict a0, const double* __restrict a1,
+                              const double* __restrict a2) {
+    const double half_dt = 0.5 * dt, dt3_6 = dt * dt * dt / 6.0;
+#pragma omp simd
+    for (std::int64_t i = lo; i < hi; ++i)
+      out[i] = start[i] + half_dt * (a1[i] + a2[i]) - dt3_6 * (((a2[i] - a1[i]) / dt + (a0[i] - a1[i]) / dp) / (dt + dp));
   }
   std::size_t first_ = 0;
   double previous_dt_ = 0;

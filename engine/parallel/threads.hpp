@@ -1,6 +1,8 @@
 #pragma once
 // Thread count and index of the OpenMP team, or 1 and 0 in a build without OpenMP (the
 // ThreadSanitizer and fuzzing builds, where libgomp's uninstrumented runtime would mislead).
+#include <cstdint>
+
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -34,6 +36,18 @@ inline int thread_index() {
 #else
   return 0;
 #endif
+}
+
+// Calls f(begin, end) on stretches that cover [0, n): one per thread of a team when n >= kParallelMin,
+// else the whole of it on this thread. f's own loop is then a plain function loop, which GCC
+// vectorises (a 'parallel for simd' loop with an if clause ran unvectorised on one thread).
+template <class F>
+void for_each_stretch(std::int64_t n, F&& f) {
+#pragma omp parallel if (n >= kParallelMin)
+  {
+    const std::int64_t threads = team_size(), t = thread_index();
+    f(n * t / threads, n * (t + 1) / threads);
+  }
 }
 
 }  // namespace dambreak

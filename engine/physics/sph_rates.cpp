@@ -33,7 +33,7 @@ namespace {
 // Blocks of about this many fluid particles, at most kMaxBlocks: enough for two threads to even
 // out a core slowed for a moment, few enough that the windows' overlap (up to two rows of cells a
 // block) stays small beside the store.
-constexpr std::int32_t kBlockParticles = 512, kMaxBlocks = 64;
+constexpr std::int32_t kBlockParticles = 128, kMaxBlocks = 16;
 }  // namespace
 
 void SphRates::plan_blocks(std::int32_t nf, const CellList& fluid_cells, std::int32_t nw, const CellList& wall_cells) const {
