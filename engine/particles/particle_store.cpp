@@ -52,8 +52,8 @@ std::size_t ParticleStore::add_field() {
 
 void ParticleStore::permute(const std::vector<std::int32_t>& order) {
   const auto n = static_cast<Eigen::Index>(order.size());
-  std::vector<Field*> fields;
-  fields.reserve(16 + extra.size());
+  std::vector<Field*>& fields = permuted_fields_;  // kept: no allocation in the time step
+  fields.clear();
   for_each_field(*this, [&](Field& a) { fields.push_back(&a); });
   scratch_.resize(static_cast<std::size_t>(max_threads()));
   const auto count = static_cast<std::int64_t>(fields.size());

@@ -45,7 +45,8 @@ struct ParticleStore {
   void permute(const std::vector<std::int32_t>& order);
 
  private:
-  std::vector<Field> scratch_;  // one per thread (permute)
+  std::vector<Field> scratch_;          // one per thread (permute)
+  std::vector<Field*> permuted_fields_;  // permute's list of the fields
   std::vector<std::int32_t> scratch_id_;
 };
 

@@ -34,12 +34,18 @@ namespace {
 // out a core slowed for a moment, few enough that the windows' overlap (up to two rows of cells a
 // block) stays small beside the store.
 constexpr std::int32_t kBlockParticles = 128, kMaxBlocks = 16;
+
+ParticleI particle_i(const ParticleStore& f, std::int32_t i) {
+  return {f.x[i], f.y[i], f.vx[i], f.vy[i], f.rho[i], f.p_rho2[i], f.c[i], f.mass[i], f.volume[i]};
+}
 }  // namespace
 
 void SphRates::plan_blocks(std::int32_t nf, const CellList& fluid_cells, std::int32_t nw, const CellList& wall_cells) const {
   const std::int32_t count = std::clamp(nf / kBlockParticles, 1, kMaxBlocks);
-  blocks_.resize(static_cast<std::size_t>(count));
-  std::vector<Window> fluid_windows(blocks_.size()), wall_windows(blocks_.size());
+  blocks_.resize(static_cast<std::size_t>(count));  // sized once: no allocation in the time step
+  std::vector<Window>& fluid_windows = fluid_windows_;
+  std::vector<Window>& wall_windows = wall_windows_;
+  fluid_windows.resize(blocks_.size()), wall_windows.resize(blocks_.size());
   for (std::int32_t b = 0; b < count; ++b) {
     const auto u = static_cast<std::size_t>(b);
     const std::int32_t lo = static_cast<std::int32_t>(static_cast<std::int64_t>(nf) * b / count);
@@ -83,8 +89,7 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
       const RateAccumulators wa{nullptr, nullptr, wall_partials_.field(u, 0)};
       double wall_power = 0;
       for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
-        const ParticleI pi{fluid.x[i], fluid.y[i], fluid.vx[i], fluid.vy[i], fluid.rho[i],
-                           fluid.p_rho2[i], fluid.c[i], fluid.mass[i], fluid.volume[i]};
+        const ParticleI pi = particle_i(fluid, i);
         LaneSums sums;
         fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) {
           add_pair_terms<kDiffusion, true, kLaminar>(k, pair_, pi, fluid, r, sums, fa);
@@ -112,8 +117,7 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
       // of the pass above: that would compile every combination once more).
       if (turbulent_) {
         for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
-          const ParticleI pi{fluid.x[i], fluid.y[i], fluid.vx[i], fluid.vy[i], fluid.rho[i],
-                             fluid.p_rho2[i], fluid.c[i], fluid.mass[i], fluid.volume[i]};
+          const ParticleI pi = particle_i(fluid, i);
           const StressI ti{sps_.txx[i], sps_.txy[i], sps_.tyy[i]};
           LaneSums sums;
           fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) {

@@ -60,7 +60,7 @@ class SphRates {
   // Blocks of fluid particles and their partial sums: pairs are visited once and both particles
   // collect their share, in the buffers of the block of particle i (any thread may run a block).
   void plan_blocks(std::int32_t nf, const CellList& fluid_cells, std::int32_t nw, const CellList& wall_cells) const;
-  mutable std::vector<Window> blocks_;
+  mutable std::vector<Window> blocks_, fluid_windows_, wall_windows_;
   mutable BlockPartials fluid_partials_, wall_partials_;
   mutable std::vector<double> block_wall_power_;
   mutable Field motion_vx_, motion_vy_;  // modified walls: their own velocity while the pair terms see the fluid's
