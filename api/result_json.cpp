@@ -101,6 +101,22 @@ json frame_json(const Frame& f, const std::vector<std::string>& fields) {
   return {{"t", f.t}, {"particles", f.values.empty() ? 0 : f.values.front().size()}, {"fields", values}};
 }
 
+namespace {
+// A Buchner sensor's errors against its data, every measure named with its window and unit.
+json pressure_fit_json(const PressureFit& f, const BuchnerSensor& sensor, double y) {
+  return {{"sensor", sensor.name}, {"sensor_y", y}, {"rms_dP", f.rms_dp}, {"points", f.points},
+          {"level", sensor.level}, {"impact_T_sim", f.impact_sim}, {"impact_T_exp", f.impact_exp},
+          {"rise_T_sim", f.rise_sim}, {"rise_T_exp", f.rise_exp},
+          {"peak_before_T", sensor.peak_until}, {"peak_P_sim", f.peak_sim}, {"peak_P_exp", f.peak_exp},
+          {"peak_T_sim", f.peak_T_sim}, {"peak_T_exp", f.peak_T_exp},
+          {"mean_window_T", {sensor.mean_from, sensor.mean_to}}, {"mean_P_sim", f.mean_sim}, {"mean_P_exp", f.mean_exp},
+          {"lowest_P_after_impact_sim", f.lowest_after_impact_sim},
+          {"units", "T = t sqrt(g/H), P = p/(rho g H), H = 0.6 m; the sensor at y = sensor_y [m] on the right wall; impact: P first "
+                    "above level; rise: the mean over the next 0.04 in T first above level; mean over mean_window_T, null when the run "
+                    "ended before it"}};
+}
+}  // namespace
+
 json validation_json(const ValidationResult& v, const RunStats& s, double dx) {
   json j{{"reference", to_name(kReferenceNames, v.reference)},
          {"cost", {{"wall_seconds", s.wall_seconds}, {"particles", s.fluid_particles + s.wall_particles}, {"steps", s.steps}, {"dx", dx}}}};
@@ -110,15 +126,16 @@ json validation_json(const ValidationResult& v, const RunStats& s, double dx) {
     for (const auto& p : v.pressure) pts.push_back({p.t_star, p.z_star});
     j["pressure_T_P"] = pts;
     if (v.pressure_fit) {
-      const auto& f = *v.pressure_fit;
-      j["pressure_fit"] = {{"rms_dP", f.rms_dp}, {"points", f.points}, {"impact_T_sim", f.impact_sim}, {"impact_T_exp", f.impact_exp},
-                           {"rise_T_sim", f.rise_sim}, {"rise_T_exp", f.rise_exp},
-                           {"peak_P_sim", f.peak_sim}, {"peak_P_exp", f.peak_exp},
-                           {"mean_P_T3_5_sim", f.mean_sim}, {"mean_P_T3_5_exp", f.mean_exp},
-                           {"lowest_P_after_impact_sim", f.lowest_after_impact_sim},
-                           {"sensor_y", v.sensor_y},
-                           {"units", "T = t sqrt(g/H), P = p/(rho g H), H = 0.6 m; the sensor at y = sensor_y [m] on the right wall"}};
+      j["pressure_fit"] = pressure_fit_json(*v.pressure_fit, buchner_sensor_p1(), v.sensor_y);
+      // The names P1's fit had before the window became a sensor's own, kept for clients that read them.
+      j["pressure_fit"]["mean_P_T3_5_sim"] = v.pressure_fit->mean_sim, j["pressure_fit"]["mean_P_T3_5_exp"] = v.pressure_fit->mean_exp;
     }
+    if (!v.pressure_p2.empty()) {
+      json p2 = json::array();
+      for (const auto& p : v.pressure_p2) p2.push_back({p.t_star, p.z_star});
+      j["pressure_p2_T_P"] = p2;
+    }
+    if (v.p2_fit) j["p2_fit"] = pressure_fit_json(*v.p2_fit, buchner_sensor_p2(), buchner_sensor_p2().y);
     json load = json::array();
     for (const auto& c : v.wall_load)
       load.push_back({{"y", c.y}, {"mean_P_T3_4_sim", c.sim_T3_4}, {"mean_P_T3_4_ref", c.ref_T3_4}, {"mean_P_T4_5_sim", c.sim_T4_5},

@@ -1,6 +1,8 @@
 // The paper-reproduction observables against cases whose answer is known by construction.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "api/result_json.hpp"
 #include "engine/observe/cavities.hpp"
 #include "engine/reference/buchner.hpp"
@@ -75,6 +77,13 @@ TEST(Observables, BuchnerWallPressure) {
   // 0.41 against 0.69 (coarse: the impact peak is under-resolved).
   EXPECT_LT(f.rms_dp, 0.3);
   EXPECT_NEAR(f.impact_sim, f.impact_exp, 0.5);
+  // P2 (0.584 m) with the inset sensor at dx 0.02 m: dry until the run-up, whose sheet there is
+  // thinner than the sensor's 2h inset (peak 0.040 against the data's 0.236; at dx 0.01 0.197).
+  ASSERT_TRUE(r.validation->p2_fit);
+  EXPECT_EQ(r.validation->p2_fit->points, 47);
+  for (const FrontPoint& p : r.validation->pressure_p2)
+    if (p.t_star < 4.4) EXPECT_LT(std::abs(p.z_star), 0.05) << "T = " << p.t_star;
+  EXPECT_LT(r.validation->p2_fit->rms_dp, 0.12);  // measured 0.107
 }
 
 // Why Buchner P1 reads about 0.6 of the data after the impact: not the engine. At the data's stated
@@ -123,6 +132,26 @@ TEST(Observables, BuchnerSustainedRiseIgnoresASpike) {
   EXPECT_NEAR(f.rise_sim, 2.97, 0.02);  // the mean over [T, T + 0.04] passes 0.3 once 0.55 covers most of it
   EXPECT_NEAR(f.rise_exp, f.impact_exp, 0.02);  // the data rise without a spike: both measures agree
   EXPECT_NEAR(f.rise_exp, 2.62, 0.02);
+}
+
+// P2's measures against its own data fed back as a run: no error, the data's own impact, peak and
+// mean; a run that ended inside the mean's window has no mean rather than a clamped one.
+TEST(Observables, BuchnerP2ReadsItsOwnDataWithoutError) {
+  const BuchnerSensor& p2 = buchner_sensor_p2();
+  const std::vector<FrontPoint> data(p2.data.begin(), p2.data.end());
+  const PressureFit f = compare_pressure(p2, data);
+  EXPECT_EQ(f.points, 47);
+  EXPECT_LT(f.rms_dp, 1e-12);  // round-off of the interpolation at its own points
+  EXPECT_DOUBLE_EQ(f.impact_sim, f.impact_exp);
+  EXPECT_NEAR(f.impact_exp, 4.86676, 1e-9);  // the first point above 0.1
+  EXPECT_NEAR(f.peak_exp, 0.235722, 1e-9);
+  EXPECT_NEAR(f.peak_T_exp, 5.59126, 1e-9);
+  EXPECT_DOUBLE_EQ(f.mean_sim, f.mean_exp);
+  EXPECT_GT(f.mean_exp, 0.1);
+  EXPECT_LT(f.mean_exp, 0.15);
+  const std::vector<FrontPoint> cut(data.begin(), data.begin() + 30);  // ends at T = 5.88, inside [4.5, 6.5]
+  EXPECT_TRUE(std::isnan(compare_pressure(p2, cut).mean_sim));
+  EXPECT_NEAR(compare_pressure(p2, cut).peak_sim, 0.235722, 1e-9);
 }
 
 // The wall sensors as a client reads them: a face of finite diameter on mDBC walls, the raw and

@@ -159,6 +159,7 @@ void Recorders::record_due(const StateView& v) {
         return sensor_pressure(v.rates.kernel(), v.rates.h(), v.fluid, v.cells, v.walls, x, y, diameter).value_or(0.0) / rho_g_H;
       };
       validation_->pressure.push_back({T, load(validation_->sensor_y, 0.0)});
+      if (buchner_sensor_p2().y < cfg_.tank.height) validation_->pressure_p2.push_back({T, load(buchner_sensor_p2().y, 0.0)});
       const auto reference = decourcy_wall_load();
       for (std::size_t k = 0; k < reference.size(); ++k)
         validation_->wall_load_series[k].push_back({T, load(reference[k].y, 0.0084)});  // their sensors' 8.4 mm face
@@ -240,7 +241,8 @@ void Recorders::fill(RunResult& out) const {
   if (out.validation && out.validation->reference == ReferenceKind::MartinMoyce && out.validation->front.size() >= 2)
     out.validation->clock_fit = fit_clock_shift(out.validation->front);
   if (out.validation && out.validation->reference == ReferenceKind::Buchner && out.validation->pressure.size() >= 2) {
-    out.validation->pressure_fit = compare_pressure(out.validation->pressure);
+    out.validation->pressure_fit = compare_pressure(buchner_sensor_p1(), out.validation->pressure);
+    if (out.validation->pressure_p2.size() >= 2) out.validation->p2_fit = compare_pressure(buchner_sensor_p2(), out.validation->pressure_p2);
     const auto reference = decourcy_wall_load();
     for (std::size_t k = 0; k < reference.size(); ++k)
       out.validation->wall_load.push_back(compare_wall_load(reference[k], out.validation->wall_load_series[k]));

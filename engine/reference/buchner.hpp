@@ -1,8 +1,9 @@
 #pragma once
-// Buchner (2002) / Zhou et al. (1999) wall pressure P1: tank 3.22 m, water column 1.2 m x 0.6 m
-// against the left wall, sensor on the right (impact) wall at y = 0.16 m (`validation.sensor_y`). T = t sqrt(g/H),
-// P = p / (rho g H), H = 0.6 m, time origin at release. Data as in ../shared/reference/
-// (digitised from Marrone et al. 2011, Fig. 5).
+// Buchner (2002) / Zhou et al. (1999) wall pressure: tank 3.22 m, water column 1.2 m x 0.6 m
+// against the left wall, sensors on the right (impact) wall: P1 at y = 0.16 m (`validation.sensor_y`
+// moves it), P2 at 0.584 m, which only the run-up reaches. T = t sqrt(g/H), P = p / (rho g H),
+// H = 0.6 m, time origin at release. Data as in ../shared/reference/ (digitised from Marrone et
+// al. 2011, Fig. 5).
 #include <span>
 #include <vector>
 
@@ -11,20 +12,39 @@
 namespace dambreak {
 
 std::span<const FrontPoint> buchner_p1();  // (T, P)
+std::span<const FrontPoint> buchner_p2();  // (T, P)
+
+// One of Buchner's sensors and the measures read off its series. P1 sees the impact (level 0.3,
+// first peak before T = 3.5, the load after it over T in [3, 5]); P2 sees only the run-up, whose
+// load peaks near 0.24 at T = 5.6 (level 0.1, peak before T = 7, mean over T in [4.5, 6.5]).
+struct BuchnerSensor {
+  const char* name;
+  double y;                       // stated height on the right wall [m]
+  std::span<const FrontPoint> data;
+  double level;                   // impact: P first above this
+  double peak_until;              // first peak: the largest P before this T
+  double mean_from, mean_to;      // the window of the mean load
+};
+const BuchnerSensor& buchner_sensor_p1();
+const BuchnerSensor& buchner_sensor_p2();
 
 struct PressureFit {
   double rms_dp = 0;                  // RMS of P_sim - P_exp at the experimental times covered
   int points = 0;
-  double impact_sim = 0, impact_exp = 0;  // T at which P first exceeds 0.3 (one sample may do it)
-  // T at which the mean of P over the next 0.04 in T (10 ms at H = 0.6 m) first exceeds 0.3: the
-  // load that stays, not a first-contact spike and the rarefaction after it.
+  double impact_sim = 0, impact_exp = 0;  // T at which P first exceeds the sensor's level (one sample may do it)
+  // T at which the mean of P over the next 0.04 in T (10 ms at H = 0.6 m) first exceeds the level:
+  // the load that stays, not a first-contact spike and the rarefaction after it.
   double rise_sim = 0, rise_exp = 0;
-  double peak_sim = 0, peak_exp = 0;      // largest P before T = 3.5 (the first impact)
-  double mean_sim = 0, mean_exp = 0;      // mean P over T in [3, 5] (the load after the impact)
+  double peak_sim = 0, peak_exp = 0;      // largest P before the sensor's peak_until (P1: the first impact)
+  double peak_T_sim = 0, peak_T_exp = 0;  // and when
+  // Mean P over the sensor's window (P1: T in [3, 5], the load after the impact); NaN for a run
+  // that ended before the window did.
+  double mean_sim = 0, mean_exp = 0;
   double lowest_after_impact_sim = 0;     // smallest P from the simulated impact on
 };
 
-PressureFit compare_pressure(const std::vector<FrontPoint>& simulated);
+PressureFit compare_pressure(const BuchnerSensor& sensor, const std::vector<FrontPoint>& simulated);
+inline PressureFit compare_pressure(const std::vector<FrontPoint>& simulated) { return compare_pressure(buchner_sensor_p1(), simulated); }
 
 // A fine published 2D solution of the same tank, to check the load at the wall against something
 // this engine did not produce: De Courcy, Rendall, Constantin, Titurus & Cooper (2024),

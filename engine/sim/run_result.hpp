@@ -74,6 +74,8 @@ struct ValidationResult {
   double sensor_y = 0;                      // Buchner: the height compared with the data [m]
   std::vector<FrontPoint> pressure;         // Buchner: simulated P(T) at sensor_y
   std::optional<PressureFit> pressure_fit;  // Buchner: errors against the data
+  std::vector<FrontPoint> pressure_p2;      // Buchner: simulated P(T) at P2's 0.584 m (none in a tank too low for it)
+  std::optional<PressureFit> p2_fit;        // Buchner: P2's errors against its data
   // Buchner: simulated P(T) at the heights of the fine published solution, and the comparison.
   std::vector<std::vector<FrontPoint>> wall_load_series;
   std::vector<WallLoadComparison> wall_load;
