@@ -15,6 +15,7 @@ json stats_json(const RunStats& s) {
           {"rate_evaluations", s.rate_evaluations},
           {"simulated_time", s.simulated_time},
           {"wall_seconds", s.wall_seconds},
+          {"threads", s.threads},
           {"particle_steps_per_second", s.particle_steps_per_second},
           {"dt_min", s.dt_min},
           {"dt_max", s.dt_max},

@@ -12,6 +12,7 @@
 #include "api/presets.hpp"
 #include "api/render/gif_animation.hpp"
 #include "api/render/png_image.hpp"
+#include "engine/parallel/threads.hpp"
 #include "engine/scene/case_cost.hpp"
 #include "postgres_cluster.hpp"
 #include "service_fixture.hpp"
@@ -598,19 +599,24 @@ TEST_P(Service, ResultsSurviveARestart) {
   EXPECT_GT(next, id);  // ids keep counting up
 }
 
+// Two workers: each job runs on its share of the threads (half of them, at least one), so that
+// two jobs at once do not outnumber the cores.
 TEST_P(Service, SeveralClientsAtOnce) {
   TestServer server(store("clients"), 64, 2);
   std::vector<std::thread> clients;
-  std::atomic<int> ok{0};
+  std::atomic<int> ok{0}, on_their_share{0};
   for (int k = 0; k < 4; ++k)
     clients.emplace_back([&, k] {
       auto c = server.client();
       const std::string id = submit(c, {{"preset", "martin-moyce"}, {"set", {{"time.end", 0.05 + 0.01 * k}}}});
       const json doc = wait_for_job(c, id);
       if (doc["status"] == "successful" && doc["end_time"].get<double>() == 0.05 + 0.01 * k) ++ok;
+      const json stats = body_of(c.Get(("/jobs/" + id + "/results/stats").c_str()));
+      if (stats["threads"] == std::max(1, max_threads() / 2)) ++on_their_share;
     });
   for (auto& t : clients) t.join();
   EXPECT_EQ(ok, 4);
+  EXPECT_EQ(on_their_share, 4) << max_threads() << " threads in this process";
   auto c = server.client();
   const json page = body_of(c.Get("/jobs?limit=3"));
   EXPECT_EQ(page["jobs"].size(), 3u);

@@ -1,6 +1,7 @@
 #pragma once
 // Thread count and index of the OpenMP team, or 1 and 0 in a build without OpenMP (the
 // ThreadSanitizer and fuzzing builds, where libgomp's uninstrumented runtime would mislead).
+#include <algorithm>
 #include <cstdint>
 
 #ifdef _OPENMP
@@ -21,6 +22,20 @@ inline int max_threads() {
   return 1;
 #endif
 }
+
+// Sets the calling thread's team for the parallel regions it starts (each thread keeps its own).
+inline void set_max_threads(int n) {
+#ifdef _OPENMP
+  omp_set_num_threads(n);
+#else
+  (void)n;
+#endif
+}
+
+// The threads each of `workers` jobs running at once gets, so that together they do not
+// outnumber this process's threads (at least one each): two jobs of two spinning OpenMP threads
+// on two cores ran a small case 27.6 s each against 4.5 s alone.
+inline int threads_per_worker(int workers) { return workers > 1 ? std::max(1, max_threads() / workers) : max_threads(); }
 
 inline int team_size() {  // threads of the current parallel region (1 outside one)
 #ifdef _OPENMP

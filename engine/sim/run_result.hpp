@@ -85,6 +85,7 @@ struct RunStats {
   std::size_t fluid_particles = 0, wall_particles = 0;
   long steps = 0, rate_evaluations = 0;
   double simulated_time = 0, wall_seconds = 0;
+  int threads = 1;                       // OpenMP threads the run used
   double particle_steps_per_second = 0;  // (fluid + wall particles) x steps / wall time
   double dt_min = 0, dt_max = 0;
   double max_density_deviation = 0;      // max |rho / rho0 - 1| over the fluid and the run

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "engine/parallel/threads.hpp"
+
 namespace dambreak {
 
 Simulation::Simulation(CaseConfig config)
@@ -96,6 +98,7 @@ RunResult Simulation::run(const RunControl& control) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   const double wall_before = wall_seconds_;
+  threads_ = max_threads();
   auto last_report = start;
   auto report = [&] {
     if (control.on_progress) control.on_progress({t_, cfg_.time.end, steps_, wall_seconds_});
@@ -129,6 +132,7 @@ RunResult Simulation::result() const {
   s.rate_evaluations = evaluations_;
   s.simulated_time = t_;
   s.wall_seconds = wall_seconds_;
+  s.threads = threads_;
   s.particle_steps_per_second = wall_seconds_ > 0 ? static_cast<double>(s.fluid_particles + s.wall_particles) * steps_ / wall_seconds_ : 0;
   s.dt_min = dt_min_, s.dt_max = dt_max_;
   s.max_density_deviation = guard_.max_density_deviation();

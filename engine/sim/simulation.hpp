@@ -67,6 +67,7 @@ class Simulation {
   static constexpr long kEnergyCheckEvery = 10;  // steps between energy-budget checks (an O(N) pass)
   double t_ = 0, dt_min_ = 0, dt_max_ = 0, wall_seconds_ = 0, wall_work_ = 0, initial_energy_ = 0;
   long steps_ = 0, evaluations_ = 0;
+  int threads_ = 1;  // the OpenMP team the last run() had: its calling thread's setting
   RunStatus status_ = RunStatus::Running;
   std::string message_;
 };

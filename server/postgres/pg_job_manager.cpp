@@ -11,6 +11,7 @@
 #include "api/case_json.hpp"
 #include "api/result_json.hpp"
 #include "engine/observe/recorders.hpp"
+#include "engine/parallel/threads.hpp"
 #include "engine/scene/case_cost.hpp"
 #include "server/postgres/migrations.hpp"
 #include "server/service/job_runner.hpp"
@@ -97,7 +98,11 @@ PgJobManager::PgJobManager(SharedQueue queue, service::Logger log, service::Admi
   log_->info("shared store {} (schema version {}), server {}, leases of {} s, {} attempts a job", redacted(queue_.conninfo), schema_version_,
              queue_.server_name, queue_.lease_seconds, queue_.max_attempts);
   keeper_ = std::thread([this] { keep(); });
-  for (int i = 0; i < worker_count_; ++i) workers_.emplace_back([this] { work(); });
+  const int share = threads_per_worker(worker_count_);  // jobs running at once share the cores rather than outnumber them
+  for (int i = 0; i < worker_count_; ++i) workers_.emplace_back([this, share] {
+    set_max_threads(share);
+    work();
+  });
 }
 
 PgJobManager::~PgJobManager() { shutdown(); }

@@ -10,6 +10,7 @@
 #include "api/case_json.hpp"
 #include "api/result_json.hpp"
 #include "engine/observe/recorders.hpp"
+#include "engine/parallel/threads.hpp"
 #include "engine/scene/case_cost.hpp"
 #include "server/service/job_runner.hpp"
 
@@ -42,7 +43,11 @@ LocalJobManager::LocalJobManager(JobStore& store, Logger log, Admission admissio
     if (rec.status == JobStatus::Accepted) queue_.push_back(job);
   }
   if (!jobs_.empty()) log_->info("restored {} jobs from {} ({} queued again)", jobs_.size(), store_.root().string(), queue_.size());
-  for (int i = 0; i < workers; ++i) threads_.emplace_back([this] { work(); });
+  const int share = threads_per_worker(workers);  // jobs running at once share the cores rather than outnumber them
+  for (int i = 0; i < workers; ++i) threads_.emplace_back([this, share] {
+    set_max_threads(share);
+    work();
+  });
 }
 
 LocalJobManager::~LocalJobManager() { shutdown(); }
