@@ -20,6 +20,7 @@ std::string result_bytes(const CaseConfig& config) {
   nlohmann::json r = api::result_json(sim.run(), config.resolution.dx);
   r["stats"].erase("wall_seconds");
   r["stats"].erase("particle_steps_per_second");
+  r["stats"].erase("threads");  // the team the run had, which is what the thread test changes
   if (r.contains("validation")) r["validation"]["cost"].erase("wall_seconds");
   return r.dump();
 }
