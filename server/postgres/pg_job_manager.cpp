@@ -210,6 +210,12 @@ bool PgJobManager::dismiss(const std::shared_ptr<Job>& job) {
     log_->info("job {} dismissed (queued)", job->id);
     return true;
   }
+  {
+    // Ours and already ended: its record says so before the run's last write reaches the row,
+    // and a status read through this server has answered from that record.
+    std::lock_guard lock(mutex_);
+    if (auto it = running_.find(job->id); it != running_.end() && service::is_terminal(it->second.job->record().status)) return false;
+  }
   const Result r = c->exec("UPDATE dambreak_jobs SET cancel_requested = true WHERE id = $1 AND status = 'running' RETURNING server", {job->id});
   if (!r.rows()) return false;
   c->exec("SELECT pg_notify('dambreak_cancel', $1)", {job->id});  // reaches the server running it at once
