@@ -15,6 +15,11 @@ if(DAMBREAK_NATIVE AND CMAKE_BUILD_TYPE STREQUAL "Release")
     # Masked AVX-512 epilogues: the neighbour loops are short (a few dozen particles per row of cells).
     add_compile_options(--param=vect-partial-vector-usage=2)
   endif()
+elseif(CMAKE_BUILD_TYPE STREQUAL "Release" AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  # Portable: the pair sums are built for SSE2, x86-64-v3 (AVX2) and x86-64-v4 (AVX-512), and the
+  # CPU picks at load time (engine/parallel/vector_dispatch.hpp; `dambreak bench` says which).
+  add_compile_definitions(DAMBREAK_VECTOR_DISPATCH)
+  add_compile_options(--param=vect-partial-vector-usage=2)
 endif()
 
 # Sanitizer builds (see CMakePresets.json): e.g. -DDAMBREAK_SANITIZE=address,undefined or thread.
@@ -32,8 +37,11 @@ if(DAMBREAK_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra)
-# sqrt without errno: no hidden branch in the neighbour loops, which then vectorise.
-add_compile_options(-fno-math-errno)
+# sqrt without errno: no hidden branch in the neighbour loops, which then vectorise. No trapping
+# floating-point operations either (nothing here enables FP traps): a conditional multiply may
+# then run on every lane, which is what lets the neighbour loops vectorise without AVX-512's masks
+# (on x86-64-v3 and on SSE2; GCC's report on them said "tree could trap ... control flow in loop").
+add_compile_options(-fno-math-errno -fno-trapping-math)
 
 # OpenMP parallelises the particle loops (GCC's libgomp, part of the compiler). Off for the
 # ThreadSanitizer and fuzz builds; the simd pragmas still apply there.

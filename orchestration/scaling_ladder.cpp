@@ -7,6 +7,7 @@
 #include "engine/neighbours/cell_grid.hpp"
 #include "engine/neighbours/lane_chunks.hpp"
 #include "engine/parallel/threads.hpp"
+#include "engine/parallel/vector_dispatch.hpp"
 #include "engine/scene/case_cost.hpp"
 
 namespace dambreak::orchestration {
@@ -41,15 +42,8 @@ std::vector<ScalingRung> scaling_ladder(double particle_steps) {
 }
 
 nlohmann::json engine_levers() {
-#if defined(__AVX512F__)
-  const char* isa = "AVX-512";
-#elif defined(__AVX2__)
-  const char* isa = "AVX2";
-#else
-  const char* isa = "SSE2";
-#endif
   return {{"threads", max_threads()},
-          {"vector_isa", isa},
+          {"vector_isa", vector_isa()},
           {"simd_chunk_lanes", kLanes},
           {"pair_precision", "double"},
           {"cell_columns_per_support", CellGrid::kColumnsPerRadius},

@@ -33,8 +33,10 @@ class CellList {
 
   // Calls f(IndexRange) for each of the (up to) three rows of cells around (x, y): in each, the
   // columns that the search radius reaches from (x, y).
+  // Both range walks are always inlined, with their f: the pair loops must land in the function
+  // that calls them, which a portable build compiles for each vector ISA (vector_dispatch.hpp).
   template <class F>
-  void for_each_neighbour_range(double x, double y, F&& f) const {
+  [[gnu::always_inline]] void for_each_neighbour_range(double x, double y, F&& f) const {
     const int cy = grid_.row(y);
     for (int r = std::max(cy - 1, 0); r <= std::min(cy + 1, grid_.ny - 1); ++r) {
       const int first = r * grid_.nx;
@@ -52,7 +54,7 @@ class CellList {
   // above. Every pair closer than the radius is then visited exactly once: of two particles in
   // one row, the one stored first finds the other.
   template <class F>
-  void for_each_forward_range(std::int32_t i, double x, double y, F&& f) const {
+  [[gnu::always_inline]] void for_each_forward_range(std::int32_t i, double x, double y, F&& f) const {
     const int cy = key_[static_cast<std::size_t>(i)] / grid_.nx;
     const std::int32_t row_end = start_[cy * grid_.nx + grid_.column(x + grid_.size) + 1];
     if (i + 1 < row_end) f(IndexRange{i + 1, row_end});

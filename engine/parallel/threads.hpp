@@ -33,8 +33,8 @@ inline void set_max_threads(int n) {
 }
 
 // The threads each of `workers` jobs running at once gets, so that together they do not
-// outnumber this process's threads (at least one each): two jobs of two spinning OpenMP threads
-// on two cores ran a small case 27.6 s each against 4.5 s alone.
+// outnumber this process's threads (at least one each): two paper-case jobs at once on two cores
+// took 16.0-16.9 s as a batch on one thread each, 19.2-20.9 s on two threads each.
 inline int threads_per_worker(int workers) { return workers > 1 ? std::max(1, max_threads() / workers) : max_threads(); }
 
 inline int team_size() {  // threads of the current parallel region (1 outside one)

@@ -44,7 +44,7 @@ enum class Diffusion { Off, Plain, Hydrostatic };
 //    drho_i += delta h c0 sum_j 2 (rho_j - rho_i - rho^H_ji) (x_ji . grad_i W_ij) / (r^2 + eta^2) V_j
 // With kJMomentum false (dynamic wall particles j) only drho_j is collected for j.
 template <Diffusion kDiffusion, bool kJMomentum, bool kLaminar, class Kernel>
-inline void add_pair_terms(const Kernel k, const PairConstants pc, const ParticleI pi, const ParticleStore& s,
+[[gnu::always_inline]] inline void add_pair_terms(const Kernel k, const PairConstants pc, const ParticleI pi, const ParticleStore& s,
                            IndexRange r, LaneSums& out, const RateAccumulators& acc) {
   // Everything the loop reads is a local value or a restrict pointer: no alias versioning.
   double* __restrict acc_ax = acc.ax;
@@ -101,7 +101,7 @@ struct StressI {
   double xx, xy, yy;
 };
 template <class Kernel>
-inline void add_sps_terms(const Kernel k, double support2, const ParticleI pi, const StressI ti, const ParticleStore& s,
+[[gnu::always_inline]] inline void add_sps_terms(const Kernel k, double support2, const ParticleI pi, const StressI ti, const ParticleStore& s,
                           const double* __restrict txx, const double* __restrict txy, const double* __restrict tyy, IndexRange r,
                           LaneSums& out, const RateAccumulators& acc) {
   double* __restrict acc_ax = acc.ax;
@@ -129,7 +129,7 @@ struct RepulsiveConstants {
   double still_level;  // highest initial water level [m]
 };
 
-inline void add_repulsive_force(const RepulsiveConstants& rc, const ParticleI& pi, const ParticleStore& w,
+[[gnu::always_inline]] inline void add_repulsive_force(const RepulsiveConstants& rc, const ParticleI& pi, const ParticleStore& w,
                                 IndexRange r, LaneSums& out) {
   const double* __restrict x = w.x.data();
   const double* __restrict y = w.y.data();
@@ -174,7 +174,7 @@ struct ContactConstants {
   }
 };
 
-inline void add_contact_force(const ContactConstants& cc, const ParticleI& pi, const ParticleStore& w, IndexRange r,
+[[gnu::always_inline]] inline void add_contact_force(const ContactConstants& cc, const ParticleI& pi, const ParticleStore& w, IndexRange r,
                               LaneSums& out) {
   const double* __restrict x = w.x.data();
   const double* __restrict y = w.y.data();

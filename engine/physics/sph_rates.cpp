@@ -1,6 +1,7 @@
 #include "engine/physics/sph_rates.hpp"
 
 #include "engine/parallel/threads.hpp"
+#include "engine/parallel/vector_dispatch.hpp"
 
 #include <algorithm>
 #include <array>
@@ -69,6 +70,56 @@ void SphRates::plan_blocks(std::int32_t nf, const CellList& fluid_cells, std::in
 }
 
 template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
+DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_block(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells,
+                                                                 const ParticleStore& walls, const CellList& wall_cells, std::size_t u) const {
+  BlockMaxima maxima;
+  fluid_partials_.zero(u), wall_partials_.zero(u);
+  const RateAccumulators fa{fluid_partials_.field(u, 0), fluid_partials_.field(u, 1), fluid_partials_.field(u, 2)};
+  const RateAccumulators wa{nullptr, nullptr, wall_partials_.field(u, 0)};
+  const bool push_only_walls = modified_walls(boundary_);
+  double wall_power = 0;
+  for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
+    const ParticleI pi = particle_i(fluid, i);
+    LaneSums sums;
+    fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
+      add_pair_terms<kDiffusion, true, kLaminar>(k, pair_, pi, fluid, r, sums, fa);
+    });
+    LaneSums by_walls;  // kept apart to account for the work the walls do on the fluid
+    // Modified walls push and never pull: a fluid particle in tension (p < 0, the stretched
+    // tongue of a dam break) is not drawn into the wall, whose own pressure is >= 0.
+    ParticleI pw = pi;
+    if (push_only_walls) pw.p_over_rho2 = std::max(0.0, pi.p_over_rho2);
+    wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
+      // Repulsive walls are slip walls: no viscous term of either kind.
+      add_pair_terms<Diffusion::Off, false, kLaminar && !kRepulsive>(k, kRepulsive ? slip_pair_ : pair_, pw, walls, r, by_walls, wa);
+      if constexpr (kRepulsive) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
+      else if (push_only_walls) add_contact_force(contact_, pi, walls, r, by_walls);
+    });
+    const double wall_ax = by_walls.total_ax(), wall_ay = by_walls.total_ay();
+    wall_power += pi.mass * (wall_ax * pi.vx + wall_ay * pi.vy);
+    fa.ax[i] += sums.total_ax() + wall_ax, fa.ay[i] += sums.total_ay() + wall_ay;
+    fa.drho[i] += sums.total_drho() + by_walls.total_drho();
+    maxima.mu = std::max({maxima.mu, sums.max_mu(), by_walls.max_mu()});
+    maxima.c = std::max(maxima.c, pi.c);
+  }
+  block_wall_power_[u] = wall_power;
+  // Laminar + SPS: the SPS stress over the same pairs, a pass of its own (not one more variant
+  // of the pass above: that would compile every combination once more).
+  if (turbulent_) {
+    for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
+      const ParticleI pi = particle_i(fluid, i);
+      const StressI ti{sps_.txx[i], sps_.txy[i], sps_.tyy[i]};
+      LaneSums sums;
+      fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
+        add_sps_terms(k, pair_.support2, pi, ti, fluid, sps_.txx.data(), sps_.txy.data(), sps_.tyy.data(), r, sums, fa);
+      });
+      fa.ax[i] += sums.total_ax(), fa.ay[i] += sums.total_ay();
+    }
+  }
+  return maxima;
+}
+
+template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
 RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
                                    const CellList& wall_cells) const {
   const auto nf = static_cast<std::int32_t>(fluid.size()), nw = static_cast<std::int32_t>(walls.size());
@@ -77,55 +128,13 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
   // own buffers (BlockPartials), which are added in block order, and so is the walls' power.
   // Maxima are exact in any order.
   double max_accel2 = 0, max_mu = 0, max_c = 0;
-  const bool push_only_walls = modified_walls(boundary_);
   const auto block_count = static_cast<std::int64_t>(blocks_.size());
 #pragma omp parallel reduction(max : max_accel2, max_mu, max_c)
   {
 #pragma omp for schedule(dynamic, 1)
     for (std::int64_t b = 0; b < block_count; ++b) {
-      const auto u = static_cast<std::size_t>(b);
-      fluid_partials_.zero(u), wall_partials_.zero(u);
-      const RateAccumulators fa{fluid_partials_.field(u, 0), fluid_partials_.field(u, 1), fluid_partials_.field(u, 2)};
-      const RateAccumulators wa{nullptr, nullptr, wall_partials_.field(u, 0)};
-      double wall_power = 0;
-      for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
-        const ParticleI pi = particle_i(fluid, i);
-        LaneSums sums;
-        fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) {
-          add_pair_terms<kDiffusion, true, kLaminar>(k, pair_, pi, fluid, r, sums, fa);
-        });
-        LaneSums by_walls;  // kept apart to account for the work the walls do on the fluid
-        // Modified walls push and never pull: a fluid particle in tension (p < 0, the stretched
-        // tongue of a dam break) is not drawn into the wall, whose own pressure is >= 0.
-        ParticleI pw = pi;
-        if (push_only_walls) pw.p_over_rho2 = std::max(0.0, pi.p_over_rho2);
-        wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) {
-          // Repulsive walls are slip walls: no viscous term of either kind.
-          add_pair_terms<Diffusion::Off, false, kLaminar && !kRepulsive>(k, kRepulsive ? slip_pair_ : pair_, pw, walls, r, by_walls, wa);
-          if constexpr (kRepulsive) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
-          else if (push_only_walls) add_contact_force(contact_, pi, walls, r, by_walls);
-        });
-        const double wall_ax = by_walls.total_ax(), wall_ay = by_walls.total_ay();
-        wall_power += pi.mass * (wall_ax * pi.vx + wall_ay * pi.vy);
-        fa.ax[i] += sums.total_ax() + wall_ax, fa.ay[i] += sums.total_ay() + wall_ay;
-        fa.drho[i] += sums.total_drho() + by_walls.total_drho();
-        max_mu = std::max({max_mu, sums.max_mu(), by_walls.max_mu()});
-        max_c = std::max(max_c, pi.c);
-      }
-      block_wall_power_[u] = wall_power;
-      // Laminar + SPS: the SPS stress over the same pairs, a pass of its own (not one more variant
-      // of the pass above: that would compile every combination once more).
-      if (turbulent_) {
-        for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
-          const ParticleI pi = particle_i(fluid, i);
-          const StressI ti{sps_.txx[i], sps_.txy[i], sps_.tyy[i]};
-          LaneSums sums;
-          fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) {
-            add_sps_terms(k, pair_.support2, pi, ti, fluid, sps_.txx.data(), sps_.txy.data(), sps_.tyy.data(), r, sums, fa);
-          });
-          fa.ax[i] += sums.total_ax(), fa.ay[i] += sums.total_ay();
-        }
-      }
+      const BlockMaxima m = sum_block<Kernel, kDiffusion, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells, static_cast<std::size_t>(b));
+      max_mu = std::max(max_mu, m.mu), max_c = std::max(max_c, m.c);
     }  // implied barrier: every block's buffers are complete
     const std::array<double*, 3> fluid_rates{fluid.ax.data(), fluid.ay.data(), fluid.drho.data()};
     fluid_partials_.reduce(nf, fluid_rates, std::array{0.0, -gravity_, 0.0});

@@ -45,6 +45,14 @@ class SphRates {
   template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
   RateSummary compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
                            const CellList& wall_cells) const;
+  // The pair sums of block u into its buffers: the hot loop, built for each vector ISA where the
+  // build dispatches by CPU (engine/parallel/vector_dispatch.hpp).
+  struct BlockMaxima {
+    double mu = 0, c = 0;
+  };
+  template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
+  BlockMaxima sum_block(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
+                        const CellList& wall_cells, std::size_t u) const;
 
   KernelKind kernel_;
   BoundaryKind boundary_;
