@@ -98,17 +98,33 @@ std::string wall_load_section(bool quick) {
   md << "\n| H/400 | De Courcy et al. (2024) | published |";
   for (const WallLoadReference& c : reference) md << " " << fmt(c.mean_T3_4) << " / " << fmt(c.mean_T4_5) << " |";
   md << " |\n";
+  std::ostringstream p2;  // the same runs, read at P2
+  p2 << "### Buchner P2: the run-up at 0.584 m\n\n"
+     << "P2 sees only the run-up on the impact wall. The data (Marrone et al. 2011, Fig. 5): P first above 0.1 at T = 4.87, a peak of "
+        "0.236 at T = 5.59, mean 0.119 over T in [4.5, 6.5], back under 0.02 by T = 6.3. Measured on the runs of the table above (to t = 1.9 s, "
+        "T = 7.68; the wall time is theirs), sensors placed as there. RMS dP over the data's 47 points.\n\n"
+     << "| dx [m] | walls | status | P above 0.1 at T | sustained rise T | peak | peak at T | mean T 4.5-6.5 | lowest after | RMS dP | wall [s] |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (double dx : quick ? std::vector<double>{0.02} : std::vector<double>{0.02, 0.01, 0.005})
     for (const Variant& v : variants) {
-      const json r = run_variant("buchner", v, {{"resolution.dx", dx}, {"time.end", 1.25}});
-      md << "| " << dx << " | " << v.label << " | " << r["status"].get<std::string>() << " |";
+      const json r = run_variant("buchner", v, {{"resolution.dx", dx}, {"time.end", 1.9}});
+      const std::string status = r["status"], wall = fmt(r["stats"]["wall_seconds"], "%.1f");
+      md << "| " << dx << " | " << v.label << " | " << status << " |";
       for (const json& c : r["validation"]["wall_load"]["sensors"]) md << " " << fmt(c["mean_P_T3_4_sim"]) << " / " << fmt(c["mean_P_T4_5_sim"]) << " |";
-      md << " " << fmt(r["stats"]["wall_seconds"], "%.1f") << " |\n";
+      md << " " << wall << " |\n";
+      const json f = r["validation"].value("p2_fit", json::object());
+      p2 << "| " << dx << " | " << v.label << " | " << status << " | " << fmt(f.value("impact_T_sim", json()), "%.2f") << " | "
+         << fmt(f.value("rise_T_sim", json()), "%.2f") << " | " << fmt(f.value("peak_P_sim", json())) << " | " << fmt(f.value("peak_T_sim", json()), "%.2f")
+         << " | " << fmt(f.value("mean_P_sim", json())) << " | " << fmt(f.value("lowest_P_after_impact_sim", json())) << " | "
+         << fmt(f.value("rms_dP", json())) << " | " << wall << " |\n";
     }
   md << "\nRead the 0.16 m column against the reference row: a 2D flow reads well under the data there. The data's level and their "
         "rise at T = 2.5 are what a 2D flow gives lower on the wall, between 0.06 and 0.16 m; SPHinXsys (test_2d_dambreak) and PySPH "
         "(dam_break_2d, Buchner) compare this same curve with a sensor at 0.2 H = 0.12 m (the rows so marked in the table above). "
         "The open question is the data's sensor height, not the engine; `validation.sensor_y` sets the height compared.\n\n";
+  p2 << "\nAt 0.584 m the run-up sheet is a few particles thick, so at coarse dx the dynamic walls' sensor, 2h into the water, "
+        "sits at its edge; mDBC's sensor is on the face.\n\n";
+  md << p2.str();
   return md.str();
 }
 
