@@ -46,6 +46,18 @@ json run_variant(const char* preset, const Variant& v, const std::vector<std::pa
   return run_case_json(body, true);
 }
 
+// Why the runs of a table that did not complete stopped, as lines under the table.
+class StopReasons {
+ public:
+  void note(const json& run, const std::string& spacing, const char* label) {
+    if (run["status"] != "completed") lines_ << "- " << spacing << ", " << label << ": " << run["status"].get<std::string>() << ", " << run.value("message", "") << "\n";
+  }
+  std::string str() const { return lines_.str().empty() ? "" : "Runs that did not complete (their figures cover the time they ran):\n\n" + lines_.str() + "\n"; }
+
+ private:
+  std::ostringstream lines_;
+};
+
 }  // namespace
 
 std::string wall_pressure_section(bool quick) {
@@ -66,16 +78,18 @@ std::string wall_pressure_section(bool quick) {
         "y = 0.16 m, unless the row says 0.12 m (0.2 H, where SPHinXsys and PySPH set this curve; see the next section for why).\n\n"
      << "| dx [m] | variant | status | impact T | sustained rise T | first peak | mean T 3-5 | lowest after impact | RMS dP | noise | wall [s] |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  StopReasons stops;
   for (double dx : quick ? std::vector<double>{0.02} : std::vector<double>{0.02, 0.01})
     for (const Variant& v : variants) {
       const json r = run_variant("buchner", v, {{"resolution.dx", dx}, {"time.end", 1.25}});
+      stops.note(r, "dx " + fmt(dx, "%g") + " m", v.label);
       const json& f = r["validation"]["pressure_fit"];
       const json& s = r["wall_pressure"]["sensors"][0];
       md << "| " << dx << " | " << v.label << " | " << r["status"].get<std::string>() << " | " << fmt(f["impact_T_sim"], "%.2f") << " | "
          << fmt(f["rise_T_sim"], "%.2f") << " | " << fmt(f["peak_P_sim"]) << " | " << fmt(f["mean_P_T3_5_sim"]) << " | " << fmt(f["lowest_P_after_impact_sim"]) << " | "
          << fmt(f["rms_dP"]) << " | " << fmt(s["noise_rms_over_rho_g_H"]) << " | " << fmt(r["stats"]["wall_seconds"], "%.1f") << " |\n";
     }
-  md << "\n";
+  md << "\n" << stops.str();
   return md.str();
 }
 
@@ -99,6 +113,7 @@ std::string wall_load_section(bool quick) {
   for (const WallLoadReference& c : reference) md << " " << fmt(c.mean_T3_4) << " / " << fmt(c.mean_T4_5) << " |";
   md << " |\n";
   std::ostringstream p2;  // the same runs, read at P2
+  StopReasons stops;
   p2 << "### Buchner P2: the run-up at 0.584 m\n\n"
      << "P2 sees only the run-up on the impact wall. The data (Marrone et al. 2011, Fig. 5): P first above 0.1 at T = 4.87, a peak of "
         "0.236 at T = 5.59, mean 0.119 over T in [4.5, 6.5], back under 0.02 by T = 6.3. Measured on the runs of the table above (to t = 1.9 s, "
@@ -108,6 +123,7 @@ std::string wall_load_section(bool quick) {
   for (double dx : quick ? std::vector<double>{0.02} : std::vector<double>{0.02, 0.01, 0.005})
     for (const Variant& v : variants) {
       const json r = run_variant("buchner", v, {{"resolution.dx", dx}, {"time.end", 1.9}});
+      stops.note(r, "dx " + fmt(dx, "%g") + " m", v.label);
       const std::string status = r["status"], wall = fmt(r["stats"]["wall_seconds"], "%.1f");
       md << "| " << dx << " | " << v.label << " | " << status << " |";
       for (const json& c : r["validation"]["wall_load"]["sensors"]) md << " " << fmt(c["mean_P_T3_4_sim"]) << " / " << fmt(c["mean_P_T4_5_sim"]) << " |";
@@ -124,7 +140,7 @@ std::string wall_load_section(bool quick) {
         "The open question is the data's sensor height, not the engine; `validation.sensor_y` sets the height compared.\n\n";
   p2 << "\nAt 0.584 m the run-up sheet is a few particles thick, so at coarse dx the dynamic walls' sensor, 2h into the water, "
         "sits at its edge; mDBC's sensor is on the face.\n\n";
-  md << p2.str();
+  md << p2.str() << stops.str();
   return md.str();
 }
 
@@ -140,15 +156,17 @@ std::string surge_front_section(bool quick) {
      << "RMS of Z_sim - Z_exp over the n^2 = 2 table after the best clock shift (Z = z/a, T = t sqrt(2g/a)).\n\n"
      << "| dx | variant | status | RMS dZ | shift dT | points | wall [s] |\n|---|---|---|---|---|---|---|\n";
   const double a = 0.05715;
+  StopReasons stops;
   for (int per : quick ? std::vector<int>{20} : std::vector<int>{20, 40})
     for (const Variant& v : variants) {
       const json r = run_variant("martin-moyce", v, {{"resolution.dx", a / per}});
+      stops.note(r, "a/" + std::to_string(per), v.label);
       const json& c = r["validation"]["clock_fit"];
       md << "| a/" << per << " | " << v.label << " | " << r["status"].get<std::string>() << " | " << fmt(c["rms_dZ"]) << " | "
          << fmt(c["shift_T"]) << " | " << (c.is_object() ? c["points"].dump() : "n/a") << " | " << fmt(r["stats"]["wall_seconds"], "%.1f")
          << " |\n";
     }
-  md << "\n";
+  md << "\n" << stops.str();
   return md.str();
 }
 
