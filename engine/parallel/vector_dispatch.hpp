@@ -4,8 +4,10 @@
 // Docker image's): a native build is already compiled for its CPU. The portable build otherwise
 // runs SSE2's two doubles a vector where AVX2 has four and AVX-512 eight.
 #if defined(DAMBREAK_VECTOR_DISPATCH) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define DAMBREAK_CLONES_BY_CPU 1
 #define DAMBREAK_VECTOR_CLONES __attribute__((target_clones("default", "arch=x86-64-v3", "arch=x86-64-v4")))
 #else
+#define DAMBREAK_CLONES_BY_CPU 0
 #define DAMBREAK_VECTOR_CLONES
 #endif
 
@@ -14,8 +16,8 @@ namespace dambreak {
 // The vector ISA the hot loops run on here: what the build targets, or in a dispatching build
 // the clone this CPU gets.
 inline const char* vector_isa() {
-#if defined(DAMBREAK_VECTOR_DISPATCH) && defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-  __builtin_cpu_init();
+#if DAMBREAK_CLONES_BY_CPU
+  __builtin_cpu_init();  // the resolver's choice: the best clone whose instruction set this CPU has
   if (__builtin_cpu_supports("x86-64-v4")) return "AVX-512 (x86-64-v4 clone, chosen at run time)";
   if (__builtin_cpu_supports("x86-64-v3")) return "AVX2 (x86-64-v3 clone, chosen at run time)";
   return "SSE2 (default clone, chosen at run time)";
