@@ -167,7 +167,9 @@ TEST_F(SharedStore, AStaleHolderCannotOverwriteTheJobsNextRun) {
   EXPECT_EQ(taken["server"], "thief/1") << taken.dump();
   EXPECT_EQ(taken["status"], "running") << taken.dump();
   // The thief never renews: its lease lapses, the job is queued again and runs to the end here.
-  const json done = wait_for_job(c, id, 120);
+  // Alone the run takes seconds; beside other tests under ctest -j2, whose OpenMP threads spin
+  // on the same cores, it once took over 120 s (76 % done): the wait is for its end, not a timing.
+  const json done = wait_for_job(c, id, 400);
   EXPECT_EQ(done["status"], "successful") << done.dump();
   EXPECT_EQ(done["attempts"], 3);
   EXPECT_NE(done["server"], "thief/1");
