@@ -103,6 +103,12 @@ json frame_json(const Frame& f, const std::vector<std::string>& fields) {
 }
 
 namespace {
+json points_json(const std::vector<FrontPoint>& series) {  // [[T, value], ...]
+  json pts = json::array();
+  for (const auto& p : series) pts.push_back({p.t_star, p.z_star});
+  return pts;
+}
+
 // A Buchner sensor's errors against its data, every measure named with its window and unit.
 json pressure_fit_json(const PressureFit& f, const BuchnerSensor& sensor, double y) {
   return {{"sensor", sensor.name}, {"sensor_y", y}, {"rms_dP", f.rms_dp}, {"points", f.points},
@@ -123,19 +129,13 @@ json validation_json(const ValidationResult& v, const RunStats& s, double dx) {
          {"cost", {{"wall_seconds", s.wall_seconds}, {"particles", s.fluid_particles + s.wall_particles}, {"steps", s.steps}, {"dx", dx}}}};
   if (v.reference == ReferenceKind::Buchner) {
     j["water_depth"] = v.h0;
-    json pts = json::array();
-    for (const auto& p : v.pressure) pts.push_back({p.t_star, p.z_star});
-    j["pressure_T_P"] = pts;
+    j["pressure_T_P"] = points_json(v.pressure);
     if (v.pressure_fit) {
       j["pressure_fit"] = pressure_fit_json(*v.pressure_fit, buchner_sensor_p1(), v.sensor_y);
       // The names P1's fit had before the window became a sensor's own, kept for clients that read them.
       j["pressure_fit"]["mean_P_T3_5_sim"] = v.pressure_fit->mean_sim, j["pressure_fit"]["mean_P_T3_5_exp"] = v.pressure_fit->mean_exp;
     }
-    if (!v.pressure_p2.empty()) {
-      json p2 = json::array();
-      for (const auto& p : v.pressure_p2) p2.push_back({p.t_star, p.z_star});
-      j["pressure_p2_T_P"] = p2;
-    }
+    if (!v.pressure_p2.empty()) j["pressure_p2_T_P"] = points_json(v.pressure_p2);
     if (v.p2_fit) j["p2_fit"] = pressure_fit_json(*v.p2_fit, buchner_sensor_p2(), buchner_sensor_p2().y);
     json load = json::array();
     for (const auto& c : v.wall_load)
@@ -148,9 +148,7 @@ json validation_json(const ValidationResult& v, const RunStats& s, double dx) {
   }
   if (v.reference == ReferenceKind::MartinMoyce) {
     j["column_width"] = v.h0;
-    json pts = json::array();
-    for (const auto& p : v.front) pts.push_back({p.t_star, p.z_star});
-    j["front_T_Z"] = pts;
+    j["front_T_Z"] = points_json(v.front);
     if (v.clock_fit) j["clock_fit"] = {{"shift_T", v.clock_fit->shift}, {"rms_dZ", v.clock_fit->rms_dz}, {"points", v.clock_fit->points}};
     j["units"] = {{"T", "t sqrt(2 g / a)"}, {"Z", "front distance from the back wall / a"}, {"column_width", "a [m]"},
                   {"rms_dZ", "RMS of Z_sim - Z_exp over the table's points after the best clock shift shift_T"}};

@@ -127,7 +127,7 @@ TEST(Observables, BuchnerSustainedRiseIgnoresASpike) {
     if (k == 259) p = -0.3;
     sim.push_back({t, p});
   }
-  const PressureFit f = compare_pressure(sim);
+  const PressureFit f = compare_pressure(buchner_sensor_p1(), sim);
   EXPECT_NEAR(f.impact_sim, 2.56, 1e-9);
   EXPECT_NEAR(f.rise_sim, 2.97, 0.02);  // the mean over [T, T + 0.04] passes 0.3 once 0.55 covers most of it
   EXPECT_NEAR(f.rise_exp, f.impact_exp, 0.02);  // the data rise without a spike: both measures agree

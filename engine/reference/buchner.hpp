@@ -44,7 +44,6 @@ struct PressureFit {
 };
 
 PressureFit compare_pressure(const BuchnerSensor& sensor, const std::vector<FrontPoint>& simulated);
-inline PressureFit compare_pressure(const std::vector<FrontPoint>& simulated) { return compare_pressure(buchner_sensor_p1(), simulated); }
 
 // A fine published 2D solution of the same tank, to check the load at the wall against something
 // this engine did not produce: De Courcy, Rendall, Constantin, Titurus & Cooper (2024),
