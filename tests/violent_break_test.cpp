@@ -2,6 +2,7 @@
 // (dam break onto an obstacle, run-up and overturning at the right wall), for every wall kind.
 #include <gtest/gtest.h>
 
+#include "engine/physics/pair_terms.hpp"
 #include "engine/sim/simulation.hpp"
 #include "test_cases.hpp"
 
@@ -39,6 +40,39 @@ TEST(ViolentBreak, PerforatedObstacleDynamicWalls) { expect_contained("paper-obs
 TEST(ViolentBreak, SolidObstacleDynamicWallsWithShifting) { expect_contained("paper-obstacle-solid", "dynamic", "fickian"); }
 TEST(ViolentBreak, SolidObstacleModifiedSlipWalls) { expect_contained("paper-obstacle-solid", "mdbc-slip"); }
 TEST(ViolentBreak, SolidObstacleModifiedNoSlipWalls) { expect_contained("paper-obstacle-solid", "mdbc-no-slip"); }
+
+// The contact spring behind modified walls at the tank's concave floor-wall corner. A particle
+// past both faces there (the leak seen on Buchner at dx = 0.005 m) lies at the ends of both
+// faces' first layers, where the Monaghan & Kos partition of unity tapers off: the spring of
+// the deepest face must push it back at full strength, A min(1, -psi / (dx/2)), inward.
+TEST(ViolentBreak, ModifiedWallsPushBackAParticlePastTheirCorner) {
+  CaseConfig c;
+  c.tank = {0.4, 0.3};
+  c.water = {{0.0, 0.2, 0.2}};
+  c.resolution.dx = 0.02;
+  c.schemes.boundary = BoundaryKind::ModifiedSlip;
+  const Simulation sim(c);
+  const double dx = c.resolution.dx, L = c.tank.length;
+  const ContactConstants cc = ContactConstants::for_spacing(dx, sound_speed(c));
+  for (const double depth : {0.1, 0.3, 0.45}) {  // behind each face, in units of dx
+    const ParticleI pi{L + depth * dx, -depth * dx, 0, 0, 1000, 0, 10, 1000 * dx * dx, dx * dx};
+    ContactLanes lanes;
+    find_contact(cc, pi, sim.walls(), {0, static_cast<std::int32_t>(sim.walls().size())}, lanes);
+    LaneSums out;
+    lanes.add_force(cc, out);
+    const double ax = out.total_ax(), ay = out.total_ay(), expected = cc.a * std::min(1.0, depth / 0.5);
+    EXPECT_NEAR(std::hypot(ax, ay), expected, 1e-9 * expected) << "at " << depth << " dx behind both faces";
+    EXPECT_TRUE((ax < 0 && ay == 0) || (ax == 0 && ay > 0)) << "pushed along (" << ax << ", " << ay << ")";
+  }
+  // Mid-floor, between two first-layer particles, the same push straight up.
+  const ParticleI mid{0.5 * L + 0.3 * dx, -0.2 * dx, 0, 0, 1000, 0, 10, 1000 * dx * dx, dx * dx};
+  ContactLanes lanes;
+  find_contact(cc, mid, sim.walls(), {0, static_cast<std::int32_t>(sim.walls().size())}, lanes);
+  LaneSums out;
+  lanes.add_force(cc, out);
+  EXPECT_EQ(out.total_ax(), 0.0);
+  EXPECT_NEAR(out.total_ay(), 0.4 * cc.a, 1e-9 * cc.a);
+}
 
 }  // namespace
 }  // namespace dambreak

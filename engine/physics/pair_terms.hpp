@@ -158,14 +158,19 @@ struct RepulsiveConstants {
 // Contact force of modified dynamic walls. Their pressure keeps the fluid half a spacing off the
 // face, but a fluid particle driven onto a wall particle (r -> 0, where the kernel gradient
 // vanishes; seen in the impact corner of Buchner's dam break at dx = 0.01 m) feels no push and
-// sinks through the layer. Only behind the face, on the first layer's particles (face offset
-// o_j, |o_j| = dx/2), a spring pushes it back:
-//   f = n A min(1, -psi / (dx/2)) P(xi),  psi = (x_i - q_j) . n, q_j = x_j + o_j, n = o_j / |o_j|,
-//   P(xi) = (1 + cos(pi xi / dx)) / 2 along the face (a partition of unity, as Monaghan & Kos 1999),
-//   A = 4 U^2 / dx, U = 0.03 c0. Measured: stronger (U = 0.05 or 0.2 c0), or acting from dx/4
-//   in front of the face, it shoots particles back into the impact on the paper's obstacle and
-//   their density leaves the guard's band; at 0.03 c0 Buchner (dx 0.01 and 0.02) and the paper's
-//   obstacle (dx 0.01) run through with both mDBC variants.
+// sinks through the layer. Only behind the face, a spring pushes it back, from the first-layer
+// particle k (face offset o_k, |o_k| = dx/2) behind whose face it lies deepest:
+//   f = n_k A min(1, -psi_k / (dx/2)),  psi_k = (x_i - q_k) . n_k < 0, q_k = x_k + o_k, n_k = o_k / |o_k|,
+//   over the k within dx of i along their face; A = 4 U^2 / dx, U = 0.03 c0.
+// On a flat face this is the partition-of-unity sum of Monaghan & Kos (1999), sum_k f_k P(xi_k)
+// with P = (1 + cos(pi xi / dx)) / 2: the two particles within dx share psi and their P add to 1.
+// At a concave corner that sum fades to nothing (each face's partition tapers off at its end, and
+// the corner particle points along the diagonal, at no face): measured, a particle went out
+// through Buchner's impact corner at dx = 0.005 m. The deepest face keeps the full push there.
+// Measured: stronger (U = 0.05 or 0.2 c0), or acting from dx/4 in front of the face, it shoots
+// particles back into the impact on the paper's obstacle and their density leaves the guard's
+// band; at 0.03 c0 Buchner (dx 0.01 and 0.02) and the paper's obstacle (dx 0.01) run through
+// with both mDBC variants.
 struct ContactConstants {
   double dx, a;
   static ContactConstants for_spacing(double dx, double c0) {
@@ -174,23 +179,36 @@ struct ContactConstants {
   }
 };
 
-[[gnu::always_inline]] inline void add_contact_force(const ContactConstants& cc, const ParticleI& pi, const ParticleStore& w, IndexRange r,
-                              LaneSums& out) {
+// The deepest penetration of particle i seen by each lane, over all its wall ranges.
+struct ContactLanes {
+  double depth[kLanes] = {}, nx[kLanes] = {}, ny[kLanes] = {};  // depth = min(1, -psi / (dx/2))
+  // Adds the spring of the deepest face (the first lane of equal depth: a fixed order) to out.
+  void add_force(const ContactConstants& cc, LaneSums& out) const {
+    int k = 0;
+    for (int l = 1; l < kLanes; ++l)
+      if (depth[l] > depth[k]) k = l;
+    out.ax[0] += cc.a * depth[k] * nx[k], out.ay[0] += cc.a * depth[k] * ny[k];
+  }
+};
+
+[[gnu::always_inline]] inline void find_contact(const ContactConstants& cc, const ParticleI& pi, const ParticleStore& w, IndexRange r,
+                                                ContactLanes& lanes) {
   const double* __restrict x = w.x.data();
   const double* __restrict y = w.y.data();
   const double* __restrict ox = w.nx.data();
   const double* __restrict oy = w.ny.data();
-  const double first_layer2 = 0.36 * cc.dx * cc.dx, pi_over_dx = M_PI / cc.dx;
+  const double first_layer2 = 0.36 * cc.dx * cc.dx;
   for_each_lane(r, static_cast<std::int32_t>(w.size()), [&](int l, std::int32_t j, bool live) __attribute__((always_inline)) {
     const double o2 = ox[j] * ox[j] + oy[j] * oy[j];
     const double inv = o2 > 0 ? 1.0 / std::sqrt(o2) : 0.0, nx = ox[j] * inv, ny = oy[j] * inv;
     const double dx = pi.x - x[j] - ox[j], dy = pi.y - y[j] - oy[j];
     const double psi = dx * nx + dy * ny, xi = std::abs(dy * nx - dx * ny);
     const bool near = live && o2 > 0 && o2 < first_layer2 && psi < 0.0 && xi < cc.dx;
-    const double s = std::min(1.0, -psi / (0.5 * cc.dx));
-    const double force = near ? cc.a * s * 0.5 * (1.0 + std::cos(pi_over_dx * xi)) : 0.0;
-    out.ax[l] += force * nx;
-    out.ay[l] += force * ny;
+    const double depth = near ? std::min(1.0, -psi / (0.5 * cc.dx)) : 0.0;
+    const bool deeper = depth > lanes.depth[l];
+    lanes.depth[l] = deeper ? depth : lanes.depth[l];
+    lanes.nx[l] = deeper ? nx : lanes.nx[l];
+    lanes.ny[l] = deeper ? ny : lanes.ny[l];
   });
 }
 

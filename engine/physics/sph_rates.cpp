@@ -89,12 +89,14 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_block(const Kernel& k
     // tongue of a dam break) is not drawn into the wall, whose own pressure is >= 0.
     ParticleI pw = pi;
     if (push_only_walls) pw.p_over_rho2 = std::max(0.0, pi.p_over_rho2);
+    ContactLanes contact;
     wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
       // Repulsive walls are slip walls: no viscous term of either kind.
       add_pair_terms<Diffusion::Off, false, kLaminar && !kRepulsive>(k, kRepulsive ? slip_pair_ : pair_, pw, walls, r, by_walls, wa);
       if constexpr (kRepulsive) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
-      else if (push_only_walls) add_contact_force(contact_, pi, walls, r, by_walls);
+      else if (push_only_walls) find_contact(contact_, pi, walls, r, contact);
     });
+    if (push_only_walls) contact.add_force(contact_, by_walls);
     const double wall_ax = by_walls.total_ax(), wall_ay = by_walls.total_ay();
     wall_power += pi.mass * (wall_ax * pi.vx + wall_ay * pi.vy);
     fa.ax[i] += sums.total_ax() + wall_ax, fa.ay[i] += sums.total_ay() + wall_ay;
