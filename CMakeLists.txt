@@ -24,8 +24,10 @@ endif()
 
 # Sanitizer builds (see CMakePresets.json): e.g. -DDAMBREAK_SANITIZE=address,undefined or thread.
 set(DAMBREAK_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list")
+# -g1 (line tables: reports keep file and line) rather than -g: measured, the full debug info made
+# the ASan + UBSan build of sph_rates.cpp take 257 s against 183 s, and http_api.cpp 109 s against 66 s.
 if(DAMBREAK_SANITIZE)
-  add_compile_options(-fsanitize=${DAMBREAK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all -g)
+  add_compile_options(-fsanitize=${DAMBREAK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all -g1)
   add_link_options(-fsanitize=${DAMBREAK_SANITIZE})
 endif()
 # libFuzzer targets on the case parser and the whole request path (clang only): -DDAMBREAK_FUZZ=ON
@@ -33,7 +35,7 @@ endif()
 # and check the code they drive, not only their own file.
 option(DAMBREAK_FUZZ "Build the fuzzers (needs clang)" OFF)
 if(DAMBREAK_FUZZ)
-  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra)

@@ -20,7 +20,7 @@ const char* kUsage =
     "  dambreak report [--out docs/paper-reproduction.md] [--quick]\n"
     "  dambreak compare CASE_A CASE_B [--set key=value ...] [--out FILE]\n"
     "  dambreak study CASE (--dx 0.04,0.02,0.01 | --budget-seconds 120 [--rungs 3]) [--integrator beeman,symplectic] [--kernel ...] [--boundary ...] [--viscosity ...] [--shifting ...] [--out FILE.md] [--svg FILE.svg]\n"
-    "presets: paper-obstacle-solid, paper-obstacle-perforated, ritter, stoker, martin-moyce\n";
+    "presets: paper-obstacle-solid, paper-obstacle-perforated, ritter, stoker, martin-moyce, buchner (dambreak presets lists them)\n";
 }
 
 int main(int argc, char** argv) {
