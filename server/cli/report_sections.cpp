@@ -58,6 +58,20 @@ class StopReasons {
   std::ostringstream lines_;
 };
 
+// A row of the Buchner P1 tables: the fit of the run's P1 (its first sensor) against the data.
+const char* const kP1Header =
+    "| dx [m] | variant | status | impact T | sustained rise T | first peak | mean T 3-5 | lowest after impact | RMS dP | noise | wall [s] |\n"
+    "|---|---|---|---|---|---|---|---|---|---|---|\n";
+std::string p1_row(double dx, const char* label, const json& r) {
+  const json& f = r["validation"]["pressure_fit"];
+  const json& s = r["wall_pressure"]["sensors"][0];
+  std::ostringstream row;
+  row << "| " << dx << " | " << label << " | " << r["status"].get<std::string>() << " | " << fmt(f["impact_T_sim"], "%.2f") << " | "
+      << fmt(f["rise_T_sim"], "%.2f") << " | " << fmt(f["peak_P_sim"]) << " | " << fmt(f["mean_P_T3_5_sim"]) << " | " << fmt(f["lowest_P_after_impact_sim"])
+      << " | " << fmt(f["rms_dP"]) << " | " << fmt(s["noise_rms_over_rho_g_H"]) << " | " << fmt(r["stats"]["wall_seconds"], "%.1f") << " |\n";
+  return row.str();
+}
+
 }  // namespace
 
 std::string wall_pressure_section(bool quick) {
@@ -76,18 +90,13 @@ std::string wall_pressure_section(bool quick) {
         "impact but not the sustained rise. The sensor sits on the wall face with mDBC walls, 2h into the water otherwise (README). Noise: RMS of "
         "the series (every 5 ms) minus its 10 ms running mean after the impact. Runs to t = 1.25 s (T = 5.06). Artificial viscosity has alpha = 0.1 unless the row says otherwise. The sensor is at the data's stated height, "
         "y = 0.16 m, unless the row says 0.12 m (0.2 H, where SPHinXsys and PySPH set this curve; see the next section for why).\n\n"
-     << "| dx [m] | variant | status | impact T | sustained rise T | first peak | mean T 3-5 | lowest after impact | RMS dP | noise | wall [s] |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+     << kP1Header;
   StopReasons stops;
   for (double dx : quick ? std::vector<double>{0.02} : std::vector<double>{0.02, 0.01})
     for (const Variant& v : variants) {
       const json r = run_variant("buchner", v, {{"resolution.dx", dx}, {"time.end", 1.25}});
       stops.note(r, "dx " + fmt(dx, "%g") + " m", v.label);
-      const json& f = r["validation"]["pressure_fit"];
-      const json& s = r["wall_pressure"]["sensors"][0];
-      md << "| " << dx << " | " << v.label << " | " << r["status"].get<std::string>() << " | " << fmt(f["impact_T_sim"], "%.2f") << " | "
-         << fmt(f["rise_T_sim"], "%.2f") << " | " << fmt(f["peak_P_sim"]) << " | " << fmt(f["mean_P_T3_5_sim"]) << " | " << fmt(f["lowest_P_after_impact_sim"]) << " | "
-         << fmt(f["rms_dP"]) << " | " << fmt(s["noise_rms_over_rho_g_H"]) << " | " << fmt(r["stats"]["wall_seconds"], "%.1f") << " |\n";
+      md << p1_row(dx, v.label, r);
     }
   md << "\n" << stops.str();
   return md.str();
@@ -112,6 +121,11 @@ std::string wall_load_section(bool quick) {
   md << "\n| H/400 | De Courcy et al. (2024) | published |";
   for (const WallLoadReference& c : reference) md << " " << fmt(c.mean_T3_4) << " / " << fmt(c.mean_T4_5) << " |";
   md << " |\n";
+  std::ostringstream p1;  // the same runs, read at P1 as in the first table, down to dx 0.005 m
+  p1 << "### Buchner P1 at every dx\n\n"
+     << "The measures of the first table on the runs of the table above (to t = 1.9 s; the wall time is theirs), at all three spacings: "
+        "the two walls without shifting (the first table's other variants are not run at 0.005 m for their cost).\n\n"
+     << kP1Header;
   std::ostringstream p2;  // the same runs, read at P2
   StopReasons stops;
   p2 << "### Buchner P2: the run-up at 0.584 m\n\n"
@@ -128,6 +142,7 @@ std::string wall_load_section(bool quick) {
       md << "| " << dx << " | " << v.label << " | " << status << " |";
       for (const json& c : r["validation"]["wall_load"]["sensors"]) md << " " << fmt(c["mean_P_T3_4_sim"]) << " / " << fmt(c["mean_P_T4_5_sim"]) << " |";
       md << " " << wall << " |\n";
+      p1 << p1_row(dx, v.label, r);
       const json f = r["validation"].value("p2_fit", json::object());
       p2 << "| " << dx << " | " << v.label << " | " << status << " | " << fmt(f.value("impact_T_sim", json()), "%.2f") << " | "
          << fmt(f.value("rise_T_sim", json()), "%.2f") << " | " << fmt(f.value("peak_P_sim", json())) << " | " << fmt(f.value("peak_T_sim", json()), "%.2f")
@@ -140,7 +155,7 @@ std::string wall_load_section(bool quick) {
         "The open question is the data's sensor height, not the engine; `validation.sensor_y` sets the height compared.\n\n";
   p2 << "\nAt 0.584 m the run-up sheet is a few particles thick, so at coarse dx the dynamic walls' sensor, 2h into the water, "
         "sits at its edge; mDBC's sensor is on the face.\n\n";
-  md << p2.str() << stops.str();
+  md << p1.str() << "\n" << p2.str() << stops.str();
   return md.str();
 }
 
