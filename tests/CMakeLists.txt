@@ -36,7 +36,7 @@ target_compile_definitions(shared_store_test PRIVATE DAMBREAK_TEST_SOURCE_DIR="$
 # Soak: 200 jobs from several clients over loopback, bounded in time (label soak).
 add_executable(soak_test soak_test.cpp)
 target_link_libraries(soak_test PRIVATE dambreak_test_support dambreak_service dambreak_postgres)
-gtest_discover_tests(soak_test PROPERTIES LABELS "soak" DISCOVERY_TIMEOUT 60 TIMEOUT 400)
+gtest_discover_tests(soak_test PROPERTIES LABELS "soak" DISCOVERY_TIMEOUT 60 TIMEOUT 1300)
 
 # Benchmark, not a test: slowdown of a running job while 8 clients poll it.
 add_executable(poll_slowdown_bench bench/poll_slowdown.cpp)

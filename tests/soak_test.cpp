@@ -107,8 +107,10 @@ TEST(Soak, LargestAcceptedCasesStayWithinTheMemoryBudget) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
   });
-  const std::string sa = wait_for_job(c, body_of(a)["jobID"], 200)["status"];
-  const std::string sb = wait_for_job(c, body_of(b)["jobID"], 200)["status"];
+  // The results-heavy job took 195 s beside the suite's other tests (ctest -j2, a 2-core AVX2
+  // machine) and once ran past a 200 s wait: this test bounds memory, not time.
+  const std::string sa = wait_for_job(c, body_of(a)["jobID"], 600)["status"];
+  const std::string sb = wait_for_job(c, body_of(b)["jobID"], 600)["status"];
   done = true;
   sampler.join();
   EXPECT_EQ(sa, "successful");
