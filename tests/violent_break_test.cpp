@@ -41,10 +41,22 @@ TEST(ViolentBreak, SolidObstacleDynamicWallsWithShifting) { expect_contained("pa
 TEST(ViolentBreak, SolidObstacleModifiedSlipWalls) { expect_contained("paper-obstacle-solid", "mdbc-slip"); }
 TEST(ViolentBreak, SolidObstacleModifiedNoSlipWalls) { expect_contained("paper-obstacle-solid", "mdbc-no-slip"); }
 
+// The contact spring behind modified walls on a fluid particle at (x, y), over every wall particle.
+std::pair<double, double> contact_push(const ContactConstants& cc, const ParticleStore& walls, double x, double y) {
+  const double dx = cc.dx;
+  const ParticleI pi{x, y, 0, 0, 1000, 0, 10, 1000 * dx * dx, dx * dx};
+  ContactLanes lanes;
+  find_contact(cc, pi, walls, {0, static_cast<std::int32_t>(walls.size())}, lanes);
+  LaneSums out;
+  lanes.add_force(cc, out);
+  return {out.total_ax(), out.total_ay()};
+}
+
 // The contact spring behind modified walls at the tank's concave floor-wall corner. A particle
 // past both faces there (the leak seen on Buchner at dx = 0.005 m) lies at the ends of both
-// faces' first layers, where the Monaghan & Kos partition of unity tapers off: the spring of
-// the deepest face must push it back at full strength, A min(1, -psi / (dx/2)), inward.
+// faces' first layers, where the Monaghan & Kos partition of unity tapers off (it gave 0.098 A
+// of 0.2 A at 0.1 dx, 0.003 A of 0.9 A at 0.45 dx): the spring of the deepest face must push it
+// back at full strength, A min(1, -psi / (dx/2)), inward.
 TEST(ViolentBreak, ModifiedWallsPushBackAParticlePastTheirCorner) {
   CaseConfig c;
   c.tank = {0.4, 0.3};
@@ -55,23 +67,15 @@ TEST(ViolentBreak, ModifiedWallsPushBackAParticlePastTheirCorner) {
   const double dx = c.resolution.dx, L = c.tank.length;
   const ContactConstants cc = ContactConstants::for_spacing(dx, sound_speed(c));
   for (const double depth : {0.1, 0.3, 0.45}) {  // behind each face, in units of dx
-    const ParticleI pi{L + depth * dx, -depth * dx, 0, 0, 1000, 0, 10, 1000 * dx * dx, dx * dx};
-    ContactLanes lanes;
-    find_contact(cc, pi, sim.walls(), {0, static_cast<std::int32_t>(sim.walls().size())}, lanes);
-    LaneSums out;
-    lanes.add_force(cc, out);
-    const double ax = out.total_ax(), ay = out.total_ay(), expected = cc.a * std::min(1.0, depth / 0.5);
+    const auto [ax, ay] = contact_push(cc, sim.walls(), L + depth * dx, -depth * dx);
+    const double expected = cc.a * std::min(1.0, depth / 0.5);
     EXPECT_NEAR(std::hypot(ax, ay), expected, 1e-9 * expected) << "at " << depth << " dx behind both faces";
     EXPECT_TRUE((ax < 0 && ay == 0) || (ax == 0 && ay > 0)) << "pushed along (" << ax << ", " << ay << ")";
   }
-  // Mid-floor, between two first-layer particles, the same push straight up.
-  const ParticleI mid{0.5 * L + 0.3 * dx, -0.2 * dx, 0, 0, 1000, 0, 10, 1000 * dx * dx, dx * dx};
-  ContactLanes lanes;
-  find_contact(cc, mid, sim.walls(), {0, static_cast<std::int32_t>(sim.walls().size())}, lanes);
-  LaneSums out;
-  lanes.add_force(cc, out);
-  EXPECT_EQ(out.total_ax(), 0.0);
-  EXPECT_NEAR(out.total_ay(), 0.4 * cc.a, 1e-9 * cc.a);
+  // Mid-floor, between two first-layer particles, the same push straight up (as the partition of unity gave).
+  const auto [ax, ay] = contact_push(cc, sim.walls(), 0.5 * L + 0.3 * dx, -0.2 * dx);
+  EXPECT_EQ(ax, 0.0);
+  EXPECT_NEAR(ay, 0.4 * cc.a, 1e-9 * cc.a);
 }
 
 }  // namespace

@@ -124,7 +124,8 @@ std::string wall_load_section(bool quick) {
   std::ostringstream p1;  // the same runs, read at P1 as in the first table, down to dx 0.005 m
   p1 << "### Buchner P1 at every dx\n\n"
      << "The measures of the first table on the runs of the table above (to t = 1.9 s; the wall time is theirs), at all three spacings: "
-        "the two walls without shifting (the first table's other variants are not run at 0.005 m for their cost).\n\n"
+        "the two walls without shifting (the first table's other variants are not run at 0.005 m for their cost). The lowest sample, "
+        "RMS dP and noise cover these runs' T up to 7.68 (the first table's, 5.06), so at equal dx only they differ from the first table's.\n\n"
      << kP1Header;
   std::ostringstream p2;  // the same runs, read at P2
   StopReasons stops;
