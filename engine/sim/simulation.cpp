@@ -99,7 +99,7 @@ RunResult Simulation::run(const RunControl& control) {
   const auto start = clock::now();
   const double wall_before = wall_seconds_;
   threads_ = max_threads();
-  auto last_report = start;
+  auto next_report = start + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(control.progress_interval));
   auto report = [&] {
     if (control.on_progress) control.on_progress({t_, cfg_.time.end, steps_, wall_seconds_});
   };
@@ -111,9 +111,13 @@ RunResult Simulation::run(const RunControl& control) {
     step();
     const auto now = clock::now();
     wall_seconds_ = wall_before + std::chrono::duration<double>(now - start).count();
-    if (std::chrono::duration<double>(now - last_report).count() >= control.progress_interval) {
-      last_report = now;
+    if (now >= next_report) {
       report();
+      // The callback's own time, (1 - share) / share times over, is spent stepping before the next.
+      const auto done = clock::now();
+      const double took = std::chrono::duration<double>(done - now).count();
+      const double wait = std::max(control.progress_interval, took * (1 - RunControl::kProgressShare) / RunControl::kProgressShare);
+      next_report = done + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(wait));
     }
   }
   wall_seconds_ = wall_before + std::chrono::duration<double>(clock::now() - start).count();

@@ -25,9 +25,12 @@ struct Progress {
 
 struct RunControl {
   // Called from the simulating thread every `progress_interval` wall seconds (and at the end);
-  // the simulation may be read (result()) from inside it.
+  // the simulation may be read (result()) from inside it. A slow callback is called less often:
+  // the next call waits for kProgressShare's worth of stepping (a service snapshot of many frames
+  // once took longer than the interval, and then ran after every step: 2.2 s of work took 126 s).
   std::function<void(const Progress&)> on_progress;
   double progress_interval = 0.5;
+  static constexpr double kProgressShare = 0.1;  // most of the wall time the callback may take
   const std::atomic<bool>* cancel = nullptr;  // checked every step
 };
 
