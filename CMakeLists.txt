@@ -26,9 +26,16 @@ endif()
 set(DAMBREAK_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list")
 # -g1 (line tables: reports keep file and line) rather than -g: measured, the full debug info made
 # the ASan + UBSan build of sph_rates.cpp take 257 s against 183 s, and http_api.cpp 109 s against 66 s.
+# ThreadSanitizer leaves the engine out (it is added after engine/ below): the engine starts no
+# thread and, in that build without OpenMP, runs each simulation on the one thread that owns it,
+# so what TSan is for (the workers, queue, stores and HTTP threads) is all instrumented, and the
+# service tests' simulations run at full speed.
+set(sanitize_flags -fsanitize=${DAMBREAK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all -g1)
 if(DAMBREAK_SANITIZE)
-  add_compile_options(-fsanitize=${DAMBREAK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all -g1)
   add_link_options(-fsanitize=${DAMBREAK_SANITIZE})
+  if(NOT DAMBREAK_SANITIZE STREQUAL "thread")
+    add_compile_options(${sanitize_flags})
+  endif()
 endif()
 # libFuzzer targets on the case parser and the whole request path (clang only): -DDAMBREAK_FUZZ=ON
 # with clang++. Every library is built with coverage and ASan + UBSan, so that the fuzzers see
@@ -63,6 +70,16 @@ pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
 find_package(Threads REQUIRED)
 
 add_subdirectory(engine)
+# Sanitizer and fuzz builds: -O1 for everything but the engine. The engine keeps -O3, so the
+# long physics tests run at the same speed under the sanitizers; the JSON, HTTP and test code
+# compiles in well under half the time: measured on a 2-core AVX2 machine, GCC with ASan + UBSan
+# took 289 s for server/service/http_api.cpp at -O3 and 120 s at -O1.
+if(DAMBREAK_SANITIZE OR DAMBREAK_FUZZ)
+  add_compile_options(-O1)
+endif()
+if(DAMBREAK_SANITIZE STREQUAL "thread")
+  add_compile_options(${sanitize_flags})
+endif()
 add_subdirectory(api)
 add_subdirectory(orchestration)
 add_subdirectory(server)
