@@ -83,10 +83,17 @@ endif()
 # 60 s each by default; finds are kept in fuzz/regressions/KIND and replayed first.
 if(DAMBREAK_FUZZ)
   set(DAMBREAK_FUZZ_SECONDS 60 CACHE STRING "Seconds of fuzzing in each fuzz test")
+  # The seeds come from `dambreak presets`: this build's dambreak, or one built elsewhere (.ci/run
+  # passes the release build's, which spares this tree the command line and the PostgreSQL store).
+  set(DAMBREAK_FUZZ_CLI "" CACHE FILEPATH "A dambreak binary whose presets seed the fuzzers (default: this build's)")
+  set(seed_cli $<TARGET_FILE:dambreak>)
+  if(DAMBREAK_FUZZ_CLI)
+    set(seed_cli ${DAMBREAK_FUZZ_CLI})
+  endif()
   foreach(kind case_parser http_request)
     add_executable(${kind}_fuzz fuzz/${kind}_fuzz.cpp)
     target_link_options(${kind}_fuzz PRIVATE -fsanitize=fuzzer)
-    add_test(NAME fuzz_${kind} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${kind} $<TARGET_FILE:${kind}_fuzz> $<TARGET_FILE:dambreak> ${DAMBREAK_FUZZ_SECONDS})
+    add_test(NAME fuzz_${kind} COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh ${kind} $<TARGET_FILE:${kind}_fuzz> ${seed_cli} ${DAMBREAK_FUZZ_SECONDS})
     set_tests_properties(fuzz_${kind} PROPERTIES LABELS "fuzz" TIMEOUT 600)
   endforeach()
   target_link_libraries(case_parser_fuzz PRIVATE dambreak_api)
