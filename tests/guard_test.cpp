@@ -1,7 +1,6 @@
 // A run pushed past stability stops with a precise reason, keeping what it recorded.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -42,30 +41,28 @@ TEST(Guard, CancelStopsARun) {
   EXPECT_EQ(r.stats.steps, 0);
 }
 
-TEST(RunControlTest, ASlowProgressCallbackTakesAtMostItsShareOfTheRun) {
-  // Asked for a report after every step, a callback of 20 ms would take nearly all of the run
-  // (as the service's snapshots of many frames once did); the run calls it less often instead.
+TEST(RunControlTest, ASlowCallbackIsFollowedByNineTimesItsLengthOfStepping) {
+  RunControl control;
+  control.progress_interval = 0.2;
+  EXPECT_DOUBLE_EQ(control.wait_after(0.001), 0.2);  // a quick callback keeps the interval
+  EXPECT_NEAR(control.wait_after(1.0), 9.0, 1e-12);   // a slow one takes at most a tenth of the run
+}
+
+TEST(RunControlTest, ASlowProgressCallbackIsNotCalledAfterEveryStep) {
+  // Asked for a report after every step, a 20 ms callback (as the service's snapshots of many
+  // frames once were) is called only after 180 ms of stepping each time.
   Simulation sim(test::preset_case("martin-moyce", {{"time.end", "0.05"}}));
   RunControl control;
   control.progress_interval = 0;
   int calls = 0;
-  double in_callback = 0, longest = 0;
   control.on_progress = [&](const Progress&) {
-    const auto start = std::chrono::steady_clock::now();
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    in_callback += took;
-    longest = std::max(longest, took);
     ++calls;
   };
-  const auto start = std::chrono::steady_clock::now();
   const RunResult r = sim.run(control);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
-  EXPECT_GE(calls, 2);                          // one while running, one at the end
-  EXPECT_LT(calls, r.stats.steps / 4);          // not after every step
-  // Each call is followed by nine times its length of stepping; the last two fall outside that.
-  EXPECT_LE(in_callback, RunControl::kProgressShare * wall + 2 * longest) << calls << " calls in " << wall << " s";
+  EXPECT_GE(calls, 2);                  // one while running, one at the end
+  EXPECT_LT(calls, r.stats.steps / 4);  // the old rule called it after every step
 }
 
 }  // namespace

@@ -99,7 +99,8 @@ RunResult Simulation::run(const RunControl& control) {
   const auto start = clock::now();
   const double wall_before = wall_seconds_;
   threads_ = max_threads();
-  auto next_report = start + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(control.progress_interval));
+  auto after = [](clock::time_point t, double seconds) { return t + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(seconds)); };
+  auto next_report = after(start, control.progress_interval);
   auto report = [&] {
     if (control.on_progress) control.on_progress({t_, cfg_.time.end, steps_, wall_seconds_});
   };
@@ -113,11 +114,8 @@ RunResult Simulation::run(const RunControl& control) {
     wall_seconds_ = wall_before + std::chrono::duration<double>(now - start).count();
     if (now >= next_report) {
       report();
-      // The callback's own time, (1 - share) / share times over, is spent stepping before the next.
       const auto done = clock::now();
-      const double took = std::chrono::duration<double>(done - now).count();
-      const double wait = std::max(control.progress_interval, took * (1 - RunControl::kProgressShare) / RunControl::kProgressShare);
-      next_report = done + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(wait));
+      next_report = after(done, control.wait_after(std::chrono::duration<double>(done - now).count()));
     }
   }
   wall_seconds_ = wall_before + std::chrono::duration<double>(clock::now() - start).count();

@@ -1,4 +1,5 @@
 #pragma once
+#include <algorithm>
 // One dam-break simulation: owns its particles, neighbour lists, integrator and recorders, and
 // nothing global, so one process runs many at once. Throws CaseError from the constructor on a
 // case that cannot run; a run that goes unstable ends with status Failed and the reason.
@@ -32,6 +33,8 @@ struct RunControl {
   double progress_interval = 0.5;
   static constexpr double kProgressShare = 0.1;  // most of the wall time the callback may take
   const std::atomic<bool>* cancel = nullptr;  // checked every step
+  // Seconds of stepping after a callback that took `took` seconds, before the next one.
+  double wait_after(double took) const { return std::max(progress_interval, took * (1 - kProgressShare) / kProgressShare); }
 };
 
 class Simulation {
