@@ -51,14 +51,13 @@ TEST(CellList, ForwardRangesVisitEveryPairOnce) {
   EXPECT_GT(expected.size(), 1000u);
 }
 
-TEST(CellList, FullRangesFindAllNeighboursOfAPoint) {
-  const double radius = 0.05;
-  ParticleStore s = random_points(2000, 1.0, 11);
-  CellList cells(CellGrid::covering(0, 0, 1, 1, radius));
+// Every probe's neighbours within the radius, against brute force; probes beyond the grid too.
+void expect_all_neighbours_found(ParticleStore s, double radius, CellList::Density density) {
+  CellList cells(CellGrid::covering(0, 0, 1, 1, radius), density);
   cells.rebuild(s);
   std::mt19937 gen(3);
   std::uniform_real_distribution<double> u(-0.1, 1.1);  // some beyond the grid, in its clamped border cells
-  for (int probe = 0; probe < 400; ++probe) {
+  for (int probe = 0; probe < 2000; ++probe) {
     const double px = u(gen), py = u(gen);
     std::set<int> expected, found;
     for (std::size_t j = 0; j < s.size(); ++j)
@@ -67,8 +66,24 @@ TEST(CellList, FullRangesFindAllNeighboursOfAPoint) {
       for (std::int32_t j = r.begin; j < r.end; ++j)
         if (std::hypot(px - s.x[j], py - s.y[j]) < radius) found.insert(s.id[j]);
     });
-    EXPECT_EQ(found, expected);
+    EXPECT_EQ(found, expected) << "probe (" << px << ", " << py << ")";
   }
+}
+
+TEST(CellList, FullRangesFindAllNeighboursOfAPoint) {
+  expect_all_neighbours_found(random_points(2000, 1.0, 11), 0.05, CellList::Density::Dense);
+}
+
+// A sparse list ends the search at once from cells out of every particle's reach: the lines of a
+// tank's walls, one of them beyond the grid (clamped into its border cells), and a few strays.
+TEST(CellList, SparseListFindsAllNeighboursOfAPoint) {
+  ParticleStore walls;
+  for (int k = 0; k <= 200; ++k) {
+    const double t = k / 200.0;
+    walls.add(t, 0.02, 1000, 1), walls.add(0.3, t, 1000, 1), walls.add(1.05, t, 1000, 1);
+  }
+  for (const auto& [x, y] : {std::pair{0.7, 0.7}, {0.71, 0.52}, {-0.05, 1.08}}) walls.add(x, y, 1000, 1);
+  for (const double radius : {0.05, 0.013}) expect_all_neighbours_found(walls, radius, CellList::Density::Sparse);
 }
 
 TEST(CellList, RebuildKeepsFieldsTogether) {

@@ -1,6 +1,8 @@
 #include "engine/neighbours/cell_list.hpp"
 #include "engine/parallel/threads.hpp"
 
+#include <algorithm>
+
 namespace dambreak {
 
 void CellList::rebuild(ParticleStore& store, std::span<Field* const> stale) {
@@ -20,6 +22,7 @@ void CellList::rebuild(ParticleStore& store, std::span<Field* const> stale) {
   }
   for (std::int32_t i = 0; i < n; ++i) ++start_[key_[i] + 1];
   for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
+  if (sparse_) mark_reachable();
   if (unsorted == 0) return;  // already in cell order: nothing to move
   order_.resize(static_cast<std::size_t>(n));
   fill_.assign(start_.begin(), start_.end() - 1);
@@ -29,6 +32,21 @@ void CellList::rebuild(ParticleStore& store, std::span<Field* const> stale) {
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::int32_t k = 0; k < n; ++k) sorted_key_[k] = key_[order_[k]];  // keys in the new order
   key_.swap(sorted_key_);
+}
+
+void CellList::mark_reachable() {
+  // From column c, a search reaches columns column(x -+ radius): c -+ kColumnsPerRadius, one more
+  // for the rounding of x -+ radius.
+  constexpr int kReach = CellGrid::kColumnsPerRadius + 1;
+  const int nx = grid_.nx, ny = grid_.ny;
+  reachable_.assign(static_cast<std::size_t>(grid_.cell_count()), 0);
+  for (int r = 0; r < ny; ++r)
+    for (int c = 0; c < nx; ++c) {
+      const int lo = std::max(c - kReach, 0), hi = std::min(c + kReach, nx - 1);
+      std::int32_t count = 0;  // particles in columns [lo, hi] of rows r - 1 to r + 1
+      for (int rr = std::max(r - 1, 0); rr <= std::min(r + 1, ny - 1); ++rr) count += start_[rr * nx + hi + 1] - start_[rr * nx + lo];
+      reachable_[static_cast<std::size_t>(r * nx + c)] = count > 0;
+    }
 }
 
 }  // namespace dambreak

@@ -18,7 +18,11 @@ struct IndexRange {
 
 class CellList {
  public:
-  explicit CellList(CellGrid grid = {}) : grid_(grid) {}
+  // A sparse list (the walls: lines of particles across a grid of mostly empty cells) also marks,
+  // at each rebuild, the cells within reach of any of its particles, so that a search from any
+  // other cell ends at once: most fluid particles are nowhere near a wall.
+  enum class Density { Dense, Sparse };
+  explicit CellList(CellGrid grid = {}, Density density = Density::Dense) : grid_(grid), sparse_(density == Density::Sparse) {}
 
   // Sorts the store into cell order (a stable counting sort) and indexes the cells. The fields in
   // `stale` are not moved (the caller recomputes them before reading them).
@@ -40,6 +44,7 @@ class CellList {
   template <class F>
   [[gnu::always_inline]] void for_each_neighbour_range(double x, double y, F&& f) const {
     const int cy = grid_.row(y);
+    if (sparse_ && !reachable_[static_cast<std::size_t>(cy * grid_.nx + grid_.column(x))]) return;
     for (int r = std::max(cy - 1, 0); r <= std::min(cy + 1, grid_.ny - 1); ++r) {
       const int first = r * grid_.nx;
       // An empty stretch of the row (most rows of a wall list) is skipped before the chord's sqrt.
@@ -70,7 +75,11 @@ class CellList {
   }
 
  private:
+  void mark_reachable();
+
   CellGrid grid_;
+  bool sparse_ = false;
+  std::vector<std::uint8_t> reachable_;  // sparse lists: some particle in the 3 rows and the columns in reach of cell c
   std::vector<std::int32_t> start_;  // start_[c] = first particle of cell c; start_[cells] = n
   std::vector<std::int32_t> key_, order_, fill_, sorted_key_;
 };

@@ -14,9 +14,18 @@ namespace dambreak {
 
 inline constexpr int kLanes = 8;  // doubles in one AVX-512 register; two AVX2 or four SSE2 registers
 
+// Zeroes per-lane arrays with plain vector stores. GCC turns a `= {}` of these 192- and 256-byte
+// structs into a call to memset, once per particle i (measured: 6 % of the paper case's instructions).
+template <class... Lanes>
+[[gnu::always_inline]] inline void zero_lanes(Lanes&... lanes) {
+#pragma GCC unroll 8
+  for (int l = 0; l < kLanes; ++l) ((lanes[l] = 0.0), ...);
+}
+
 // Per-lane partial sums of what particle i collects; added up once, in lane order, at the end of i.
 struct LaneSums {
-  double ax[kLanes] = {}, ay[kLanes] = {}, drho[kLanes] = {}, mu_max[kLanes] = {};
+  double ax[kLanes], ay[kLanes], drho[kLanes], mu_max[kLanes];
+  LaneSums() { zero_lanes(ax, ay, drho, mu_max); }
   double total_ax() const { return total(ax); }
   double total_ay() const { return total(ay); }
   double total_drho() const { return total(drho); }
@@ -69,13 +78,14 @@ template <class Lane>
   // A hair wider than the lanes' own cut-off: the test's r^2 may round (or contract into an FMA)
   // otherwise than a lane's, and a chunk is skipped only when every lane is surely beyond it.
   const double skip_beyond2 = radius2 * (1.0 + 1e-12);
-  auto near = [&](std::int32_t first, std::int32_t begin, std::int32_t end) __attribute__((always_inline)) {
+  // Dead lanes count as live here: only the last chunk of a range has any, and testing them
+  // costs more (the index masks' shuffles, measured) than evaluating the rare chunk it would skip.
+  auto near = [&](std::int32_t first, std::int32_t, std::int32_t) __attribute__((always_inline)) {
     int any = 0;
 #pragma omp simd reduction(| : any)
     for (int l = 0; l < kLanes; ++l) {
-      const std::int32_t j = first + l;
-      const double dx = xi - x[j], dy = yi - y[j];
-      any |= (j >= begin && j < end && dx * dx + dy * dy < skip_beyond2) ? 1 : 0;
+      const double dx = xi - x[first + l], dy = yi - y[first + l];
+      any |= dx * dx + dy * dy < skip_beyond2 ? 1 : 0;
     }
     return any != 0;
   };

@@ -183,7 +183,8 @@ struct ContactConstants {
 
 // The deepest penetration of particle i seen by each lane, over all its wall ranges.
 struct ContactLanes {
-  double depth[kLanes] = {}, nx[kLanes] = {}, ny[kLanes] = {};  // depth = min(1, -psi / (dx/2))
+  double depth[kLanes], nx[kLanes], ny[kLanes];  // depth = min(1, -psi / (dx/2))
+  ContactLanes() { zero_lanes(depth, nx, ny); }
   // Adds the spring of the deepest face (the first lane of equal depth: a fixed order) to out.
   void add_force(const ContactConstants& cc, LaneSums& out) const {
     int k = 0;

@@ -13,7 +13,7 @@ Simulation::Simulation(CaseConfig config)
     : cfg_(std::move(config)),
       scene_(build_scene(cfg_)),
       fluid_cells_(scene_.grid),
-      wall_cells_(scene_.grid),
+      wall_cells_(scene_.grid, CellList::Density::Sparse),
       rates_(cfg_, scene_.wall_spacing),
       integrator_(make_integrator(cfg_.schemes.integrator)),
       recorders_(cfg_, scene_.obstacle_solids),
