@@ -31,9 +31,7 @@ Pairs brute_force(const ParticleStore& s, double radius) {
   return pairs;
 }
 
-TEST(CellList, ForwardRangesVisitEveryPairOnce) {
-  const double radius = 0.07;
-  ParticleStore s = random_points(3000, 1.0, 7);
+void expect_every_pair_once(ParticleStore s, double radius) {
   const Pairs expected = brute_force(s, radius);
   CellList cells(CellGrid::covering(0, 0, 1, 1, radius));
   cells.rebuild(s);
@@ -49,6 +47,21 @@ TEST(CellList, ForwardRangesVisitEveryPairOnce) {
   EXPECT_EQ(found, expected);
   EXPECT_EQ(visits, expected.size());  // no pair twice
   EXPECT_GT(expected.size(), 1000u);
+}
+
+// Points in a band of a tall grid's rows, as water in the paper's 2 m tank: the list indexes only
+// the band's rows.
+ParticleStore banded_points(int n, double y_lo, double y_hi, unsigned seed) {
+  ParticleStore s;
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> ux(0, 1), uy(y_lo, y_hi);
+  for (int i = 0; i < n; ++i) s.add(ux(gen), uy(gen), 1000, 1);
+  return s;
+}
+
+TEST(CellList, ForwardRangesVisitEveryPairOnce) {
+  expect_every_pair_once(random_points(3000, 1.0, 7), 0.07);
+  expect_every_pair_once(banded_points(3000, 0.31, 0.52, 8), 0.03);
 }
 
 // Every probe's neighbours within the radius, against brute force; probes beyond the grid too.
@@ -72,6 +85,24 @@ void expect_all_neighbours_found(ParticleStore s, double radius, CellList::Densi
 
 TEST(CellList, FullRangesFindAllNeighboursOfAPoint) {
   expect_all_neighbours_found(random_points(2000, 1.0, 11), 0.05, CellList::Density::Dense);
+  expect_all_neighbours_found(banded_points(2000, 0.31, 0.52, 12), 0.05, CellList::Density::Dense);
+  expect_all_neighbours_found(ParticleStore{}, 0.05, CellList::Density::Dense);  // none: nothing found anywhere
+}
+
+TEST(CellList, RowsOfAListInABandOfTheGrid) {
+  ParticleStore s = banded_points(500, 0.31, 0.52, 13);
+  const double radius = 0.1;  // rows [0.3, 0.4), [0.4, 0.5), [0.5, 0.6)
+  CellList cells(CellGrid::covering(0, 0, 1, 1, radius));
+  EXPECT_EQ(cells.rows(0, 9).end, 0);  // never built: no particles
+  cells.rebuild(s);
+  auto count = [&](double lo, double hi) { return static_cast<std::int32_t>(((s.y >= lo) && (s.y < hi)).count()); };
+  EXPECT_EQ(cells.rows(0, 9).begin, 0);
+  EXPECT_EQ(cells.rows(0, 9).end, 500);
+  EXPECT_EQ(cells.rows(-5, 2).end - cells.rows(-5, 2).begin, 0);
+  EXPECT_EQ(cells.rows(4, 4).end - cells.rows(4, 4).begin, count(0.4, 0.5));
+  EXPECT_EQ(cells.rows(5, 12).end - cells.rows(5, 12).begin, count(0.5, 0.6));
+  EXPECT_EQ(cells.rows(6, 12).end - cells.rows(6, 12).begin, 0);
+  for (std::int32_t i = 0; i < 500; ++i) EXPECT_EQ(cells.row_of(i), static_cast<int>(s.y[i] / radius)) << i;
 }
 
 // A sparse list ends the search at once from cells out of every particle's reach: the lines of a

@@ -7,26 +7,31 @@ namespace dambreak {
 
 void CellList::rebuild(ParticleStore& store, std::span<Field* const> stale) {
   const auto n = static_cast<std::int32_t>(store.size());
-  const auto cells = static_cast<std::size_t>(grid_.cell_count());
-  start_.assign(cells + 1, 0);  // no allocation after the first call: sizes do not change
   key_.resize(static_cast<std::size_t>(n));
   // The keys in parallel (the floor and clamp of every position); counting and placing, a few
   // integer operations a particle, stay serial.
-  int unsorted = 0;
-#pragma omp parallel reduction(+ : unsorted) if (n >= kParallelMin)
+  int unsorted = 0, key_min = grid_.cell_count(), key_max = -1;
+#pragma omp parallel reduction(+ : unsorted) reduction(min : key_min) reduction(max : key_max) if (n >= kParallelMin)
   {
 #pragma omp for schedule(static)
-    for (std::int32_t i = 0; i < n; ++i) key_[i] = grid_.cell(store.x[i], store.y[i]);
+    for (std::int32_t i = 0; i < n; ++i) {
+      key_[i] = grid_.cell(store.x[i], store.y[i]);
+      key_min = std::min(key_min, key_[i]), key_max = std::max(key_max, key_[i]);
+    }
 #pragma omp for schedule(static)
     for (std::int32_t i = 1; i < n; ++i) unsorted += key_[i] < key_[i - 1];
   }
-  for (std::int32_t i = 0; i < n; ++i) ++start_[key_[i] + 1];
+  row_lo_ = n > 0 ? key_min / grid_.nx : 0, row_hi_ = n > 0 ? key_max / grid_.nx : -1;
+  const std::int32_t base = row_lo_ * grid_.nx;  // the first cell indexed
+  const auto cells = static_cast<std::size_t>((row_hi_ - row_lo_ + 1) * grid_.nx);
+  start_.assign(cells + 1, 0);  // no allocation once the water's rows have reached their most
+  for (std::int32_t i = 0; i < n; ++i) ++start_[key_[i] - base + 1];
   for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
   if (sparse_) mark_reachable();
   if (unsorted == 0) return;  // already in cell order: nothing to move
   order_.resize(static_cast<std::size_t>(n));
   fill_.assign(start_.begin(), start_.end() - 1);
-  for (std::int32_t i = 0; i < n; ++i) order_[fill_[key_[i]]++] = i;  // stable counting sort
+  for (std::int32_t i = 0; i < n; ++i) order_[fill_[key_[i] - base]++] = i;  // stable counting sort
   store.permute(order_, stale);
   sorted_key_.resize(static_cast<std::size_t>(n));
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
@@ -44,7 +49,7 @@ void CellList::mark_reachable() {
     for (int c = 0; c < nx; ++c) {
       const int lo = std::max(c - kReach, 0), hi = std::min(c + kReach, nx - 1);
       std::int32_t count = 0;  // particles in columns [lo, hi] of rows r - 1 to r + 1
-      for (int rr = std::max(r - 1, 0); rr <= std::min(r + 1, ny - 1); ++rr) count += start_[rr * nx + hi + 1] - start_[rr * nx + lo];
+      for (int rr = std::max(r - 1, row_lo_); rr <= std::min(r + 1, row_hi_); ++rr) count += at(rr, hi + 1) - at(rr, lo);
       reachable_[static_cast<std::size_t>(r * nx + c)] = count > 0;
     }
 }

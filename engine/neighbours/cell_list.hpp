@@ -1,7 +1,9 @@
 #pragma once
 // Cell-linked list kept as particle order: the store is counting-sorted by cell (row-major), so
 // the cells of one grid row around a particle are one contiguous index range. That turns the
-// neighbour loop into (up to) three tight loops over contiguous arrays.
+// neighbour loop into (up to) three tight loops over contiguous arrays. Only the rows from the
+// lowest particle's to the highest's are indexed: the empty rows of a tall tank cost nothing
+// (the paper's tank is 2 m tall, its water 0.6 m; counting all its cells took as long as sorting).
 #include <algorithm>
 #include <cstdint>
 #include <span>
@@ -22,7 +24,9 @@ class CellList {
   // at each rebuild, the cells within reach of any of its particles, so that a search from any
   // other cell ends at once: most fluid particles are nowhere near a wall.
   enum class Density { Dense, Sparse };
-  explicit CellList(CellGrid grid = {}, Density density = Density::Dense) : grid_(grid), sparse_(density == Density::Sparse) {}
+  explicit CellList(CellGrid grid = {}, Density density = Density::Dense) : grid_(grid), sparse_(density == Density::Sparse) {
+    if (sparse_) reachable_.assign(static_cast<std::size_t>(grid_.cell_count()), 0);  // nothing before the first rebuild
+  }
 
   // Sorts the store into cell order (a stable counting sort) and indexes the cells. The fields in
   // `stale` are not moved (the caller recomputes them before reading them).
@@ -32,9 +36,8 @@ class CellList {
   int row_of(std::int32_t i) const { return cell_of(i) / grid_.nx; }
   // The particles of rows [first, last] (clamped to the grid), one contiguous range; after rebuild().
   IndexRange rows(int first, int last) const {
-    if (start_.empty()) return {0, 0};  // never built: no particles
-    first = std::clamp(first, 0, grid_.ny), last = std::clamp(last + 1, first, grid_.ny);
-    return {start_[static_cast<std::size_t>(first * grid_.nx)], start_[static_cast<std::size_t>(last * grid_.nx)]};
+    first = std::clamp(first, row_lo_, row_hi_ + 1), last = std::clamp(last + 1, first, row_hi_ + 1);
+    return {at(first, 0), at(last, 0)};
   }
 
   // Calls f(IndexRange) for each of the (up to) three rows of cells around (x, y): in each, the
@@ -45,13 +48,12 @@ class CellList {
   [[gnu::always_inline]] void for_each_neighbour_range(double x, double y, F&& f) const {
     const int cy = grid_.row(y);
     if (sparse_ && !reachable_[static_cast<std::size_t>(cy * grid_.nx + grid_.column(x))]) return;
-    for (int r = std::max(cy - 1, 0); r <= std::min(cy + 1, grid_.ny - 1); ++r) {
-      const int first = r * grid_.nx;
+    for (int r = std::max(cy - 1, row_lo_); r <= std::min(cy + 1, row_hi_); ++r) {
       // An empty stretch of the row (most rows of a wall list) is skipped before the chord's sqrt.
-      if (start_[first + grid_.column(x - grid_.size)] == start_[first + grid_.column(x + grid_.size) + 1]) continue;
+      if (at(r, grid_.column(x - grid_.size)) == at(r, grid_.column(x + grid_.size) + 1)) continue;
       const double reach = grid_.reach(r, y);
       if (reach < 0) continue;
-      const IndexRange range{start_[first + grid_.column(x - reach)], start_[first + grid_.column(x + reach) + 1]};
+      const IndexRange range{at(r, grid_.column(x - reach)), at(r, grid_.column(x + reach) + 1)};
       if (range.begin < range.end) f(range);
     }
   }
@@ -63,24 +65,26 @@ class CellList {
   template <class F>
   [[gnu::always_inline]] void for_each_forward_range(std::int32_t i, double x, double y, F&& f) const {
     const int cy = key_[static_cast<std::size_t>(i)] / grid_.nx;
-    const std::int32_t row_end = start_[cy * grid_.nx + grid_.column(x + grid_.size) + 1];
+    const std::int32_t row_end = at(cy, grid_.column(x + grid_.size) + 1);
     if (i + 1 < row_end) f(IndexRange{i + 1, row_end});
-    if (cy + 1 < grid_.ny) {
+    if (cy + 1 <= row_hi_) {
       const double reach = grid_.reach(cy + 1, y);
       if (reach < 0) return;
-      const int above = (cy + 1) * grid_.nx;
-      const IndexRange range{start_[above + grid_.column(x - reach)], start_[above + grid_.column(x + reach) + 1]};
+      const IndexRange range{at(cy + 1, grid_.column(x - reach)), at(cy + 1, grid_.column(x + reach) + 1)};
       if (range.begin < range.end) f(range);
     }
   }
 
  private:
   void mark_reachable();
+  // The first particle of cell (row, column), row_lo_ <= row <= row_hi_ + 1 (column 0 of row_hi_ + 1: n).
+  std::int32_t at(int row, int column) const { return start_[static_cast<std::size_t>((row - row_lo_) * grid_.nx + column)]; }
 
   CellGrid grid_;
   bool sparse_ = false;
   std::vector<std::uint8_t> reachable_;  // sparse lists: some particle in the 3 rows and the columns in reach of cell c
-  std::vector<std::int32_t> start_;  // start_[c] = first particle of cell c; start_[cells] = n
+  int row_lo_ = 0, row_hi_ = -1;         // the rows indexed: the lowest and highest particles' (none yet)
+  std::vector<std::int32_t> start_{0};   // start_[c] = first particle of cell row_lo_ nx + c; start_.back() = n
   std::vector<std::int32_t> key_, order_, fill_, sorted_key_;
 };
 

@@ -39,20 +39,40 @@ std::optional<std::string> StabilityGuard::check_energy(double created, double t
   return why.str();
 }
 
+// Vector loops: the obstacles' tests, a loop over the particles for each obstacle, kept the scan
+// from vectorising when they were its inner loop (measured: 3.9 % of the paper case's
+// instructions).
+StabilityGuard::Scan StabilityGuard::scan(const ParticleStore& f, std::int64_t begin, std::int64_t end) const {
+  const double *x = f.x.data(), *y = f.y.data(), *vx = f.vx.data(), *vy = f.vy.data(), *rho = f.rho.data();
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo, x_min = lo, x_max = -lo, y_min = lo;
+  long non_finite = 0, in_obstacle = 0;
+#pragma omp simd reduction(min : lo, x_min, y_min) reduction(max : hi, x_max) reduction(+ : non_finite)
+  for (std::int64_t i = begin; i < end; ++i) {
+    lo = std::min(lo, rho[i]), hi = std::max(hi, rho[i]);
+    x_min = std::min(x_min, x[i]), x_max = std::max(x_max, x[i]), y_min = std::min(y_min, y[i]);
+    non_finite += !(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(vx[i]) && std::isfinite(vy[i]) && std::isfinite(rho[i]));
+  }
+  for (const Box& b : obstacles_) {
+#pragma omp simd reduction(+ : in_obstacle)
+    for (std::int64_t i = begin; i < end; ++i) in_obstacle += b.contains(x[i], y[i]);
+  }
+  return {lo, hi, x_min, x_max, y_min, non_finite, in_obstacle};
+}
+
 std::optional<std::string> StabilityGuard::check(const ParticleStore& f, double dt, double t, long step) {
   const auto n = static_cast<Eigen::Index>(f.size());
   // One pass in parallel over what every step checks; the culprit is looked for only on failure.
   double lo = std::numeric_limits<double>::infinity(), hi = -lo, x_min = lo, x_max = -lo, y_min = lo;
-  int non_finite = 0, in_obstacle = 0;
-  const double *x = f.x.data(), *y = f.y.data(), *vx = f.vx.data(), *vy = f.vy.data(), *rho = f.rho.data();
-#pragma omp parallel for schedule(static) reduction(min : lo, x_min, y_min) reduction(max : hi, x_max) \
-    reduction(+ : non_finite, in_obstacle) if (n >= kParallelMin)
-  for (Eigen::Index i = 0; i < n; ++i) {
-    lo = std::min(lo, rho[i]), hi = std::max(hi, rho[i]);
-    x_min = std::min(x_min, x[i]), x_max = std::max(x_max, x[i]), y_min = std::min(y_min, y[i]);
-    non_finite += !(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(vx[i]) && std::isfinite(vy[i]) && std::isfinite(rho[i]));
-    for (const Box& b : obstacles_) in_obstacle += b.contains(x[i], y[i]);
-  }
+  long non_finite = 0, in_obstacle = 0;
+  for_each_stretch(n, [&](std::int64_t begin, std::int64_t end) {
+    const Scan s = scan(f, begin, end);
+#pragma omp critical(dambreak_guard_scan)
+    {
+      lo = std::min(lo, s.rho_min), hi = std::max(hi, s.rho_max);
+      x_min = std::min(x_min, s.x_min), x_max = std::max(x_max, s.x_max), y_min = std::min(y_min, s.y_min);
+      non_finite += s.non_finite, in_obstacle += s.in_obstacle;
+    }
+  });
   const bool finite = non_finite == 0;
   if (finite) max_deviation_ = std::max(max_deviation_, std::max(hi / rho0_ - 1.0, 1.0 - lo / rho0_));
   const bool contained = x_min >= x_lo_ && x_max <= x_hi_ && y_min >= y_lo_;

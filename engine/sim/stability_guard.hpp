@@ -21,6 +21,11 @@ class StabilityGuard {
   std::size_t particles_lost() const { return lost_; }
 
  private:
+  struct Scan {  // what the particles [begin, end) hold
+    double rho_min, rho_max, x_min, x_max, y_min;
+    long non_finite, in_obstacle;
+  };
+  Scan scan(const ParticleStore& fluid, std::int64_t begin, std::int64_t end) const;
   std::string describe(const ParticleStore& fluid, Eigen::Index i, double t, long step) const;
   double rho0_, rho_lo_, rho_hi_, band_lo_, band_hi_, dt_floor_, energy_growth_;
   double x_lo_, x_hi_, y_lo_;   // containment: half a spacing beyond the wall faces
