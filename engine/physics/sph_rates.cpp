@@ -90,18 +90,24 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_block(const Kernel& k
     ParticleI pw = pi;
     if (push_only_walls) pw.p_over_rho2 = std::max(0.0, pi.p_over_rho2);
     ContactLanes contact;
+    bool near_walls = false;  // most particles are not: their walls' sums are zero and not added up
     wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
+      near_walls = true;
       // Repulsive walls are slip walls: no viscous term of either kind.
       add_pair_terms<Diffusion::Off, false, kLaminar && !kRepulsive>(k, kRepulsive ? slip_pair_ : pair_, pw, walls, r, by_walls, wa);
       if constexpr (kRepulsive) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
       else if (push_only_walls) find_contact(contact_, pi, walls, r, contact);
     });
-    if (push_only_walls) contact.add_force(contact_, by_walls);
-    const double wall_ax = by_walls.total_ax(), wall_ay = by_walls.total_ay();
-    wall_power += pi.mass * (wall_ax * pi.vx + wall_ay * pi.vy);
+    double wall_ax = 0, wall_ay = 0, wall_drho = 0;
+    if (near_walls) {
+      if (push_only_walls) contact.add_force(contact_, by_walls);
+      wall_ax = by_walls.total_ax(), wall_ay = by_walls.total_ay(), wall_drho = by_walls.total_drho();
+      wall_power += pi.mass * (wall_ax * pi.vx + wall_ay * pi.vy);
+      maxima.mu = std::max(maxima.mu, by_walls.max_mu());
+    }
     fa.ax[i] += sums.total_ax() + wall_ax, fa.ay[i] += sums.total_ay() + wall_ay;
-    fa.drho[i] += sums.total_drho() + by_walls.total_drho();
-    maxima.mu = std::max({maxima.mu, sums.max_mu(), by_walls.max_mu()});
+    fa.drho[i] += sums.total_drho() + wall_drho;
+    maxima.mu = std::max(maxima.mu, sums.max_mu());
     maxima.c = std::max(maxima.c, pi.c);
   }
   block_wall_power_[u] = wall_power;
