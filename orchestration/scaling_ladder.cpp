@@ -48,6 +48,8 @@ nlohmann::json engine_levers() {
           {"pair_precision", "double"},
           {"cell_columns_per_support", CellGrid::kColumnsPerRadius},
           {"chunks_out_of_reach_skipped", true},  // for_each_lane_within (engine/neighbours/lane_chunks.hpp)
+          {"wall_cells_marked_reachable", true},  // CellList::Density::Sparse (engine/neighbours/cell_list.hpp)
+          {"cell_rows_indexed", "occupied"},      // from the lowest particle's row to the highest's
           {"parallel_passes_from_particles", kParallelMin}};
 }
 
