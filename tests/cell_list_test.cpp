@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -115,6 +116,22 @@ TEST(CellList, SparseListFindsAllNeighboursOfAPoint) {
   }
   for (const auto& [x, y] : {std::pair{0.7, 0.7}, {0.71, 0.52}, {-0.05, 1.08}}) walls.add(x, y, 1000, 1);
   for (const double radius : {0.05, 0.013}) expect_all_neighbours_found(walls, radius, CellList::Density::Sparse);
+}
+
+// Positions beyond the grid, infinite or not a number (a run about to be stopped by its guard)
+// land in the border cells, never outside the grid.
+TEST(CellGrid, ClampsEveryPositionIntoTheGrid) {
+  const CellGrid g = CellGrid::covering(0, 0, 1, 0.5, 0.1);  // 40 columns, 5 rows
+  const double inf = std::numeric_limits<double>::infinity(), nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(g.column(0.0), 0);
+  EXPECT_EQ(g.column(0.026), 1);
+  EXPECT_EQ(g.column(0.999), 39);
+  EXPECT_EQ(g.row(0.31), 3);
+  for (const double beyond : {1.0, 7.0, inf}) EXPECT_EQ(g.column(beyond), g.nx - 1) << beyond;
+  for (const double before : {-0.01, -7.0, -inf, nan}) EXPECT_EQ(g.column(before), 0) << before;
+  EXPECT_EQ(g.row(nan), 0);
+  EXPECT_EQ(g.row(inf), g.ny - 1);
+  EXPECT_EQ(g.cell(nan, nan), 0);
 }
 
 TEST(CellList, RebuildKeepsFieldsTogether) {

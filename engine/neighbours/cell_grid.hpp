@@ -41,8 +41,10 @@ struct CellGrid {
   }
 
  private:
-  // floor(t) clamped to [0, n - 1]; a NaN position (a run about to be stopped) goes to 0.
-  static int index(double t, int n) { return t >= n - 1 ? n - 1 : (t >= 1 ? static_cast<int>(t) : 0); }
+  // floor(t) clamped to [0, n - 1]; a NaN position (a run about to be stopped) goes to 0 (std::min
+  // keeps its first argument when a comparison fails, std::max here its 0). A min, a max and a
+  // truncation: no compare-and-select chains in the range walks, which compute a few per particle.
+  static int index(double t, int n) { return static_cast<int>(std::max(0.0, std::min(t, static_cast<double>(n - 1)))); }
 };
 
 }  // namespace dambreak
