@@ -24,7 +24,7 @@ void CellList::rebuild(ParticleStore& store, std::span<Field* const> stale) {
   row_lo_ = n > 0 ? key_min / grid_.nx : 0, row_hi_ = n > 0 ? key_max / grid_.nx : -1;
   const std::int32_t base = row_lo_ * grid_.nx;  // the first cell indexed
   const auto cells = static_cast<std::size_t>((row_hi_ - row_lo_ + 1) * grid_.nx);
-  start_.assign(cells + 1, 0);  // no allocation once the water's rows have reached their most
+  start_.assign(cells + 1, 0);  // allocates only when the particles span more rows than ever before
   for (std::int32_t i = 0; i < n; ++i) ++start_[key_[i] - base + 1];
   for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
   if (sparse_) mark_reachable();
@@ -41,17 +41,18 @@ void CellList::rebuild(ParticleStore& store, std::span<Field* const> stale) {
 
 void CellList::mark_reachable() {
   // From column c, a search reaches columns column(x -+ radius): c -+ kColumnsPerRadius, one more
-  // for the rounding of x -+ radius.
+  // for the rounding of x -+ radius; and rows one up and down. Marked from each particle's cell
+  // outwards: a few dozen bytes a particle, where walking the grid's cells (49k in the paper's
+  // tank) would cost every rebuild of a moving wall (a lifted gate) more than it saves.
   constexpr int kReach = CellGrid::kColumnsPerRadius + 1;
   const int nx = grid_.nx, ny = grid_.ny;
   reachable_.assign(static_cast<std::size_t>(grid_.cell_count()), 0);
-  for (int r = 0; r < ny; ++r)
-    for (int c = 0; c < nx; ++c) {
-      const int lo = std::max(c - kReach, 0), hi = std::min(c + kReach, nx - 1);
-      std::int32_t count = 0;  // particles in columns [lo, hi] of rows r - 1 to r + 1
-      for (int rr = std::max(r - 1, row_lo_); rr <= std::min(r + 1, row_hi_); ++rr) count += at(rr, hi + 1) - at(rr, lo);
-      reachable_[static_cast<std::size_t>(r * nx + c)] = count > 0;
-    }
+  for (const std::int32_t key : key_) {
+    const int r = key / nx, c = key % nx;
+    const int c_lo = std::max(c - kReach, 0), c_hi = std::min(c + kReach, nx - 1);
+    for (int rr = std::max(r - 1, 0); rr <= std::min(r + 1, ny - 1); ++rr)
+      std::fill(reachable_.begin() + rr * nx + c_lo, reachable_.begin() + rr * nx + c_hi + 1, std::uint8_t{1});
+  }
 }
 
 }  // namespace dambreak

@@ -69,7 +69,7 @@ template <class Lane>
 }
 
 // For lanes that contribute only within radius2 of (xi, yi) (the pair terms, whose kernel gradient
-// is zero beyond the support): a chunk with no live lane that close is skipped whole. Measured on a
+// is zero beyond the support): a chunk with no lane that close is skipped whole. Measured on a
 // jittered lattice with this cell list (rows 2h tall, columns h/2 wide), 29 % of the chunks a
 // particle visits have no neighbour within 2h.
 template <class Lane>
@@ -78,8 +78,9 @@ template <class Lane>
   // A hair wider than the lanes' own cut-off: the test's r^2 may round (or contract into an FMA)
   // otherwise than a lane's, and a chunk is skipped only when every lane is surely beyond it.
   const double skip_beyond2 = radius2 * (1.0 + 1e-12);
-  // Dead lanes count as live here: only the last chunk of a range has any, and testing them
-  // costs more (the index masks' shuffles, measured) than evaluating the rare chunk it would skip.
+  // Dead lanes count as live here: only a range's last chunk (or one shifted back at the store's
+  // end) has any, and testing them costs more (the index masks' shuffles: measured, 2.4 % of the
+  // pair sums' instructions) than evaluating the rare chunk they would have let it skip.
   auto near = [&](std::int32_t first, std::int32_t, std::int32_t) __attribute__((always_inline)) {
     int any = 0;
 #pragma omp simd reduction(| : any)
