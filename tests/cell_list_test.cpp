@@ -116,6 +116,7 @@ TEST(CellList, SparseListFindsAllNeighboursOfAPoint) {
   }
   for (const auto& [x, y] : {std::pair{0.7, 0.7}, {0.71, 0.52}, {-0.05, 1.08}}) walls.add(x, y, 1000, 1);
   for (const double radius : {0.05, 0.013}) expect_all_neighbours_found(walls, radius, CellList::Density::Sparse);
+  expect_all_neighbours_found(banded_points(300, 0.31, 0.52, 14), 0.05, CellList::Density::Sparse);  // only a band's rows indexed
 }
 
 // Positions beyond the grid, infinite or not a number (a run about to be stopped by its guard)

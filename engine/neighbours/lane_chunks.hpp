@@ -39,10 +39,9 @@ struct LaneSums {
   }
 };
 
-// Calls lane(l, j, live) for every index j of r, a chunk of kLanes at a time, in the chunks for
-// which keep(first, begin, end) is true (lanes first + l, live for begin <= j < end): l is the
-// lane (0 <= l < kLanes), live is false for the dead lanes of a chunk, whose j is a valid index of
-// the store (of size n) but not of r. Always inlined, and so must the lane be (the callers mark
+// Calls lane(l, j, live) for every index j of r, a chunk of kLanes at a time (indices first + l),
+// in the chunks for which keep(first) is true: l is the lane (0 <= l < kLanes), live is false for
+// the dead lanes of a chunk, whose j is a valid index of the store (of size n) but not of r. Always inlined, and so must the lane be (the callers mark
 // theirs): a lane called as a function cannot be vectorised, and GCC stops inlining in the large
 // rate functions (measured: 2x slower).
 template <class Keep, class Lane>
@@ -53,7 +52,7 @@ template <class Keep, class Lane>
   }
   for (std::int32_t b = r.begin; b < r.end; b += kLanes) {
     const std::int32_t first = std::min(b, n - kLanes), end = std::min(r.end, b + kLanes);
-    if (!keep(first, b, end)) continue;
+    if (!keep(first)) continue;
 #pragma omp simd
     for (int l = 0; l < kLanes; ++l) {
       const std::int32_t j = first + l;
@@ -65,7 +64,7 @@ template <class Keep, class Lane>
 // Every chunk of r.
 template <class Lane>
 [[gnu::always_inline]] inline void for_each_lane(IndexRange r, std::int32_t n, Lane&& lane) {
-  for_each_kept_chunk(r, n, [](std::int32_t, std::int32_t, std::int32_t) __attribute__((always_inline)) { return true; }, lane);
+  for_each_kept_chunk(r, n, [](std::int32_t) __attribute__((always_inline)) { return true; }, lane);
 }
 
 // For lanes that contribute only within radius2 of (xi, yi) (the pair terms, whose kernel gradient
@@ -81,7 +80,7 @@ template <class Lane>
   // Dead lanes count as live here: only a range's last chunk (or one shifted back at the store's
   // end) has any, and testing them costs more (the index masks' shuffles: measured, 2.4 % of the
   // pair sums' instructions) than evaluating the rare chunk they would have let it skip.
-  auto near = [&](std::int32_t first, std::int32_t, std::int32_t) __attribute__((always_inline)) {
+  auto near = [&](std::int32_t first) __attribute__((always_inline)) {
     int any = 0;
 #pragma omp simd reduction(| : any)
     for (int l = 0; l < kLanes; ++l) {

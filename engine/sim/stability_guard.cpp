@@ -44,7 +44,8 @@ std::optional<std::string> StabilityGuard::check_energy(double created, double t
 // instructions).
 StabilityGuard::Scan StabilityGuard::scan(const ParticleStore& f, std::int64_t begin, std::int64_t end) const {
   const double *x = f.x.data(), *y = f.y.data(), *vx = f.vx.data(), *vy = f.vy.data(), *rho = f.rho.data();
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo, x_min = lo, x_max = -lo, y_min = lo;
+  const Scan none;  // the reductions' starting values (simd reductions take plain variables)
+  double lo = none.rho_min, hi = none.rho_max, x_min = none.x_min, x_max = none.x_max, y_min = none.y_min;
   long non_finite = 0, in_obstacle = 0;
 #pragma omp simd reduction(min : lo, x_min, y_min) reduction(max : hi, x_max) reduction(+ : non_finite)
   for (std::int64_t i = begin; i < end; ++i) {
@@ -59,20 +60,22 @@ StabilityGuard::Scan StabilityGuard::scan(const ParticleStore& f, std::int64_t b
   return {lo, hi, x_min, x_max, y_min, non_finite, in_obstacle};
 }
 
+void StabilityGuard::Scan::merge(const Scan& o) {
+  rho_min = std::min(rho_min, o.rho_min), rho_max = std::max(rho_max, o.rho_max);
+  x_min = std::min(x_min, o.x_min), x_max = std::max(x_max, o.x_max), y_min = std::min(y_min, o.y_min);
+  non_finite += o.non_finite, in_obstacle += o.in_obstacle;
+}
+
 std::optional<std::string> StabilityGuard::check(const ParticleStore& f, double dt, double t, long step) {
   const auto n = static_cast<Eigen::Index>(f.size());
   // One pass in parallel over what every step checks; the culprit is looked for only on failure.
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo, x_min = lo, x_max = -lo, y_min = lo;
-  long non_finite = 0, in_obstacle = 0;
+  Scan all;
   for_each_stretch(n, [&](std::int64_t begin, std::int64_t end) {
-    const Scan s = scan(f, begin, end);
+    const Scan part = scan(f, begin, end);
 #pragma omp critical(dambreak_guard_scan)
-    {
-      lo = std::min(lo, s.rho_min), hi = std::max(hi, s.rho_max);
-      x_min = std::min(x_min, s.x_min), x_max = std::max(x_max, s.x_max), y_min = std::min(y_min, s.y_min);
-      non_finite += s.non_finite, in_obstacle += s.in_obstacle;
-    }
+    all.merge(part);
   });
+  const auto [lo, hi, x_min, x_max, y_min, non_finite, in_obstacle] = all;
   const bool finite = non_finite == 0;
   if (finite) max_deviation_ = std::max(max_deviation_, std::max(hi / rho0_ - 1.0, 1.0 - lo / rho0_));
   const bool contained = x_min >= x_lo_ && x_max <= x_hi_ && y_min >= y_lo_;

@@ -2,6 +2,7 @@
 // Stops a run that has gone wrong, with what, where and when: a non-finite value, a fluid
 // particle through a wall or into an obstacle, a density outside the band around rho0, or a
 // time step collapsing below its floor. Cheap: one pass over the fluid per step.
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -21,9 +22,11 @@ class StabilityGuard {
   std::size_t particles_lost() const { return lost_; }
 
  private:
-  struct Scan {  // what the particles [begin, end) hold
-    double rho_min, rho_max, x_min, x_max, y_min;
-    long non_finite, in_obstacle;
+  struct Scan {  // what the particles [begin, end) hold; as constructed, what no particles hold
+    static constexpr double kInf = std::numeric_limits<double>::infinity();
+    double rho_min = kInf, rho_max = -kInf, x_min = kInf, x_max = -kInf, y_min = kInf;
+    long non_finite = 0, in_obstacle = 0;
+    void merge(const Scan& o);
   };
   Scan scan(const ParticleStore& fluid, std::int64_t begin, std::int64_t end) const;
   std::string describe(const ParticleStore& fluid, Eigen::Index i, double t, long step) const;

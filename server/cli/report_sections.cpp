@@ -153,10 +153,12 @@ std::string surge_front_section(bool quick, VariantRuns& runs) {
     for (const Variant& v : variants) {
       const json& r = runs.run("martin-moyce", v, {{"resolution.dx", a / per}});
       stops.note(r, "a/" + std::to_string(per), v.label);
-      const json c = r.value("validation", json::object()).value("clock_fit", json());
-      md << "| a/" << per << " | " << v.label << " | " << r["status"].get<std::string>() << " | " << fmt(c["rms_dZ"]) << " | "
-         << fmt(c["shift_T"]) << " | " << (c.is_object() ? c["points"].dump() : "n/a") << " | " << fmt(r["stats"]["wall_seconds"], "%.1f")
-         << " | " << fmt(c.is_object() ? c.value("rms_dZ_without_off_trend_point", json()) : json()) << " | " << fmt(c.is_object() ? c.value("dZ_at_off_trend_point", json()) : json(), "%+.3f") << " |\n";
+      // A run that stopped before the front reached the table has no clock fit: its figures read n/a.
+      const json c = r.value("validation", json::object()).value("clock_fit", json::object());
+      auto fit = [&](const char* key) { return c.value(key, json()); };
+      md << "| a/" << per << " | " << v.label << " | " << r["status"].get<std::string>() << " | " << fmt(fit("rms_dZ")) << " | "
+         << fmt(fit("shift_T")) << " | " << (c.contains("points") ? c["points"].dump() : "n/a") << " | " << fmt(r["stats"]["wall_seconds"], "%.1f")
+         << " | " << fmt(fit("rms_dZ_without_off_trend_point")) << " | " << fmt(fit("dZ_at_off_trend_point"), "%+.3f") << " |\n";
     }
   md << "\n" << stops.str();
   return md.str();
