@@ -163,10 +163,7 @@ std::shared_ptr<Job> PgJobManager::find(const std::string& id) const {
   // Only job-<digits> can name a job; anything else (invalid UTF-8 from a URL, say) is unknown
   // without asking the database, which would refuse such text as an error.
   if (!service::is_numbered_id(id, "job-")) return nullptr;
-  {
-    std::lock_guard lock(mutex_);
-    if (auto it = running_.find(id); it != running_.end()) return it->second.job;  // ours: the live record
-  }
+  if (auto live = live_job(id)) return live;
   auto c = pool_.acquire();
   const Result r = c->exec(std::string("SELECT ") + kColumns + " FROM dambreak_jobs WHERE id = $1", {id});
   return r.rows() ? job_from_row(r, 0) : nullptr;
@@ -179,12 +176,9 @@ std::vector<std::shared_ptr<Job>> PgJobManager::list() const {
   }();
   std::vector<std::shared_ptr<Job>> out;
   for (int i = 0; i < r.rows(); ++i) {
-    {
-      std::lock_guard lock(mutex_);
-      if (auto it = running_.find(r.text(i, 0)); it != running_.end()) {
-        out.push_back(it->second.job);
-        continue;
-      }
+    if (auto live = live_job(r.text(i, 0))) {
+      out.push_back(live);
+      continue;
     }
     try {
       out.push_back(job_from_row(r, i));
@@ -193,6 +187,16 @@ std::vector<std::shared_ptr<Job>> PgJobManager::list() const {
     }
   }
   return out;
+}
+
+std::shared_ptr<Job> PgJobManager::live_job(const std::string& id) const {
+  std::lock_guard lock(mutex_);
+  const auto it = running_.find(id);
+  // A run that has ended sets its record before its last write commits the row: until the row
+  // says so, this server tells what the row tells, as every other server does, lest one answer
+  // "successful" while another still answers "running".
+  if (it == running_.end() || service::is_terminal(it->second.job->record().status)) return nullptr;
+  return it->second.job;
 }
 
 std::size_t PgJobManager::queued() const {
@@ -211,8 +215,8 @@ bool PgJobManager::dismiss(const std::shared_ptr<Job>& job) {
     return true;
   }
   {
-    // Ours and already ended: its record says so before the run's last write reaches the row,
-    // and a status read through this server has answered from that record.
+    // Ours and already ended: its record says so before the run's last write reaches the row.
+    // Reads answer "running" from the row until that write commits; the run cannot be stopped.
     std::lock_guard lock(mutex_);
     if (auto it = running_.find(job->id); it != running_.end() && service::is_terminal(it->second.job->record().status)) return false;
   }

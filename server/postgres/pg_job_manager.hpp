@@ -69,6 +69,7 @@ class PgJobManager final : public service::JobManager {
   // A row of kColumns as a job; its case parsed once per id. Throws CaseError for a stored case
   // this server no longer accepts.
   std::shared_ptr<service::Job> job_from_row(const Result& r, int row) const;
+  std::shared_ptr<service::Job> live_job(const std::string& id) const;  // ours and not yet ended, or null
   bool write_record(Connection& c, const service::JobRecord& rec, long attempt) const;  // false: lease lost
   void wake_workers();
 
