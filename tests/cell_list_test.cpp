@@ -135,6 +135,32 @@ TEST(CellGrid, ClampsEveryPositionIntoTheGrid) {
   EXPECT_EQ(g.cell(nan, nan), 0);
 }
 
+// permute() moves only the particles that change place when they are few, the whole store
+// otherwise: either way new index k holds old index order[k] in every field but the stale ones.
+TEST(ParticleStore, PermuteMovesEveryFieldWhetherFewOrManyParticlesMove) {
+  const int n = 400;
+  std::vector<std::int32_t> few(n), many(n);
+  for (int k = 0; k < n; ++k) few[k] = k, many[k] = n - 1 - k;
+  std::rotate(few.begin() + 100, few.begin() + 101, few.begin() + 120);  // 20 move: one particle 19 places on
+  std::swap(few[300], few[310]);
+  for (const auto& order : {few, many}) {
+    ParticleStore s = random_points(n, 1.0, 11);
+    const std::size_t extra = s.add_field();
+    for (int i = 0; i < n; ++i) s.vx[i] = 10.0 * i + 1, s.extra[extra][i] = -i, s.p[i] = 7.0 * i;
+    const ParticleStore before = s;
+    Field* const stale[] = {&s.p};
+    s.permute(order, stale);
+    for (int k = 0; k < n; ++k) {
+      const int was = order[static_cast<std::size_t>(k)];
+      EXPECT_EQ(s.id[static_cast<std::size_t>(k)], before.id[static_cast<std::size_t>(was)]) << k;
+      EXPECT_EQ(s.x[k], before.x[was]) << k;
+      EXPECT_EQ(s.vx[k], 10.0 * was + 1) << k;
+      EXPECT_EQ(s.extra[extra][k], -was) << k;
+      EXPECT_EQ(s.p[k], 7.0 * k) << k;  // stale: left in place
+    }
+  }
+}
+
 TEST(CellList, RebuildKeepsFieldsTogether) {
   ParticleStore s = random_points(500, 1.0, 5);
   for (std::size_t i = 0; i < s.size(); ++i) s.vx[i] = 10.0 * s.id[i] + 1;  // a field tied to the id

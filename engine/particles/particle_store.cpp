@@ -15,6 +15,16 @@ void for_each_field(ParticleStore& s, F&& f) {
     f(*a);
   for (Field& a : s.extra) f(a);
 }
+
+// permute() moves only the particles that change place when they are fewer than 1 in this many.
+constexpr std::size_t kSparsePermuteFraction = 4;
+
+// a[moved[m]] = a[order[moved[m]]] for every m, in place: all gathered into buffer first.
+template <class Array, class Buffer>
+void move_in_place(Array& a, Buffer& buffer, const std::vector<std::int32_t>& moved, const std::vector<std::int32_t>& order) {
+  for (std::size_t m = 0; m < moved.size(); ++m) buffer[m] = a[order[static_cast<std::size_t>(moved[m])]];
+  for (std::size_t m = 0; m < moved.size(); ++m) a[moved[m]] = buffer[m];
+}
 }  // namespace
 
 void ParticleStore::resize(std::size_t n) {
@@ -58,19 +68,30 @@ void ParticleStore::permute(const std::vector<std::int32_t>& order, std::span<Fi
   for_each_field(*this, [&](Field& a) {
     if (std::find(stale.begin(), stale.end(), &a) == stale.end()) fields.push_back(&a);
   });
+  // From one evaluation to the next most particles keep their place: when few move, only they
+  // are moved, in place (a gather into a short buffer, then a scatter).
+  moved_.clear();
+  for (std::int32_t k = 0; k < static_cast<std::int32_t>(n); ++k)
+    if (order[static_cast<std::size_t>(k)] != k) moved_.push_back(k);
+  const bool sparse = moved_.size() * kSparsePermuteFraction < order.size();
   scratch_.resize(static_cast<std::size_t>(max_threads()));
   const auto count = static_cast<std::int64_t>(fields.size());
   // One field per thread at a time: each thread gathers into its own scratch array and swaps it
-  // in (a pointer swap), so the fields move in parallel with no copy back.
+  // in (a pointer swap) or scatters it back, so the fields move in parallel with no copy back.
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::int64_t f = 0; f < count; ++f) {
     Field& scratch = scratch_[static_cast<std::size_t>(thread_index())];
     if (scratch.size() != n) scratch.resize(n);
     Field& a = *fields[static_cast<std::size_t>(f)];
+    if (sparse) {
+      move_in_place(a, scratch, moved_, order);
+      continue;
+    }
     for (Eigen::Index k = 0; k < n; ++k) scratch[k] = a[order[k]];
     a.swap(scratch);
   }
   scratch_id_.resize(order.size());
+  if (sparse) return move_in_place(id, scratch_id_, moved_, order);
   for (std::size_t k = 0; k < order.size(); ++k) scratch_id_[k] = id[order[k]];
   id.swap(scratch_id_);
 }

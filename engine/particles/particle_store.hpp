@@ -54,6 +54,7 @@ struct ParticleStore {
   std::vector<Field> scratch_;          // one per thread (permute)
   std::vector<Field*> permuted_fields_;  // permute's list of the fields
   std::vector<std::int32_t> scratch_id_;
+  std::vector<std::int32_t> moved_;  // the k with order[k] != k (permute)
 };
 
 }  // namespace dambreak
