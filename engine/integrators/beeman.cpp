@@ -9,6 +9,7 @@
 // predicted velocity (SPHysics does, which costs an order).
 #include "engine/integrators/integrator.hpp"
 #include "engine/parallel/threads.hpp"
+#include "engine/parallel/vector_dispatch.hpp"
 
 namespace dambreak {
 
@@ -51,7 +52,7 @@ class Beeman final : public Integrator {
       predict_stretch(lo, hi, dt, dp, state, rates, saved);
     });
   }
-  static void predict_stretch(std::int64_t lo, std::int64_t hi, double dt, double dp, double* const (&state)[5],
+  DAMBREAK_VECTOR_CLONES static void predict_stretch(std::int64_t lo, std::int64_t hi, double dt, double dp, double* const (&state)[5],
                               const double* const (&rates)[6], double* const (&saved)[6]) {
     double* __restrict x = state[0];
     double* __restrict y = state[1];
@@ -94,7 +95,7 @@ class Beeman final : public Integrator {
                         f(s, second_rates[k]).data(), rates[k]->data());
     });
   }
-  static void correct_stretch(std::int64_t lo, std::int64_t hi, double dt, double dp, double* __restrict out,
+  DAMBREAK_VECTOR_CLONES static void correct_stretch(std::int64_t lo, std::int64_t hi, double dt, double dp, double* __restrict out,
                               const double* __restrict start, const double* __restrict a0, const double* __restrict a1,
                               const double* __restrict a2) {
     const double half_dt = 0.5 * dt, dt3_6 = dt * dt * dt / 6.0;

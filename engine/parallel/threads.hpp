@@ -53,12 +53,12 @@ inline int thread_index() {
 #endif
 }
 
-// Calls f(begin, end) on stretches that cover [0, n): one per thread of a team when n >= kParallelMin,
+// Calls f(begin, end) on stretches that cover [0, n): one per thread of a team when n >= parallel_min,
 // else the whole of it on this thread. f's own loop is then a plain function loop, which GCC
 // vectorises (a 'parallel for simd' loop with an if clause ran unvectorised on one thread).
 template <class F>
-void for_each_stretch(std::int64_t n, F&& f) {
-#pragma omp parallel if (n >= kParallelMin)
+void for_each_stretch(std::int64_t n, F&& f, std::int64_t parallel_min = kParallelMin) {
+#pragma omp parallel if (n >= parallel_min)
   {
     const std::int64_t threads = team_size(), t = thread_index();
     f(n * t / threads, n * (t + 1) / threads);

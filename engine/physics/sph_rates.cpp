@@ -194,32 +194,38 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
   return summary;
 }
 
+template <class Kernel>
+DAMBREAK_VECTOR_CLONES void SphRates::shepard_stretch(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, double* out,
+                                                      std::int64_t begin, std::int64_t end) const {
+  const double* __restrict x = fluid.x.data();
+  const double* __restrict y = fluid.y.data();
+  const double* __restrict m = fluid.mass.data();
+  const double* __restrict rho = fluid.rho.data();
+  for (std::int64_t i = begin; i < end; ++i) {
+    const double xi = x[i], yi = y[i];
+    double num = 0, den = 0;
+    fluid_cells.for_each_neighbour_range(xi, yi, [&](IndexRange r) __attribute__((always_inline)) {
+      double n = 0, d = 0;
+#pragma omp simd reduction(+ : n, d)
+      for (std::int32_t j = r.begin; j < r.end; ++j) {
+        const double dx = xi - x[j], dy = yi - y[j];
+        const double w = k.w(std::sqrt(dx * dx + dy * dy));
+        n += m[j] * w;
+        d += m[j] / rho[j] * w;
+      }
+      num += n, den += d;
+    });
+    out[i] = num / den;  // den > 0: the self term W(0) V_i is always in the sum
+  }
+}
+
 void SphRates::shepard(ParticleStore& fluid, CellList& fluid_cells, Field& scratch) const {
   fluid_cells.rebuild(fluid);
   const auto n = static_cast<std::int64_t>(fluid.size());
   if (scratch.size() != fluid.rho.size()) scratch.resize(fluid.rho.size());
   with_kernel(kernel_, pair_.h, [&](const auto& k) {
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
-      double num = 0, den = 0;
-      fluid_cells.for_each_neighbour_range(fluid.x[i], fluid.y[i], [&](IndexRange r) {
-        const double* __restrict x = fluid.x.data();
-        const double* __restrict y = fluid.y.data();
-        const double* __restrict m = fluid.mass.data();
-        const double* __restrict rho = fluid.rho.data();
-        const double xi = x[i], yi = y[i];
-        double n = 0, d = 0;
-#pragma omp simd reduction(+ : n, d)
-        for (std::int32_t j = r.begin; j < r.end; ++j) {
-          const double dx = xi - x[j], dy = yi - y[j];
-          const double w = k.w(std::sqrt(dx * dx + dy * dy));
-          n += m[j] * w;
-          d += m[j] / rho[j] * w;
-        }
-        num += n, den += d;
-      });
-      scratch[i] = num / den;  // den > 0: the self term W(0) V_i is always in the sum
-    }
+    // Every particle's neighbour sums: worth a team at any size (unlike the O(N) passes).
+    for_each_stretch(n, [&](std::int64_t begin, std::int64_t end) { shepard_stretch(k, fluid, fluid_cells, scratch.data(), begin, end); }, 1);
   });
   fluid.rho.swap(scratch);
 }

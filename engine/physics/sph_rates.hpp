@@ -50,6 +50,9 @@ class SphRates {
   struct BlockMaxima {
     double mu = 0, c = 0;
   };
+  template <class Kernel>
+  void shepard_stretch(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, double* out, std::int64_t begin,
+                       std::int64_t end) const;  // Shepard's sums of particles [begin, end), likewise built per ISA
   template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
   BlockMaxima sum_block(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
                         const CellList& wall_cells, std::size_t u) const;

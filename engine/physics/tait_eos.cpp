@@ -1,38 +1,46 @@
 #include "engine/physics/tait_eos.hpp"
 
 #include "engine/parallel/threads.hpp"
+#include "engine/parallel/vector_dispatch.hpp"
 
 namespace dambreak {
 
-void TaitEos::update(ParticleStore& s) const {
-  const double bb = b(), inv_rho0 = 1.0 / rho0;
-  for_each_stretch(static_cast<std::int64_t>(s.size()), [&](std::int64_t lo, std::int64_t hi) {
-    double* __restrict p = s.p.data();
-    double* __restrict c = s.c.data();
-    double* __restrict pr2 = s.p_rho2.data();
-    double* __restrict vol = s.volume.data();
-    const double* __restrict rho = s.rho.data();
-    const double* __restrict m = s.mass.data();
-    if (gamma == 7.0) {
+namespace {
+
+// One stretch of particles, built for each vector ISA where the build dispatches by CPU.
+DAMBREAK_VECTOR_CLONES void update_stretch(const TaitEos& eos, ParticleStore& s, std::int64_t lo, std::int64_t hi) {
+  const double bb = eos.b(), inv_rho0 = 1.0 / eos.rho0, c0 = eos.c0, gamma = eos.gamma;
+  double* __restrict p = s.p.data();
+  double* __restrict c = s.c.data();
+  double* __restrict pr2 = s.p_rho2.data();
+  double* __restrict vol = s.volume.data();
+  const double* __restrict rho = s.rho.data();
+  const double* __restrict m = s.mass.data();
+  if (gamma == 7.0) {
 #pragma omp simd
-      for (std::int64_t i = lo; i < hi; ++i) {
-        const double r = rho[i] * inv_rho0, r2 = r * r, r3 = r2 * r;
-        p[i] = bb * (r3 * r3 * r - 1.0);
-        c[i] = c0 * r3;
-        const double inv = 1.0 / rho[i];
-        pr2[i] = p[i] * inv * inv;
-        vol[i] = m[i] * inv;
-      }
-    } else {
-      for (std::int64_t i = lo; i < hi; ++i) {
-        const double r = rho[i] * inv_rho0;
-        p[i] = bb * (std::pow(r, gamma) - 1.0);
-        c[i] = c0 * std::pow(r, 0.5 * (gamma - 1.0));
-        pr2[i] = p[i] / (rho[i] * rho[i]);
-        vol[i] = m[i] / rho[i];
-      }
+    for (std::int64_t i = lo; i < hi; ++i) {
+      const double r = rho[i] * inv_rho0, r2 = r * r, r3 = r2 * r;
+      p[i] = bb * (r3 * r3 * r - 1.0);
+      c[i] = c0 * r3;
+      const double inv = 1.0 / rho[i];
+      pr2[i] = p[i] * inv * inv;
+      vol[i] = m[i] * inv;
     }
-  });
+  } else {
+    for (std::int64_t i = lo; i < hi; ++i) {
+      const double r = rho[i] * inv_rho0;
+      p[i] = bb * (std::pow(r, gamma) - 1.0);
+      c[i] = c0 * std::pow(r, 0.5 * (gamma - 1.0));
+      pr2[i] = p[i] / (rho[i] * rho[i]);
+      vol[i] = m[i] / rho[i];
+    }
+  }
+}
+
+}  // namespace
+
+void TaitEos::update(ParticleStore& s) const {
+  for_each_stretch(static_cast<std::int64_t>(s.size()), [&](std::int64_t lo, std::int64_t hi) { update_stretch(*this, s, lo, hi); });
 }
 
 }  // namespace dambreak

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "engine/parallel/threads.hpp"
+#include "engine/parallel/vector_dispatch.hpp"
 
 namespace dambreak {
 
@@ -42,7 +43,7 @@ std::optional<std::string> StabilityGuard::check_energy(double created, double t
 // Vector loops: the obstacles' tests, a loop over the particles for each obstacle, kept the scan
 // from vectorising when they were its inner loop (measured: 3.9 % of the paper case's
 // instructions).
-StabilityGuard::Scan StabilityGuard::scan(const ParticleStore& f, std::int64_t begin, std::int64_t end) const {
+DAMBREAK_VECTOR_CLONES StabilityGuard::Scan StabilityGuard::scan(const ParticleStore& f, std::int64_t begin, std::int64_t end) const {
   const double *x = f.x.data(), *y = f.y.data(), *vx = f.vx.data(), *vy = f.vy.data(), *rho = f.rho.data();
   const Scan none;  // the reductions' starting values (simd reductions take plain variables)
   double lo = none.rho_min, hi = none.rho_max, x_min = none.x_min, x_max = none.x_max, y_min = none.y_min;
