@@ -4,6 +4,7 @@
 #include <cassert>
 
 #include "engine/parallel/threads.hpp"
+#include "engine/parallel/vector_dispatch.hpp"
 
 namespace dambreak {
 
@@ -25,7 +26,7 @@ void BlockPartials::zero(std::size_t block) {
   std::fill(first, first + size(block) * fields_, 0.0);
 }
 
-void BlockPartials::reduce(std::int32_t n, std::span<double* const> out, std::span<const double> start) const {
+DAMBREAK_VECTOR_CLONES void BlockPartials::reduce(std::int32_t n, std::span<double* const> out, std::span<const double> start) const {
   assert(out.size() == static_cast<std::size_t>(fields_) && start.size() == out.size());
   // Each thread takes a stretch of j and adds the blocks' buffers into it one block after another,
   // in block order: every j gets start + its blocks' values in the same order on any thread count,
