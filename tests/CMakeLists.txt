@@ -19,6 +19,7 @@ function(dambreak_test name)
 endfunction()
 
 dambreak_test(kernels_test)
+dambreak_test(tait_eos_test)
 dambreak_test(shifting_test)
 dambreak_test(cell_list_test)
 dambreak_test(integrators_test)
