@@ -2,9 +2,13 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <limits>
 #include <thread>
 
+#include "engine/parallel/threads.hpp"
+#include "engine/scene/scene.hpp"
 #include "engine/sim/simulation.hpp"
+#include "engine/sim/stability_guard.hpp"
 #include "test_cases.hpp"
 
 namespace dambreak {
@@ -29,6 +33,29 @@ TEST(Guard, NarrowBandIsEnforced) {
   const RunResult r = sim.run();
   ASSERT_EQ(r.status, RunStatus::Failed);
   EXPECT_NE(r.message.find("left [0.999, 1.001] rho0"), std::string::npos) << r.message;
+}
+
+// The scan flags any infinite or NaN value among x, y, vx, vy and rho, on a stretch of more
+// particles than the parallel threshold, and names the first culprit.
+TEST(Guard, EveryKindOfNonFiniteValueIsCaught) {
+  const CaseConfig cfg = test::preset_case("paper-obstacle-solid");
+  const Scene scene = build_scene(cfg);
+  ASSERT_GT(scene.fluid.size(), static_cast<std::size_t>(kParallelMin));
+  {
+    StabilityGuard clean(cfg, scene, 0.0);
+    EXPECT_FALSE(clean.check(scene.fluid, 1e-5, 0.0, 1)) << "the initial state is sound";
+  }
+  const Eigen::Index last = static_cast<Eigen::Index>(scene.fluid.size()) - 1;
+  for (const double bad : {std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
+                           -std::numeric_limits<double>::infinity()})
+    for (Field ParticleStore::*field : {&ParticleStore::x, &ParticleStore::y, &ParticleStore::vx, &ParticleStore::vy, &ParticleStore::rho}) {
+      ParticleStore fluid = scene.fluid;
+      (fluid.*field)[last] = bad;
+      StabilityGuard guard(cfg, scene, 0.0);
+      const auto why = guard.check(fluid, 1e-5, 0.25, 7);
+      ASSERT_TRUE(why) << bad;
+      EXPECT_NE(why->find("non-finite state of particle " + std::to_string(fluid.id[static_cast<std::size_t>(last)])), std::string::npos) << *why;
+    }
 }
 
 TEST(Guard, CancelStopsARun) {

@@ -48,12 +48,21 @@ DAMBREAK_VECTOR_CLONES StabilityGuard::Scan StabilityGuard::scan(const ParticleS
   const Scan none;  // the reductions' starting values (simd reductions take plain variables)
   double lo = none.rho_min, hi = none.rho_max, x_min = none.x_min, x_max = none.x_max, y_min = none.y_min;
   long non_finite = 0, in_obstacle = 0;
-#pragma omp simd reduction(min : lo, x_min, y_min) reduction(max : hi, x_max) reduction(+ : non_finite)
+  // v * 0 is 0 for a finite v and NaN for an infinite or NaN one, and a NaN stays in a sum:
+  // `poison` is NaN exactly when some value is not finite. The values are read into locals first:
+  // std::min of an array element and a local returns a reference, which GCC turns into a
+  // conditional load it cannot vectorise (measured: the loop ran scalar, with std::isfinite).
+  double poison = 0;
+#pragma omp simd reduction(min : lo, x_min, y_min) reduction(max : hi, x_max) reduction(+ : poison)
   for (std::int64_t i = begin; i < end; ++i) {
-    lo = std::min(lo, rho[i]), hi = std::max(hi, rho[i]);
-    x_min = std::min(x_min, x[i]), x_max = std::max(x_max, x[i]), y_min = std::min(y_min, y[i]);
-    non_finite += !(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(vx[i]) && std::isfinite(vy[i]) && std::isfinite(rho[i]));
+    const double r = rho[i], px = x[i], py = y[i];
+    lo = std::min(lo, r), hi = std::max(hi, r);
+    x_min = std::min(x_min, px), x_max = std::max(x_max, px), y_min = std::min(y_min, py);
+    poison += px * 0.0 + py * 0.0 + vx[i] * 0.0 + vy[i] * 0.0 + r * 0.0;
   }
+  if (std::isnan(poison))  // the rare failure: count them
+    for (std::int64_t i = begin; i < end; ++i)
+      non_finite += !(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(vx[i]) && std::isfinite(vy[i]) && std::isfinite(rho[i]));
   for (const Box& b : obstacles_) {
 #pragma omp simd reduction(+ : in_obstacle)
     for (std::int64_t i = begin; i < end; ++i) in_obstacle += b.contains(x[i], y[i]);
