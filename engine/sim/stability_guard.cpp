@@ -47,11 +47,12 @@ DAMBREAK_VECTOR_CLONES StabilityGuard::Scan StabilityGuard::scan(const ParticleS
   const double *x = f.x.data(), *y = f.y.data(), *vx = f.vx.data(), *vy = f.vy.data(), *rho = f.rho.data();
   const Scan none;  // the reductions' starting values (simd reductions take plain variables)
   double lo = none.rho_min, hi = none.rho_max, x_min = none.x_min, x_max = none.x_max, y_min = none.y_min;
-  long non_finite = 0, in_obstacle = 0;
+  long in_obstacle = 0;
   // v * 0 is 0 for a finite v and NaN for an infinite or NaN one, and a NaN stays in a sum:
-  // `poison` is NaN exactly when some value is not finite. The values are read into locals first:
-  // std::min of an array element and a local returns a reference, which GCC turns into a
-  // conditional load it cannot vectorise (measured: the loop ran scalar, with std::isfinite).
+  // `poison` is NaN exactly when some value is not finite (check() then finds which). The values
+  // are read into locals first: std::min of an array element and a local returns a reference,
+  // which GCC turns into a conditional load it cannot vectorise (measured: the loop ran scalar,
+  // with std::isfinite, which does not vectorise either).
   double poison = 0;
 #pragma omp simd reduction(min : lo, x_min, y_min) reduction(max : hi, x_max) reduction(+ : poison)
   for (std::int64_t i = begin; i < end; ++i) {
@@ -60,20 +61,17 @@ DAMBREAK_VECTOR_CLONES StabilityGuard::Scan StabilityGuard::scan(const ParticleS
     x_min = std::min(x_min, px), x_max = std::max(x_max, px), y_min = std::min(y_min, py);
     poison += px * 0.0 + py * 0.0 + vx[i] * 0.0 + vy[i] * 0.0 + r * 0.0;
   }
-  if (std::isnan(poison))  // the rare failure: count them
-    for (std::int64_t i = begin; i < end; ++i)
-      non_finite += !(std::isfinite(x[i]) && std::isfinite(y[i]) && std::isfinite(vx[i]) && std::isfinite(vy[i]) && std::isfinite(rho[i]));
   for (const Box& b : obstacles_) {
 #pragma omp simd reduction(+ : in_obstacle)
     for (std::int64_t i = begin; i < end; ++i) in_obstacle += b.contains(x[i], y[i]);
   }
-  return {lo, hi, x_min, x_max, y_min, non_finite, in_obstacle};
+  return {lo, hi, x_min, x_max, y_min, !std::isnan(poison), in_obstacle};
 }
 
 void StabilityGuard::Scan::merge(const Scan& o) {
   rho_min = std::min(rho_min, o.rho_min), rho_max = std::max(rho_max, o.rho_max);
   x_min = std::min(x_min, o.x_min), x_max = std::max(x_max, o.x_max), y_min = std::min(y_min, o.y_min);
-  non_finite += o.non_finite, in_obstacle += o.in_obstacle;
+  finite = finite && o.finite, in_obstacle += o.in_obstacle;
 }
 
 std::optional<std::string> StabilityGuard::check(const ParticleStore& f, double dt, double t, long step) {
@@ -85,8 +83,7 @@ std::optional<std::string> StabilityGuard::check(const ParticleStore& f, double 
 #pragma omp critical(dambreak_guard_scan)
     all.merge(part);
   });
-  const auto [lo, hi, x_min, x_max, y_min, non_finite, in_obstacle] = all;
-  const bool finite = non_finite == 0;
+  const auto [lo, hi, x_min, x_max, y_min, finite, in_obstacle] = all;
   if (finite) max_deviation_ = std::max(max_deviation_, std::max(hi / rho0_ - 1.0, 1.0 - lo / rho0_));
   const bool contained = x_min >= x_lo_ && x_max <= x_hi_ && y_min >= y_lo_;
   const bool clear_of_obstacles = in_obstacle == 0;

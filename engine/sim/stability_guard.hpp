@@ -25,7 +25,8 @@ class StabilityGuard {
   struct Scan {  // what the particles [begin, end) hold; as constructed, what no particles hold
     static constexpr double kInf = std::numeric_limits<double>::infinity();
     double rho_min = kInf, rho_max = -kInf, x_min = kInf, x_max = -kInf, y_min = kInf;
-    long non_finite = 0, in_obstacle = 0;
+    bool finite = true;  // every x, y, vx, vy and rho
+    long in_obstacle = 0;
     void merge(const Scan& o);
   };
   Scan scan(const ParticleStore& fluid, std::int64_t begin, std::int64_t end) const;
