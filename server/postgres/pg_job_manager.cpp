@@ -189,14 +189,18 @@ std::vector<std::shared_ptr<Job>> PgJobManager::list() const {
   return out;
 }
 
-std::shared_ptr<Job> PgJobManager::live_job(const std::string& id) const {
+std::shared_ptr<Job> PgJobManager::running_here(const std::string& id) const {
   std::lock_guard lock(mutex_);
   const auto it = running_.find(id);
+  return it == running_.end() ? nullptr : it->second.job;
+}
+
+std::shared_ptr<Job> PgJobManager::live_job(const std::string& id) const {
   // A run that has ended sets its record before its last write commits the row: until the row
   // says so, this server tells what the row tells, as every other server does, lest one answer
   // "successful" while another still answers "running".
-  if (it == running_.end() || service::is_terminal(it->second.job->record().status)) return nullptr;
-  return it->second.job;
+  auto job = running_here(id);
+  return job && !service::is_terminal(job->record().status) ? job : nullptr;
 }
 
 std::size_t PgJobManager::queued() const {
@@ -214,27 +218,20 @@ bool PgJobManager::dismiss(const std::shared_ptr<Job>& job) {
     log_->info("job {} dismissed (queued)", job->id);
     return true;
   }
-  {
-    // Ours and already ended: its record says so before the run's last write reaches the row.
-    // Reads answer "running" from the row until that write commits; the run cannot be stopped.
-    std::lock_guard lock(mutex_);
-    if (auto it = running_.find(job->id); it != running_.end() && service::is_terminal(it->second.job->record().status)) return false;
-  }
+  // Ours and already ended: its record says so before the run's last write reaches the row.
+  // Reads answer "running" from the row until that write commits; the run cannot be stopped.
+  if (auto mine = running_here(job->id); mine && service::is_terminal(mine->record().status)) return false;
   const Result r = c->exec("UPDATE dambreak_jobs SET cancel_requested = true WHERE id = $1 AND status = 'running' RETURNING server", {job->id});
   if (!r.rows()) return false;
   c->exec("SELECT pg_notify('dambreak_cancel', $1)", {job->id});  // reaches the server running it at once
-  std::lock_guard lock(mutex_);
-  if (auto it = running_.find(job->id); it != running_.end()) it->second.job->cancel = true;
+  if (auto mine = running_here(job->id)) mine->cancel = true;
   log_->info("job {}: cancellation asked of server {}", job->id, r.text(0, 0));
   return true;
 }
 
 std::shared_ptr<const nlohmann::json> PgJobManager::results(const Job& job) const {
-  {
-    std::lock_guard lock(mutex_);
-    if (auto it = running_.find(job.id); it != running_.end())
-      if (auto live = it->second.job->results()) return live;
-  }
+  if (auto mine = running_here(job.id))
+    if (auto live = mine->results()) return live;
   auto c = pool_.acquire();
   const Result v = c->exec("SELECT version FROM dambreak_results WHERE id = $1", {job.id});
   if (!v.rows()) return nullptr;
@@ -437,8 +434,7 @@ void PgJobManager::keep() {
         if (channel == "dambreak_queue") {
           wake_workers();
         } else if (channel == "dambreak_cancel") {
-          std::lock_guard lock(mutex_);
-          if (auto it = running_.find(payload); it != running_.end()) it->second.job->cancel = true;
+          if (auto mine = running_here(payload)) mine->cancel = true;
         }
       }
       if (std::chrono::steady_clock::now() - last >= renew_every) {

@@ -69,7 +69,8 @@ class PgJobManager final : public service::JobManager {
   // A row of kColumns as a job; its case parsed once per id. Throws CaseError for a stored case
   // this server no longer accepts.
   std::shared_ptr<service::Job> job_from_row(const Result& r, int row) const;
-  std::shared_ptr<service::Job> live_job(const std::string& id) const;  // ours and not yet ended, or null
+  std::shared_ptr<service::Job> running_here(const std::string& id) const;  // a job this server runs, or null
+  std::shared_ptr<service::Job> live_job(const std::string& id) const;      // ... and whose run has not ended
   bool write_record(Connection& c, const service::JobRecord& rec, long attempt) const;  // false: lease lost
   void wake_workers();
 
