@@ -3,6 +3,8 @@
 // p / rho^2, checked by central differences on the pow-free path (gamma = 7) and the general one.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "engine/physics/tait_eos.hpp"
 
 namespace dambreak {
@@ -24,13 +26,11 @@ TEST(TaitEos, InternalEnergyIsTheIntegralOfPressureOverDensitySquared) {
   expect_energy_is_integral_of_pressure(7.15);  // any other: std::pow
 }
 
+// The pow-free path against std::pow's, which an exponent one unit in the last place above 7 takes.
 TEST(TaitEos, ThePowFreePathAgreesWithPowToRounding) {
-  const TaitEos eos{1000.0, 30.0, 7.0};
-  for (const double rho : {900.0, 999.0, 1000.5, 1100.0}) {
-    const double r = rho / 1000.0, bb = eos.b();
-    const double with_pow = bb / 1000.0 * (std::pow(r, 6.0) / 6.0 + 1000.0 / rho) - bb / 1000.0 * (1.0 / 6.0 + 1.0);
-    EXPECT_NEAR(eos.internal_energy(rho), with_pow, 1e-12 * bb / 1000.0) << rho;
-  }
+  const TaitEos paper{1000.0, 30.0, 7.0}, general{1000.0, 30.0, std::nextafter(7.0, 8.0)};
+  for (const double rho : {900.0, 999.0, 1000.5, 1100.0})
+    EXPECT_NEAR(paper.internal_energy(rho), general.internal_energy(rho), 1e-12 * paper.b() / 1000.0) << rho;
 }
 
 }  // namespace

@@ -41,9 +41,9 @@ struct LaneSums {
 
 // Calls lane(l, j, live) for every index j of r, a chunk of kLanes at a time (indices first + l),
 // in the chunks for which keep(first) is true: l is the lane (0 <= l < kLanes), live is false for
-// the dead lanes of a chunk, whose j is a valid index of the store (of size n) but not of r. Always inlined, and so must the lane be (the callers mark
-// theirs): a lane called as a function cannot be vectorised, and GCC stops inlining in the large
-// rate functions (measured: 2x slower).
+// the dead lanes of a chunk, whose j is a valid index of the store (of size n) but not of r.
+// Always inlined, and so must the lane be (the callers mark theirs): a lane called as a function
+// cannot be vectorised, and GCC stops inlining in the large rate functions (measured: 2x slower).
 template <class Keep, class Lane>
 [[gnu::always_inline]] inline void for_each_kept_chunk(IndexRange r, std::int32_t n, Keep&& keep, Lane&& lane) {
   if (n < kLanes) {
