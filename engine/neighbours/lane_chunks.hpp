@@ -6,6 +6,7 @@
 // lanes outside the range are dead (the caller zeroes what they contribute). A store smaller
 // than one chunk is visited one index at a time.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "engine/neighbours/cell_list.hpp"
@@ -53,11 +54,11 @@ template <class Keep, class Lane>
   for (std::int32_t b = r.begin; b < r.end; b += kLanes) {
     const std::int32_t first = std::min(b, n - kLanes), end = std::min(r.end, b + kLanes);
     if (!keep(first)) continue;
+    // The live lanes as 64-bit compares, the width of a double's lane: 32-bit ones cost the
+    // packing and widening of their masks (measured).
+    const std::int64_t live_lo = b - first, live_hi = end - first;
 #pragma omp simd
-    for (int l = 0; l < kLanes; ++l) {
-      const std::int32_t j = first + l;
-      lane(l, j, j >= b && j < end);
-    }
+    for (std::int64_t l = 0; l < kLanes; ++l) lane(static_cast<int>(l), first + static_cast<std::int32_t>(l), l >= live_lo && l < live_hi);
   }
 }
 
@@ -80,14 +81,17 @@ template <class Lane>
   // Dead lanes count as live here: only a range's last chunk (or one shifted back at the store's
   // end) has any, and testing them costs more (the index masks' shuffles: measured, 2.4 % of the
   // pair sums' instructions) than evaluating the rare chunk they would have let it skip.
+  // The nearest lane's r^2 as a min reduction: a vector min and two folds, where an "any lane
+  // close" flag cost the packing of eight 64-bit masks into ints (measured, 1.8 % of all the
+  // instructions). A NaN position may hide a chunk; the guard stops that run at this step.
   auto near = [&](std::int32_t first) __attribute__((always_inline)) {
-    int any = 0;
-#pragma omp simd reduction(| : any)
+    double nearest2 = HUGE_VAL;
+#pragma omp simd reduction(min : nearest2)
     for (int l = 0; l < kLanes; ++l) {
       const double dx = xi - x[first + l], dy = yi - y[first + l];
-      any |= dx * dx + dy * dy < skip_beyond2 ? 1 : 0;
+      nearest2 = std::min(nearest2, dx * dx + dy * dy);
     }
-    return any != 0;
+    return nearest2 < skip_beyond2;
   };
   for_each_kept_chunk(r, n, near, lane);
 }
