@@ -135,15 +135,18 @@ TEST(CellGrid, ClampsEveryPositionIntoTheGrid) {
   EXPECT_EQ(g.cell(nan, nan), 0);
 }
 
-// permute() moves only the particles that change place when they are few, the whole store
-// otherwise: either way new index k holds old index order[k] in every field but the stale ones.
+// permute() moves only the particles that change place, run by run, when they move in few runs,
+// the whole store otherwise: either way new index k holds old index order[k] in every field but
+// the stale ones.
 TEST(ParticleStore, PermuteMovesEveryFieldWhetherFewOrManyParticlesMove) {
   const int n = 400;
-  std::vector<std::int32_t> few(n), many(n);
-  for (int k = 0; k < n; ++k) few[k] = k, many[k] = n - 1 - k;
+  std::vector<std::int32_t> few(n), shifted(n), reversed(n);
+  for (int k = 0; k < n; ++k) few[k] = shifted[k] = k, reversed[k] = n - 1 - k;
   std::rotate(few.begin() + 100, few.begin() + 101, few.begin() + 120);  // 20 move: one particle 19 places on
   std::swap(few[300], few[310]);
-  for (const auto& order : {few, many}) {
+  std::rotate(shifted.begin() + 10, shifted.begin() + 11, shifted.begin() + 390);  // 380 move, in two runs
+  std::rotate(shifted.begin() + 390, shifted.begin() + 397, shifted.end());        // 10 more, in two runs
+  for (const auto& order : {few, shifted, reversed}) {  // reversed: 400 runs of one, gathered
     ParticleStore s = random_points(n, 1.0, 11);
     const std::size_t extra = s.add_field();
     for (int i = 0; i < n; ++i) s.vx[i] = 10.0 * i + 1, s.extra[extra][i] = -i, s.p[i] = 7.0 * i;

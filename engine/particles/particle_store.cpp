@@ -16,14 +16,22 @@ void for_each_field(ParticleStore& s, F&& f) {
   for (Field& a : s.extra) f(a);
 }
 
-// permute() moves only the particles that change place when they are fewer than 1 in this many.
-constexpr std::size_t kSparsePermuteFraction = 4;
+// The particles that change place, as runs of consecutive indices shifted alike: a particle that
+// changes cell shifts every particle stored between its old and new places by one, so from one
+// evaluation to the next a quarter of the fluid may move, but in a few dozen runs (measured on the
+// paper case: about 2,000 of 8,000 particles in about 40 runs). Moved run by run (two contiguous
+// copies through a buffer, in place) while there are fewer runs than one per this many particles;
+// else every particle is gathered.
+constexpr std::size_t kParticlesPerRun = 32;
 
-// a[moved[m]] = a[order[moved[m]]] for every m, in place: all gathered into buffer first.
-template <class Array, class Buffer>
-void move_in_place(Array& a, Buffer& buffer, const std::vector<std::int32_t>& moved, const std::vector<std::int32_t>& order) {
-  for (std::size_t m = 0; m < moved.size(); ++m) buffer[m] = a[order[static_cast<std::size_t>(moved[m])]];
-  for (std::size_t m = 0; m < moved.size(); ++m) a[moved[m]] = buffer[m];
+// a[run.to + m] = a[run.from + m] for every run, in place: every run's source copied into the
+// buffer first, since one run's destination may be another's source.
+template <class T, class Runs>
+void move_runs(T* a, T* buffer, const Runs& runs) {
+  T* at = buffer;
+  for (const auto& r : runs) at = std::copy_n(a + r.from, r.length, at);
+  at = buffer;
+  for (const auto& r : runs) std::copy_n(at, r.length, a + r.to), at += r.length;
 }
 }  // namespace
 
@@ -68,30 +76,34 @@ void ParticleStore::permute(const std::vector<std::int32_t>& order, std::span<Fi
   for_each_field(*this, [&](Field& a) {
     if (std::find(stale.begin(), stale.end(), &a) == stale.end()) fields.push_back(&a);
   });
-  // From one evaluation to the next most particles keep their place: when few move, only they
-  // are moved, in place (a gather into a short buffer, then a scatter).
-  moved_.clear();
-  for (std::int32_t k = 0; k < static_cast<std::int32_t>(n); ++k)
-    if (order[static_cast<std::size_t>(k)] != k) moved_.push_back(k);
-  const bool sparse = moved_.size() * kSparsePermuteFraction < order.size();
+  // From one evaluation to the next most particles keep their place, and those that move do so
+  // in runs: new indices [k, k + length) holding old ones [k + d, k + d + length).
+  runs_.clear();
+  for (std::int32_t k = 0; k < static_cast<std::int32_t>(n); ++k) {
+    const std::int32_t from = order[static_cast<std::size_t>(k)];
+    if (from == k) continue;
+    if (!runs_.empty() && runs_.back().to + runs_.back().length == k && runs_.back().from + runs_.back().length == from) ++runs_.back().length;
+    else runs_.push_back({k, from, 1});
+  }
+  const bool by_runs = runs_.size() * kParticlesPerRun < order.size();
   scratch_.resize(static_cast<std::size_t>(max_threads()));
   const auto count = static_cast<std::int64_t>(fields.size());
   // One field per thread at a time: each thread gathers into its own scratch array and swaps it
-  // in (a pointer swap) or scatters it back, so the fields move in parallel with no copy back.
+  // in (a pointer swap) or moves its runs through it, so the fields move in parallel.
 #pragma omp parallel for schedule(static) if (n >= kParallelMin)
   for (std::int64_t f = 0; f < count; ++f) {
     Field& scratch = scratch_[static_cast<std::size_t>(thread_index())];
     if (scratch.size() != n) scratch.resize(n);
     Field& a = *fields[static_cast<std::size_t>(f)];
-    if (sparse) {
-      move_in_place(a, scratch, moved_, order);
+    if (by_runs) {
+      move_runs(a.data(), scratch.data(), runs_);
       continue;
     }
     for (Eigen::Index k = 0; k < n; ++k) scratch[k] = a[order[k]];
     a.swap(scratch);
   }
   scratch_id_.resize(order.size());
-  if (sparse) return move_in_place(id, scratch_id_, moved_, order);
+  if (by_runs) return move_runs(id.data(), scratch_id_.data(), runs_);
   for (std::size_t k = 0; k < order.size(); ++k) scratch_id_[k] = id[order[k]];
   id.swap(scratch_id_);
 }

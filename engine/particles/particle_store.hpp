@@ -54,7 +54,10 @@ struct ParticleStore {
   std::vector<Field> scratch_;          // one per thread (permute)
   std::vector<Field*> permuted_fields_;  // permute's list of the fields
   std::vector<std::int32_t> scratch_id_;
-  std::vector<std::int32_t> moved_;  // the k with order[k] != k (permute)
+  struct MovedRun {  // permute(): new indices [to, to + length) take old ones [from, from + length)
+    std::int32_t to, from, length;
+  };
+  std::vector<MovedRun> runs_;  // the particles that change place (permute)
 };
 
 }  // namespace dambreak
