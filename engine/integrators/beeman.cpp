@@ -84,6 +84,9 @@ class Beeman final : public Integrator {
     }
   }
   // v(t+dt) = v + dt (a1 + a2)/2 - c dt^3/6, with c the parabola's curvature; the same for rho.
+  // Multiplied out, c dt^3/6 = k2 (a2 - a1) + k0 (a0 - a1), k2 = dt^2 / (6 (dt + dp)) and
+  // k0 = dt^3 / (6 dp (dt + dp)): two products where c took three divisions an element (measured,
+  // most of this pass's time).
   void correct(ParticleStore& s, double dt, double dp) {
     const auto n = static_cast<std::int64_t>(s.size());
     const std::pair<Field*, int> fields[] = {{&s.vx, kVx}, {&s.vy, kVy}, {&s.rho, kRho}};
@@ -98,10 +101,9 @@ class Beeman final : public Integrator {
   DAMBREAK_VECTOR_CLONES static void correct_stretch(std::int64_t lo, std::int64_t hi, double dt, double dp, double* __restrict out,
                               const double* __restrict start, const double* __restrict a0, const double* __restrict a1,
                               const double* __restrict a2) {
-    const double half_dt = 0.5 * dt, dt3_6 = dt * dt * dt / 6.0;
+    const double half_dt = 0.5 * dt, k2 = dt * dt / (6.0 * (dt + dp)), k0 = k2 * dt / dp;
 #pragma omp simd
-    for (std::int64_t i = lo; i < hi; ++i)
-      out[i] = start[i] + half_dt * (a1[i] + a2[i]) - dt3_6 * (((a2[i] - a1[i]) / dt + (a0[i] - a1[i]) / dp) / (dt + dp));
+    for (std::int64_t i = lo; i < hi; ++i) out[i] = start[i] + half_dt * (a1[i] + a2[i]) - (k2 * (a2[i] - a1[i]) + k0 * (a0[i] - a1[i]));
   }
   std::size_t first_ = 0;
   double previous_dt_ = 0;
