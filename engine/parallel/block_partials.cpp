@@ -31,9 +31,8 @@ DAMBREAK_VECTOR_CLONES void BlockPartials::reduce(std::int32_t n, std::span<doub
   // Each thread takes a stretch of j and adds the blocks' buffers into it one block after another,
   // in block order: every j gets start + its blocks' values in the same order on any thread count,
   // and each block's part is one contiguous, vectorised loop.
-  const int threads = team_size(), t = thread_index();
-  const std::int32_t j0 = static_cast<std::int32_t>(static_cast<std::int64_t>(n) * t / threads);
-  const std::int32_t j1 = static_cast<std::int32_t>(static_cast<std::int64_t>(n) * (t + 1) / threads);
+  const Stretch own = own_stretch(n);
+  const auto j0 = static_cast<std::int32_t>(own.begin), j1 = static_cast<std::int32_t>(own.end);
   for (int f = 0; f < fields_; ++f) {
     double* __restrict sum = out[static_cast<std::size_t>(f)];
     std::fill(sum + j0, sum + j1, start[static_cast<std::size_t>(f)]);

@@ -25,7 +25,7 @@ class BlockPartials {
   void zero(std::size_t block);
   // out[f][j] = start[f] + the sum over the blocks whose windows hold j, in block order, of their
   // field f at j, for every field f and j in [0, n); shared by the calling team (inside a parallel
-  // region) or run alone.
+  // region: each thread sums its own_stretch(n), threads.hpp) or run alone.
   void reduce(std::int32_t n, std::span<double* const> out, std::span<const double> start) const;
 
  private:

@@ -53,6 +53,16 @@ inline int thread_index() {
 #endif
 }
 
+struct Stretch {
+  std::int64_t begin, end;
+};
+// The calling thread's share of [0, n) in a team (all of it outside one): the same on every
+// pass, so a pass may read, without a barrier, what an earlier one wrote on this thread's stretch.
+inline Stretch own_stretch(std::int64_t n) {
+  const std::int64_t threads = team_size(), t = thread_index();
+  return {n * t / threads, n * (t + 1) / threads};
+}
+
 // Calls f(begin, end) on stretches that cover [0, n): one per thread of a team when n >= parallel_min,
 // else the whole of it on this thread. f's own loop is then a plain function loop, which GCC
 // vectorises (a 'parallel for simd' loop with an if clause ran unvectorised on one thread).
@@ -60,8 +70,8 @@ template <class F>
 void for_each_stretch(std::int64_t n, F&& f, std::int64_t parallel_min = kParallelMin) {
 #pragma omp parallel if (n >= parallel_min)
   {
-    const std::int64_t threads = team_size(), t = thread_index();
-    f(n * t / threads, n * (t + 1) / threads);
+    const Stretch s = own_stretch(n);
+    f(s.begin, s.end);
   }
 }
 

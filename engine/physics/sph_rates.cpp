@@ -146,11 +146,12 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
     }  // implied barrier: every block's buffers are complete
     const std::array<double*, 3> fluid_rates{fluid.ax.data(), fluid.ay.data(), fluid.drho.data()};
     fluid_partials_.reduce(nf, fluid_rates, std::array{0.0, -gravity_, 0.0});
+    // The largest acceleration over the stretch this thread has just summed, while it is in
+    // cache and with no barrier before it.
+    const Stretch own = own_stretch(nf);
+    for (std::int64_t i = own.begin; i < own.end; ++i) max_accel2 = std::max(max_accel2, fluid.ax[i] * fluid.ax[i] + fluid.ay[i] * fluid.ay[i]);
     const std::array<double*, 1> wall_rates{walls.drho.data()};
     wall_partials_.reduce(nw, wall_rates, std::array{0.0});
-#pragma omp barrier
-#pragma omp for schedule(static)
-    for (std::int32_t i = 0; i < nf; ++i) max_accel2 = std::max(max_accel2, fluid.ax[i] * fluid.ax[i] + fluid.ay[i] * fluid.ay[i]);
   }
   double wall_power = 0;
   for (double w : block_wall_power_) wall_power += w;
