@@ -43,17 +43,20 @@ class Beeman final : public Integrator {
  private:
   Field& f(ParticleStore& s, int k) const { return s.extra[first_ + static_cast<std::size_t>(k)]; }
   // Saves the state and the rates a1 = a(t), then moves to Beeman's position and the predicted
-  // velocity and density. One pass over the particles, in parallel.
+  // velocity and density. One pass over the particles, in parallel. The rates are saved by
+  // swapping their arrays afterwards, not copied: the evaluation that follows writes every rate
+  // before it reads any (fluid), and the walls' accelerations are zero in both arrays.
   void predict(ParticleStore& s, double dt, double dp) {
     double* const state[] = {s.x.data(), s.y.data(), s.vx.data(), s.vy.data(), s.rho.data()};
     const double* const rates[] = {s.ax.data(), s.ay.data(), s.drho.data(), f(s, kAx0).data(), f(s, kAy0).data(), f(s, kDrho0).data()};
-    double* const saved[] = {f(s, kVx).data(), f(s, kVy).data(), f(s, kRho).data(), f(s, kAx1).data(), f(s, kAy1).data(), f(s, kDrho1).data()};
+    double* const saved[] = {f(s, kVx).data(), f(s, kVy).data(), f(s, kRho).data()};
     for_each_stretch(static_cast<std::int64_t>(s.size()), [&](std::int64_t lo, std::int64_t hi) {
       predict_stretch(lo, hi, dt, dp, state, rates, saved);
     });
+    s.ax.swap(f(s, kAx1)), s.ay.swap(f(s, kAy1)), s.drho.swap(f(s, kDrho1));
   }
   DAMBREAK_VECTOR_CLONES static void predict_stretch(std::int64_t lo, std::int64_t hi, double dt, double dp, double* const (&state)[5],
-                              const double* const (&rates)[6], double* const (&saved)[6]) {
+                              const double* const (&rates)[6], double* const (&saved)[3]) {
     double* __restrict x = state[0];
     double* __restrict y = state[1];
     double* __restrict vx = state[2];
@@ -68,14 +71,10 @@ class Beeman final : public Integrator {
     double* __restrict vx0 = saved[0];
     double* __restrict vy0 = saved[1];
     double* __restrict rho0 = saved[2];
-    double* __restrict ax1 = saved[3];
-    double* __restrict ay1 = saved[4];
-    double* __restrict dr1 = saved[5];
     const double kx = dt / (6 * dp), kv = dt / (2 * dp);
 #pragma omp simd
     for (std::int64_t i = lo; i < hi; ++i) {
       vx0[i] = vx[i], vy0[i] = vy[i], rho0[i] = rho[i];
-      ax1[i] = ax[i], ay1[i] = ay[i], dr1[i] = dr[i];
       x[i] += dt * vx[i] + dt * dt * (0.5 * ax[i] + kx * (ax[i] - ax0[i]));
       y[i] += dt * vy[i] + dt * dt * (0.5 * ay[i] + kx * (ay[i] - ay0[i]));
       vx[i] += dt * (ax[i] + kv * (ax[i] - ax0[i]));
