@@ -199,6 +199,37 @@ TEST(LaneChunks, EveryIndexOfARangeIsOneLiveLaneAndDeadLanesStayInTheStore) {
   }
 }
 
+// The chunk skip test never drops a neighbour: for random points, ranges and radii, the live
+// lanes within the radius are exactly the range's points within it (brute force).
+TEST(LaneChunks, SkippingFarChunksKeepsEveryPointWithinTheRadius) {
+  const ParticleStore s = random_points(300, 1.0, 23);
+  const auto n = static_cast<std::int32_t>(s.size());
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::uniform_int_distribution<std::int32_t> index(0, n);
+  int skipped_somewhere = 0;
+  for (int trial = 0; trial < 2000; ++trial) {
+    const double xi = unit(rng), yi = unit(rng), radius = 0.02 + 0.1 * unit(rng), radius2 = radius * radius;
+    std::int32_t begin = index(rng), end = index(rng);
+    if (begin > end) std::swap(begin, end);
+    std::vector<std::int32_t> found, expected;
+    int visits = 0;
+    for_each_lane_within(IndexRange{begin, end}, n, s.x.data(), s.y.data(), xi, yi, radius2, [&](int, std::int32_t j, bool live) {
+      ++visits;
+      const double dx = xi - s.x[j], dy = yi - s.y[j];
+      if (live && dx * dx + dy * dy < radius2) found.push_back(j);
+    });
+    for (std::int32_t j = begin; j < end; ++j) {
+      const double dx = xi - s.x[j], dy = yi - s.y[j];
+      if (dx * dx + dy * dy < radius2) expected.push_back(j);
+    }
+    std::sort(found.begin(), found.end());
+    ASSERT_EQ(found, expected) << "trial " << trial;
+    skipped_somewhere += visits < kLanes * ((end - begin + kLanes - 1) / kLanes);
+  }
+  EXPECT_GT(skipped_somewhere, 100);  // the test did skip chunks
+}
+
 TEST(LaneChunks, LaneSumsAddUpInLaneOrder) {
   LaneSums s;
   for (int l = 0; l < kLanes; ++l) s.ax[l] = l + 1, s.mu_max[l] = l == 3 ? 7.0 : 1.0;

@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#if defined(__AVX2__) && defined(__FMA__) && !defined(__AVX512F__)
+#include <immintrin.h>
+#endif
 
 #include "engine/neighbours/cell_list.hpp"
 
@@ -72,6 +75,24 @@ template <class Lane>
 // is zero beyond the support): a chunk with no lane that close is skipped whole. Measured on a
 // jittered lattice with this cell list (rows 2h tall, columns h/2 wide), 29 % of the chunks a
 // particle visits have no neighbour within 2h.
+#if defined(__AVX2__) && defined(__FMA__) && !defined(__AVX512F__)
+// Whether any of the 8 points (x[l], y[l]) lies closer to (xi, yi) than sqrt(radius2): the two
+// halves' compares ORed and tested at once (vtestpd), which GCC does not find for the generic
+// test's reduction (measured: 3.7 % of all the instructions). r^2 is fma(dx, dx, dy dy), the form
+// GCC gives the lanes' own r^2, so that it shares this one with the chunks kept (results
+// bit-identical to the generic test's).
+[[gnu::always_inline]] inline bool any_within(const double* x, const double* y, double xi, double yi, double radius2) {
+  static_assert(kLanes == 8, "two AVX2 vectors a chunk");
+  const __m256d px = _mm256_set1_pd(xi), py = _mm256_set1_pd(yi), limit = _mm256_set1_pd(radius2);
+  auto close = [&](int half) __attribute__((always_inline)) {
+    const __m256d dx = _mm256_sub_pd(px, _mm256_loadu_pd(x + 4 * half)), dy = _mm256_sub_pd(py, _mm256_loadu_pd(y + 4 * half));
+    return _mm256_cmp_pd(_mm256_fmadd_pd(dx, dx, _mm256_mul_pd(dy, dy)), limit, _CMP_LT_OQ);
+  };
+  const __m256d either = _mm256_or_pd(close(0), close(1));
+  return !_mm256_testz_pd(either, either);
+}
+#endif
+
 template <class Lane>
 [[gnu::always_inline]] inline void for_each_lane_within(IndexRange r, std::int32_t n, const double* __restrict x, const double* __restrict y,
                                                         double xi, double yi, double radius2, Lane&& lane) {
@@ -85,6 +106,9 @@ template <class Lane>
   // close" flag cost the packing of eight 64-bit masks into ints (measured, 1.8 % of all the
   // instructions). A NaN position may hide a chunk; the guard stops that run at this step.
   auto near = [&](std::int32_t first) __attribute__((always_inline)) {
+#if defined(__AVX2__) && defined(__FMA__) && !defined(__AVX512F__)
+    return any_within(x + first, y + first, xi, yi, skip_beyond2);  // a native AVX2 build
+#else
     double nearest2 = HUGE_VAL;
 #pragma omp simd reduction(min : nearest2)
     for (int l = 0; l < kLanes; ++l) {
@@ -92,6 +116,7 @@ template <class Lane>
       nearest2 = std::min(nearest2, dx * dx + dy * dy);
     }
     return nearest2 < skip_beyond2;
+#endif
   };
   for_each_kept_chunk(r, n, near, lane);
 }
