@@ -30,13 +30,14 @@ void CellList::rebuild(ParticleStore& store, std::span<Field* const> stale) {
   if (sparse_) mark_reachable();
   if (unsorted == 0) return;  // already in cell order: nothing to move
   order_.resize(static_cast<std::size_t>(n));
-  fill_.assign(start_.begin(), start_.end() - 1);
-  for (std::int32_t i = 0; i < n; ++i) order_[fill_[key_[i] - base]++] = i;  // stable counting sort
-  store.permute(order_, stale);
   sorted_key_.resize(static_cast<std::size_t>(n));
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::int32_t k = 0; k < n; ++k) sorted_key_[k] = key_[order_[k]];  // keys in the new order
+  fill_.assign(start_.begin(), start_.end() - 1);
+  for (std::int32_t i = 0; i < n; ++i) {  // stable counting sort; the keys placed with their particles
+    const std::int32_t k = fill_[key_[i] - base]++;
+    order_[k] = i, sorted_key_[k] = key_[i];
+  }
   key_.swap(sorted_key_);
+  store.permute(order_, stale);
 }
 
 void CellList::mark_reachable() {
