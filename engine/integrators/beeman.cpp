@@ -45,7 +45,7 @@ class Beeman final : public Integrator {
   // Saves the state and the rates a1 = a(t), then moves to Beeman's position and the predicted
   // velocity and density. One pass over the particles, in parallel. The rates are saved by
   // swapping their arrays afterwards, not copied: the evaluation that follows writes every rate
-  // before it reads any (fluid), and the walls' accelerations are zero in both arrays.
+  // of every store before it reads one (SphRates::compute).
   void predict(ParticleStore& s, double dt, double dp) {
     double* const state[] = {s.x.data(), s.y.data(), s.vx.data(), s.vy.data(), s.rho.data()};
     const double* const rates[] = {s.ax.data(), s.ay.data(), s.drho.data(), f(s, kAx0).data(), f(s, kAy0).data(), f(s, kDrho0).data()};

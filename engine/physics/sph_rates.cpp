@@ -192,6 +192,9 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
     walls.drho.setZero();
     walls.vx.swap(motion_vx_), walls.vy.swap(motion_vy_);
   }
+  // Walls feel no force: they rest or move at their prescribed constant velocity. Written here
+  // like every other rate, so that an integrator may reuse the arrays it saved (Beeman swaps them).
+  walls.ax.setZero(), walls.ay.setZero();
   return summary;
 }
 

@@ -32,6 +32,8 @@ class SphRates {
  public:
   SphRates(const CaseConfig& config, double wall_spacing);
 
+  // Writes ax, ay and drho of every particle of both stores (the walls' accelerations: zero)
+  // before reading any of them.
   RateSummary compute(ParticleStore& fluid, CellList& fluid_cells, ParticleStore& walls, CellList& wall_cells,
                       bool walls_move) const;
   // Shepard filter (density re-initialisation): rho_i = sum_j m_j W_ij / sum_j V_j W_ij over the fluid.
