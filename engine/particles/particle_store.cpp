@@ -77,15 +77,23 @@ void ParticleStore::permute(const std::vector<std::int32_t>& order, std::span<Fi
     if (std::find(stale.begin(), stale.end(), &a) == stale.end()) fields.push_back(&a);
   });
   // From one evaluation to the next most particles keep their place, and those that move do so
-  // in runs: new indices [k, k + length) holding old ones [k + d, k + d + length).
+  // in runs: new indices [k, k + length) holding old ones [k + d, k + d + length). The search
+  // stops once there are too many runs to move them one by one.
   runs_.clear();
+  bool by_runs = true;
   for (std::int32_t k = 0; k < static_cast<std::int32_t>(n); ++k) {
     const std::int32_t from = order[static_cast<std::size_t>(k)];
     if (from == k) continue;
-    if (!runs_.empty() && runs_.back().to + runs_.back().length == k && runs_.back().from + runs_.back().length == from) ++runs_.back().length;
-    else runs_.push_back({k, from, 1});
+    if (!runs_.empty() && runs_.back().to + runs_.back().length == k && runs_.back().from + runs_.back().length == from) {
+      ++runs_.back().length;
+      continue;
+    }
+    runs_.push_back({k, from, 1});
+    if (runs_.size() * kParticlesPerRun >= order.size()) {
+      by_runs = false;
+      break;
+    }
   }
-  const bool by_runs = runs_.size() * kParticlesPerRun < order.size();
   scratch_.resize(static_cast<std::size_t>(max_threads()));
   const auto count = static_cast<std::int64_t>(fields.size());
   // One field per thread at a time: each thread gathers into its own scratch array and swaps it
