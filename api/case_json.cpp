@@ -170,6 +170,7 @@ CaseConfig parse_case(const json& body) {
         s.diffusion = r.choice("diffusion", kDiffusionNames, s.diffusion);
         s.delta = r.number("delta", s.delta);
         s.shifting = r.choice("shifting", kShiftingNames, s.shifting);
+        s.pair_precision = r.choice("pair_precision", kPairPrecisionNames, s.pair_precision);
         return s;
       }))
     c.schemes = *sc;
@@ -308,7 +309,8 @@ json case_to_json(const CaseConfig& c) {
                   {"shepard_every", c.schemes.shepard_every},
                   {"diffusion", to_name(kDiffusionNames, c.schemes.diffusion)},
                   {"delta", c.schemes.delta},
-                  {"shifting", to_name(kShiftingNames, c.schemes.shifting)}};
+                  {"shifting", to_name(kShiftingNames, c.schemes.shifting)},
+                  {"pair_precision", to_name(kPairPrecisionNames, c.schemes.pair_precision)}};
   j["time"] = {{"end", c.time.end}, {"cfl", c.time.cfl}};
   json o = json::object();
   if (c.outputs.front) o["front"] = schedule_json(c.outputs.front->when);

@@ -45,7 +45,6 @@ nlohmann::json engine_levers() {
   return {{"threads", max_threads()},
           {"vector_isa", vector_isa()},
           {"simd_chunk_lanes", kLanes},
-          {"pair_precision", "double"},
           {"cell_columns_per_support", CellGrid::kColumnsPerRadius},
           {"chunks_out_of_reach_skipped", true},  // for_each_lane_within (engine/neighbours/lane_chunks.hpp)
           {"wall_cells_marked_reachable", true},  // CellList::Density::Sparse (engine/neighbours/cell_list.hpp)

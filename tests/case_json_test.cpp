@@ -46,6 +46,11 @@ TEST(CaseJson, BadInputNamesTheField) {
   EXPECT_EQ(field_of_error(b), "/schemes/kernel");
   b = ok, b["schemes"]["boundary"] = "mdbc-slip";
   EXPECT_EQ(field_of_error(b), "(accepted)");
+  b = ok, b["schemes"]["pair_precision"] = "single";
+  EXPECT_EQ(field_of_error(b), "(accepted)");
+  EXPECT_EQ(case_to_json(parse_and_validate_case(b))["schemes"]["pair_precision"], "single");
+  b = ok, b["schemes"]["pair_precision"] = "half";
+  EXPECT_EQ(field_of_error(b), "/schemes/pair_precision");
   b = ok, b["outputs"]["wall_pressure"] = {{"y", {0.1}}, {"every", 0.001}, {"cutoff_hz", 600.0}};
   EXPECT_EQ(field_of_error(b), "/outputs/wall_pressure/cutoff_hz");  // above Nyquist (500 Hz)
   b = ok, b["outputs"]["wall_pressure"] = {{"y", {0.1}}, {"times", {0.1, 0.2}}, {"cutoff_hz", 10.0}};

@@ -5,6 +5,7 @@
 #include <limits>
 #include <random>
 #include <set>
+#include <vector>
 
 #include "engine/neighbours/cell_list.hpp"
 #include "engine/neighbours/lane_chunks.hpp"
@@ -200,34 +201,43 @@ TEST(LaneChunks, EveryIndexOfARangeIsOneLiveLaneAndDeadLanesStayInTheStore) {
 }
 
 // The chunk skip test never drops a neighbour: for random points, ranges and radii, the live
-// lanes within the radius are exactly the range's points within it (brute force).
-TEST(LaneChunks, SkippingFarChunksKeepsEveryPointWithinTheRadius) {
+// lanes within the radius are exactly the range's points within it (brute force), in either
+// precision of the pair sums (the lanes' own r^2 in that precision).
+template <class Real>
+void expect_skipping_keeps_every_point_within_the_radius() {
   const ParticleStore s = random_points(300, 1.0, 23);
   const auto n = static_cast<std::int32_t>(s.size());
+  const std::vector<Real> x(s.x.begin(), s.x.end()), y(s.y.begin(), s.y.end());
   std::mt19937 rng(29);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::uniform_int_distribution<std::int32_t> index(0, n);
   int skipped_somewhere = 0;
   for (int trial = 0; trial < 2000; ++trial) {
-    const double xi = unit(rng), yi = unit(rng), radius = 0.02 + 0.1 * unit(rng), radius2 = radius * radius;
+    const Real xi = Real(unit(rng)), yi = Real(unit(rng)), radius = Real(0.02 + 0.1 * unit(rng)), radius2 = radius * radius;
     std::int32_t begin = index(rng), end = index(rng);
     if (begin > end) std::swap(begin, end);
     std::vector<std::int32_t> found, expected;
     int visits = 0;
-    for_each_lane_within(IndexRange{begin, end}, n, s.x.data(), s.y.data(), xi, yi, radius2, [&](int, std::int32_t j, bool live) {
+    auto within = [&](std::int32_t j) {
+      const Real dx = xi - x[static_cast<std::size_t>(j)], dy = yi - y[static_cast<std::size_t>(j)];
+      return dx * dx + dy * dy < radius2;
+    };
+    for_each_lane_within(IndexRange{begin, end}, n, x.data(), y.data(), xi, yi, radius2, [&](int, std::int32_t j, bool live) {
       ++visits;
-      const double dx = xi - s.x[j], dy = yi - s.y[j];
-      if (live && dx * dx + dy * dy < radius2) found.push_back(j);
+      if (live && within(j)) found.push_back(j);
     });
-    for (std::int32_t j = begin; j < end; ++j) {
-      const double dx = xi - s.x[j], dy = yi - s.y[j];
-      if (dx * dx + dy * dy < radius2) expected.push_back(j);
-    }
+    for (std::int32_t j = begin; j < end; ++j)
+      if (within(j)) expected.push_back(j);
     std::sort(found.begin(), found.end());
     ASSERT_EQ(found, expected) << "trial " << trial;
     skipped_somewhere += visits < kLanes * ((end - begin + kLanes - 1) / kLanes);
   }
   EXPECT_GT(skipped_somewhere, 100);  // the test did skip chunks
+}
+
+TEST(LaneChunks, SkippingFarChunksKeepsEveryPointWithinTheRadius) { expect_skipping_keeps_every_point_within_the_radius<double>(); }
+TEST(LaneChunks, SkippingFarChunksKeepsEveryPointWithinTheRadiusInSinglePrecision) {
+  expect_skipping_keeps_every_point_within_the_radius<float>();
 }
 
 TEST(LaneChunks, LaneSumsAddUpInLaneOrder) {

@@ -39,12 +39,11 @@ TEST(Reproducibility, TwoRunsOfAViolentCaseAreBitIdentical) {
   EXPECT_TRUE(first == second) << "results differ between two runs on " << max_threads() << " threads";
 }
 
-TEST(Reproducibility, OneThreadAndThreeGiveTheSameBytes) {
+void expect_one_thread_and_three_give_the_same_bytes([[maybe_unused]] const CaseConfig& c) {
 #ifndef _OPENMP
   GTEST_SKIP() << "built without OpenMP: one thread only";
 #else
   const int threads = omp_get_max_threads();
-  const CaseConfig c = violent_case("0.25");  // any last-bit difference shows in the frame's positions
   omp_set_num_threads(1);
   const std::string one = result_bytes(c);
   omp_set_num_threads(3);  // more threads than this machine's cores, and an odd number
@@ -53,6 +52,16 @@ TEST(Reproducibility, OneThreadAndThreeGiveTheSameBytes) {
   EXPECT_GT(one.size(), 10000u);
   EXPECT_TRUE(one == three) << "results differ between one thread and three";
 #endif
+}
+
+// Any last-bit difference shows in the frame's positions.
+TEST(Reproducibility, OneThreadAndThreeGiveTheSameBytes) { expect_one_thread_and_three_give_the_same_bytes(violent_case("0.25")); }
+
+// Single-precision pair sums: the float partial sums too are added in block order.
+TEST(Reproducibility, OneThreadAndThreeGiveTheSameBytesWithSinglePrecisionPairs) {
+  CaseConfig c = violent_case("0.15");
+  c.schemes.pair_precision = PairPrecision::Single;
+  expect_one_thread_and_three_give_the_same_bytes(c);
 }
 
 }  // namespace

@@ -8,7 +8,7 @@
 namespace dambreak {
 namespace {
 
-CaseConfig rest_tank(BoundaryKind boundary, ShiftingKind shifting = ShiftingKind::None) {
+CaseConfig rest_tank(BoundaryKind boundary, ShiftingKind shifting = ShiftingKind::None, PairPrecision precision = PairPrecision::Double) {
   CaseConfig c;
   c.name = "rest";
   c.tank = {0.5, 0.5};
@@ -16,6 +16,7 @@ CaseConfig rest_tank(BoundaryKind boundary, ShiftingKind shifting = ShiftingKind
   c.resolution.dx = 0.02;
   c.schemes.boundary = boundary;
   c.schemes.shifting = shifting;
+  c.schemes.pair_precision = precision;
   c.time.end = 1.0;
   c.outputs.probes = ProbeOutput{{{0.25, 0.10}, {0.25, 0.22}}, Schedule{0.05, {}}};
   c.outputs.energy = EnergyOutput{Schedule{0.1, {}}};
@@ -27,8 +28,8 @@ CaseConfig rest_tank(BoundaryKind boundary, ShiftingKind shifting = ShiftingKind
 double repulsive_gap_allowance(BoundaryKind b) { return b == BoundaryKind::Repulsive ? 0.04 : 0.005; }
 
 void expect_at_rest(BoundaryKind boundary, double speed_tol, double pressure_tol, double gradient_tol,
-                    ShiftingKind shifting = ShiftingKind::None) {
-  Simulation sim(rest_tank(boundary, shifting));
+                    ShiftingKind shifting = ShiftingKind::None, PairPrecision precision = PairPrecision::Double) {
+  Simulation sim(rest_tank(boundary, shifting, precision));
   const RunResult r = sim.run();
   ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
   const double g = 9.81, H = 0.3, scale = std::sqrt(g * H);
@@ -53,6 +54,11 @@ void expect_at_rest(BoundaryKind boundary, double speed_tol, double pressure_tol
 // Tolerances: dynamic walls start in equilibrium, so the residual flow is a small acoustic
 // ripple; repulsive walls start with the settling described above.
 TEST(RestTank, DynamicWallsStayAtRest) { expect_at_rest(BoundaryKind::Dynamic, 0.02, 0.03, 0.03); }
+// Single-precision pair sums (pair_source.hpp), to the same tolerances: the hydrostatic balance
+// is a near-cancellation of pressure terms, where rounding would show first.
+TEST(RestTank, DynamicWallsStayAtRestWithSinglePrecisionPairs) {
+  expect_at_rest(BoundaryKind::Dynamic, 0.02, 0.03, 0.03, ShiftingKind::None, PairPrecision::Single);
+}
 TEST(RestTank, RepulsiveWallsStayAtRest) { expect_at_rest(BoundaryKind::Repulsive, 0.05, 0.05, 0.05); }
 
 // Shifting moves particles by |v| dt: at rest it must not stir the water up.

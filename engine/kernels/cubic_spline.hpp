@@ -20,13 +20,15 @@ struct CubicSpline {
     return alpha_d * 0.25 * s * s * s;
   }
   // grad_i W_ij = factor(r^2) * (x_i - x_j) = (dW/dq) / (h r) * (x_i - x_j); finite as r -> 0.
-  double grad_factor(double r2) const {
-    const double r = std::sqrt(r2);
-    const double q = r / h;
-    const double near = -3.0 + 2.25 * q;                              // (dW/dq)/q for q < 1
-    const double s = 2.0 - q;
-    const double far = -0.75 * s * s / (q > 1e-12 ? q : 1e-12);      // (dW/dq)/q for 1 <= q < 2
-    return alpha_d / (h * h) * (q < 1.0 ? near : far);
+  // Real: double, or float for single-precision pair sums (engine/physics/pair_source.hpp).
+  template <class Real>
+  Real grad_factor(Real r2) const {
+    const Real r = std::sqrt(r2);
+    const Real q = r / Real(h);
+    const Real near = Real(-3.0) + Real(2.25) * q;                                  // (dW/dq)/q for q < 1
+    const Real s = Real(2.0) - q;
+    const Real far = Real(-0.75) * s * s / (q > Real(1e-12) ? q : Real(1e-12));     // (dW/dq)/q for 1 <= q < 2
+    return Real(alpha_d / (h * h)) * (q < Real(1.0) ? near : far);
   }
 };
 

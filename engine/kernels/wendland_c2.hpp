@@ -23,9 +23,11 @@ struct WendlandC2 {
   }
   // grad_i W_ij = factor(r^2) * (x_i - x_j): dW/dq = -5 q (1 - q/2)^3, so dW/dr / r = -5 alpha_D (1-q/2)^3 / h^2
   // needs no division by r. Branch-free for r < 2h; the caller masks r >= 2h.
-  double grad_factor(double r2) const {
-    const double s = 1.0 - half_inv_h * std::sqrt(r2);
-    return grad_scale * s * s * s;
+  // Real: double, or float for single-precision pair sums (engine/physics/pair_source.hpp).
+  template <class Real>
+  Real grad_factor(Real r2) const {
+    const Real s = Real(1.0) - Real(half_inv_h) * std::sqrt(r2);
+    return Real(grad_scale) * s * s * s;
   }
 };
 

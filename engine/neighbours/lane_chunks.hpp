@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 #if defined(__AVX2__) && defined(__FMA__) && !defined(__AVX512F__)
 #include <immintrin.h>
 #endif
@@ -27,28 +28,33 @@ template <class... Lanes>
 }
 
 // Per-lane partial sums of what particle i collects; added up once, in lane order, at the end of i.
-struct LaneSums {
-  double ax[kLanes], ay[kLanes], drho[kLanes], mu_max[kLanes];
-  LaneSums() { zero_lanes(ax, ay, drho, mu_max); }
+// Real: the precision of the pair arithmetic (engine/physics/pair_source.hpp).
+template <class Real>
+struct LaneSumsOf {
+  Real ax[kLanes], ay[kLanes], drho[kLanes], mu_max[kLanes];
+  LaneSumsOf() { zero_lanes(ax, ay, drho, mu_max); }
   double total_ax() const { return total(ax); }
   double total_ay() const { return total(ay); }
   double total_drho() const { return total(drho); }
   double max_mu() const { return *std::max_element(mu_max, mu_max + kLanes); }
 
  private:
-  static double total(const double (&a)[kLanes]) {
-    double s = 0;
-    for (double v : a) s += v;
+  static double total(const Real (&a)[kLanes]) {
+    Real s = 0;
+    for (Real v : a) s += v;
     return s;
   }
 };
+using LaneSums = LaneSumsOf<double>;
 
 // Calls lane(l, j, live) for every index j of r, a chunk of kLanes at a time (indices first + l),
 // in the chunks for which keep(first) is true: l is the lane (0 <= l < kLanes), live is false for
 // the dead lanes of a chunk, whose j is a valid index of the store (of size n) but not of r.
+// LaneIndex: the width of the live lanes' compares, that of the lanes' values (64 bits for
+// doubles, 32 for floats): other widths cost the packing or widening of their masks (measured).
 // Always inlined, and so must the lane be (the callers mark theirs): a lane called as a function
 // cannot be vectorised, and GCC stops inlining in the large rate functions (measured: 2x slower).
-template <class Keep, class Lane>
+template <class LaneIndex = std::int64_t, class Keep, class Lane>
 [[gnu::always_inline]] inline void for_each_kept_chunk(IndexRange r, std::int32_t n, Keep&& keep, Lane&& lane) {
   if (n < kLanes) {
     for (std::int32_t j = r.begin; j < r.end; ++j) lane(0, j, true);
@@ -57,11 +63,9 @@ template <class Keep, class Lane>
   for (std::int32_t b = r.begin; b < r.end; b += kLanes) {
     const std::int32_t first = std::min(b, n - kLanes), end = std::min(r.end, b + kLanes);
     if (!keep(first)) continue;
-    // The live lanes as 64-bit compares, the width of a double's lane: 32-bit ones cost the
-    // packing and widening of their masks (measured).
-    const std::int64_t live_lo = b - first, live_hi = end - first;
+    const LaneIndex live_lo = b - first, live_hi = end - first;
 #pragma omp simd
-    for (std::int64_t l = 0; l < kLanes; ++l) lane(static_cast<int>(l), first + static_cast<std::int32_t>(l), l >= live_lo && l < live_hi);
+    for (LaneIndex l = 0; l < kLanes; ++l) lane(static_cast<int>(l), first + static_cast<std::int32_t>(l), l >= live_lo && l < live_hi);
   }
 }
 
@@ -75,12 +79,15 @@ template <class Lane>
 // is zero beyond the support): a chunk with no lane that close is skipped whole. Measured on a
 // jittered lattice with this cell list (rows 2h tall, columns h/2 wide), 29 % of the chunks a
 // particle visits have no neighbour within 2h.
+// Whether any of the 8 points (x[l], y[l]) lies closer to (xi, yi) than sqrt(radius2). Dead lanes
+// count as live here: only a range's last chunk (or one shifted back at the store's end) has any,
+// and testing them costs more (the index masks' shuffles: measured, 2.4 % of the pair sums'
+// instructions) than evaluating the rare chunk they would have let it skip.
 #if defined(__AVX2__) && defined(__FMA__) && !defined(__AVX512F__)
-// Whether any of the 8 points (x[l], y[l]) lies closer to (xi, yi) than sqrt(radius2): the two
-// halves' compares ORed and tested at once (vtestpd), which GCC does not find for the generic
-// test's reduction (measured: 3.7 % of all the instructions). r^2 is fma(dx, dx, dy dy), the form
-// GCC gives the lanes' own r^2, so that it shares this one with the chunks kept (results
-// bit-identical to the generic test's).
+// A native AVX2 build: the compares tested at once (vtestpd), which GCC does not find for the
+// generic test's reduction (measured: 3.7 % of all the instructions). r^2 is fma(dx, dx, dy dy),
+// the form GCC gives the lanes' own r^2, so that it shares this one with the chunks kept (results
+// bit-identical to the generic test's). Doubles: two vectors, their compares ORed first.
 [[gnu::always_inline]] inline bool any_within(const double* x, const double* y, double xi, double yi, double radius2) {
   static_assert(kLanes == 8, "two AVX2 vectors a chunk");
   const __m256d px = _mm256_set1_pd(xi), py = _mm256_set1_pd(yi), limit = _mm256_set1_pd(radius2);
@@ -91,34 +98,40 @@ template <class Lane>
   const __m256d either = _mm256_or_pd(close(0), close(1));
   return !_mm256_testz_pd(either, either);
 }
+// Floats (single-precision pair sums): one vector (vtestps); GCC gives the lanes fma(dy, dy, dx dx).
+[[gnu::always_inline]] inline bool any_within(const float* x, const float* y, float xi, float yi, float radius2) {
+  static_assert(kLanes == 8, "one AVX2 vector a chunk");
+  const __m256 dx = _mm256_sub_ps(_mm256_set1_ps(xi), _mm256_loadu_ps(x)), dy = _mm256_sub_ps(_mm256_set1_ps(yi), _mm256_loadu_ps(y));
+  const __m256 close = _mm256_cmp_ps(_mm256_fmadd_ps(dy, dy, _mm256_mul_ps(dx, dx)), _mm256_set1_ps(radius2), _CMP_LT_OQ);
+  return !_mm256_testz_ps(close, close);
+}
+#else
+// The nearest lane's r^2 as a min reduction: a vector min and two folds, where an "any lane close"
+// flag cost the packing of eight 64-bit masks into ints (measured, 1.8 % of all the instructions).
+template <class Real>
+[[gnu::always_inline]] inline bool any_within(const Real* __restrict x, const Real* __restrict y, Real xi, Real yi, Real radius2) {
+  Real nearest2 = HUGE_VAL;
+#pragma omp simd reduction(min : nearest2)
+  for (int l = 0; l < kLanes; ++l) {
+    const Real dx = xi - x[l], dy = yi - y[l];
+    nearest2 = std::min(nearest2, dx * dx + dy * dy);
+  }
+  return nearest2 < radius2;
+}
 #endif
 
-template <class Lane>
-[[gnu::always_inline]] inline void for_each_lane_within(IndexRange r, std::int32_t n, const double* __restrict x, const double* __restrict y,
-                                                        double xi, double yi, double radius2, Lane&& lane) {
+// Real: double, or float for single-precision pair sums (engine/physics/pair_source.hpp).
+template <class Real, class Lane>
+[[gnu::always_inline]] inline void for_each_lane_within(IndexRange r, std::int32_t n, const Real* __restrict x, const Real* __restrict y,
+                                                        Real xi, Real yi, Real radius2, Lane&& lane) {
   // A hair wider than the lanes' own cut-off: the test's r^2 may round (or contract into an FMA)
-  // otherwise than a lane's, and a chunk is skipped only when every lane is surely beyond it.
-  const double skip_beyond2 = radius2 * (1.0 + 1e-12);
-  // Dead lanes count as live here: only a range's last chunk (or one shifted back at the store's
-  // end) has any, and testing them costs more (the index masks' shuffles: measured, 2.4 % of the
-  // pair sums' instructions) than evaluating the rare chunk they would have let it skip.
-  // The nearest lane's r^2 as a min reduction: a vector min and two folds, where an "any lane
-  // close" flag cost the packing of eight 64-bit masks into ints (measured, 1.8 % of all the
-  // instructions). A NaN position may hide a chunk; the guard stops that run at this step.
-  auto near = [&](std::int32_t first) __attribute__((always_inline)) {
-#if defined(__AVX2__) && defined(__FMA__) && !defined(__AVX512F__)
-    return any_within(x + first, y + first, xi, yi, skip_beyond2);  // a native AVX2 build
-#else
-    double nearest2 = HUGE_VAL;
-#pragma omp simd reduction(min : nearest2)
-    for (int l = 0; l < kLanes; ++l) {
-      const double dx = xi - x[first + l], dy = yi - y[first + l];
-      nearest2 = std::min(nearest2, dx * dx + dy * dy);
-    }
-    return nearest2 < skip_beyond2;
-#endif
-  };
-  for_each_kept_chunk(r, n, near, lane);
+  // otherwise than a lane's, and a chunk is skipped only when every lane is surely beyond it
+  // (float's epsilon is 1.2e-7). A NaN position may hide a chunk; the guard stops that run at this step.
+  const Real skip_beyond2 = radius2 * (Real(1) + (sizeof(Real) == sizeof(double) ? Real(1e-12) : Real(1e-6)));
+  auto near = [&](std::int32_t first) __attribute__((always_inline)) { return any_within(x + first, y + first, xi, yi, skip_beyond2); };
+  // The live lanes' compares as wide as the lanes' values.
+  using LaneIndex = std::conditional_t<sizeof(Real) == sizeof(double), std::int64_t, std::int32_t>;
+  for_each_kept_chunk<LaneIndex>(r, n, near, lane);
 }
 
 }  // namespace dambreak

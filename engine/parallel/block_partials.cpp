@@ -8,7 +8,8 @@
 
 namespace dambreak {
 
-void BlockPartials::plan(const std::vector<Window>& windows, int fields) {
+template <class T>
+void BasicBlockPartials<T>::plan(const std::vector<Window>& windows, int fields) {
   windows_ = windows;
   fields_ = fields;
   offset_.resize(windows.size());
@@ -21,12 +22,14 @@ void BlockPartials::plan(const std::vector<Window>& windows, int fields) {
   if (data_.size() < static_cast<std::size_t>(total * fields)) data_.resize(static_cast<std::size_t>(total * fields));
 }
 
-void BlockPartials::zero(std::size_t block) {
-  double* first = data_.data() + offset_[block] * fields_;
+template <class T>
+void BasicBlockPartials<T>::zero(std::size_t block) {
+  T* first = data_.data() + offset_[block] * fields_;
   std::fill(first, first + size(block) * fields_, 0.0);
 }
 
-DAMBREAK_VECTOR_CLONES void BlockPartials::reduce(std::int32_t n, std::span<double* const> out, std::span<const double> start) const {
+template <class T>
+DAMBREAK_VECTOR_CLONES void BasicBlockPartials<T>::reduce(std::int32_t n, std::span<double* const> out, std::span<const double> start) const {
   assert(out.size() == static_cast<std::size_t>(fields_) && start.size() == out.size());
   // Each thread takes a stretch of j and adds the blocks' buffers into it one block after another,
   // in block order: every j gets start + its blocks' values in the same order on any thread count,
@@ -38,10 +41,13 @@ DAMBREAK_VECTOR_CLONES void BlockPartials::reduce(std::int32_t n, std::span<doub
     std::fill(sum + j0, sum + j1, start[static_cast<std::size_t>(f)]);
     for (std::size_t b = 0; b < windows_.size(); ++b) {
       const std::int32_t lo = std::max(j0, windows_[b].lo), hi = std::min(j1, windows_[b].hi);
-      const double* __restrict part = data_.data() + offset_[b] * fields_ + f * size(b) - windows_[b].lo;
+      const T* __restrict part = data_.data() + offset_[b] * fields_ + f * size(b) - windows_[b].lo;
       for (std::int32_t j = lo; j < hi; ++j) sum[j] += part[j];
     }
   }
 }
+
+template class BasicBlockPartials<double>;
+template class BasicBlockPartials<float>;
 
 }  // namespace dambreak

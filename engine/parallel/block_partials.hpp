@@ -16,12 +16,13 @@ struct Window {
   std::int32_t lo = 0, hi = 0;  // [lo, hi): the indices a block's pairs may write
 };
 
-class BlockPartials {
+template <class T>
+class BasicBlockPartials {
  public:
   // Windows with lo and hi each non-decreasing over the blocks; fields: arrays per window.
   void plan(const std::vector<Window>& windows, int fields);
   // The block's array for one field, shifted so that it is indexed by the store's own j.
-  double* field(std::size_t block, int f) { return data_.data() + offset_[block] * fields_ + f * size(block) - windows_[block].lo; }
+  T* field(std::size_t block, int f) { return data_.data() + offset_[block] * fields_ + f * size(block) - windows_[block].lo; }
   void zero(std::size_t block);
   // out[f][j] = start[f] + the sum over the blocks whose windows hold j, in block order, of their
   // field f at j, for every field f and j in [0, n); shared by the calling team (inside a parallel
@@ -32,8 +33,11 @@ class BlockPartials {
   std::int64_t size(std::size_t block) const { return windows_[block].hi - windows_[block].lo; }
   std::vector<Window> windows_;
   std::vector<std::int64_t> offset_;  // elements before the block's window, per field
-  std::vector<double> data_;
+  std::vector<T> data_;
   int fields_ = 0;
 };
+
+using BlockPartials = BasicBlockPartials<double>;
+using FloatBlockPartials = BasicBlockPartials<float>;
 
 }  // namespace dambreak

@@ -10,26 +10,43 @@
 #include "engine/neighbours/cell_list.hpp"
 #include "engine/neighbours/lane_chunks.hpp"
 #include "engine/particles/particle_store.hpp"
+#include "engine/physics/pair_source.hpp"
 
 namespace dambreak {
 
-struct PairConstants {
-  double h, support2, eta2;     // smoothing length, (2h)^2, eta^2 = (0.1 h)^2 (paper eq. 6: phi = 0.1 h)
-  double alpha, beta;           // Monaghan (1989) artificial viscosity (paper eq. 6)
-  double delta_h_c0 = 0;        // density diffusion coefficient delta h c0
-  double hydrostatic_drho = 0;  // rho0 g / c0^2 (Fourtakas et al. 2019), per metre of height
-  double four_nu = 0;           // 4 nu, laminar viscosity (Lo & Shao 2002)
+// Real: the precision of the pair arithmetic (pair_source.hpp). The constants and particle i
+// are converted once per block and per particle, not in the lanes.
+template <class Real>
+struct PairConstantsOf {
+  Real h, support2, eta2;     // smoothing length, (2h)^2, eta^2 = (0.1 h)^2 (paper eq. 6: phi = 0.1 h)
+  Real alpha, beta;           // Monaghan (1989) artificial viscosity (paper eq. 6)
+  Real delta_h_c0 = 0;        // density diffusion coefficient delta h c0
+  Real hydrostatic_drho = 0;  // rho0 g / c0^2 (Fourtakas et al. 2019), per metre of height
+  Real four_nu = 0;           // 4 nu, laminar viscosity (Lo & Shao 2002)
+  template <class To>
+  PairConstantsOf<To> as() const {
+    return {To(h), To(support2), To(eta2), To(alpha), To(beta), To(delta_h_c0), To(hydrostatic_drho), To(four_nu)};
+  }
 };
+using PairConstants = PairConstantsOf<double>;
 
-struct ParticleI {  // the particle i of the pairs
-  double x, y, vx, vy, rho, p_over_rho2, c, mass, volume;
+template <class Real>
+struct ParticleOf {  // the particle i of the pairs
+  Real x, y, vx, vy, rho, p_over_rho2, c, mass, volume;
+  template <class To>
+  ParticleOf<To> as() const {
+    return {To(x), To(y), To(vx), To(vy), To(rho), To(p_over_rho2), To(c), To(mass), To(volume)};
+  }
 };
+using ParticleI = ParticleOf<double>;
 
-struct RateAccumulators {  // what the particles j collect (one set per thread)
-  double* __restrict ax;
-  double* __restrict ay;
-  double* __restrict drho;
+template <class Real>
+struct RateAccumulatorsOf {  // what the particles j collect (one set per block)
+  Real* __restrict ax;
+  Real* __restrict ay;
+  Real* __restrict drho;
 };
+using RateAccumulators = RateAccumulatorsOf<double>;
 
 enum class Diffusion { Off, Plain, Hydrostatic };
 
@@ -43,46 +60,48 @@ enum class Diffusion { Off, Plain, Hydrostatic };
 //  diffusion (Molteni & Colagrossi 2009; Fourtakas et al. 2019 subtracts the hydrostatic part):
 //    drho_i += delta h c0 sum_j 2 (rho_j - rho_i - rho^H_ji) (x_ji . grad_i W_ij) / (r^2 + eta^2) V_j
 // With kJMomentum false (dynamic wall particles j) only drho_j is collected for j.
-template <Diffusion kDiffusion, bool kJMomentum, bool kLaminar, class Kernel>
-[[gnu::always_inline]] inline void add_pair_terms(const Kernel k, const PairConstants pc, const ParticleI pi, const ParticleStore& s,
-                           IndexRange r, LaneSums& out, const RateAccumulators& acc) {
+template <Diffusion kDiffusion, bool kJMomentum, bool kLaminar, class Kernel, class Real>
+[[gnu::always_inline]] inline void add_pair_terms(const Kernel k, const PairConstantsOf<Real> pc, const ParticleOf<Real> pi,
+                                                  const PairSource<Real> s, IndexRange r, LaneSumsOf<Real>& out,
+                                                  const RateAccumulatorsOf<Real>& acc) {
   // Everything the loop reads is a local value or a restrict pointer: no alias versioning.
-  double* __restrict acc_ax = acc.ax;
-  double* __restrict acc_ay = acc.ay;
-  double* __restrict acc_drho = acc.drho;
-  const double* __restrict x = s.x.data();
-  const double* __restrict y = s.y.data();
-  const double* __restrict vx = s.vx.data();
-  const double* __restrict vy = s.vy.data();
-  const double* __restrict rho = s.rho.data();
-  const double* __restrict pr2 = s.p_rho2.data();
-  const double* __restrict vol = s.volume.data();
-  const double* __restrict c = s.c.data();
-  const double* __restrict m = s.mass.data();
-  for_each_lane_within(r, static_cast<std::int32_t>(s.size()), x, y, pi.x, pi.y, pc.support2, [&](int l, std::int32_t j, bool live) __attribute__((always_inline)) {
-    const double dx = pi.x - x[j], dy = pi.y - y[j], r2 = dx * dx + dy * dy;
-    const double inside = live && r2 < pc.support2 ? 1.0 : 0.0;
-    const double f = inside * k.grad_factor(std::min(r2, pc.support2));  // grad_i W_ij = f (x_i - x_j)
-    const double dvx = pi.vx - vx[j], dvy = pi.vy - vy[j], vr = dvx * dx + dvy * dy;
+  Real* __restrict acc_ax = acc.ax;
+  Real* __restrict acc_ay = acc.ay;
+  Real* __restrict acc_drho = acc.drho;
+  const Real* __restrict x = s.x;
+  const Real* __restrict y = s.y;
+  const Real* __restrict vx = s.vx;
+  const Real* __restrict vy = s.vy;
+  const Real* __restrict rho = s.rho;
+  const Real* __restrict pr2 = s.p_rho2;
+  const Real* __restrict vol = s.volume;
+  const Real* __restrict c = s.c;
+  const Real* __restrict m = s.mass;
+  [[maybe_unused]] constexpr Real kZero = 0, kOne = 1, kHalf = 0.5, kTwo = 2;  // (not every variant uses each)
+  for_each_lane_within(r, s.n, x, y, pi.x, pi.y, pc.support2, [&](int l, std::int32_t j, bool live) __attribute__((always_inline)) {
+    const Real dx = pi.x - x[j], dy = pi.y - y[j], r2 = dx * dx + dy * dy;
+    const Real inside = live && r2 < pc.support2 ? kOne : kZero;
+    const Real f = inside * k.grad_factor(std::min(r2, pc.support2));  // grad_i W_ij = f (x_i - x_j)
+    const Real dvx = pi.vx - vx[j], dvy = pi.vy - vy[j], vr = dvx * dx + dvy * dy;
     // One division for both 1 / (r^2 + eta^2) and 1 / (rho_i + rho_j).
-    const double r2e = r2 + pc.eta2, rho_sum = pi.rho + rho[j], inv = 1.0 / (r2e * rho_sum);
-    const double inv_r2e = inv * rho_sum;
-    const double mu = pc.h * vr * inv_r2e;
-    double visc = 0.0, lam = 0.0;
+    const Real r2e = r2 + pc.eta2, rho_sum = pi.rho + rho[j], inv = kOne / (r2e * rho_sum);
+    const Real inv_r2e = inv * rho_sum;
+    const Real mu = pc.h * vr * inv_r2e;
+    Real visc = kZero, lam = kZero;
     if constexpr (kLaminar) lam = pc.four_nu * f * r2 * inv;  // times v_ij: a_i += m_j lam v_ij, a_j -= m_i lam v_ij
-    else visc = vr < 0.0 ? (-pc.alpha * 0.5 * (pi.c + c[j]) * mu + pc.beta * mu * mu) * 2.0 * inv * r2e : 0.0;
-    const double force = (pi.p_over_rho2 + pr2[j] + visc) * f;  // a_i -= m_j force x_ij, a_j += m_i force x_ij
+    else visc = vr < kZero ? (-pc.alpha * kHalf * (pi.c + c[j]) * mu + pc.beta * mu * mu) * kTwo * inv * r2e : kZero;
+    const Real force = (pi.p_over_rho2 + pr2[j] + visc) * f;  // a_i -= m_j force x_ij, a_j += m_i force x_ij
     out.ax[l] -= m[j] * force * dx;
     out.ay[l] -= m[j] * force * dy;
     if constexpr (kLaminar) out.ax[l] += m[j] * lam * dvx, out.ay[l] += m[j] * lam * dvy;
-    const double fvr = f * vr;
+    const Real fvr = f * vr;
     out.drho[l] += pi.rho * vol[j] * fvr;
-    double drho_j = rho[j] * pi.volume * fvr;
+    Real drho_j = rho[j] * pi.volume * fvr;
     out.mu_max[l] = std::max(out.mu_max[l], inside * std::abs(mu));
     if constexpr (kDiffusion != Diffusion::Off) {
-      double drho_ji = rho[j] - pi.rho;
+      Real drho_ji = rho[j] - pi.rho;
       if constexpr (kDiffusion == Diffusion::Hydrostatic) drho_ji -= pc.hydrostatic_drho * dy;
-      const double d = pc.delta_h_c0 * 2.0 * drho_ji * (-f * r2) * inv_r2e;
+      const Real d = pc.delta_h_c0 * kTwo * drho_ji * (-f * r2) * inv_r2e;
       out.drho[l] += d * vol[j];
       drho_j -= d * pi.volume;
     }
@@ -100,12 +119,13 @@ template <Diffusion kDiffusion, bool kJMomentum, bool kLaminar, class Kernel>
 struct StressI {
   double xx, xy, yy;
 };
-template <class Kernel>
+// In double precision, whatever the accumulators' (Real: the fluid's pair precision).
+template <class Kernel, class Real>
 [[gnu::always_inline]] inline void add_sps_terms(const Kernel k, double support2, const ParticleI pi, const StressI ti, const ParticleStore& s,
                           const double* __restrict txx, const double* __restrict txy, const double* __restrict tyy, IndexRange r,
-                          LaneSums& out, const RateAccumulators& acc) {
-  double* __restrict acc_ax = acc.ax;
-  double* __restrict acc_ay = acc.ay;
+                          LaneSums& out, const RateAccumulatorsOf<Real>& acc) {
+  Real* __restrict acc_ax = acc.ax;
+  Real* __restrict acc_ay = acc.ay;
   const double* __restrict x = s.x.data();
   const double* __restrict y = s.y.data();
   const double* __restrict m = s.mass.data();
@@ -116,7 +136,7 @@ template <class Kernel>
     const double sxx = ti.xx + txx[j], sxy = ti.xy + txy[j], syy = ti.yy + tyy[j];
     const double fx = sxx * gx + sxy * gy, fy = sxy * gx + syy * gy;
     out.ax[l] += m[j] * fx, out.ay[l] += m[j] * fy;
-    acc_ax[j] -= pi.mass * fx, acc_ay[j] -= pi.mass * fy;
+    acc_ax[j] -= static_cast<Real>(pi.mass * fx), acc_ay[j] -= static_cast<Real>(pi.mass * fy);
   });
 }
 

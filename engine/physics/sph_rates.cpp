@@ -16,6 +16,7 @@ SphRates::SphRates(const CaseConfig& cfg, double wall_spacing)
       diffusion_(cfg.schemes.delta > 0 ? cfg.schemes.diffusion : DiffusionKind::None),
       laminar_(cfg.physics.viscosity != ViscosityKind::Artificial),
       turbulent_(cfg.physics.viscosity == ViscosityKind::LaminarSps),
+      precision_(cfg.schemes.pair_precision),
       eos_{cfg.physics.rho0, sound_speed(cfg), cfg.physics.gamma},
       gravity_(cfg.physics.gravity) {
   const double h = smoothing_length(cfg), c0 = sound_speed(cfg);
@@ -64,25 +65,34 @@ void SphRates::plan_blocks(std::int32_t nf, const CellList& fluid_cells, std::in
     const IndexRange near = wall_cells.rows(first_row - 1, last_row + 1);
     wall_windows[u] = {std::max(0, near.begin - kLanes), std::min(nw, near.end + kLanes)};
   }
-  fluid_partials_.plan(fluid_windows, 3);
+  if (precision_ == PairPrecision::Single) fluid_partials_single_.plan(fluid_windows, 3);
+  else fluid_partials_.plan(fluid_windows, 3);
   wall_partials_.plan(wall_windows, 1);
   block_wall_power_.assign(blocks_.size(), 0.0);
 }
 
-template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
+template <class Real, class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
 DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_block(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells,
                                                                  const ParticleStore& walls, const CellList& wall_cells, std::size_t u) const {
   BlockMaxima maxima;
-  fluid_partials_.zero(u), wall_partials_.zero(u);
-  const RateAccumulators fa{fluid_partials_.field(u, 0), fluid_partials_.field(u, 1), fluid_partials_.field(u, 2)};
+  BasicBlockPartials<Real>& partials = fluid_partials<Real>();
+  partials.zero(u), wall_partials_.zero(u);
+  const RateAccumulatorsOf<Real> fa{partials.field(u, 0), partials.field(u, 1), partials.field(u, 2)};
   const RateAccumulators wa{nullptr, nullptr, wall_partials_.field(u, 0)};
+  const PairSource<Real> fluid_source = [&] {
+    if constexpr (std::is_same_v<Real, float>) return fluid_mirror_.source();
+    else return pair_source(fluid);
+  }();
+  const PairSource<double> wall_source = pair_source(walls);
+  const PairConstantsOf<Real> fluid_pair = pair_.as<Real>();
   const bool push_only_walls = modified_walls(boundary_);
   double wall_power = 0;
   for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
     const ParticleI pi = particle_i(fluid, i);
-    LaneSums sums;
+    const ParticleOf<Real> pi_real = pi.as<Real>();
+    LaneSumsOf<Real> sums;
     fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
-      add_pair_terms<kDiffusion, true, kLaminar>(k, pair_, pi, fluid, r, sums, fa);
+      add_pair_terms<kDiffusion, true, kLaminar>(k, fluid_pair, pi_real, fluid_source, r, sums, fa);
     });
     LaneSums by_walls;  // kept apart to account for the work the walls do on the fluid
     // Modified walls push and never pull: a fluid particle in tension (p < 0, the stretched
@@ -94,7 +104,7 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_block(const Kernel& k
     wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
       near_walls = true;
       // Repulsive walls are slip walls: no viscous term of either kind.
-      add_pair_terms<Diffusion::Off, false, kLaminar && !kRepulsive>(k, kRepulsive ? slip_pair_ : pair_, pw, walls, r, by_walls, wa);
+      add_pair_terms<Diffusion::Off, false, kLaminar && !kRepulsive>(k, kRepulsive ? slip_pair_ : pair_, pw, wall_source, r, by_walls, wa);
       if constexpr (kRepulsive) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
       else if (push_only_walls) find_contact(contact_, pi, walls, r, contact);
     });
@@ -105,8 +115,8 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_block(const Kernel& k
       wall_power += pi.mass * (wall_ax * pi.vx + wall_ay * pi.vy);
       maxima.mu = std::max(maxima.mu, by_walls.max_mu());
     }
-    fa.ax[i] += sums.total_ax() + wall_ax, fa.ay[i] += sums.total_ay() + wall_ay;
-    fa.drho[i] += sums.total_drho() + wall_drho;
+    fa.ax[i] += static_cast<Real>(sums.total_ax() + wall_ax), fa.ay[i] += static_cast<Real>(sums.total_ay() + wall_ay);
+    fa.drho[i] += static_cast<Real>(sums.total_drho() + wall_drho);
     maxima.mu = std::max(maxima.mu, sums.max_mu());
     maxima.c = std::max(maxima.c, pi.c);
   }
@@ -121,13 +131,13 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_block(const Kernel& k
       fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
         add_sps_terms(k, pair_.support2, pi, ti, fluid, sps_.txx.data(), sps_.txy.data(), sps_.tyy.data(), r, sums, fa);
       });
-      fa.ax[i] += sums.total_ax(), fa.ay[i] += sums.total_ay();
+      fa.ax[i] += static_cast<Real>(sums.total_ax()), fa.ay[i] += static_cast<Real>(sums.total_ay());
     }
   }
   return maxima;
 }
 
-template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
+template <class Real, class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
 RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
                                    const CellList& wall_cells) const {
   const auto nf = static_cast<std::int32_t>(fluid.size()), nw = static_cast<std::int32_t>(walls.size());
@@ -137,15 +147,22 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
   // Maxima are exact in any order.
   double max_accel2 = 0, max_mu = 0, max_c = 0;
   const auto block_count = static_cast<std::int64_t>(blocks_.size());
+  constexpr bool kMirrored = std::is_same_v<Real, float>;
+  if constexpr (kMirrored) fluid_mirror_.resize(fluid.size());
 #pragma omp parallel reduction(max : max_accel2, max_mu, max_c)
   {
+    if constexpr (kMirrored) {  // every thread its stretch; every block reads all of them
+      const Stretch own = own_stretch(nf);
+      fluid_mirror_.copy(fluid, own.begin, own.end);
+#pragma omp barrier
+    }
 #pragma omp for schedule(dynamic, 1)
     for (std::int64_t b = 0; b < block_count; ++b) {
-      const BlockMaxima m = sum_block<Kernel, kDiffusion, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells, static_cast<std::size_t>(b));
+      const BlockMaxima m = sum_block<Real, Kernel, kDiffusion, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells, static_cast<std::size_t>(b));
       max_mu = std::max(max_mu, m.mu), max_c = std::max(max_c, m.c);
     }  // implied barrier: every block's buffers are complete
     const std::array<double*, 3> fluid_rates{fluid.ax.data(), fluid.ay.data(), fluid.drho.data()};
-    fluid_partials_.reduce(nf, fluid_rates, std::array{0.0, -gravity_, 0.0});
+    fluid_partials<Real>().reduce(nf, fluid_rates, std::array{0.0, -gravity_, 0.0});
     // The largest acceleration over the stretch this thread has just summed, while it is in
     // cache and with no barrier before it.
     const Stretch own = own_stretch(nf);
@@ -173,9 +190,12 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
   if (turbulent_) sps_.update(kernel_, pair_.h, fluid, fluid_cells, walls, wall_cells);
   const RateSummary summary = with_kernel(kernel_, pair_.h, [&](const auto& k) {
     using K = std::decay_t<decltype(k)>;
+    auto by_precision = [&]<Diffusion kD, bool kRepulsive, bool kLaminar>() {
+      return precision_ == PairPrecision::Single ? compute_with<float, K, kD, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells)
+                                                 : compute_with<double, K, kD, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells);
+    };
     auto by_viscosity = [&]<Diffusion kD, bool kRepulsive>() {
-      return laminar_ ? compute_with<K, kD, kRepulsive, true>(k, fluid, fluid_cells, walls, wall_cells)
-                      : compute_with<K, kD, kRepulsive, false>(k, fluid, fluid_cells, walls, wall_cells);
+      return laminar_ ? by_precision.template operator()<kD, kRepulsive, true>() : by_precision.template operator()<kD, kRepulsive, false>();
     };
     auto by_boundary = [&]<Diffusion kD>() {
       return boundary_ == BoundaryKind::Repulsive ? by_viscosity.template operator()<kD, true>()

@@ -8,12 +8,14 @@
 //  Kos (1999) short-range repulsion that keeps fluid particles from crossing;
 //  modified dynamic walls (English et al. 2022): dynamic layers whose density and velocity are
 //  taken from the fluid at mirrored ghost nodes before each evaluation (modified_boundary.hpp).
+#include <type_traits>
 #include <vector>
 
 #include "engine/neighbours/cell_list.hpp"
 #include "engine/parallel/block_partials.hpp"
 #include "engine/particles/particle_store.hpp"
 #include "engine/physics/modified_boundary.hpp"
+#include "engine/physics/pair_source.hpp"
 #include "engine/physics/pair_terms.hpp"
 #include "engine/physics/sps_stress.hpp"
 #include "engine/physics/tait_eos.hpp"
@@ -44,7 +46,7 @@ class SphRates {
   KernelKind kernel() const { return kernel_; }
 
  private:
-  template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
+  template <class Real, class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
   RateSummary compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
                            const CellList& wall_cells) const;
   // The pair sums of block u into its buffers: the hot loop, built for each vector ISA where the
@@ -55,7 +57,7 @@ class SphRates {
   template <class Kernel>
   void shepard_stretch(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, double* out, std::int64_t begin,
                        std::int64_t end) const;  // Shepard's sums of particles [begin, end), likewise built per ISA
-  template <class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
+  template <class Real, class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
   BlockMaxima sum_block(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
                         const CellList& wall_cells, std::size_t u) const;
 
@@ -63,6 +65,7 @@ class SphRates {
   BoundaryKind boundary_;
   DiffusionKind diffusion_;
   bool laminar_, turbulent_;
+  PairPrecision precision_;  // of the fluid-fluid pairs; the walls' are in double
   TaitEos eos_;
   PairConstants pair_, slip_pair_;
   RepulsiveConstants repulsive_;
@@ -75,6 +78,13 @@ class SphRates {
   void plan_blocks(std::int32_t nf, const CellList& fluid_cells, std::int32_t nw, const CellList& wall_cells) const;
   mutable std::vector<Window> blocks_, fluid_windows_, wall_windows_;
   mutable BlockPartials fluid_partials_, wall_partials_;
+  mutable FloatBlockPartials fluid_partials_single_;  // single precision: the fluid's partial sums,
+  mutable PairMirror fluid_mirror_;                   // and the float copies its pairs read
+  template <class Real>
+  BasicBlockPartials<Real>& fluid_partials() const {
+    if constexpr (std::is_same_v<Real, float>) return fluid_partials_single_;
+    else return fluid_partials_;
+  }
   mutable std::vector<double> block_wall_power_;
   mutable Field motion_vx_, motion_vy_;  // modified walls: their own velocity while the pair terms see the fluid's
 };

@@ -21,6 +21,7 @@ inline bool layered_walls(BoundaryKind b) { return b != BoundaryKind::Repulsive;
 inline bool modified_walls(BoundaryKind b) { return b == BoundaryKind::ModifiedSlip || b == BoundaryKind::ModifiedNoSlip; }
 enum class DiffusionKind { None, Molteni, Fourtakas };
 enum class ShiftingKind { None, Fickian };
+enum class PairPrecision { Double, Single };  // of the fluid's pair arithmetic (engine/physics/pair_source.hpp)
 // Viscous term: Monaghan's artificial viscosity (the paper's eq. 6), laminar viscosity of a
 // Newtonian fluid in the form of Lo & Shao (2002) with kinematic viscosity nu, or laminar plus
 // the sub-particle-scale turbulence of Dalrymple & Rogers (2006).
@@ -74,6 +75,7 @@ struct Schemes {
   DiffusionKind diffusion = DiffusionKind::None;
   double delta = 0.1;      // density-diffusion coefficient
   ShiftingKind shifting = ShiftingKind::None;  // particle shifting after each step (particle_shifting.hpp)
+  PairPrecision pair_precision = PairPrecision::Double;
 };
 
 struct TimeControl {

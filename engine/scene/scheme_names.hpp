@@ -22,6 +22,7 @@ inline constexpr NameTable<BoundaryKind, 4> kBoundaryNames{{{"dynamic", Boundary
 inline constexpr NameTable<DiffusionKind, 3> kDiffusionNames{
     {{"none", DiffusionKind::None}, {"molteni", DiffusionKind::Molteni}, {"fourtakas", DiffusionKind::Fourtakas}}};
 inline constexpr NameTable<ShiftingKind, 2> kShiftingNames{{{"none", ShiftingKind::None}, {"fickian", ShiftingKind::Fickian}}};
+inline constexpr NameTable<PairPrecision, 2> kPairPrecisionNames{{{"double", PairPrecision::Double}, {"single", PairPrecision::Single}}};
 inline constexpr NameTable<ViscosityKind, 3> kViscosityNames{
     {{"artificial", ViscosityKind::Artificial}, {"laminar", ViscosityKind::Laminar}, {"laminar-sps", ViscosityKind::LaminarSps}}};
 inline constexpr NameTable<ReferenceKind, 4> kReferenceNames{{{"ritter", ReferenceKind::Ritter},

@@ -24,6 +24,7 @@ nlohmann::json bench_row(const CaseConfig& config, const RunResult& r) {
                      {"message", r.message},
                      {"integrator", to_name(kIntegratorNames, config.schemes.integrator)},
                      {"boundary", to_name(kBoundaryNames, config.schemes.boundary)},
+                     {"pair_precision", to_name(kPairPrecisionNames, config.schemes.pair_precision)},  // a lever of the case's
                      {"dx", config.resolution.dx}};
   out.update(api::stats_json(s));
   // Fluid-only throughput too: wall particles cost less than fluid ones.

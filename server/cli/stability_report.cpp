@@ -29,12 +29,14 @@ std::string stability_markdown(const std::vector<StabilityRow>& rows, bool fast)
     md << buf;
   }
   md << "\n## Precision\n\n"
-        "The engine computes in double precision only; it offers no single-precision mode. A particle moves "
-        "about 1e-4 m per step (0.03 of dx = 0.005 m) at positions of order 1 m: in single precision (7 digits) "
-        "the position update would keep about 3 significant digits of each increment, and the pair sums "
-        "subtract pressures of order rho g H = 5e3 Pa to resolve differences of order 10 Pa across a kernel. "
-        "Both are comfortable in double precision, marginal in single. The throughput goal was met in double "
-        "precision (AVX-512, 8 lanes), so the trade was not needed.\n";
+        "The engine integrates in double precision. A particle moves about 1e-4 m per step (0.03 of dx = "
+        "0.005 m) at positions of order 1 m: in single precision (7 digits) the position update would keep "
+        "about 3 significant digits of each increment. The fluid's pair sums run in double by default; "
+        "`schemes.pair_precision: \"single\"` computes them in single (positions, densities and the update "
+        "in double, as DualSPHysics does), where they subtract pressures of order rho g H = 5e3 Pa to resolve "
+        "differences of order 10 Pa across a kernel: the rates then move by about 1e-6 of their largest value, "
+        "and the closed-form and Martin & Moyce errors by under 4e-5 of theirs (README, Speed). These runs are "
+        "in double.\n";
   return md.str();
 }
 

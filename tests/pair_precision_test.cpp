@@ -1,0 +1,107 @@
+// Single-precision pair sums (engine/physics/pair_source.hpp) against the double-precision ones
+// they round: the rates of one disordered scene for every viscosity and diffusion variant, and
+// the protocol errors of a dam break against its closed form.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "engine/physics/sph_rates.hpp"
+#include "engine/sim/simulation.hpp"
+#include "test_cases.hpp"
+
+namespace dambreak {
+namespace {
+
+constexpr double kDx = 0.01;
+
+struct Scene {
+  ParticleStore fluid, walls;
+  CellList fluid_cells, wall_cells;
+};
+
+// A jittered block of water, moving at random, its density off rest by up to 1 %, on three
+// rows of dynamic wall particles.
+Scene disordered_block(int n) {
+  const double radius = 2 * 1.4 * kDx;  // the support 2h, h = 1.4 dx (the default)
+  const CellGrid grid = CellGrid::covering(-0.05, -0.05, n * kDx + 0.05, n * kDx + 0.05, radius);
+  Scene s{{}, {}, CellList(grid), CellList(grid, CellList::Density::Sparse)};
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<NewParticle> fluid, walls;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const double rho = 1000 * (1 + 0.01 * u(rng));
+      fluid.push_back({(i + 0.5 + 0.2 * u(rng)) * kDx, (j + 0.5 + 0.2 * u(rng)) * kDx, rho, 1000 * kDx * kDx, 0.5 * u(rng), 0.5 * u(rng)});
+    }
+  for (int i = -3; i < n + 3; ++i)
+    for (int layer = 0; layer < 3; ++layer) walls.push_back({(i + 0.5) * kDx, -(layer + 0.5) * kDx, 1000.0, 1000 * kDx * kDx, 0.0, 0.0});
+  s.fluid.assign(fluid), s.walls.assign(walls);
+  s.wall_cells.rebuild(s.walls);
+  return s;
+}
+
+struct Worst {
+  double a = 0, drho = 0;  // largest difference over the largest value, of |a| and of |drho|
+};
+
+Worst single_against_double(ViscosityKind viscosity, DiffusionKind diffusion) {
+  CaseConfig c;
+  c.water = {{0, 1, 1}};
+  c.resolution.dx = kDx;
+  c.physics.viscosity = viscosity;
+  c.physics.nu = 1e-3;
+  c.schemes.diffusion = diffusion;
+  Scene in_double = disordered_block(24), in_single = disordered_block(24);
+  SphRates(c, kDx).compute(in_double.fluid, in_double.fluid_cells, in_double.walls, in_double.wall_cells, false);
+  c.schemes.pair_precision = PairPrecision::Single;
+  SphRates(c, kDx).compute(in_single.fluid, in_single.fluid_cells, in_single.walls, in_single.wall_cells, false);
+  const ParticleStore &d = in_double.fluid, &s = in_single.fluid;  // both re-sorted alike: same positions
+  double a_max = 0, drho_max = 0, a_diff = 0, drho_diff = 0;
+  for (Eigen::Index i = 0; i < d.x.size(); ++i) {
+    EXPECT_EQ(d.x[i], s.x[i]);
+    a_max = std::max(a_max, std::hypot(d.ax[i], d.ay[i])), drho_max = std::max(drho_max, std::abs(d.drho[i]));
+    a_diff = std::max(a_diff, std::hypot(d.ax[i] - s.ax[i], d.ay[i] - s.ay[i]));
+    drho_diff = std::max(drho_diff, std::abs(d.drho[i] - s.drho[i]));
+  }
+  for (Eigen::Index j = 0; j < in_double.walls.drho.size(); ++j)
+    drho_diff = std::max(drho_diff, std::abs(in_double.walls.drho[j] - in_single.walls.drho[j]));
+  EXPECT_GT(a_max, 10.0);  // the scene is far from rest: the sums are not small by accident
+  return {a_diff / a_max, drho_diff / drho_max};
+}
+
+// Float rounds to 6e-8; a sum of some twenty pair terms, with cancellation, to about 1e-6 of
+// its largest value. The bound leaves a factor of ten above what was measured.
+TEST(PairPrecision, SingleRatesMatchDoubleOnEveryVariant) {
+  for (ViscosityKind v : {ViscosityKind::Artificial, ViscosityKind::Laminar, ViscosityKind::LaminarSps})
+    for (DiffusionKind d : {DiffusionKind::None, DiffusionKind::Molteni, DiffusionKind::Fourtakas}) {
+      const Worst w = single_against_double(v, d);
+      EXPECT_LT(w.a, 2e-5) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
+      EXPECT_LT(w.drho, 2e-5) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
+      EXPECT_GT(w.a, 0.0);  // single precision did run: its rounding shows
+    }
+}
+
+// The bar for the single-precision lever: the protocol errors move by under 1 % of
+// their values. Ritter's dam break at dx = 0.02 m (its L1 and front at t = 0.3 and 0.6 s).
+TEST(PairPrecision, RitterProtocolErrorsMoveByUnderOnePercent) {
+  std::vector<ProtocolComparison> by_precision[2];
+  for (const char* precision : {"double", "single"}) {
+    Simulation sim(test::preset_case("ritter", {{"schemes.pair_precision", precision}}));
+    const RunResult r = sim.run();
+    ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+    EXPECT_EQ(r.stats.particles_lost, 0u);
+    for (const auto& p : r.validation->profiles) by_precision[precision[0] == 's'].push_back(p.protocol);
+  }
+  ASSERT_EQ(by_precision[0].size(), 2u);
+  ASSERT_EQ(by_precision[1].size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const ProtocolComparison &d = by_precision[0][k], &s = by_precision[1][k];
+    EXPECT_NEAR(s.l1, d.l1, 0.01 * d.l1) << "profile " << k;
+    EXPECT_NEAR(s.front_sim, d.front_sim, 0.01 * std::abs(d.front_sim)) << "profile " << k;
+    EXPECT_NE(s.l1, d.l1) << "the two runs are the same run";
+  }
+}
+
+}  // namespace
+}  // namespace dambreak
