@@ -28,10 +28,15 @@ ScalingRung rung(std::string label, nlohmann::json body, double particle_steps) 
 }
 }  // namespace
 
-std::vector<ScalingRung> scaling_ladder(double particle_steps) {
+std::vector<ScalingRung> scaling_ladder(double particle_steps, const std::vector<std::pair<std::string, std::string>>& overrides) {
+  auto preset = [&](const std::string& name) {
+    nlohmann::json body = api::preset(name);
+    for (const auto& [key, value] : overrides) api::apply_override(body, key, value);
+    return body;
+  };
   std::vector<ScalingRung> ladder;
-  for (const std::string& name : api::preset_names()) ladder.push_back(rung(name, api::preset(name), particle_steps));
-  const nlohmann::json paper = api::preset(kPaperCase);
+  for (const std::string& name : api::preset_names()) ladder.push_back(rung(name, preset(name), particle_steps));
+  const nlohmann::json paper = preset(kPaperCase);
   const double dx = paper["resolution"]["dx"].get<double>();
   for (const int refine : {2, 4, 8}) {  // 4x, 16x and 64x the particles
     nlohmann::json body = paper;

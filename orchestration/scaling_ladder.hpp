@@ -5,6 +5,7 @@
 // cost per particle-step should then be flat from ten thousand to half a million particles.
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dambreak::orchestration {
@@ -16,7 +17,9 @@ struct ScalingRung {
 
 // particle_steps: what each rung should cost (particles x acoustic steps CFL h / c0); the
 // simulated time of each rung is cut to that, never lengthened past the preset's own end.
-std::vector<ScalingRung> scaling_ladder(double particle_steps);
+// overrides (dotted key, value), e.g. {"schemes.pair_precision", "single"}: set on every rung
+// before it is refined and cut.
+std::vector<ScalingRung> scaling_ladder(double particle_steps, const std::vector<std::pair<std::string, std::string>>& overrides = {});
 
 // The engine's speed levers as built and run: SIMD width, cell columns, thread count...
 nlohmann::json engine_levers();

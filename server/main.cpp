@@ -11,7 +11,7 @@ const char* kUsage =
     "usage:\n"
     "  dambreak run CASE.json [--set key=value ...] [--out RESULT.json] [--vtk DIR] [--quiet]\n"
     "  dambreak run --preset NAME [--set key=value ...] [--out RESULT.json] [--vtk DIR] [--quiet]\n"
-    "  dambreak bench [--preset NAME] [--set key=value ...] | --scaling [PARTICLE_STEPS]\n"
+    "  dambreak bench [--preset NAME] [--set key=value ...] | --scaling [PARTICLE_STEPS] [--set key=value ...]\n"
     "  dambreak serve [--host 127.0.0.1] [--port 8080] [--store files:DIR | postgresql://...] [--workers 1] [--token-file FILE] [--insecure]\n"
     "                 [--server-name NAME] [--lease-seconds 5] [--max-attempts 3]   (shared store; or DAMBREAK_DATABASE_URL)\n"
     "  dambreak stability [--fast] [--out docs/stability.md]\n"

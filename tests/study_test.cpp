@@ -174,5 +174,14 @@ TEST(Scaling, EveryRungCostsTheSameParticleStepsWithItsOutputsOff) {
   EXPECT_GT(estimate_cost(api::parse_and_validate_case(ladder.back().case_json)).particles, 5e5);
 }
 
+// bench --scaling --set key=value: the override reaches every rung, refined ones included.
+TEST(Scaling, OverridesReachEveryRung) {
+  const auto ladder = orchestration::scaling_ladder(5e7, {{"schemes.pair_precision", "single"}});
+  ASSERT_EQ(ladder.size(), api::preset_names().size() + 3);
+  for (const auto& rung : ladder)
+    EXPECT_EQ(api::parse_and_validate_case(rung.case_json).schemes.pair_precision, PairPrecision::Single) << rung.label;
+  EXPECT_THROW(orchestration::scaling_ladder(5e7, {{"schemes.pair_precision", "half"}}), std::exception);
+}
+
 }  // namespace
 }  // namespace dambreak

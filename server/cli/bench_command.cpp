@@ -33,11 +33,11 @@ nlohmann::json bench_row(const CaseConfig& config, const RunResult& r) {
   return out;
 }
 
-int scaling_bench(double particle_steps) {
+int scaling_bench(double particle_steps, const Overrides& overrides) {
   nlohmann::json rows = nlohmann::json::array();
   bool all_completed = true;
   std::fprintf(stderr, "%-32s %9s %7s %8s %12s %9s\n", "case", "particles", "steps", "wall [s]", "p-steps/s", "ns/p-step");
-  for (const orchestration::ScalingRung& rung : orchestration::scaling_ladder(particle_steps)) {
+  for (const orchestration::ScalingRung& rung : orchestration::scaling_ladder(particle_steps, overrides)) {
     const CaseConfig config = api::parse_and_validate_case(rung.case_json);
     Simulation sim(config);
     const RunResult r = sim.run();
@@ -67,8 +67,9 @@ int bench_command(const Args& given) {
       args.erase(args.begin() + static_cast<std::ptrdiff_t>(i) + 1);
     }
     args.erase(args.begin() + static_cast<std::ptrdiff_t>(i));
-    if (!args.empty()) throw std::invalid_argument("--scaling runs its own ladder: no case or option besides it");
-    return scaling_bench(scaling);
+    const Overrides overrides = take_overrides(args);  // e.g. schemes.pair_precision=single, on every rung
+    if (!args.empty()) throw std::invalid_argument("--scaling runs its own ladder: no case or option besides it but --set");
+    return scaling_bench(scaling, overrides);
   }
   bool has_source = false;
   for (std::size_t i = 0; i < args.size(); ++i) {

@@ -9,22 +9,33 @@
 
 namespace dambreak::cli {
 
+Overrides take_overrides(std::vector<std::string>& args) {
+  Overrides overrides;
+  std::vector<std::string> rest;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    if (args[i] != "--set") {
+      rest.push_back(args[i]);
+      continue;
+    }
+    if (i + 1 >= args.size()) throw std::invalid_argument("--set needs a value");
+    const std::string& kv = args[++i];
+    const auto eq = kv.find('=');
+    if (eq == std::string::npos) throw std::invalid_argument("--set expects key=value, got '" + kv + "'");
+    overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+  }
+  args = rest;
+  return overrides;
+}
+
 CaseSource take_case_source(std::vector<std::string>& args) {
   CaseSource s;
+  s.overrides = take_overrides(args);
   std::vector<std::string> rest;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
-      return args[++i];
-    };
     if (a == "--preset") {
-      s.preset = value();
-    } else if (a == "--set") {
-      const std::string kv = value();
-      const auto eq = kv.find('=');
-      if (eq == std::string::npos) throw std::invalid_argument("--set expects key=value, got '" + kv + "'");
-      s.overrides.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+      if (i + 1 >= args.size()) throw std::invalid_argument(a + " needs a value");
+      s.preset = args[++i];
     } else if (!a.empty() && a[0] != '-' && s.file.empty() && s.preset.empty()) {
       s.file = a;
     } else {
