@@ -40,14 +40,18 @@ class CellList {
     return {at(first, 0), at(last, 0)};
   }
 
+  // False only where no particle of this list is within the search radius of (x, y): a sparse
+  // list's unmarked cells (after rebuild()). A dense list may reach anywhere.
+  bool may_reach(double x, double y) const { return !sparse_ || reachable_[static_cast<std::size_t>(grid_.cell(x, y))]; }
+
   // Calls f(IndexRange) for each of the (up to) three rows of cells around (x, y): in each, the
   // columns that the search radius reaches from (x, y).
   // Both range walks are always inlined, with their f: the pair loops must land in the function
   // that calls them, which a portable build compiles for each vector ISA (vector_dispatch.hpp).
   template <class F>
   [[gnu::always_inline]] void for_each_neighbour_range(double x, double y, F&& f) const {
+    if (!may_reach(x, y)) return;
     const int cy = grid_.row(y);
-    if (sparse_ && !reachable_[static_cast<std::size_t>(cy * grid_.nx + grid_.column(x))]) return;
     for (int r = std::max(cy - 1, row_lo_); r <= std::min(cy + 1, row_hi_); ++r) {
       // An empty stretch of the row (most rows of a wall list) is skipped before the chord's sqrt.
       if (at(r, grid_.column(x - grid_.size)) == at(r, grid_.column(x + grid_.size) + 1)) continue;

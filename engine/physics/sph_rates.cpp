@@ -69,31 +69,23 @@ void SphRates::plan_blocks(std::int32_t nf, const CellList& fluid_cells, std::in
   else fluid_partials_.plan(fluid_windows, 3);
   wall_partials_.plan(wall_windows, 1);
   block_wall_power_.assign(blocks_.size(), 0.0);
+  for (Field* f : {&wall_ax_, &wall_ay_, &wall_drho_})
+    if (f->size() != nf) f->resize(nf);
 }
 
-template <class Real, class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
-DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_block(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells,
-                                                                 const ParticleStore& walls, const CellList& wall_cells, std::size_t u) const {
-  BlockMaxima maxima;
-  BasicBlockPartials<Real>& partials = fluid_partials<Real>();
-  partials.zero(u), wall_partials_.zero(u);
-  const RateAccumulatorsOf<Real> fa{partials.field(u, 0), partials.field(u, 1), partials.field(u, 2)};
+template <class Kernel, bool kRepulsive, bool kLaminar>
+DAMBREAK_VECTOR_CLONES double SphRates::sum_wall_pairs(const Kernel& k, const ParticleStore& fluid, const ParticleStore& walls,
+                                                       const CellList& wall_cells, std::size_t u) const {
   const RateAccumulators wa{nullptr, nullptr, wall_partials_.field(u, 0)};
-  const PairSource<Real> fluid_source = [&] {
-    if constexpr (std::is_same_v<Real, float>) return fluid_mirror_.source();
-    else return pair_source(fluid);
-  }();
   const PairSource<double> wall_source = pair_source(walls);
-  const PairConstantsOf<Real> fluid_pair = pair_.as<Real>();
   const bool push_only_walls = modified_walls(boundary_);
-  double wall_power = 0;
+  double wall_power = 0, max_mu = 0;
   for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
+    if (!wall_cells.may_reach(fluid.x[i], fluid.y[i])) {  // most particles: no wall near
+      wall_ax_[i] = wall_ay_[i] = wall_drho_[i] = 0;
+      continue;
+    }
     const ParticleI pi = particle_i(fluid, i);
-    const ParticleOf<Real> pi_real = pi.as<Real>();
-    LaneSumsOf<Real> sums;
-    fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
-      add_pair_terms<kDiffusion, true, kLaminar>(k, fluid_pair, pi_real, fluid_source, r, sums, fa);
-    });
     LaneSums by_walls;  // kept apart to account for the work the walls do on the fluid
     // Modified walls push and never pull: a fluid particle in tension (p < 0, the stretched
     // tongue of a dam break) is not drawn into the wall, whose own pressure is >= 0.
@@ -113,14 +105,37 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_block(const Kernel& k
       if (push_only_walls) contact.add_force(contact_, by_walls);
       wall_ax = by_walls.total_ax(), wall_ay = by_walls.total_ay(), wall_drho = by_walls.total_drho();
       wall_power += pi.mass * (wall_ax * pi.vx + wall_ay * pi.vy);
-      maxima.mu = std::max(maxima.mu, by_walls.max_mu());
+      max_mu = std::max(max_mu, by_walls.max_mu());
     }
-    fa.ax[i] += static_cast<Real>(sums.total_ax() + wall_ax), fa.ay[i] += static_cast<Real>(sums.total_ay() + wall_ay);
-    fa.drho[i] += static_cast<Real>(sums.total_drho() + wall_drho);
+    wall_ax_[i] = wall_ax, wall_ay_[i] = wall_ay, wall_drho_[i] = wall_drho;
+  }
+  block_wall_power_[u] = wall_power;
+  return max_mu;
+}
+
+template <class Real, class Kernel, Diffusion kDiffusion, bool kLaminar>
+DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_fluid_pairs(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells,
+                                                                       std::size_t u) const {
+  BlockMaxima maxima;
+  BasicBlockPartials<Real>& partials = fluid_partials<Real>();
+  const RateAccumulatorsOf<Real> fa{partials.field(u, 0), partials.field(u, 1), partials.field(u, 2)};
+  const PairSource<Real> fluid_source = [&] {
+    if constexpr (std::is_same_v<Real, float>) return fluid_mirror_.source();
+    else return pair_source(fluid);
+  }();
+  const PairConstantsOf<Real> fluid_pair = pair_.as<Real>();
+  for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
+    const ParticleI pi = particle_i(fluid, i);
+    const ParticleOf<Real> pi_real = pi.as<Real>();
+    LaneSumsOf<Real> sums;
+    fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
+      add_pair_terms<kDiffusion, true, kLaminar>(k, fluid_pair, pi_real, fluid_source, r, sums, fa);
+    });
+    fa.ax[i] += static_cast<Real>(sums.total_ax() + wall_ax_[i]), fa.ay[i] += static_cast<Real>(sums.total_ay() + wall_ay_[i]);
+    fa.drho[i] += static_cast<Real>(sums.total_drho() + wall_drho_[i]);
     maxima.mu = std::max(maxima.mu, sums.max_mu());
     maxima.c = std::max(maxima.c, pi.c);
   }
-  block_wall_power_[u] = wall_power;
   // Laminar + SPS: the SPS stress over the same pairs, a pass of its own (not one more variant
   // of the pass above: that would compile every combination once more).
   if (turbulent_) {
@@ -134,6 +149,17 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_block(const Kernel& k
       fa.ax[i] += static_cast<Real>(sums.total_ax()), fa.ay[i] += static_cast<Real>(sums.total_ay());
     }
   }
+  return maxima;
+}
+
+template <class Real, class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
+SphRates::BlockMaxima SphRates::sum_block(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
+                                          const CellList& wall_cells, std::size_t u) const {
+  fluid_partials<Real>().zero(u), wall_partials_.zero(u);
+  // The walls first: the fluid pass adds their totals with its own, one sum per particle.
+  const double wall_mu = sum_wall_pairs<Kernel, kRepulsive, kLaminar>(k, fluid, walls, wall_cells, u);
+  BlockMaxima maxima = sum_fluid_pairs<Real, Kernel, kDiffusion, kLaminar>(k, fluid, fluid_cells, u);
+  maxima.mu = std::max(maxima.mu, wall_mu);
   return maxima;
 }
 

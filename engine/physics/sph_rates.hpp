@@ -49,17 +49,28 @@ class SphRates {
   template <class Real, class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
   RateSummary compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
                            const CellList& wall_cells) const;
-  // The pair sums of block u into its buffers: the hot loop, built for each vector ISA where the
-  // build dispatches by CPU (engine/parallel/vector_dispatch.hpp).
+  // The pair sums of block u into its buffers. Its two passes are the hot loops, built for each
+  // vector ISA where the build dispatches by CPU (engine/parallel/vector_dispatch.hpp).
   struct BlockMaxima {
     double mu = 0, c = 0;
   };
   template <class Kernel>
   void shepard_stretch(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, double* out, std::int64_t begin,
                        std::int64_t end) const;  // Shepard's sums of particles [begin, end), likewise built per ISA
+  // Block u: its buffers zeroed, then its particles' wall pairs, then their fluid pairs. Two passes,
+  // so that the precision and the diffusion (the fluid's) and the boundary (the walls') are
+  // template parameters of one pass each, not of both: half the instantiations to compile.
   template <class Real, class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
   BlockMaxima sum_block(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
                         const CellList& wall_cells, std::size_t u) const;
+  // The walls' pair terms (in double) and forces on each particle i of block u, into the walls'
+  // buffers and wall_ax_, wall_ay_, wall_drho_ at i (zero where no wall is near); returns the largest mu.
+  template <class Kernel, bool kRepulsive, bool kLaminar>
+  double sum_wall_pairs(const Kernel& k, const ParticleStore& fluid, const ParticleStore& walls, const CellList& wall_cells,
+                        std::size_t u) const;
+  // The fluid pairs of block u in precision Real, each particle's own sums added with its wall totals.
+  template <class Real, class Kernel, Diffusion kDiffusion, bool kLaminar>
+  BlockMaxima sum_fluid_pairs(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, std::size_t u) const;
 
   KernelKind kernel_;
   BoundaryKind boundary_;
@@ -86,6 +97,7 @@ class SphRates {
     else return fluid_partials_;
   }
   mutable std::vector<double> block_wall_power_;
+  mutable Field wall_ax_, wall_ay_, wall_drho_;  // per fluid particle: what the walls give it (sum_wall_pairs)
   mutable Field motion_vx_, motion_vy_;  // modified walls: their own velocity while the pair terms see the fluid's
 };
 
