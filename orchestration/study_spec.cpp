@@ -14,7 +14,8 @@ const std::vector<VariantAxis>& variant_axes() {
                                                 {"kernel", "/schemes/kernel"},
                                                 {"boundary", "/schemes/boundary"},
                                                 {"viscosity", "/physics/viscosity"},
-                                                {"shifting", "/schemes/shifting"}};
+                                                {"shifting", "/schemes/shifting"},
+                                                {"precision", "/schemes/pair_precision"}};
   return axes;
 }
 
@@ -72,7 +73,7 @@ StudySpec parse_study_spec(const json& body) {
     if (!v.is_object()) throw CaseError("/variants", "must be an object such as {\"integrator\": [\"beeman\", \"symplectic\"]}");
     for (const auto& [key, values] : v.items()) {
       const std::string pointer = "/variants/" + key;
-      if (!is_axis(key)) throw CaseError(pointer, "unknown variant '" + key + "' (integrator, kernel, boundary, viscosity, shifting)");
+      if (!is_axis(key)) throw CaseError(pointer, "unknown variant '" + key + "' (integrator, kernel, boundary, viscosity, shifting, precision)");
       if (!values.is_array() || values.empty()) throw CaseError(pointer, "must be a non-empty list of names");
       if (values.size() > kMaxStudyRuns) throw CaseError(pointer, "lists " + std::to_string(values.size()) + " names; at most " + std::to_string(kMaxStudyRuns));
       std::vector<std::string> names;

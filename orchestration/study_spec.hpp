@@ -15,7 +15,7 @@ struct VariantAxis {
   const char* key;      // "integrator"
   const char* pointer;  // "/schemes/integrator"
 };
-const std::vector<VariantAxis>& variant_axes();  // integrator, kernel, boundary, viscosity, shifting
+const std::vector<VariantAxis>& variant_axes();  // integrator, kernel, boundary, viscosity, shifting, precision
 
 struct StudySpec {
   nlohmann::json base_case;              // the case every rung starts from (preset and overrides applied)

@@ -19,7 +19,7 @@ const char* kUsage =
     "  dambreak render RESULT.json DIR [--color p|rho|speed|vx|vy] [--scale fixed|percentile] [--width 960] [--animate] [--fps 10]\n"
     "  dambreak report [--out docs/paper-reproduction.md] [--quick]\n"
     "  dambreak compare CASE_A CASE_B [--set key=value ...] [--out FILE]\n"
-    "  dambreak study CASE (--dx 0.04,0.02,0.01 | --budget-seconds 120 [--rungs 3]) [--integrator beeman,symplectic] [--kernel ...] [--boundary ...] [--viscosity ...] [--shifting ...] [--out FILE.md] [--svg FILE.svg]\n"
+    "  dambreak study CASE (--dx 0.04,0.02,0.01 | --budget-seconds 120 [--rungs 3]) [--integrator beeman,symplectic] [--kernel ...] [--boundary ...] [--viscosity ...] [--shifting ...] [--precision double,single] [--out FILE.md] [--svg FILE.svg]\n"
     "presets: paper-obstacle-solid, paper-obstacle-perforated, ritter, stoker, martin-moyce, buchner (dambreak presets lists them)\n";
 }
 

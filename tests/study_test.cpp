@@ -81,6 +81,11 @@ TEST(Study, MalformedRequestsNameTheirField) {
   const json rung = orchestration::rung_case(spec, orchestration::variant_combinations(spec)[1], 0.02);
   EXPECT_EQ(rung["schemes"]["integrator"], "symplectic");
   EXPECT_EQ(rung["resolution"]["dx"], 0.02);
+  // The pair precision is an axis too: error against run time for the single-precision lever.
+  const auto by_precision = parse_study_spec({{"preset", "ritter"}, {"dx", {0.04, 0.02}}, {"variants", {{"precision", {"double", "single"}}}}});
+  ASSERT_EQ(orchestration::variant_combinations(by_precision).size(), 2u);
+  const json single = orchestration::rung_case(by_precision, orchestration::variant_combinations(by_precision)[1], 0.02);
+  EXPECT_EQ(api::parse_and_validate_case(single).schemes.pair_precision, PairPrecision::Single);
 }
 
 // With a fixed throughput the model is exact arithmetic: the ladder the budget picks fits it, and

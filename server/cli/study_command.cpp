@@ -1,5 +1,5 @@
 // dambreak study CASE (--dx 0.04,0.02,0.01 | --budget-seconds S [--rungs 3]) [--integrator a,b]
-// [--kernel ...] [--boundary ...] [--viscosity ...] [--shifting ...] [--set key=value ...]
+// [--kernel ...] [--boundary ...] [--viscosity ...] [--shifting ...] [--precision double,single] [--set key=value ...]
 // [--out FILE.md] [--svg FILE.svg]: error against run time, the rungs run here one after another.
 // The request is read, planned and reported by the same code as POST /studies.
 #include <cmath>
