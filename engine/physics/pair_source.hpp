@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "engine/particles/particle_store.hpp"
-#include "engine/scene/case_config.hpp"
 
 namespace dambreak {
 
@@ -49,18 +48,6 @@ class PairMirror {
  private:
   std::array<std::vector<float>*, 9> fields() { return {&x_, &y_, &vx_, &vy_, &rho_, &p_rho2_, &volume_, &c_, &mass_}; }
   std::vector<float> x_, y_, vx_, vy_, rho_, p_rho2_, volume_, c_, mass_;
-};
-
-// The arithmetic type of a precision, for the compile-time variants.
-template <PairPrecision>
-struct PairReal;
-template <>
-struct PairReal<PairPrecision::Double> {
-  using type = double;
-};
-template <>
-struct PairReal<PairPrecision::Single> {
-  using type = float;
 };
 
 }  // namespace dambreak
