@@ -250,7 +250,7 @@ DAMBREAK_VECTOR_CLONES void SphRates::shepard_stretch(const Kernel& k, const Par
   const double* __restrict x = fluid.x.data();
   const double* __restrict y = fluid.y.data();
   const double* __restrict m = fluid.mass.data();
-  const double* __restrict rho = fluid.rho.data();
+  const double* __restrict vol = shepard_volume_.data();
   for (std::int64_t i = begin; i < end; ++i) {
     const double xi = x[i], yi = y[i];
     double num = 0, den = 0;
@@ -261,7 +261,7 @@ DAMBREAK_VECTOR_CLONES void SphRates::shepard_stretch(const Kernel& k, const Par
         const double dx = xi - x[j], dy = yi - y[j];
         const double w = k.w(std::sqrt(dx * dx + dy * dy));
         n += m[j] * w;
-        d += m[j] / rho[j] * w;
+        d += vol[j] * w;
       }
       num += n, den += d;
     });
@@ -273,9 +273,16 @@ void SphRates::shepard(ParticleStore& fluid, CellList& fluid_cells, Field& scrat
   fluid_cells.rebuild(fluid);
   const auto n = static_cast<std::int64_t>(fluid.size());
   if (scratch.size() != fluid.rho.size()) scratch.resize(fluid.rho.size());
+  if (shepard_volume_.size() != fluid.rho.size()) shepard_volume_.resize(fluid.rho.size());
   with_kernel(kernel_, pair_.h, [&](const auto& k) {
     // Every particle's neighbour sums: worth a team at any size (unlike the O(N) passes).
-    for_each_stretch(n, [&](std::int64_t begin, std::int64_t end) { shepard_stretch(k, fluid, fluid_cells, scratch.data(), begin, end); }, 1);
+    for_each_stretch(n, [&](std::int64_t begin, std::int64_t end) {
+      // m_j / rho_j once a particle, not once a pair: a division a lane beside the kernel's
+      // square root and its own division held the pass to the divider's pace.
+      for (std::int64_t i = begin; i < end; ++i) shepard_volume_[i] = fluid.mass[i] / fluid.rho[i];
+#pragma omp barrier
+      shepard_stretch(k, fluid, fluid_cells, scratch.data(), begin, end);
+    }, 1);
   });
   fluid.rho.swap(scratch);
 }

@@ -98,6 +98,7 @@ class SphRates {
   }
   mutable std::vector<double> block_wall_power_;
   mutable Field wall_ax_, wall_ay_, wall_drho_;  // per fluid particle: what the walls give it (sum_wall_pairs)
+  mutable Field shepard_volume_;  // m / rho of every fluid particle, for the Shepard filter's sums
   mutable Field motion_vx_, motion_vy_;  // modified walls: their own velocity while the pair terms see the fluid's
 };
 
