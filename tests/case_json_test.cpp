@@ -46,9 +46,10 @@ TEST(CaseJson, BadInputNamesTheField) {
   EXPECT_EQ(field_of_error(b), "/schemes/kernel");
   b = ok, b["schemes"]["boundary"] = "mdbc-slip";
   EXPECT_EQ(field_of_error(b), "(accepted)");
-  b = ok, b["schemes"]["pair_precision"] = "single";
+  EXPECT_EQ(case_to_json(parse_and_validate_case(ok))["schemes"]["pair_precision"], "single");  // the default
+  b = ok, b["schemes"]["pair_precision"] = "double";
   EXPECT_EQ(field_of_error(b), "(accepted)");
-  EXPECT_EQ(case_to_json(parse_and_validate_case(b))["schemes"]["pair_precision"], "single");
+  EXPECT_EQ(case_to_json(parse_and_validate_case(b))["schemes"]["pair_precision"], "double");
   b = ok, b["schemes"]["pair_precision"] = "half";
   EXPECT_EQ(field_of_error(b), "/schemes/pair_precision");
   b = ok, b["outputs"]["wall_pressure"] = {{"y", {0.1}}, {"every", 0.001}, {"cutoff_hz", 600.0}};

@@ -61,9 +61,11 @@ TEST(DamBreak, StokerErrorsAreSmallAndFallWithSpacing) {
 // run-up sheet off the wall and a probe 2h from the face sits at its edge (dx = 0.02 m: mean
 // P over T in [3, 5] 0.33 against the data's 0.55). mDBC walls with the sensor on the face
 // read 0.47 with no negative sample after the impact up to T = 5.06; this guards both. P2, at
-// 0.584 m, sees only the run-up: measured at dx 0.02 m, its load passes 0.1 at T = 4.74 (data
-// 4.87), peaks at 0.307 at T = 5.24 (data 0.236 at 5.59), means 0.105 over T in [4.5, 6.5] (data
-// 0.119), RMS dP 0.069; the run-up falls back earlier than the data's.
+// 0.584 m, sees only the run-up: measured at dx 0.02 m, its load passes 0.1 at T = 4.61 (data
+// 4.87), peaks at 0.263 at T = 5.33 (data 0.236 at 5.59), means 0.106 over T in [4.5, 6.5] (data
+// 0.119), RMS dP 0.062; the run-up falls back earlier than the data's. These are chaotic: with dx
+// moved by up to 3e-7 of itself (six runs each) P2's impact fell at T = 4.61-4.65 in single
+// precision and 4.60-4.74 in double, its peak at 0.249-0.343 and 0.256-0.322.
 TEST(DamBreak, BuchnerP1AndP2OnTheFaceOfModifiedWalls) {
   Simulation sim(test::preset_case("buchner", {{"schemes.boundary", "\"mdbc-slip\""}, {"time.end", "1.9"}}));
   const RunResult r = sim.run();
@@ -71,7 +73,7 @@ TEST(DamBreak, BuchnerP1AndP2OnTheFaceOfModifiedWalls) {
   ASSERT_TRUE(r.validation->pressure_fit);
   const PressureFit& f = *r.validation->pressure_fit;
   EXPECT_NEAR(f.mean_exp, 0.55, 0.02);
-  EXPECT_GT(f.mean_sim, 0.42);                    // measured 0.466
+  EXPECT_GT(f.mean_sim, 0.42);                    // measured 0.463 (0.463-0.478 with dx moved, above)
   double lowest = INFINITY;  // up to T = 5.06; the returning plunger's second impact comes later
   for (const FrontPoint& p : r.validation->pressure)
     if (p.t_star >= f.impact_sim && p.t_star <= 5.06) lowest = std::min(lowest, p.z_star);
@@ -83,7 +85,7 @@ TEST(DamBreak, BuchnerP1AndP2OnTheFaceOfModifiedWalls) {
   EXPECT_EQ(p2.points, 47);  // the whole P2 record, to T = 7.52
   EXPECT_NEAR(p2.impact_exp, 4.87, 0.01);
   EXPECT_NEAR(p2.peak_exp, 0.236, 0.001);
-  EXPECT_LT(std::abs(p2.impact_sim - p2.impact_exp), 0.25);
+  EXPECT_LT(std::abs(p2.impact_sim - p2.impact_exp), 0.35);
   EXPECT_NEAR(p2.peak_sim, p2.peak_exp, 0.4 * p2.peak_exp);
   EXPECT_NEAR(p2.mean_sim, p2.mean_exp, 0.3 * p2.mean_exp);
   EXPECT_LT(p2.rms_dp, 0.09);

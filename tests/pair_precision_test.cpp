@@ -52,6 +52,7 @@ Worst single_against_double(ViscosityKind viscosity, DiffusionKind diffusion) {
   c.physics.viscosity = viscosity;
   c.physics.nu = 1e-3;
   c.schemes.diffusion = diffusion;
+  c.schemes.pair_precision = PairPrecision::Double;
   Scene in_double = disordered_block(24), in_single = disordered_block(24);
   SphRates(c, kDx).compute(in_double.fluid, in_double.fluid_cells, in_double.walls, in_double.wall_cells, false);
   c.schemes.pair_precision = PairPrecision::Single;

@@ -57,10 +57,10 @@ void expect_one_thread_and_three_give_the_same_bytes([[maybe_unused]] const Case
 // Any last-bit difference shows in the frame's positions.
 TEST(Reproducibility, OneThreadAndThreeGiveTheSameBytes) { expect_one_thread_and_three_give_the_same_bytes(violent_case("0.25")); }
 
-// Single-precision pair sums: the float partial sums too are added in block order.
-TEST(Reproducibility, OneThreadAndThreeGiveTheSameBytesWithSinglePrecisionPairs) {
+// Double-precision pair sums (the default is single): their partial sums too are added in block order.
+TEST(Reproducibility, OneThreadAndThreeGiveTheSameBytesWithDoublePrecisionPairs) {
   CaseConfig c = violent_case("0.15");
-  c.schemes.pair_precision = PairPrecision::Single;
+  c.schemes.pair_precision = PairPrecision::Double;
   expect_one_thread_and_three_give_the_same_bytes(c);
 }
 

@@ -181,10 +181,10 @@ TEST(Scaling, EveryRungCostsTheSameParticleStepsWithItsOutputsOff) {
 
 // bench --scaling --set key=value: the override reaches every rung, refined ones included.
 TEST(Scaling, OverridesReachEveryRung) {
-  const auto ladder = orchestration::scaling_ladder(5e7, {{"schemes.pair_precision", "single"}});
+  const auto ladder = orchestration::scaling_ladder(5e7, {{"schemes.pair_precision", "double"}});  // not the default
   ASSERT_EQ(ladder.size(), api::preset_names().size() + 3);
   for (const auto& rung : ladder)
-    EXPECT_EQ(api::parse_and_validate_case(rung.case_json).schemes.pair_precision, PairPrecision::Single) << rung.label;
+    EXPECT_EQ(api::parse_and_validate_case(rung.case_json).schemes.pair_precision, PairPrecision::Double) << rung.label;
   EXPECT_THROW(orchestration::scaling_ladder(5e7, {{"schemes.pair_precision", "half"}}), std::exception);
 }
 

@@ -5,6 +5,7 @@
 
 #include "engine/physics/sph_rates.hpp"
 #include "engine/physics/sps_stress.hpp"
+#include "engine/scene/scheme_names.hpp"
 #include "engine/sim/simulation.hpp"
 
 namespace dambreak {
@@ -69,10 +70,16 @@ TEST(LaminarViscosity, LinearShearGivesNoForce) {
   const double dx = 0.01, nu = 1e-3;
   const int n = 30;
   Lattice l = shear_lattice(dx, n, [](double y) { return 0.5 * y; });
-  const SphRates rates(laminar_case(dx, nu), dx);
-  const auto [ex, ey] = interior_error(l, rates, 0.0, 3 * 1.4 * dx, n * dx);
-  EXPECT_LT(ex, 1e-9);
-  EXPECT_LT(ey, 1e-9);
+  // The cancellation is exact up to rounding: 1e-9 in double; single-precision pair sums (the
+  // default) round to about 1e-7 (measured 1.0e-7).
+  CaseConfig c = laminar_case(dx, nu);
+  for (const auto [precision, bound] : {std::pair{PairPrecision::Double, 1e-9}, std::pair{PairPrecision::Single, 1e-6}}) {
+    c.schemes.pair_precision = precision;
+    const SphRates rates(c, dx);
+    const auto [ex, ey] = interior_error(l, rates, 0.0, 3 * 1.4 * dx, n * dx);
+    EXPECT_LT(ex, bound) << to_name(kPairPrecisionNames, precision);
+    EXPECT_LT(ey, bound) << to_name(kPairPrecisionNames, precision);
+  }
 }
 
 // The SPS closure (Dalrymple & Rogers 2006) on a simple shear u = g y: S_xy = g/2, |S| = g,

@@ -75,7 +75,10 @@ struct Schemes {
   DiffusionKind diffusion = DiffusionKind::None;
   double delta = 0.1;      // density-diffusion coefficient
   ShiftingKind shifting = ShiftingKind::None;  // particle shifting after each step (particle_shifting.hpp)
-  PairPrecision pair_precision = PairPrecision::Double;
+  // Single: the fluid's pair sums in float (pair_source.hpp), as DualSPHysics computes its pair terms;
+  // the protocol errors move by under 1 % against double (README, Speed), and the paper case runs
+  // 13-23 % faster.
+  PairPrecision pair_precision = PairPrecision::Single;
 };
 
 struct TimeControl {

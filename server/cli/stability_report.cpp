@@ -31,12 +31,12 @@ std::string stability_markdown(const std::vector<StabilityRow>& rows, bool fast)
   md << "\n## Precision\n\n"
         "The engine integrates in double precision. A particle moves about 1e-4 m per step (0.03 of dx = "
         "0.005 m) at positions of order 1 m: in single precision (7 digits) the position update would keep "
-        "about 3 significant digits of each increment. The fluid's pair sums run in double by default; "
-        "`schemes.pair_precision: \"single\"` computes them in single (positions, densities and the update "
-        "in double, as DualSPHysics does), where they subtract pressures of order rho g H = 5e3 Pa to resolve "
-        "differences of order 10 Pa across a kernel: the rates then move by about 1e-6 of their largest value, "
-        "and the closed-form and Martin & Moyce errors by under 4e-5 of theirs (README, Speed). These runs are "
-        "in double.\n";
+        "about 3 significant digits of each increment. The fluid's pair sums run in single by default "
+        "(positions, densities, the walls' terms and the update in double, as DualSPHysics does), where they "
+        "subtract pressures of order rho g H = 5e3 Pa to resolve differences of order 10 Pa across a kernel: the "
+        "rates move by about 1e-6 of their largest value against double, and the closed-form and Martin & Moyce "
+        "errors by under 4e-5 of theirs (README, Speed); `schemes.pair_precision: \"double\"` computes them in "
+        "double. These runs are in single.\n";
   return md.str();
 }
 
