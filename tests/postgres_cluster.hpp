@@ -26,7 +26,14 @@ namespace dambreak::test {
 
 class TempCluster {
  public:
-  TempCluster() : dir_(std::filesystem::temp_directory_path() / ("dambreak-pg-" + std::to_string(::getpid()))) {
+  // A directory of its own (mkdtemp), not one named after the process id: a cluster left behind by
+  // a killed run under a reused id made initdb refuse its non-empty directory (seen as a test that
+  // failed in 0.07 s under ctest -j2, with 19 such directories in /tmp).
+  TempCluster() : dir_(make_fresh_dir()) {
+    if (dir_.empty()) {
+      why_not_ = "cannot create a temporary directory for the PostgreSQL cluster";
+      return;
+    }
     const auto err = dir_.string() + ".err";
     const std::string cmd = script() + " start " + dir_.string() + " 2>" + err;
     std::array<char, 512> buf{};
@@ -43,6 +50,7 @@ class TempCluster {
     } else {
       why_not_ = reason.str().empty() ? "postgres_cluster.sh start failed" : reason.str();
       not_installed_ = WIFEXITED(status) && WEXITSTATUS(status) == 3;
+      std::system((script() + " stop " + dir_.string()).c_str());  // what a failed start left, and the directory
     }
   }
   ~TempCluster() {
@@ -66,6 +74,10 @@ class TempCluster {
 
  private:
   static std::string script() { return std::string(DAMBREAK_TEST_SOURCE_DIR) + "/postgres_cluster.sh"; }
+  static std::filesystem::path make_fresh_dir() {
+    std::string path = (std::filesystem::temp_directory_path() / "dambreak-pg-XXXXXX").string();
+    return ::mkdtemp(path.data()) ? std::filesystem::path(path) : std::filesystem::path();
+  }
   std::filesystem::path dir_;
   std::string url_, why_not_;
   bool not_installed_ = false;
