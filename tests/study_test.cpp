@@ -84,8 +84,11 @@ TEST(Study, MalformedRequestsNameTheirField) {
   // The pair precision is an axis too: error against run time for the single-precision lever.
   const auto by_precision = parse_study_spec({{"preset", "ritter"}, {"dx", {0.04, 0.02}}, {"variants", {{"precision", {"double", "single"}}}}});
   ASSERT_EQ(orchestration::variant_combinations(by_precision).size(), 2u);
-  const json single = orchestration::rung_case(by_precision, orchestration::variant_combinations(by_precision)[1], 0.02);
-  EXPECT_EQ(api::parse_and_validate_case(single).schemes.pair_precision, PairPrecision::Single);
+  // Both rungs: single is also the default, so only the double rung shows the axis applied.
+  const json in_double = orchestration::rung_case(by_precision, orchestration::variant_combinations(by_precision)[0], 0.02);
+  const json in_single = orchestration::rung_case(by_precision, orchestration::variant_combinations(by_precision)[1], 0.02);
+  EXPECT_EQ(api::parse_and_validate_case(in_double).schemes.pair_precision, PairPrecision::Double);
+  EXPECT_EQ(api::parse_and_validate_case(in_single).schemes.pair_precision, PairPrecision::Single);
 }
 
 // With a fixed throughput the model is exact arithmetic: the ladder the budget picks fits it, and

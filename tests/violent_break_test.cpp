@@ -46,8 +46,9 @@ TEST(ViolentBreak, SolidObstacleModifiedSlipWalls) { expect_contained("paper-obs
 // run-up falls back (t = 0.7 s), to the edge of the default band: with dx moved by up to 4e-7 of
 // itself (eight runs a precision) the largest deviation was 0.15-0.31 in single precision and
 // 0.20-0.30 in double, and one single run (like the sanitizer build's) left the band at 0.698 rho0
-// at t = 0.72 s; with a band of 0.4 that run completed at 0.369, none lost. Containment is what
-// this test guards, so it runs with that band (README: known limits).
+// at t = 0.72 s. With a band of 0.4 all sixteen completed, none lost, the largest deviation 0.369
+// (the others at most 0.297). Containment is what this test guards, so it runs with that band
+// (README: known limits).
 TEST(ViolentBreak, SolidObstacleModifiedNoSlipWalls) { expect_contained("paper-obstacle-solid", "mdbc-no-slip", "none", 0.4); }
 
 // The contact spring behind modified walls on a fluid particle at (x, y), over every wall particle.
