@@ -9,7 +9,7 @@
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
-#if defined(__AVX2__) && defined(__FMA__) && !defined(__AVX512F__)
+#if (defined(__AVX2__) && defined(__FMA__)) || (defined(__AVX512F__) && defined(__AVX512VL__))
 #include <immintrin.h>
 #endif
 
@@ -104,6 +104,20 @@ template <class Lane>
   const __m256 dx = _mm256_sub_ps(_mm256_set1_ps(xi), _mm256_loadu_ps(x)), dy = _mm256_sub_ps(_mm256_set1_ps(yi), _mm256_loadu_ps(y));
   const __m256 close = _mm256_cmp_ps(_mm256_fmadd_ps(dy, dy, _mm256_mul_ps(dx, dx)), _mm256_set1_ps(radius2), _CMP_LT_OQ);
   return !_mm256_testz_ps(close, close);
+}
+#elif defined(__AVX512F__) && defined(__AVX512VL__)
+// A native AVX-512 build: the compare writes a mask register, tested at once (GCC's code for the
+// generic test's reduction below: a blend, an extract and three min-and-shuffle folds a chunk).
+// r^2 in the lanes' own form, as above.
+[[gnu::always_inline]] inline bool any_within(const double* x, const double* y, double xi, double yi, double radius2) {
+  static_assert(kLanes == 8, "one AVX-512 vector a chunk");
+  const __m512d dx = _mm512_sub_pd(_mm512_set1_pd(xi), _mm512_loadu_pd(x)), dy = _mm512_sub_pd(_mm512_set1_pd(yi), _mm512_loadu_pd(y));
+  return _mm512_cmp_pd_mask(_mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy)), _mm512_set1_pd(radius2), _CMP_LT_OQ) != 0;
+}
+[[gnu::always_inline]] inline bool any_within(const float* x, const float* y, float xi, float yi, float radius2) {
+  static_assert(kLanes == 8, "one AVX-512VL vector a chunk");
+  const __m256 dx = _mm256_sub_ps(_mm256_set1_ps(xi), _mm256_loadu_ps(x)), dy = _mm256_sub_ps(_mm256_set1_ps(yi), _mm256_loadu_ps(y));
+  return _mm256_cmp_ps_mask(_mm256_fmadd_ps(dx, dx, _mm256_mul_ps(dy, dy)), _mm256_set1_ps(radius2), _CMP_LT_OQ) != 0;
 }
 #else
 // The nearest lane's r^2 as a min reduction: a vector min and two folds, where an "any lane close"
