@@ -1,13 +1,20 @@
 // The same case gives the same result, byte for byte (wall time and throughput aside), on every
 // run and on any number of threads: the pair sums are kept per block of particles, not per
-// thread, and added in block order, whichever thread ran which block (dynamic scheduling). A
+// thread, and added in block order, whichever thread ran which block (each its own share first,
+// then what is left of the others': engine/parallel/block_claims.hpp). A
 // violent case, so that a difference in the last bit of one sum grows into a visible one.
 #include <gtest/gtest.h>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
 
+#include <atomic>
+#include <chrono>
+#include <thread>
+#include <vector>
+
 #include "api/result_json.hpp"
+#include "engine/parallel/block_claims.hpp"
 #include "engine/parallel/threads.hpp"
 #include "engine/sim/simulation.hpp"
 #include "test_cases.hpp"
@@ -62,6 +69,33 @@ TEST(Reproducibility, OneThreadAndThreeGiveTheSameBytesWithDoublePrecisionPairs)
   CaseConfig c = violent_case("0.15");
   c.schemes.pair_precision = PairPrecision::Double;
   expect_one_thread_and_three_give_the_same_bytes(c);
+}
+
+// Every block runs exactly once, on teams of one to five threads and with as many blocks as
+// threads or fewer, and when a thread arrives late its whole share is taken by the others.
+TEST(BlockClaims, EveryBlockRunsOnceAndALateThreadsShareIsTakenByTheOthers) {
+#ifndef _OPENMP
+  GTEST_SKIP() << "built without OpenMP: one thread only";
+#else
+  BlockClaims claims;
+  for (const bool late : {false, true}) {
+    for (const int threads : {1, 2, 3, 5}) {
+      for (const std::size_t count : {0, 1, 3, 5, 16, 101}) {
+        std::vector<std::atomic<int>> runs(count), runner(count);
+        claims.reset(count);
+#pragma omp parallel num_threads(threads)
+        {
+          if (late && thread_index() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+          claims.run([&](std::size_t b) { ++runs[b], runner[b] = thread_index(); });
+        }
+        const std::string where = std::to_string(count) + " blocks, " + std::to_string(threads) + " threads" + (late ? ", thread 0 late" : "");
+        for (std::size_t b = 0; b < count; ++b) ASSERT_EQ(runs[b], 1) << "block " << b << ": " << where;
+        if (late && threads > 1)
+          for (std::size_t b = 0; b < count; ++b) EXPECT_NE(runner[b], 0) << "block " << b << ": " << where;
+      }
+    }
+  }
+#endif
 }
 
 }  // namespace

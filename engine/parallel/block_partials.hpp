@@ -1,6 +1,6 @@
 #pragma once
 // Partial sums of a pair-once loop kept per block of particles i rather than per thread, so that
-// any thread may run any block (dynamic scheduling: a core slowed for a moment, by another job or
+// any thread may run any block (block_claims.hpp: a core slowed for a moment, by another job or
 // an HTTP request, no longer holds the other at the barrier) and the sums still come out
 // bit-identical on every run and on any number of threads. Block b's pairs reach the particles j
 // of a window [lo_b, hi_b) of the store; each block zeroes and fills its own buffer over its

@@ -168,11 +168,11 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
                                    const CellList& wall_cells) const {
   const auto nf = static_cast<std::int32_t>(fluid.size()), nw = static_cast<std::int32_t>(walls.size());
   plan_blocks(nf, fluid_cells, nw, wall_cells);
+  claims_.reset(blocks_.size());
   // Reproducible sums on any schedule and thread count: each block of particles i sums into its
   // own buffers (BlockPartials), which are added in block order, and so is the walls' power.
   // Maxima are exact in any order.
   double max_accel2 = 0, max_mu = 0, max_c = 0;
-  const auto block_count = static_cast<std::int64_t>(blocks_.size());
   constexpr bool kMirrored = std::is_same_v<Real, float>;
   if constexpr (kMirrored) fluid_mirror_.resize(fluid.size());
 #pragma omp parallel reduction(max : max_accel2, max_mu, max_c)
@@ -182,11 +182,11 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
       fluid_mirror_.copy(fluid, own.begin, own.end);
 #pragma omp barrier
     }
-#pragma omp for schedule(dynamic, 1)
-    for (std::int64_t b = 0; b < block_count; ++b) {
-      const BlockMaxima m = sum_block<Real, Kernel, kDiffusion, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells, static_cast<std::size_t>(b));
+    claims_.run([&](std::size_t b) {
+      const BlockMaxima m = sum_block<Real, Kernel, kDiffusion, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells, b);
       max_mu = std::max(max_mu, m.mu), max_c = std::max(max_c, m.c);
-    }  // implied barrier: every block's buffers are complete
+    });
+#pragma omp barrier  // every block's buffers are complete
     const std::array<double*, 3> fluid_rates{fluid.ax.data(), fluid.ay.data(), fluid.drho.data()};
     fluid_partials<Real>().reduce(nf, fluid_rates, std::array{0.0, -gravity_, 0.0});
     // The largest acceleration over the stretch this thread has just summed, while it is in

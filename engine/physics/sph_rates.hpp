@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "engine/neighbours/cell_list.hpp"
+#include "engine/parallel/block_claims.hpp"
 #include "engine/parallel/block_partials.hpp"
 #include "engine/particles/particle_store.hpp"
 #include "engine/physics/modified_boundary.hpp"
@@ -88,6 +89,7 @@ class SphRates {
   // collect their share, in the buffers of the block of particle i (any thread may run a block).
   void plan_blocks(std::int32_t nf, const CellList& fluid_cells, std::int32_t nw, const CellList& wall_cells) const;
   mutable std::vector<Window> blocks_, fluid_windows_, wall_windows_;
+  mutable BlockClaims claims_;  // which thread runs which block, own share first
   mutable BlockPartials fluid_partials_, wall_partials_;
   mutable FloatBlockPartials fluid_partials_single_;  // single precision: the fluid's partial sums,
   mutable PairMirror fluid_mirror_;                   // and the float copies its pairs read
