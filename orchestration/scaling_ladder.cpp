@@ -54,6 +54,7 @@ nlohmann::json engine_levers() {
           {"chunks_out_of_reach_skipped", true},  // for_each_lane_within (engine/neighbours/lane_chunks.hpp)
           {"wall_cells_marked_reachable", true},  // CellList::Density::Sparse (engine/neighbours/cell_list.hpp)
           {"cell_rows_indexed", "occupied"},      // from the lowest particle's row to the highest's
+          {"pair_blocks", "own share first"},     // then the others' leftovers (engine/parallel/block_claims.hpp)
           {"parallel_passes_from_particles", kParallelMin}};
 }
 
