@@ -52,7 +52,9 @@ wait_for() {  # port id python-condition-on-d [seconds]
   echo "job $2 never met: $3; last: $(doc "$1" "$2")" >&2; return 1
 }
 small='{"preset": "martin-moyce", "set": {"time.end": 0.05}}'
-long='{"preset": "paper-obstacle-solid", "set": {"resolution.dx": 0.02, "time.end": 4.0}}'
+# Long enough to be surely running when a server is killed or stopped: 4 s simulated took 2.0 s on
+# one thread of an AVX-512 machine, and once ended before the kill -9 of section (2) reached it.
+long='{"preset": "paper-obstacle-solid", "set": {"resolution.dx": 0.02, "time.end": 12.0}}'
 
 start a $A
 start b $B
@@ -93,7 +95,7 @@ runner=$(doc $A "$cancel_job" | field "['server']")
 other_port=$([ "$runner" = a ] && echo $B || echo $A)
 asked=$(date +%s.%N)
 curl -sf -X DELETE "http://127.0.0.1:$other_port/jobs/$cancel_job" > /dev/null
-wait_for $other_port "$cancel_job" "d['status'] == 'dismissed' and d['simulated_time'] < 4.0" 10
+wait_for $other_port "$cancel_job" "d['status'] == 'dismissed' and d['simulated_time'] < 12.0" 10
 done_at=$(date +%s.%N)
 awk -v a="$asked" -v b="$done_at" -v r="$runner" 'BEGIN { printf "cancellation through the other server: dismissed on %s after %.3f s\n", r, b - a }'
 
