@@ -165,7 +165,7 @@ SphRates::BlockMaxima SphRates::sum_block(const Kernel& k, const ParticleStore& 
 
 template <class Real, class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
 RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
-                                   const CellList& wall_cells) const {
+                                   const CellList& wall_cells, bool fluid_eos_done) const {
   const auto nf = static_cast<std::int32_t>(fluid.size()), nw = static_cast<std::int32_t>(walls.size());
   plan_blocks(nf, fluid_cells, nw, wall_cells);
   claims_.reset(blocks_.size());
@@ -177,10 +177,13 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
   if constexpr (kMirrored) fluid_mirror_.resize(fluid.size());
 #pragma omp parallel reduction(max : max_accel2, max_mu, max_c)
   {
-    if constexpr (kMirrored) {  // every thread its stretch; every block reads all of them
+    {  // every thread its stretch; every block reads all of them
       const Stretch own = own_stretch(nf);
-      fluid_mirror_.copy(fluid, own.begin, own.end);
+      if (!fluid_eos_done) eos_.update_stretch(fluid, own.begin, own.end);
+      if constexpr (kMirrored) fluid_mirror_.copy(fluid, own.begin, own.end);
+      if (kMirrored || !fluid_eos_done) {
 #pragma omp barrier
+      }
     }
     claims_.run([&](std::size_t b) {
       const BlockMaxima m = sum_block<Real, Kernel, kDiffusion, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells, b);
@@ -206,8 +209,12 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
   // What this evaluation writes before reading it need not move with the particles.
   fluid_cells.rebuild(fluid, fluid.rate_outputs());
   if (walls_move) wall_cells.rebuild(walls);
-  eos_.update(fluid);
+  // The fluid's equation of state runs inside the pair sums' parallel region, each thread on the
+  // stretch it then copies (one parallel region less an evaluation), unless a pass before the sums
+  // reads the fluid's volumes: mDBC's ghost nodes and the SPS stress.
   const bool modified = modified_walls(boundary_);
+  const bool fluid_eos_first = modified || turbulent_;
+  if (fluid_eos_first) eos_.update(fluid);
   if (modified) {
     motion_vx_ = walls.vx, motion_vy_ = walls.vy;
     modified_.extrapolate(kernel_, pair_.h, fluid, fluid_cells, walls, motion_vx_, motion_vy_);
@@ -217,8 +224,9 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
   const RateSummary summary = with_kernel(kernel_, pair_.h, [&](const auto& k) {
     using K = std::decay_t<decltype(k)>;
     auto by_precision = [&]<Diffusion kD, bool kRepulsive, bool kLaminar>() {
-      return precision_ == PairPrecision::Single ? compute_with<float, K, kD, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells)
-                                                 : compute_with<double, K, kD, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells);
+      return precision_ == PairPrecision::Single
+                 ? compute_with<float, K, kD, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells, fluid_eos_first)
+                 : compute_with<double, K, kD, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells, fluid_eos_first);
     };
     auto by_viscosity = [&]<Diffusion kD, bool kRepulsive>() {
       return laminar_ ? by_precision.template operator()<kD, kRepulsive, true>() : by_precision.template operator()<kD, kRepulsive, false>();

@@ -49,7 +49,7 @@ class SphRates {
  private:
   template <class Real, class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
   RateSummary compute_with(const Kernel& k, ParticleStore& fluid, const CellList& fluid_cells, ParticleStore& walls,
-                           const CellList& wall_cells) const;
+                           const CellList& wall_cells, bool fluid_eos_done) const;  // else the equation of state runs in it
   // The pair sums of block u into its buffers. Its two passes are the hot loops, built for each
   // vector ISA where the build dispatches by CPU (engine/parallel/vector_dispatch.hpp).
   struct BlockMaxima {

@@ -8,7 +8,7 @@ namespace dambreak {
 namespace {
 
 // One stretch of particles, built for each vector ISA where the build dispatches by CPU.
-DAMBREAK_VECTOR_CLONES void update_stretch(const TaitEos& eos, ParticleStore& s, std::int64_t lo, std::int64_t hi) {
+DAMBREAK_VECTOR_CLONES void fill_stretch(const TaitEos& eos, ParticleStore& s, std::int64_t lo, std::int64_t hi) {
   const double bb = eos.b(), inv_rho0 = 1.0 / eos.rho0, c0 = eos.c0, gamma = eos.gamma;
   double* __restrict p = s.p.data();
   double* __restrict c = s.c.data();
@@ -40,7 +40,9 @@ DAMBREAK_VECTOR_CLONES void update_stretch(const TaitEos& eos, ParticleStore& s,
 }  // namespace
 
 void TaitEos::update(ParticleStore& s) const {
-  for_each_stretch(static_cast<std::int64_t>(s.size()), [&](std::int64_t lo, std::int64_t hi) { update_stretch(*this, s, lo, hi); });
+  for_each_stretch(static_cast<std::int64_t>(s.size()), [&](std::int64_t lo, std::int64_t hi) { fill_stretch(*this, s, lo, hi); });
 }
+
+void TaitEos::update_stretch(ParticleStore& s, std::int64_t lo, std::int64_t hi) const { fill_stretch(*this, s, lo, hi); }
 
 }  // namespace dambreak

@@ -22,6 +22,8 @@ struct TaitEos {
   }
   // Fills p, c, p/rho^2 and m/rho for every particle; gamma = 7 (the paper's) takes a pow-free path.
   void update(ParticleStore& s) const;
+  // The same for particles [lo, hi) only, on the calling thread (a stretch of a team's pass).
+  void update_stretch(ParticleStore& s, std::int64_t lo, std::int64_t hi) const;
 };
 
 }  // namespace dambreak
