@@ -9,7 +9,6 @@
 #endif
 
 #include <atomic>
-#include <chrono>
 #include <thread>
 #include <vector>
 
@@ -72,7 +71,8 @@ TEST(Reproducibility, OneThreadAndThreeGiveTheSameBytesWithDoublePrecisionPairs)
 }
 
 // Every block runs exactly once, on teams of one to five threads and with as many blocks as
-// threads or fewer, and when a thread arrives late its whole share is taken by the others.
+// threads or fewer, and a thread that arrives only after all the others have finished finds its
+// whole share taken by them (it waits on a count, not a clock: the same on a loaded machine).
 TEST(BlockClaims, EveryBlockRunsOnceAndALateThreadsShareIsTakenByTheOthers) {
 #ifndef _OPENMP
   GTEST_SKIP() << "built without OpenMP: one thread only";
@@ -82,11 +82,14 @@ TEST(BlockClaims, EveryBlockRunsOnceAndALateThreadsShareIsTakenByTheOthers) {
     for (const int threads : {1, 2, 3, 5}) {
       for (const std::size_t count : {0, 1, 3, 5, 16, 101}) {
         std::vector<std::atomic<int>> runs(count), runner(count);
+        std::atomic<int> finished = 0;
         claims.reset(count);
 #pragma omp parallel num_threads(threads)
         {
-          if (late && thread_index() == 0) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+          if (late && thread_index() == 0)
+            while (finished.load() < team_size() - 1) std::this_thread::yield();
           claims.run([&](std::size_t b) { ++runs[b], runner[b] = thread_index(); });
+          ++finished;
         }
         const std::string where = std::to_string(count) + " blocks, " + std::to_string(threads) + " threads" + (late ? ", thread 0 late" : "");
         for (std::size_t b = 0; b < count; ++b) ASSERT_EQ(runs[b], 1) << "block " << b << ": " << where;

@@ -108,7 +108,8 @@ template <class Lane>
 #elif defined(__AVX512F__) && defined(__AVX512VL__)
 // A native AVX-512 build: the compare writes a mask register, tested at once (GCC's code for the
 // generic test's reduction below: a blend, an extract and three min-and-shuffle folds a chunk).
-// r^2 in the lanes' own form, as above.
+// r^2 is fma(dx, dx, dy dy) in both precisions, the form GCC gives the lanes' own r^2 in this build
+// (with fma(dy, dy, dx dx) for floats, the AVX2 form, every result moved by about 1e-9: measured).
 [[gnu::always_inline]] inline bool any_within(const double* x, const double* y, double xi, double yi, double radius2) {
   static_assert(kLanes == 8, "one AVX-512 vector a chunk");
   const __m512d dx = _mm512_sub_pd(_mm512_set1_pd(xi), _mm512_loadu_pd(x)), dy = _mm512_sub_pd(_mm512_set1_pd(yi), _mm512_loadu_pd(y));
