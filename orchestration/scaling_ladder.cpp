@@ -8,6 +8,7 @@
 #include "engine/neighbours/lane_chunks.hpp"
 #include "engine/parallel/threads.hpp"
 #include "engine/parallel/vector_dispatch.hpp"
+#include "engine/physics/twin_pair_terms.hpp"
 #include "engine/scene/case_cost.hpp"
 
 namespace dambreak::orchestration {
@@ -50,6 +51,8 @@ nlohmann::json engine_levers() {
   return {{"threads", max_threads()},
           {"vector_isa", vector_isa()},
           {"simd_chunk_lanes", kLanes},
+          // twin_pair_terms.hpp: single precision, Wendland C2
+          {"fluid_pairs_per_register", twin_lanes_available() ? "two particles i (AVX-512)" : "one particle i"},
           {"cell_columns_per_support", CellGrid::kColumnsPerRadius},
           {"chunks_out_of_reach_skipped", true},  // for_each_lane_within (engine/neighbours/lane_chunks.hpp)
           {"wall_cells_marked_reachable", true},  // CellList::Density::Sparse (engine/neighbours/cell_list.hpp)

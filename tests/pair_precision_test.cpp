@@ -45,18 +45,22 @@ struct Worst {
   double a = 0, drho = 0;  // largest difference over the largest value, of |a| and of |drho|
 };
 
-Worst single_against_double(ViscosityKind viscosity, DiffusionKind diffusion) {
+CaseConfig variant(ViscosityKind viscosity, DiffusionKind diffusion, PairPrecision precision) {
   CaseConfig c;
   c.water = {{0, 1, 1}};
   c.resolution.dx = kDx;
   c.physics.viscosity = viscosity;
   c.physics.nu = 1e-3;
   c.schemes.diffusion = diffusion;
-  c.schemes.pair_precision = PairPrecision::Double;
+  c.schemes.pair_precision = precision;
+  return c;
+}
+
+// The rates of the disordered block from rates a against those from rates b.
+Worst compare(const SphRates& a, const SphRates& b) {
   Scene in_double = disordered_block(24), in_single = disordered_block(24);
-  SphRates(c, kDx).compute(in_double.fluid, in_double.fluid_cells, in_double.walls, in_double.wall_cells, false);
-  c.schemes.pair_precision = PairPrecision::Single;
-  SphRates(c, kDx).compute(in_single.fluid, in_single.fluid_cells, in_single.walls, in_single.wall_cells, false);
+  a.compute(in_double.fluid, in_double.fluid_cells, in_double.walls, in_double.wall_cells, false);
+  b.compute(in_single.fluid, in_single.fluid_cells, in_single.walls, in_single.wall_cells, false);
   const ParticleStore &d = in_double.fluid, &s = in_single.fluid;  // both re-sorted alike: same positions
   double a_max = 0, drho_max = 0, a_diff = 0, drho_diff = 0;
   for (Eigen::Index i = 0; i < d.x.size(); ++i) {
@@ -71,6 +75,11 @@ Worst single_against_double(ViscosityKind viscosity, DiffusionKind diffusion) {
   return {a_diff / a_max, drho_diff / drho_max};
 }
 
+Worst single_against_double(ViscosityKind viscosity, DiffusionKind diffusion) {
+  return compare(SphRates(variant(viscosity, diffusion, PairPrecision::Double), kDx),
+                 SphRates(variant(viscosity, diffusion, PairPrecision::Single), kDx));
+}
+
 // Float rounds to 6e-8; a sum of some twenty pair terms, with cancellation, to about 1e-6 of
 // its largest value. The bound leaves a factor of ten above what was measured.
 TEST(PairPrecision, SingleRatesMatchDoubleOnEveryVariant) {
@@ -80,6 +89,21 @@ TEST(PairPrecision, SingleRatesMatchDoubleOnEveryVariant) {
       EXPECT_LT(w.a, 2e-5) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
       EXPECT_LT(w.drho, 2e-5) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
       EXPECT_GT(w.a, 0.0);  // single precision did run: its rounding shows
+    }
+}
+
+// Two particles a register (AVX-512, twin_pair_terms.hpp) against one: the same float pair terms
+// added in another order (lanes and chunks fall otherwise), so equal to float rounding, on every
+// variant. Measured: at most 3.4e-7 of the largest value (single against double: 1.9e-6).
+TEST(PairPrecision, TwoParticlesARegisterMatchOne) {
+  if (!twin_lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: one particle a register only";
+  for (ViscosityKind v : {ViscosityKind::Artificial, ViscosityKind::Laminar, ViscosityKind::LaminarSps})
+    for (DiffusionKind d : {DiffusionKind::None, DiffusionKind::Molteni, DiffusionKind::Fourtakas}) {
+      const CaseConfig c = variant(v, d, PairPrecision::Single);
+      const Worst w = compare(SphRates(c, kDx, SphRates::FluidLanes::One), SphRates(c, kDx));
+      EXPECT_LT(w.a, 2e-6) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
+      EXPECT_LT(w.drho, 2e-6) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
+      EXPECT_GT(w.a, 0.0);  // the twin kernel did run: its order of the sums shows
     }
 }
 

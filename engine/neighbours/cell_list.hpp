@@ -68,15 +68,26 @@ class CellList {
   // one row, the one stored first finds the other.
   template <class F>
   [[gnu::always_inline]] void for_each_forward_range(std::int32_t i, double x, double y, F&& f) const {
+    const ForwardRanges r = forward_ranges(i, x, y);
+    if (r.row.begin < r.row.end) f(r.row);
+    if (r.above.begin < r.above.end) f(r.above);
+  }
+  // The two ranges of that stencil (either may be empty: begin >= end).
+  struct ForwardRanges {
+    IndexRange row, above;
+  };
+  [[gnu::always_inline]] ForwardRanges forward_ranges(std::int32_t i, double x, double y) const { return forward_ranges(i, x, x, y); }
+  // Those of particle i and of the particles after it in its row with x in [x_min, x_max] and y at
+  // most y_max together: the rest of the row to where the radius reaches from x_max, and the part
+  // of the row above that it reaches from [x_min, x_max] at the height y_max (the widest chord).
+  [[gnu::always_inline]] ForwardRanges forward_ranges(std::int32_t i, double x_min, double x_max, double y_max) const {
     const int cy = key_[static_cast<std::size_t>(i)] / grid_.nx;
-    const std::int32_t row_end = at(cy, grid_.column(x + grid_.size) + 1);
-    if (i + 1 < row_end) f(IndexRange{i + 1, row_end});
+    ForwardRanges r{{i + 1, at(cy, grid_.column(x_max + grid_.size) + 1)}, {0, 0}};
     if (cy + 1 <= row_hi_) {
-      const double reach = grid_.reach(cy + 1, y);
-      if (reach < 0) return;
-      const IndexRange range{at(cy + 1, grid_.column(x - reach)), at(cy + 1, grid_.column(x + reach) + 1)};
-      if (range.begin < range.end) f(range);
+      const double reach = grid_.reach(cy + 1, y_max);
+      if (reach >= 0) r.above = {at(cy + 1, grid_.column(x_min - reach)), at(cy + 1, grid_.column(x_max + reach) + 1)};
     }
+    return r;
   }
 
  private:

@@ -10,13 +10,15 @@
 
 namespace dambreak {
 
-SphRates::SphRates(const CaseConfig& cfg, double wall_spacing)
+SphRates::SphRates(const CaseConfig& cfg, double wall_spacing, FluidLanes lanes)
     : kernel_(cfg.schemes.kernel),
       boundary_(cfg.schemes.boundary),
       diffusion_(cfg.schemes.delta > 0 ? cfg.schemes.diffusion : DiffusionKind::None),
       laminar_(cfg.physics.viscosity != ViscosityKind::Artificial),
       turbulent_(cfg.physics.viscosity == ViscosityKind::LaminarSps),
       precision_(cfg.schemes.pair_precision),
+      twin_lanes_(lanes == FluidLanes::TwoWhereAvailable && precision_ == PairPrecision::Single && kernel_ == KernelKind::WendlandC2 &&
+                  twin_lanes_available()),
       eos_{cfg.physics.rho0, sound_speed(cfg), cfg.physics.gamma},
       gravity_(cfg.physics.gravity) {
   const double h = smoothing_length(cfg), c0 = sound_speed(cfg);
@@ -124,7 +126,12 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_fluid_pairs(const Ker
     else return pair_source(fluid);
   }();
   const PairConstantsOf<Real> fluid_pair = pair_.as<Real>();
-  for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
+  bool twins = false;
+#if DAMBREAK_TWIN_LANES
+  if constexpr (std::is_same_v<Real, float> && std::is_same_v<Kernel, WendlandC2>)
+    if (twin_lanes_ && fluid_source.n >= kLanes) maxima = sum_twin_fluid_pairs<kDiffusion, kLaminar>(k, fluid, fluid_cells, u), twins = true;
+#endif
+  for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi && !twins; ++i) {
     const ParticleI pi = particle_i(fluid, i);
     const ParticleOf<Real> pi_real = pi.as<Real>();
     LaneSumsOf<Real> sums;
@@ -151,6 +158,41 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_fluid_pairs(const Ker
   }
   return maxima;
 }
+
+#if DAMBREAK_TWIN_LANES
+template <Diffusion kDiffusion, bool kLaminar>
+DAMBREAK_TWIN_TARGET SphRates::BlockMaxima SphRates::sum_twin_fluid_pairs(const WendlandC2& k, const ParticleStore& fluid,
+                                                                          const CellList& fluid_cells, std::size_t u) const {
+  BlockMaxima maxima;
+  FloatBlockPartials& partials = fluid_partials_single_;
+  const RateAccumulatorsOf<float> fa{partials.field(u, 0), partials.field(u, 1), partials.field(u, 2)};
+  const PairSource<float> source = fluid_mirror_.source();
+  const PairConstantsOf<float> pc = pair_.as<float>();
+  const std::int32_t hi = blocks_[u].hi;
+  for (std::int32_t i = blocks_[u].lo; i < hi;) {
+    // i and the next particle if it is in the same row (their forward stencils then share the
+    // row above); else i alone, the high half dead.
+    const bool twin = i + 1 < hi && fluid_cells.row_of(i + 1) == fluid_cells.row_of(i);
+    const std::int32_t i1 = twin ? i + 1 : i;
+    const TwinI pi = twin_particles(source, i, i1);
+    const CellList::ForwardRanges r =
+        fluid_cells.forward_ranges(i, std::min(fluid.x[i], fluid.x[i1]), std::max(fluid.x[i], fluid.x[i1]), std::max(fluid.y[i], fluid.y[i1]));
+    TwinSums sums = zero_twin_sums();
+    const std::int32_t i1_from = twin ? i + 2 : INT32_MAX;  // i1's pairs in its row start after it
+    if (r.row.begin < r.row.end) add_twin_pair_terms<kDiffusion, kLaminar>(k, pc, pi, source, r.row, i1_from, sums, fa);
+    if (r.above.begin < r.above.end) add_twin_pair_terms<kDiffusion, kLaminar>(k, pc, pi, source, r.above, twin ? r.above.begin : INT32_MAX, sums, fa);
+    const TwinTotals t = twin_totals(sums);
+    for (int half = 0; half < (twin ? 2 : 1); ++half, ++i) {
+      fa.ax[i] += static_cast<float>(t.ax[half] + wall_ax_[i]);
+      fa.ay[i] += static_cast<float>(t.ay[half] + wall_ay_[i]);
+      fa.drho[i] += static_cast<float>(t.drho[half] + wall_drho_[i]);
+      maxima.mu = std::max(maxima.mu, static_cast<double>(t.mu_max[half]));
+      maxima.c = std::max(maxima.c, fluid.c[i]);
+    }
+  }
+  return maxima;
+}
+#endif
 
 template <class Real, class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
 SphRates::BlockMaxima SphRates::sum_block(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,

@@ -20,6 +20,7 @@
 #include "engine/physics/pair_terms.hpp"
 #include "engine/physics/sps_stress.hpp"
 #include "engine/physics/tait_eos.hpp"
+#include "engine/physics/twin_pair_terms.hpp"
 #include "engine/scene/case_config.hpp"
 
 namespace dambreak {
@@ -33,7 +34,10 @@ struct RateSummary {
 
 class SphRates {
  public:
-  SphRates(const CaseConfig& config, double wall_spacing);
+  // Single-precision fluid pairs take two particles a register where the CPU has AVX-512 (the
+  // default) or one particle a register anywhere (the same sums in another order: for tests).
+  enum class FluidLanes { TwoWhereAvailable, One };
+  SphRates(const CaseConfig& config, double wall_spacing, FluidLanes lanes = FluidLanes::TwoWhereAvailable);
 
   // Writes ax, ay and drho of every particle of both stores (the walls' accelerations: zero)
   // before reading any of them.
@@ -72,12 +76,20 @@ class SphRates {
   // The fluid pairs of block u in precision Real, each particle's own sums added with its wall totals.
   template <class Real, class Kernel, Diffusion kDiffusion, bool kLaminar>
   BlockMaxima sum_fluid_pairs(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, std::size_t u) const;
+#if DAMBREAK_TWIN_LANES
+  // The same in single precision, two particles of a row at a time (twin_pair_terms.hpp), built
+  // for AVX-512 and run where the CPU has it (twin_lanes_).
+  template <Diffusion kDiffusion, bool kLaminar>
+  DAMBREAK_TWIN_TARGET BlockMaxima sum_twin_fluid_pairs(const WendlandC2& k, const ParticleStore& fluid, const CellList& fluid_cells,
+                                                        std::size_t u) const;
+#endif
 
   KernelKind kernel_;
   BoundaryKind boundary_;
   DiffusionKind diffusion_;
   bool laminar_, turbulent_;
   PairPrecision precision_;  // of the fluid-fluid pairs; the walls' are in double
+  bool twin_lanes_;          // single-precision fluid pairs two particles at a time (AVX-512, Wendland C2)
   TaitEos eos_;
   PairConstants pair_, slip_pair_;
   RepulsiveConstants repulsive_;
