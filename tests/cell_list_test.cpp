@@ -9,6 +9,7 @@
 
 #include "engine/neighbours/cell_list.hpp"
 #include "engine/neighbours/lane_chunks.hpp"
+#include "engine/parallel/threads.hpp"
 
 namespace dambreak {
 namespace {
@@ -179,6 +180,41 @@ TEST(CellList, RebuildKeepsFieldsTogether) {
   // Sorted: cell keys never decrease along the store.
   for (std::size_t i = 1; i < s.size(); ++i)
     EXPECT_LE(cells.grid().cell(s.x[i - 1], s.y[i - 1]), cells.grid().cell(s.x[i], s.y[i]));
+}
+
+// The counting sort, its keys found by the team (enough particles for one), against
+// std::stable_sort of the keys, on 1, 2 and 3 threads: a first sort from random order, then
+// re-sorts after small moves (the time step's case) and after large ones.
+TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
+  const int threads_before = max_threads();
+  for (const int threads : {1, 2, 3}) {
+    set_max_threads(threads);
+    ParticleStore s = random_points(3 * static_cast<int>(kParallelMin), 1.0, 31);
+    const CellGrid grid = CellGrid::covering(0, 0, 1, 1, 0.03);
+    CellList cells(grid);
+    std::mt19937 rng(37);
+    for (const double move : {0.0, 0.002, 0.002, 0.3}) {
+      std::normal_distribution<double> step(0.0, move);
+      for (std::size_t i = 0; i < s.size(); ++i) s.x[i] += move > 0 ? step(rng) : 0.0, s.y[i] += move > 0 ? step(rng) : 0.0;
+      std::vector<std::int32_t> expected(s.size());
+      for (std::size_t i = 0; i < s.size(); ++i) expected[i] = static_cast<std::int32_t>(i);
+      std::stable_sort(expected.begin(), expected.end(), [&](std::int32_t a, std::int32_t b) {
+        return grid.cell(s.x[a], s.y[a]) < grid.cell(s.x[b], s.y[b]);
+      });
+      for (std::int32_t& k : expected) k = s.id[static_cast<std::size_t>(k)];
+      cells.rebuild(s);
+      ASSERT_EQ(s.id, expected) << threads << " threads, moves of " << move;
+      // Each row's range holds exactly its particles.
+      const int lowest = cells.row_of(0), highest = cells.row_of(static_cast<std::int32_t>(s.size()) - 1);
+      for (int row = lowest; row <= highest; ++row) {
+        const IndexRange r = cells.rows(row, row);
+        for (std::int32_t i = r.begin; i < r.end; ++i) ASSERT_EQ(cells.row_of(i), row);
+        if (r.begin > 0) ASSERT_LT(cells.row_of(r.begin - 1), row);
+        if (r.end < static_cast<std::int32_t>(s.size())) ASSERT_GT(cells.row_of(r.end), row);
+      }
+    }
+  }
+  set_max_threads(threads_before);
 }
 
 TEST(LaneChunks, EveryIndexOfARangeIsOneLiveLaneAndDeadLanesStayInTheStore) {
