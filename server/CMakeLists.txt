@@ -8,7 +8,8 @@ add_library(dambreak_service
   service/calibration_thread.cpp
   service/http_api.cpp
   service/logger.cpp
-  service/bearer_tokens.cpp)
+  service/bearer_tokens.cpp
+  service/result_bodies.cpp)
 target_link_libraries(dambreak_service PUBLIC dambreak_orchestration PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads)
 
 add_library(dambreak_postgres postgres/connection.cpp postgres/migrations.cpp postgres/pg_job_manager.cpp postgres/pg_study_store.cpp)

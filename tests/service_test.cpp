@@ -669,5 +669,26 @@ TEST_P(Service, OpenApiDescribesEveryRoute) {
   EXPECT_EQ(operations, server.api().routes().size());
 }
 
+// A result part's body is made once a snapshot and key: again for a new snapshot or key, and a
+// snapshot that is gone is never matched, even by a new one at its address.
+TEST(ResultBodies, OneBodyASnapshotAndKey) {
+  service::ResultBodies bodies;
+  int made = 0;
+  auto make = [&] { return "body " + std::to_string(++made); };
+  auto first = std::make_shared<const json>(json{{"t", 1}});
+  EXPECT_EQ(*bodies.get(first, "energy json running", make), "body 1");
+  EXPECT_EQ(*bodies.get(first, "energy json running", make), "body 1");
+  EXPECT_EQ(*bodies.get(first, "energy json successful", make), "body 2");  // the status is part of the key
+  EXPECT_EQ(*bodies.get(first, "front json running", make), "body 3");
+  auto second = std::make_shared<const json>(json{{"t", 2}});
+  EXPECT_EQ(*bodies.get(second, "energy json running", make), "body 4");
+  first.reset();
+  for (int k = 0; k < 100; ++k) {  // snapshots come and go, some at a freed one's address
+    auto next = std::make_shared<const json>(json{{"t", 3 + k}});
+    EXPECT_EQ(*bodies.get(next, "energy json running", make), "body " + std::to_string(5 + k));
+  }
+  EXPECT_EQ(*bodies.get(second, "energy json running", make), "body 4");  // still held: still kept
+}
+
 }  // namespace
 }  // namespace dambreak::test

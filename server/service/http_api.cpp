@@ -410,14 +410,22 @@ void HttpApi::get_result_part(const httplib::Request& req, httplib::Response& re
     return;
   }
   const auto results = jobs_.results(*job);
-  json body = results && results->contains(result_key(part)) ? (*results)[result_key(part)] : json::object();
+  const std::string status = status_name(job->record().status);
+  auto make = [&] {
+    json body = results && results->contains(result_key(part)) ? (*results)[result_key(part)] : json::object();
+    if (format == "csv") return api::series_csv(part, body);
+    body["job_status"] = status;
+    return body.dump(-1, ' ', false, json::error_handler_t::replace);  // as send_json
+  };
+  // The same snapshot, part, format and status give the same bytes: made once (result_bodies.hpp).
+  const auto text = results ? result_bodies_.get(results, part + ' ' + format + ' ' + status, make) : std::make_shared<const std::string>(make());
   if (format == "csv") {
-    res.set_header("X-Job-Status", status_name(job->record().status));
-    res.set_content(api::series_csv(part, body), "text/csv; charset=utf-8");
+    res.set_header("X-Job-Status", status);
+    res.set_content(*text, "text/csv; charset=utf-8");
     return;
   }
-  body["job_status"] = status_name(job->record().status);
-  send_json(res, body);
+  res.status = 200;
+  res.set_content(*text, "application/json");
 }
 
 void HttpApi::get_frames(const httplib::Request& req, httplib::Response& res) const {

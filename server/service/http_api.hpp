@@ -13,6 +13,7 @@
 #include "api/render/frame_picture.hpp"
 #include "server/service/bearer_tokens.hpp"
 #include "server/service/calibration_thread.hpp"
+#include "server/service/result_bodies.hpp"
 #include "server/service/job_manager.hpp"
 #include "server/service/problem.hpp"
 #include "server/service/study_manager.hpp"
@@ -92,6 +93,7 @@ class HttpApi {
   Logger log_;
   BearerTokens tokens_;
   mutable CalibrationThread calibration_;  // runs meter() off the HTTP threads' low priority
+  mutable ResultBodies result_bodies_;      // serialised result parts, once a snapshot
   std::vector<Route> routes_;
 };
 
