@@ -180,7 +180,8 @@ DAMBREAK_TWIN_TARGET SphRates::BlockMaxima SphRates::sum_twin_fluid_pairs(const 
     TwinSums sums = zero_twin_sums();
     const std::int32_t i1_from = twin ? i + 2 : INT32_MAX;  // i1's pairs in its row start after it
     if (r.row.begin < r.row.end) add_twin_pair_terms<kDiffusion, kLaminar>(k, pc, pi, source, r.row, i1_from, sums, fa);
-    if (r.above.begin < r.above.end) add_twin_pair_terms<kDiffusion, kLaminar>(k, pc, pi, source, r.above, twin ? r.above.begin : INT32_MAX, sums, fa);
+    if (r.above.begin < r.above.end)
+      add_twin_pair_terms<kDiffusion, kLaminar>(k, pc, pi, source, r.above, twin ? r.above.begin : INT32_MAX, sums, fa);
     const TwinTotals t = twin_totals(sums);
     for (int half = 0; half < (twin ? 2 : 1); ++half, ++i) {
       fa.ax[i] += static_cast<float>(t.ax[half] + wall_ax_[i]);

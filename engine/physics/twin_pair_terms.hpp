@@ -104,10 +104,12 @@ DAMBREAK_TWIN_INLINE TwinTotals twin_totals(const TwinSums& s) {
 // The pairs (i0, j) for j in r and (i1, j) for j in [max(r.begin, i1_from), r.end), in chunks of 8
 // j from r.begin (a chunk past the store's end, of s.n >= 8 particles, shifted back to end there,
 // as in for_each_kept_chunk); i1_from = INT32_MAX leaves the high half dead. Wendland C2 kernel.
+// The terms of add_pair_terms (pair_terms.hpp): continuity and momentum (paper eqs. 7-8), Monaghan's
+// viscosity (eq. 6) or the laminar term (Lo & Shao 2002), and the density diffusion (Molteni &
+// Colagrossi 2009; Fourtakas et al. 2019 less the hydrostatic part).
 template <Diffusion kDiffusion, bool kLaminar>
-DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2& k, const PairConstantsOf<float>& pc, const TwinI& pi,
-                                                                          const PairSource<float>& s, IndexRange r, std::int32_t i1_from, TwinSums& out,
-                                                                          const RateAccumulatorsOf<float>& acc) {
+DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2& k, const PairConstantsOf<float>& pc, const TwinI& pi, const PairSource<float>& s,
+                                              IndexRange r, std::int32_t i1_from, TwinSums& out, const RateAccumulatorsOf<float>& acc) {
   const __m512i lane_j = _mm512_set_epi32(7, 6, 5, 4, 3, 2, 1, 0, 7, 6, 5, 4, 3, 2, 1, 0);
   const __m512i from = _mm512_inserti32x8(_mm512_set1_epi32(r.begin), _mm256_set1_epi32(std::max(r.begin, i1_from)), 1);
   const __m512i end = _mm512_set1_epi32(r.end);
@@ -138,7 +140,8 @@ DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2& k, const PairCon
       lam = _mm512_mul_ps(_mm512_mul_ps(_mm512_set1_ps(pc.four_nu), f), _mm512_mul_ps(r2, inv));
     } else {  // Pi_ij where the pair approaches (v_ij . x_ij < 0)
       const __m512 c_mean = _mm512_mul_ps(_mm512_set1_ps(0.5f), _mm512_add_ps(pi.c, load_twice(s.c + first)));
-      const __m512 pi_ij = _mm512_fmsub_ps(_mm512_set1_ps(pc.beta), _mm512_mul_ps(mu, mu), _mm512_mul_ps(_mm512_set1_ps(pc.alpha), _mm512_mul_ps(c_mean, mu)));
+      const __m512 alpha_c_mu = _mm512_mul_ps(_mm512_set1_ps(pc.alpha), _mm512_mul_ps(c_mean, mu));
+      const __m512 pi_ij = _mm512_fmsub_ps(_mm512_set1_ps(pc.beta), _mm512_mul_ps(mu, mu), alpha_c_mu);  // beta mu^2 - alpha c mu
       visc = _mm512_maskz_mul_ps(_mm512_cmp_ps_mask(vr, zero, _CMP_LT_OQ), _mm512_mul_ps(pi_ij, _mm512_set1_ps(2.0f)), _mm512_mul_ps(inv, r2e));
     }
     const __m512 force = _mm512_mul_ps(_mm512_add_ps(_mm512_add_ps(pi.p_over_rho2, load_twice(s.p_rho2 + first)), visc), f);
