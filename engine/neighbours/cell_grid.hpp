@@ -17,6 +17,7 @@ struct CellGrid {
   double width = 0.25;    // column width [m]
   int nx = 1, ny = 1;     // cells along x and y
   double inv_size = 1, inv_width = 4;  // multiplied, not divided: a few of these per particle and range
+  bool operator==(const CellGrid&) const = default;
 
   static CellGrid covering(double xmin, double ymin, double xmax, double ymax, double radius) {
     CellGrid g;

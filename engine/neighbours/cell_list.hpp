@@ -42,7 +42,8 @@ class CellList {
 
   // False only where no particle of this list is within the search radius of (x, y): a sparse
   // list's unmarked cells (after rebuild()). A dense list may reach anywhere.
-  bool may_reach(double x, double y) const { return !sparse_ || reachable_[static_cast<std::size_t>(grid_.cell(x, y))]; }
+  bool may_reach(double x, double y) const { return may_reach_cell(grid_.cell(x, y)); }
+  bool may_reach_cell(int cell) const { return !sparse_ || reachable_[static_cast<std::size_t>(cell)]; }  // a cell of grid()
 
   // Calls f(IndexRange) for each of the (up to) three rows of cells around (x, y): in each, the
   // columns that the search radius reaches from (x, y).

@@ -76,14 +76,17 @@ void SphRates::plan_blocks(std::int32_t nf, const CellList& fluid_cells, std::in
 }
 
 template <class Kernel, bool kRepulsive, bool kLaminar>
-DAMBREAK_VECTOR_CLONES double SphRates::sum_wall_pairs(const Kernel& k, const ParticleStore& fluid, const ParticleStore& walls,
-                                                       const CellList& wall_cells, std::size_t u) const {
+DAMBREAK_VECTOR_CLONES double SphRates::sum_wall_pairs(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells,
+                                                       const ParticleStore& walls, const CellList& wall_cells, std::size_t u) const {
   const RateAccumulators wa{nullptr, nullptr, wall_partials_.field(u, 0)};
   const PairSource<double> wall_source = pair_source(walls);
   const bool push_only_walls = modified_walls(boundary_);
   double wall_power = 0, max_mu = 0;
+  // On one grid (a simulation's lists share it) a fluid particle's cell is its key already.
+  const bool one_grid = fluid_cells.grid() == wall_cells.grid();
   for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
-    if (!wall_cells.may_reach(fluid.x[i], fluid.y[i])) {  // most particles: no wall near
+    const bool near = one_grid ? wall_cells.may_reach_cell(fluid_cells.cell_of(i)) : wall_cells.may_reach(fluid.x[i], fluid.y[i]);
+    if (!near) {  // most particles: no wall near
       wall_ax_[i] = wall_ay_[i] = wall_drho_[i] = 0;
       continue;
     }
@@ -200,7 +203,7 @@ SphRates::BlockMaxima SphRates::sum_block(const Kernel& k, const ParticleStore& 
                                           const CellList& wall_cells, std::size_t u) const {
   fluid_partials<Real>().zero(u), wall_partials_.zero(u);
   // The walls first: the fluid pass adds their totals with its own, one sum per particle.
-  const double wall_mu = sum_wall_pairs<Kernel, kRepulsive, kLaminar>(k, fluid, walls, wall_cells, u);
+  const double wall_mu = sum_wall_pairs<Kernel, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells, u);
   BlockMaxima maxima = sum_fluid_pairs<Real, Kernel, kDiffusion, kLaminar>(k, fluid, fluid_cells, u);
   maxima.mu = std::max(maxima.mu, wall_mu);
   return maxima;

@@ -71,8 +71,8 @@ class SphRates {
   // The walls' pair terms (in double) and forces on each particle i of block u, into the walls'
   // buffers and wall_ax_, wall_ay_, wall_drho_ at i (zero where no wall is near); returns the largest mu.
   template <class Kernel, bool kRepulsive, bool kLaminar>
-  double sum_wall_pairs(const Kernel& k, const ParticleStore& fluid, const ParticleStore& walls, const CellList& wall_cells,
-                        std::size_t u) const;
+  double sum_wall_pairs(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
+                        const CellList& wall_cells, std::size_t u) const;
   // The fluid pairs of block u in precision Real, each particle's own sums added with its wall totals.
   template <class Real, class Kernel, Diffusion kDiffusion, bool kLaminar>
   BlockMaxima sum_fluid_pairs(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, std::size_t u) const;
