@@ -185,8 +185,14 @@ TEST(CellList, RebuildKeepsFieldsTogether) {
 // The counting sort, its keys found by the team (enough particles for one), against
 // std::stable_sort of the keys, on 1, 2 and 3 threads: a first sort from random order, then
 // re-sorts after small moves (the time step's case) and after large ones.
+// Restores the team size when a test ends, whichever way it ends.
+struct TeamSize {
+  int before = max_threads();
+  ~TeamSize() { set_max_threads(before); }
+};
+
 TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
-  const int threads_before = max_threads();
+  const TeamSize restore;
   for (const int threads : {1, 2, 3}) {
     set_max_threads(threads);
     ParticleStore s = random_points(3 * static_cast<int>(kParallelMin), 1.0, 31);
@@ -214,7 +220,44 @@ TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
       }
     }
   }
-  set_max_threads(threads_before);
+}
+
+// The ranges of two particles of a row together (forward_ranges(i, x_min, x_max, y_max), what the
+// twin pair kernel walks), with j > i for i and j > i + 1 for i + 1: every pair within the radius
+// of either, exactly once, against brute force; and nothing in them that the single particles'
+// own ranges would not hold within the radius.
+TEST(CellList, TwoParticlesRangesVisitEveryPairOnce) {
+  for (const auto& [s, radius] : {std::pair{random_points(3000, 1.0, 41), 0.07}, std::pair{banded_points(3000, 0.31, 0.52, 43), 0.03}}) {
+    ParticleStore store = s;
+    CellList cells(CellGrid::covering(0, 0, 1, 1, radius));
+    cells.rebuild(store);
+    const Pairs expected = brute_force(store, radius);
+    Pairs found;
+    std::size_t visits = 0, twins = 0;
+    auto within = [&](std::int32_t a, std::int32_t b) {
+      const double dx = store.x[a] - store.x[b], dy = store.y[a] - store.y[b];
+      return dx * dx + dy * dy < radius * radius;
+    };
+    const auto n = static_cast<std::int32_t>(store.size());
+    for (std::int32_t i = 0; i < n;) {
+      const bool twin = i + 1 < n && cells.row_of(i + 1) == cells.row_of(i);
+      const std::int32_t i1 = twin ? i + 1 : i;
+      const CellList::ForwardRanges r = cells.forward_ranges(i, std::min(store.x[i], store.x[i1]), std::max(store.x[i], store.x[i1]),
+                                                             std::max(store.y[i], store.y[i1]));
+      for (const IndexRange range : {r.row, r.above})
+        for (std::int32_t j = range.begin; j < range.end; ++j)
+          for (int half = 0; half < (twin ? 2 : 1); ++half) {
+            const std::int32_t p = i + half;
+            if (j <= p) continue;  // i + 1's pairs start after it
+            if (within(p, j)) found.insert(std::minmax(store.id[p], store.id[j])), ++visits;
+          }
+      twins += twin;
+      i += twin ? 2 : 1;
+    }
+    EXPECT_EQ(found, expected);
+    EXPECT_EQ(visits, expected.size());  // no pair twice
+    EXPECT_GT(twins, 500u);              // most particles went in twos
+  }
 }
 
 TEST(LaneChunks, EveryIndexOfARangeIsOneLiveLaneAndDeadLanesStayInTheStore) {

@@ -100,10 +100,13 @@ TEST(PairPrecision, TwoParticlesARegisterMatchOne) {
   for (ViscosityKind v : {ViscosityKind::Artificial, ViscosityKind::Laminar, ViscosityKind::LaminarSps})
     for (DiffusionKind d : {DiffusionKind::None, DiffusionKind::Molteni, DiffusionKind::Fourtakas}) {
       const CaseConfig c = variant(v, d, PairPrecision::Single);
-      const Worst w = compare(SphRates(c, kDx, SphRates::FluidLanes::One), SphRates(c, kDx));
+      const SphRates one(c, kDx, SphRates::FluidLanes::One), two(c, kDx);
+      ASSERT_FALSE(one.twin_lanes());
+      ASSERT_TRUE(two.twin_lanes());
+      const Worst w = compare(one, two);
       EXPECT_LT(w.a, 2e-6) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
       EXPECT_LT(w.drho, 2e-6) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
-      EXPECT_GT(w.a, 0.0);  // the twin kernel did run: its order of the sums shows
+      EXPECT_GT(w.a, 0.0);  // and the sums' order shows
     }
 }
 

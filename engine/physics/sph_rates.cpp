@@ -129,10 +129,14 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_fluid_pairs(const Ker
     else return pair_source(fluid);
   }();
   const PairConstantsOf<Real> fluid_pair = pair_.as<Real>();
-  bool twins = false;
+  bool twins = false;  // the block's pairs summed two particles a register (twin_pair_terms.hpp)
 #if DAMBREAK_TWIN_LANES
-  if constexpr (std::is_same_v<Real, float> && std::is_same_v<Kernel, WendlandC2>)
-    if (twin_lanes_ && fluid_source.n >= kLanes) maxima = sum_twin_fluid_pairs<kDiffusion, kLaminar>(k, fluid, fluid_cells, u), twins = true;
+  if constexpr (std::is_same_v<Real, float> && std::is_same_v<Kernel, WendlandC2>) {
+    if (twin_lanes_ && fluid_source.n >= kLanes) {
+      maxima = sum_twin_fluid_pairs<kDiffusion, kLaminar>(k, fluid, fluid_source, fluid_cells, u);
+      twins = true;
+    }
+  }
 #endif
   for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi && !twins; ++i) {
     const ParticleI pi = particle_i(fluid, i);
@@ -165,11 +169,11 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_fluid_pairs(const Ker
 #if DAMBREAK_TWIN_LANES
 template <Diffusion kDiffusion, bool kLaminar>
 DAMBREAK_TWIN_TARGET SphRates::BlockMaxima SphRates::sum_twin_fluid_pairs(const WendlandC2& k, const ParticleStore& fluid,
-                                                                          const CellList& fluid_cells, std::size_t u) const {
+                                                                          const PairSource<float>& source, const CellList& fluid_cells,
+                                                                          std::size_t u) const {
   BlockMaxima maxima;
   FloatBlockPartials& partials = fluid_partials_single_;
   const RateAccumulatorsOf<float> fa{partials.field(u, 0), partials.field(u, 1), partials.field(u, 2)};
-  const PairSource<float> source = fluid_mirror_.source();
   const PairConstantsOf<float> pc = pair_.as<float>();
   const std::int32_t hi = blocks_[u].hi;
   for (std::int32_t i = blocks_[u].lo; i < hi;) {
@@ -186,13 +190,16 @@ DAMBREAK_TWIN_TARGET SphRates::BlockMaxima SphRates::sum_twin_fluid_pairs(const 
     if (r.above.begin < r.above.end)
       add_twin_pair_terms<kDiffusion, kLaminar>(k, pc, pi, source, r.above, twin ? r.above.begin : INT32_MAX, sums, fa);
     const TwinTotals t = twin_totals(sums);
-    for (int half = 0; half < (twin ? 2 : 1); ++half, ++i) {
-      fa.ax[i] += static_cast<float>(t.ax[half] + wall_ax_[i]);
-      fa.ay[i] += static_cast<float>(t.ay[half] + wall_ay_[i]);
-      fa.drho[i] += static_cast<float>(t.drho[half] + wall_drho_[i]);
+    const int particles = twin ? 2 : 1;
+    for (int half = 0; half < particles; ++half) {
+      const std::int32_t p = i + half;
+      fa.ax[p] += static_cast<float>(t.ax[half] + wall_ax_[p]);
+      fa.ay[p] += static_cast<float>(t.ay[half] + wall_ay_[p]);
+      fa.drho[p] += static_cast<float>(t.drho[half] + wall_drho_[p]);
       maxima.mu = std::max(maxima.mu, static_cast<double>(t.mu_max[half]));
-      maxima.c = std::max(maxima.c, fluid.c[i]);
+      maxima.c = std::max(maxima.c, fluid.c[p]);
     }
+    i += particles;
   }
   return maxima;
 }

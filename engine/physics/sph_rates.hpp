@@ -49,6 +49,7 @@ class SphRates {
   const TaitEos& eos() const { return eos_; }
   double h() const { return pair_.h; }
   KernelKind kernel() const { return kernel_; }
+  bool twin_lanes() const { return twin_lanes_; }  // single-precision fluid pairs two particles a register
 
  private:
   template <class Real, class Kernel, Diffusion kDiffusion, bool kRepulsive, bool kLaminar>
@@ -80,8 +81,8 @@ class SphRates {
   // The same in single precision, two particles of a row at a time (twin_pair_terms.hpp), built
   // for AVX-512 and run where the CPU has it (twin_lanes_).
   template <Diffusion kDiffusion, bool kLaminar>
-  DAMBREAK_TWIN_TARGET BlockMaxima sum_twin_fluid_pairs(const WendlandC2& k, const ParticleStore& fluid, const CellList& fluid_cells,
-                                                        std::size_t u) const;
+  DAMBREAK_TWIN_TARGET BlockMaxima sum_twin_fluid_pairs(const WendlandC2& k, const ParticleStore& fluid, const PairSource<float>& source,
+                                                        const CellList& fluid_cells, std::size_t u) const;
 #endif
 
   KernelKind kernel_;

@@ -12,6 +12,7 @@
 // Built for AVX-512 whatever the build's own flags (a function attribute), and called only where
 // the CPU has it (twin_lanes_available()). Same formulas, term for term, as add_pair_terms.
 #include <algorithm>
+#include <cassert>
 #include <cstdint>
 
 #include "engine/neighbours/lane_chunks.hpp"
@@ -110,6 +111,7 @@ DAMBREAK_TWIN_INLINE TwinTotals twin_totals(const TwinSums& s) {
 template <Diffusion kDiffusion, bool kLaminar>
 DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2& k, const PairConstantsOf<float>& pc, const TwinI& pi, const PairSource<float>& s,
                                               IndexRange r, std::int32_t i1_from, TwinSums& out, const RateAccumulatorsOf<float>& acc) {
+  assert(s.n >= kLanes);
   const __m512i lane_j = _mm512_set_epi32(7, 6, 5, 4, 3, 2, 1, 0, 7, 6, 5, 4, 3, 2, 1, 0);
   const __m512i from = _mm512_inserti32x8(_mm512_set1_epi32(r.begin), _mm256_set1_epi32(std::max(r.begin, i1_from)), 1);
   const __m512i end = _mm512_set1_epi32(r.end);

@@ -413,8 +413,10 @@ void HttpApi::get_result_part(const httplib::Request& req, httplib::Response& re
     send_problem(res, {400, "Invalid parameter", "'" + part + "' is not a time series and has no CSV form", "", "format"}, req.path);
     return;
   }
-  const auto results = jobs_.results(*job);
+  // The status before the results: the final snapshot is set before the status says so, so a
+  // "successful" body always carries the final results.
   const std::string status = status_name(job->record().status);
+  const auto results = jobs_.results(*job);
   auto make = [&] {
     json body = results && results->contains(result_key(part)) ? (*results)[result_key(part)] : json::object();
     if (format == "csv") return api::series_csv(part, body);
