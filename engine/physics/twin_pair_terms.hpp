@@ -126,6 +126,8 @@ DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2& k, const PairCon
     // Lanes live from max(b, from) (a shifted chunk's first lanes are the previous chunk's) to r.end.
     const __m512i j = _mm512_add_epi32(_mm512_set1_epi32(first), lane_j);
     const __mmask16 live = _mm512_cmpge_epi32_mask(j, _mm512_max_epi32(from, _mm512_set1_epi32(b))) & _mm512_cmplt_epi32_mask(j, end);
+    // The skip test needs no margin here (it is the lanes' own r^2) but keeps one: with the lanes'
+    // own compare as the test, bit-identical, the paper case ran 1.20-1.23 s against 1.15-1.17 s.
     if ((_mm512_cmp_ps_mask(r2, skip_beyond2, _CMP_LT_OQ) & live) == 0) continue;  // no neighbour of either in this chunk
     const __mmask16 inside = live & _mm512_cmp_ps_mask(r2, support2, _CMP_LT_OQ);
     // grad_i W_ij = f (x_i - x_j), f = grad_scale (1 - q/2)^3 (wendland_c2.hpp), zero outside.
