@@ -52,11 +52,35 @@ add_compile_options(-Wall -Wextra)
 # (on x86-64-v3 and on SSE2; GCC's report on them said "tree could trap ... control flow in loop").
 add_compile_options(-fno-math-errno -fno-trapping-math)
 
-# OpenMP parallelises the particle loops (GCC's libgomp, part of the compiler). Off for the
-# ThreadSanitizer and fuzz builds; the simd pragmas still apply there.
+# OpenMP parallelises the particle loops. Off for the ThreadSanitizer and fuzz builds; the simd
+# pragmas still apply there.
+find_package(Threads REQUIRED)
 option(DAMBREAK_OPENMP "Parallelise particle loops with OpenMP" ON)
+# Its runtime: LLVM's libomp (Debian libomp-dev) where installed, else GCC's libgomp. GCC's code
+# calls the GOMP_ entry points, which libomp implements too (its GNU compatibility layer). Why:
+# libgomp's barrier makes a futex system call each time (to wake sleepers, even when none sleeps),
+# which a virtual machine makes dear: measured on a 2-core VM, an empty region 2.9 us and a
+# barrier 1.34 us with libgomp, 0.5 and 0.18 us with libomp; the paper case to 0.15 s 8 % quicker
+# on two threads, 6 % on one, the same bytes. `dambreak bench` names the runtime loaded.
+set(DAMBREAK_OPENMP_RUNTIME "auto" CACHE STRING "OpenMP runtime: auto (LLVM's libomp if found), llvm or gnu")
+add_library(dambreak_openmp INTERFACE)
 if(DAMBREAK_OPENMP)
   find_package(OpenMP REQUIRED)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT DAMBREAK_OPENMP_RUNTIME STREQUAL "gnu")
+    file(GLOB llvm_lib_dirs /usr/lib/llvm-*/lib)
+    find_library(DAMBREAK_LIBOMP NAMES omp PATHS ${llvm_lib_dirs})
+    set(use_libomp ${DAMBREAK_LIBOMP})
+  endif()
+  if(use_libomp)
+    message(STATUS "OpenMP runtime: LLVM's libomp (${DAMBREAK_LIBOMP})")
+    target_compile_options(dambreak_openmp INTERFACE -fopenmp)
+    target_link_libraries(dambreak_openmp INTERFACE ${DAMBREAK_LIBOMP} Threads::Threads)
+  elseif(DAMBREAK_OPENMP_RUNTIME STREQUAL "llvm")
+    message(FATAL_ERROR "DAMBREAK_OPENMP_RUNTIME=llvm but LLVM's libomp was not found (Debian: libomp-dev)")
+  else()
+    message(STATUS "OpenMP runtime: the compiler's (${OpenMP_CXX_LIBRARIES})")
+    target_link_libraries(dambreak_openmp INTERFACE OpenMP::OpenMP_CXX)
+  endif()
 else()
   add_compile_options(-fopenmp-simd -Wno-unknown-pragmas)
 endif()
@@ -67,7 +91,6 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 # PostgreSQL's C client (Debian libpq-dev): the job store several servers share (--store postgresql://...).
 pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
-find_package(Threads REQUIRED)
 
 add_subdirectory(engine)
 # Sanitizer and fuzz builds: -O1 for everything but the engine. The engine keeps -O3, so the

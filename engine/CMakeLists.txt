@@ -25,6 +25,4 @@ add_library(dambreak_engine
   sim/simulation.cpp)
 target_include_directories(dambreak_engine PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(dambreak_engine PUBLIC Eigen3::Eigen)
-if(DAMBREAK_OPENMP)
-  target_link_libraries(dambreak_engine PUBLIC OpenMP::OpenMP_CXX)
-endif()
+target_link_libraries(dambreak_engine PUBLIC dambreak_openmp)  # empty without OpenMP

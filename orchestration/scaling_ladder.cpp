@@ -6,6 +6,7 @@
 #include "api/presets.hpp"
 #include "engine/neighbours/cell_grid.hpp"
 #include "engine/neighbours/lane_chunks.hpp"
+#include "engine/parallel/openmp_runtime.hpp"
 #include "engine/parallel/threads.hpp"
 #include "engine/parallel/vector_dispatch.hpp"
 #include "engine/physics/twin_pair_terms.hpp"
@@ -49,6 +50,7 @@ std::vector<ScalingRung> scaling_ladder(double particle_steps, const std::vector
 
 nlohmann::json engine_levers() {
   return {{"threads", max_threads()},
+          {"openmp_runtime", openmp_runtime()},
           {"vector_isa", vector_isa()},
           {"simd_chunk_lanes", kLanes},
           // twin_pair_terms.hpp: single precision, Wendland C2
