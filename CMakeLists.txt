@@ -62,6 +62,8 @@ option(DAMBREAK_OPENMP "Parallelise particle loops with OpenMP" ON)
 # which a virtual machine makes dear: measured on a 2-core VM, an empty region 2.9 us and a
 # barrier 1.34 us with libgomp, 0.5 and 0.18 us with libomp; the paper case to 0.15 s 8 % quicker
 # on two threads, 6 % on one, the same bytes. `dambreak bench` names the runtime loaded.
+# The ASan preset keeps libgomp: LeakSanitizer takes libomp's thread descriptors, still held at
+# exit, for leaks (4,320 bytes in 3 objects after teams of 1 to 5 threads).
 set(DAMBREAK_OPENMP_RUNTIME "auto" CACHE STRING "OpenMP runtime: auto (LLVM's libomp if found), llvm or gnu")
 add_library(dambreak_openmp INTERFACE)
 if(DAMBREAK_OPENMP)
