@@ -139,29 +139,52 @@ TEST(CellGrid, ClampsEveryPositionIntoTheGrid) {
 
 // permute() moves only the particles that change place, run by run, when they move in few runs,
 // the whole store otherwise: either way new index k holds old index order[k] in every field but
-// the stale ones.
+// the stale ones. On teams of 1 to 3 threads too, with enough particles for a team: runs that
+// cross the boundaries of the threads' stretches, and a part reversed among few moves.
+// Restores the team size when a test ends, whichever way it ends.
+struct TeamSize {
+  int before = max_threads();
+  ~TeamSize() { set_max_threads(before); }
+};
+
+void expect_permutes(int n, const std::vector<std::int32_t>& order, const std::string& where) {
+  ParticleStore s = random_points(n, 1.0, 11);
+  const std::size_t extra = s.add_field();
+  for (int i = 0; i < n; ++i) s.vx[i] = 10.0 * i + 1, s.extra[extra][i] = -i, s.p[i] = 7.0 * i;
+  const ParticleStore before = s;
+  Field* const stale[] = {&s.p};
+  s.permute(order, stale);
+  for (int k = 0; k < n; ++k) {
+    const int was = order[static_cast<std::size_t>(k)];
+    ASSERT_EQ(s.id[static_cast<std::size_t>(k)], before.id[static_cast<std::size_t>(was)]) << where << ", " << k;
+    ASSERT_EQ(s.x[k], before.x[was]) << where << ", " << k;
+    ASSERT_EQ(s.vx[k], 10.0 * was + 1) << where << ", " << k;
+    ASSERT_EQ(s.extra[extra][k], -was) << where << ", " << k;
+    ASSERT_EQ(s.p[k], 7.0 * k) << where << ", " << k;  // stale: left in place
+  }
+}
+
 TEST(ParticleStore, PermuteMovesEveryFieldWhetherFewOrManyParticlesMove) {
-  const int n = 400;
-  std::vector<std::int32_t> few(n), shifted(n), reversed(n);
-  for (int k = 0; k < n; ++k) few[k] = shifted[k] = k, reversed[k] = n - 1 - k;
-  std::rotate(few.begin() + 100, few.begin() + 101, few.begin() + 120);  // 20 move: one particle 19 places on
-  std::swap(few[300], few[310]);
-  std::rotate(shifted.begin() + 10, shifted.begin() + 11, shifted.begin() + 390);  // 380 move, in two runs
-  std::rotate(shifted.begin() + 390, shifted.begin() + 397, shifted.end());        // 10 more, in two runs
-  for (const auto& order : {few, shifted, reversed}) {  // reversed: 400 runs of one, gathered
-    ParticleStore s = random_points(n, 1.0, 11);
-    const std::size_t extra = s.add_field();
-    for (int i = 0; i < n; ++i) s.vx[i] = 10.0 * i + 1, s.extra[extra][i] = -i, s.p[i] = 7.0 * i;
-    const ParticleStore before = s;
-    Field* const stale[] = {&s.p};
-    s.permute(order, stale);
-    for (int k = 0; k < n; ++k) {
-      const int was = order[static_cast<std::size_t>(k)];
-      EXPECT_EQ(s.id[static_cast<std::size_t>(k)], before.id[static_cast<std::size_t>(was)]) << k;
-      EXPECT_EQ(s.x[k], before.x[was]) << k;
-      EXPECT_EQ(s.vx[k], 10.0 * was + 1) << k;
-      EXPECT_EQ(s.extra[extra][k], -was) << k;
-      EXPECT_EQ(s.p[k], 7.0 * k) << k;  // stale: left in place
+  const TeamSize restore;
+  for (const int threads : {1, 2, 3}) {
+    set_max_threads(threads);
+    for (const int n : {400, 3 * static_cast<int>(kParallelMin)}) {
+      std::vector<std::int32_t> identity(static_cast<std::size_t>(n));
+      for (int k = 0; k < n; ++k) identity[static_cast<std::size_t>(k)] = k;
+      std::vector<std::int32_t> few = identity, shifted = identity, reversed = identity, across = identity, one_gathered = identity;
+      std::rotate(few.begin() + 100, few.begin() + 101, few.begin() + 120);  // 20 move: one particle 19 places on
+      std::swap(few[300], few[310]);
+      std::rotate(shifted.begin() + 10, shifted.begin() + 11, shifted.end() - 10);  // all but 20 move, in two runs
+      std::rotate(shifted.end() - 10, shifted.end() - 3, shifted.end());            // 10 more, in two runs
+      std::reverse(reversed.begin(), reversed.end());                                // runs of one: gathered
+      for (const int third : {1, 2})  // runs across each boundary of three threads' stretches, both ways
+        std::rotate(across.begin() + n * third / 3 - 40, across.begin() + n * third / 3 + (third == 1 ? 25 : -25), across.begin() + n * third / 3 + 40);
+      std::reverse(one_gathered.begin() + 5, one_gathered.begin() + n / 4);  // the first stretch gathered, on any team
+      std::swap(one_gathered[n - 7], one_gathered[n - 2]);
+      const std::pair<const char*, const std::vector<std::int32_t>*> orders[] = {
+          {"few", &few}, {"shifted", &shifted}, {"reversed", &reversed}, {"across", &across}, {"one gathered", &one_gathered}};
+      for (const auto& [name, order] : orders)
+        expect_permutes(n, *order, std::string(name) + ", " + std::to_string(n) + " particles, " + std::to_string(threads) + " threads");
     }
   }
 }
@@ -185,11 +208,6 @@ TEST(CellList, RebuildKeepsFieldsTogether) {
 // The counting sort, its keys found by the team (enough particles for one), against
 // std::stable_sort of the keys, on 1, 2 and 3 threads: a first sort from random order, then
 // re-sorts after small moves (the time step's case) and after large ones.
-// Restores the team size when a test ends, whichever way it ends.
-struct TeamSize {
-  int before = max_threads();
-  ~TeamSize() { set_max_threads(before); }
-};
 
 TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
   const TeamSize restore;
