@@ -207,7 +207,8 @@ TEST(CellList, RebuildKeepsFieldsTogether) {
 
 // The counting sort, its keys found by the team (enough particles for one), against
 // std::stable_sort of the keys, on 1, 2 and 3 threads: a first sort from random order, then
-// re-sorts after small moves (the time step's case) and after large ones.
+// re-sorts after small moves of all, jumps of a few (the time step's case: about 48 of the paper
+// case's 8,000 particles change cell an evaluation) and large moves.
 
 TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
   const TeamSize restore;
@@ -217,9 +218,20 @@ TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
     const CellGrid grid = CellGrid::covering(0, 0, 1, 1, 0.03);
     CellList cells(grid);
     std::mt19937 rng(37);
-    for (const double move : {0.0, 0.002, 0.002, 0.3}) {
-      std::normal_distribution<double> step(0.0, move);
-      for (std::size_t i = 0; i < s.size(); ++i) s.x[i] += move > 0 ? step(rng) : 0.0, s.y[i] += move > 0 ? step(rng) : 0.0;
+    // Moves of every particle, and jumps of a few (the first row's, the first particles of each
+    // thread's stretch, and one from the store's end to its start).
+    for (const double move : {0.0, 0.002, 0.002, -1.0, -1.0, 0.3, -1.0}) {
+      std::normal_distribution<double> step(0.0, move > 0 ? move : 1.0);
+      std::uniform_real_distribution<double> anywhere(0.0, 1.0);
+      if (move >= 0)
+        for (std::size_t i = 0; i < s.size(); ++i) s.x[i] += move > 0 ? step(rng) : 0.0, s.y[i] += move > 0 ? step(rng) : 0.0;
+      else
+        for (std::size_t i = 0; i < s.size(); ++i)
+          if (s.y[i] < grid.size || i + 1 == s.size() || i % kParallelMin < 2 || anywhere(rng) < 0.01) {
+            // the first row's to the last row, the last particle to the first cell
+            const bool to_first = i + 1 == s.size();
+            s.x[i] = to_first ? 1e-4 : anywhere(rng), s.y[i] = to_first ? 1e-4 : s.y[i] < grid.size ? 0.999 : anywhere(rng);
+          }
       std::vector<std::int32_t> expected(s.size());
       for (std::size_t i = 0; i < s.size(); ++i) expected[i] = static_cast<std::int32_t>(i);
       std::stable_sort(expected.begin(), expected.end(), [&](std::int32_t a, std::int32_t b) {
@@ -227,7 +239,7 @@ TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
       });
       for (std::int32_t& k : expected) k = s.id[static_cast<std::size_t>(k)];
       cells.rebuild(s);
-      ASSERT_EQ(s.id, expected) << threads << " threads, moves of " << move;
+      ASSERT_EQ(s.id, expected) << threads << " threads, moves of " << move << " (-1: a few jump)";
       // Each row's range holds exactly its particles.
       const int lowest = cells.row_of(0), highest = cells.row_of(static_cast<std::int32_t>(s.size()) - 1);
       for (int row = lowest; row <= highest; ++row) {
