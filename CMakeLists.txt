@@ -56,19 +56,23 @@ add_compile_options(-fno-math-errno -fno-trapping-math)
 # pragmas still apply there.
 find_package(Threads REQUIRED)
 option(DAMBREAK_OPENMP "Parallelise particle loops with OpenMP" ON)
-# Its runtime: LLVM's libomp (Debian libomp-dev) where installed, else GCC's libgomp. GCC's code
-# calls the GOMP_ entry points, which libomp implements too (its GNU compatibility layer). Why:
-# libgomp's barrier makes a futex system call each time (to wake sleepers, even when none sleeps),
-# which a virtual machine makes dear: measured on a 2-core VM, an empty region 2.9 us and a
-# barrier 1.34 us with libgomp, 0.5 and 0.18 us with libomp; the paper case to 0.15 s 8 % quicker
-# on two threads, 6 % on one, the same bytes. `dambreak bench` names the runtime loaded.
-# The ASan preset keeps libgomp: LeakSanitizer takes libomp's thread descriptors, still held at
-# exit, for leaks (4,320 bytes in 3 objects after teams of 1 to 5 threads).
-set(DAMBREAK_OPENMP_RUNTIME "auto" CACHE STRING "OpenMP runtime: auto (LLVM's libomp if found), llvm or gnu")
+# Its runtime: GCC's libgomp, or with -DDAMBREAK_OPENMP_RUNTIME=llvm LLVM's libomp (Debian
+# libomp-dev): GCC's code calls the GOMP_ entry points, which libomp implements too. libomp is
+# quicker for a batch run: libgomp's barrier makes a futex system call each time (to wake
+# sleepers, even when none sleeps), which a virtual machine makes dear (measured on a 2-core VM: an
+# empty region 2.9 us and a barrier 1.34 us, against 0.5 and 0.18 us with libomp; the paper case to
+# 0.15 s 3-8 % quicker, the same bytes). It is not the default because its threads spin at a barrier
+# where libgomp's soon sleep: with 8 clients polling a running job back to back
+# (poll_slowdown_bench) the job took +296 to +325 % with libomp (KMP_BLOCKTIME 0, 1 ms or 200 ms,
+# KMP_USE_YIELD=2 alike or worse), +10.5 % with libgomp. `dambreak bench` names the runtime loaded.
+set(DAMBREAK_OPENMP_RUNTIME "gnu" CACHE STRING "OpenMP runtime: gnu (GCC's libgomp) or llvm (LLVM's libomp)")
+if(NOT DAMBREAK_OPENMP_RUNTIME MATCHES "^(gnu|llvm)$")
+  message(FATAL_ERROR "DAMBREAK_OPENMP_RUNTIME must be gnu or llvm, not '${DAMBREAK_OPENMP_RUNTIME}'")
+endif()
 add_library(dambreak_openmp INTERFACE)
 if(DAMBREAK_OPENMP)
   find_package(OpenMP REQUIRED)
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND NOT DAMBREAK_OPENMP_RUNTIME STREQUAL "gnu")
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND DAMBREAK_OPENMP_RUNTIME STREQUAL "llvm")
     file(GLOB llvm_lib_dirs /usr/lib/llvm-*/lib)
     find_library(DAMBREAK_LIBOMP NAMES omp PATHS ${llvm_lib_dirs})
     set(use_libomp ${DAMBREAK_LIBOMP})

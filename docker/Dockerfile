@@ -1,7 +1,7 @@
 # Build stage: the README's build steps on Debian 12.
 FROM debian:12 AS build
 RUN apt-get update && apt-get install -y --no-install-recommends \
-      build-essential cmake pkg-config libcpp-httplib-dev nlohmann-json3-dev libeigen3-dev libspdlog-dev libgtest-dev libpng-dev libgif-dev libpq-dev libomp-dev \
+      build-essential cmake pkg-config libcpp-httplib-dev nlohmann-json3-dev libeigen3-dev libspdlog-dev libgtest-dev libpng-dev libgif-dev libpq-dev \
     && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 COPY . .
@@ -11,7 +11,7 @@ RUN cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DDAMBREAK_NATIVE=OFF -DBUILD
 
 # Runtime stage: the binary and the shared libraries it links.
 FROM debian:12-slim
-RUN apt-get update && apt-get install -y --no-install-recommends libcpp-httplib0.11 libspdlog1.10 libomp5-14 libpng16-16 libgif7 libpq5 \
+RUN apt-get update && apt-get install -y --no-install-recommends libcpp-httplib0.11 libspdlog1.10 libgomp1 libpng16-16 libgif7 libpq5 \
     && rm -rf /var/lib/apt/lists/*
 COPY --from=build /src/build/dambreak /usr/local/bin/dambreak
 WORKDIR /data
