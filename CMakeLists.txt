@@ -63,8 +63,9 @@ option(DAMBREAK_OPENMP "Parallelise particle loops with OpenMP" ON)
 # empty region 2.9 us and a barrier 1.34 us, against 0.5 and 0.18 us with libomp; the paper case to
 # 0.15 s 3-8 % quicker, the same bytes). It is not the default because its threads spin at a barrier
 # where libgomp's soon sleep: with 8 clients polling a running job back to back
-# (poll_slowdown_bench) the job took +296 to +325 % with libomp (KMP_BLOCKTIME 0, 1 ms or 200 ms,
-# KMP_USE_YIELD=2 alike or worse), +10.5 % with libgomp. `dambreak bench` names the runtime loaded.
+# (poll_slowdown_bench, the builds alternating) the job took +377 and +401 % with libomp, +12.5 and
+# +8.8 % with libgomp (KMP_BLOCKTIME 0 or 1 ms, KMP_USE_YIELD=2: +126 to +325 %, and 0 slows the
+# job alone by half). `dambreak bench` names the runtime loaded.
 set(DAMBREAK_OPENMP_RUNTIME "gnu" CACHE STRING "OpenMP runtime: gnu (GCC's libgomp) or llvm (LLVM's libomp)")
 if(NOT DAMBREAK_OPENMP_RUNTIME MATCHES "^(gnu|llvm)$")
   message(FATAL_ERROR "DAMBREAK_OPENMP_RUNTIME must be gnu or llvm, not '${DAMBREAK_OPENMP_RUNTIME}'")

@@ -139,8 +139,9 @@ TEST(CellGrid, ClampsEveryPositionIntoTheGrid) {
 
 // permute() moves only the particles that change place, run by run, when they move in few runs,
 // the whole store otherwise: either way new index k holds old index order[k] in every field but
-// the stale ones. On teams of 1 to 3 threads too, with enough particles for a team: runs that
-// cross the boundaries of the threads' stretches, and a part reversed among few moves.
+// the stale ones. On teams of 1 to 3 threads too, with enough particles for a team (the fields
+// then move in parallel), and orders with runs where a team's stretches meet and with a part
+// reversed among few moves (runs of one: the store gathered).
 // Restores the team size when a test ends, whichever way it ends.
 struct TeamSize {
   int before = max_threads();
@@ -177,9 +178,9 @@ TEST(ParticleStore, PermuteMovesEveryFieldWhetherFewOrManyParticlesMove) {
       std::rotate(shifted.begin() + 10, shifted.begin() + 11, shifted.end() - 10);  // all but 20 move, in two runs
       std::rotate(shifted.end() - 10, shifted.end() - 3, shifted.end());            // 10 more, in two runs
       std::reverse(reversed.begin(), reversed.end());                                // runs of one: gathered
-      for (const int third : {1, 2})  // runs across each boundary of three threads' stretches, both ways
+      for (const int third : {1, 2})  // runs across where three threads' stretches meet, both ways
         std::rotate(across.begin() + n * third / 3 - 40, across.begin() + n * third / 3 + (third == 1 ? 25 : -25), across.begin() + n * third / 3 + 40);
-      std::reverse(one_gathered.begin() + 5, one_gathered.begin() + n / 4);  // the first stretch gathered, on any team
+      std::reverse(one_gathered.begin() + 5, one_gathered.begin() + n / 4);  // a quarter reversed, among two moves
       std::swap(one_gathered[n - 7], one_gathered[n - 2]);
       const std::pair<const char*, const std::vector<std::int32_t>*> orders[] = {
           {"few", &few}, {"shifted", &shifted}, {"reversed", &reversed}, {"across", &across}, {"one gathered", &one_gathered}};
@@ -218,14 +219,16 @@ TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
     const CellGrid grid = CellGrid::covering(0, 0, 1, 1, 0.03);
     CellList cells(grid);
     std::mt19937 rng(37);
-    // Moves of every particle, and jumps of a few (the first row's, the first particles of each
-    // thread's stretch, and one from the store's end to its start).
-    for (const double move : {0.0, 0.002, 0.002, -1.0, -1.0, 0.3, -1.0}) {
-      std::normal_distribution<double> step(0.0, move > 0 ? move : 1.0);
-      std::uniform_real_distribution<double> anywhere(0.0, 1.0);
-      if (move >= 0)
-        for (std::size_t i = 0; i < s.size(); ++i) s.x[i] += move > 0 ? step(rng) : 0.0, s.y[i] += move > 0 ? step(rng) : 0.0;
-      else
+    // Moves of every particle (a standard deviation), and jumps of a few (kJump): the first row's,
+    // two every kParallelMin particles, 1 % at random and one from the store's end to its start.
+    constexpr double kJump = -1.0;
+    std::uniform_real_distribution<double> anywhere(0.0, 1.0);
+    for (const double move : {0.0, 0.002, 0.002, kJump, kJump, 0.3, kJump}) {
+      if (move > 0) {
+        std::normal_distribution<double> step(0.0, move);
+        for (std::size_t i = 0; i < s.size(); ++i) s.x[i] += step(rng), s.y[i] += step(rng);
+      }
+      if (move == kJump)
         for (std::size_t i = 0; i < s.size(); ++i)
           if (s.y[i] < grid.size || i + 1 == s.size() || i % kParallelMin < 2 || anywhere(rng) < 0.01) {
             // the first row's to the last row, the last particle to the first cell
@@ -239,7 +242,7 @@ TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
       });
       for (std::int32_t& k : expected) k = s.id[static_cast<std::size_t>(k)];
       cells.rebuild(s);
-      ASSERT_EQ(s.id, expected) << threads << " threads, moves of " << move << " (-1: a few jump)";
+      ASSERT_EQ(s.id, expected) << threads << " threads, moves of " << move << " (" << kJump << ": a few jump)";
       // Each row's range holds exactly its particles.
       const int lowest = cells.row_of(0), highest = cells.row_of(static_cast<std::int32_t>(s.size()) - 1);
       for (int row = lowest; row <= highest; ++row) {

@@ -1,7 +1,8 @@
 #pragma once
-// Which OpenMP runtime this process loaded (CMakeLists.txt says why LLVM's libomp where
-// installed): LLVM's defines __kmpc_fork_call, GCC's libgomp does not. Asked of the loader, not of
-// the build, so that it stays true under LD_PRELOAD.
+// Which OpenMP runtime this process loaded (GCC's libgomp by default, LLVM's libomp with
+// -DDAMBREAK_OPENMP_RUNTIME=llvm; CMakeLists.txt says when each pays): LLVM's defines
+// __kmpc_fork_call, libgomp does not. Asked of the loader, not of the build, so that it stays true
+// under LD_PRELOAD.
 #include <dlfcn.h>
 
 namespace dambreak {
