@@ -53,8 +53,8 @@ nlohmann::json engine_levers() {
           {"openmp_runtime", openmp_runtime()},
           {"vector_isa", vector_isa()},
           {"simd_chunk_lanes", kLanes},
-          // twin_pair_terms.hpp: single precision, Wendland C2
-          {"fluid_pairs_per_register", twin_lanes_available() ? "two particles i (AVX-512)" : "one particle i"},
+          // twin_pair_terms.hpp
+          {"fluid_pairs_per_register", twin_lanes_available() ? "two particles i (AVX-512; single precision, Wendland C2)" : "one particle i"},
           {"cell_columns_per_support", CellGrid::kColumnsPerRadius},
           {"chunks_out_of_reach_skipped", true},  // for_each_lane_within (engine/neighbours/lane_chunks.hpp)
           {"wall_cells_marked_reachable", true},  // CellList::Density::Sparse (engine/neighbours/cell_list.hpp)

@@ -145,10 +145,7 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_fluid_pairs(const Ker
     fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
       add_pair_terms<kDiffusion, true, kLaminar>(k, fluid_pair, pi_real, fluid_source, r, sums, fa);
     });
-    fa.ax[i] += static_cast<Real>(sums.total_ax() + wall_ax_[i]), fa.ay[i] += static_cast<Real>(sums.total_ay() + wall_ay_[i]);
-    fa.drho[i] += static_cast<Real>(sums.total_drho() + wall_drho_[i]);
-    maxima.mu = std::max(maxima.mu, sums.max_mu());
-    maxima.c = std::max(maxima.c, pi.c);
+    add_particle_totals(fa, fluid, i, sums.total_ax(), sums.total_ay(), sums.total_drho(), sums.max_mu(), maxima);
   }
   // Laminar + SPS: the SPS stress over the same pairs, a pass of its own (not one more variant
   // of the pass above: that would compile every combination once more).
@@ -191,14 +188,7 @@ DAMBREAK_TWIN_TARGET SphRates::BlockMaxima SphRates::sum_twin_fluid_pairs(const 
       add_twin_pair_terms<kDiffusion, kLaminar>(k, pc, pi, source, r.above, twin ? r.above.begin : INT32_MAX, sums, fa);
     const TwinTotals t = twin_totals(sums);
     const int particles = twin ? 2 : 1;
-    for (int half = 0; half < particles; ++half) {
-      const std::int32_t p = i + half;
-      fa.ax[p] += static_cast<float>(t.ax[half] + wall_ax_[p]);
-      fa.ay[p] += static_cast<float>(t.ay[half] + wall_ay_[p]);
-      fa.drho[p] += static_cast<float>(t.drho[half] + wall_drho_[p]);
-      maxima.mu = std::max(maxima.mu, static_cast<double>(t.mu_max[half]));
-      maxima.c = std::max(maxima.c, fluid.c[p]);
-    }
+    for (int half = 0; half < particles; ++half) add_particle_totals(fa, fluid, i + half, t.ax[half], t.ay[half], t.drho[half], t.mu_max[half], maxima);
     i += particles;
   }
   return maxima;

@@ -77,6 +77,14 @@ class SphRates {
   // The fluid pairs of block u in precision Real, each particle's own sums added with its wall totals.
   template <class Real, class Kernel, Diffusion kDiffusion, bool kLaminar>
   BlockMaxima sum_fluid_pairs(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, std::size_t u) const;
+  // Particle i's own pair totals plus its walls' (one sum, in double), into its block's buffers; its maxima.
+  template <class Real>
+  void add_particle_totals(const RateAccumulatorsOf<Real>& fa, const ParticleStore& fluid, std::int32_t i, double ax, double ay, double drho,
+                           double mu, BlockMaxima& maxima) const {
+    fa.ax[i] += static_cast<Real>(ax + wall_ax_[i]), fa.ay[i] += static_cast<Real>(ay + wall_ay_[i]);
+    fa.drho[i] += static_cast<Real>(drho + wall_drho_[i]);
+    maxima.mu = std::max(maxima.mu, mu), maxima.c = std::max(maxima.c, fluid.c[i]);
+  }
 #if DAMBREAK_TWIN_LANES
   // The same in single precision, two particles of a row at a time (twin_pair_terms.hpp), built
   // for AVX-512 and run where the CPU has it (twin_lanes_).

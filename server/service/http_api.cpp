@@ -421,7 +421,7 @@ void HttpApi::get_result_part(const httplib::Request& req, httplib::Response& re
     json body = results && results->contains(result_key(part)) ? (*results)[result_key(part)] : json::object();
     if (format == "csv") return api::series_csv(part, body);
     body["job_status"] = status;
-    return body.dump(-1, ' ', false, json::error_handler_t::replace);  // as send_json
+    return json_text(body);
   };
   // The same snapshot, part, format and status give the same bytes: made once (result_bodies.hpp).
   const auto text = results ? result_bodies_.get(results, part + ' ' + format + ' ' + status, make) : std::make_shared<const std::string>(make());
@@ -430,8 +430,7 @@ void HttpApi::get_result_part(const httplib::Request& req, httplib::Response& re
     res.set_content(*text, "text/csv; charset=utf-8");
     return;
   }
-  res.status = 200;
-  res.set_content(*text, "application/json");
+  send_json_text(res, *text);
 }
 
 void HttpApi::get_frames(const httplib::Request& req, httplib::Response& res) const {

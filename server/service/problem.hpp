@@ -25,9 +25,12 @@ inline void send_problem(httplib::Response& res, const Problem& p, const std::st
   res.set_content(j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace), "application/problem+json");
 }
 
-inline void send_json(httplib::Response& res, const nlohmann::json& body, int status = 200) {
+// A JSON answer's bytes (compact; invalid UTF-8 replaced, not thrown), and the answer.
+inline std::string json_text(const nlohmann::json& body) { return body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
+inline void send_json_text(httplib::Response& res, const std::string& text, int status = 200) {
   res.status = status;
-  res.set_content(body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace), "application/json");
+  res.set_content(text, "application/json");
 }
+inline void send_json(httplib::Response& res, const nlohmann::json& body, int status = 200) { send_json_text(res, json_text(body), status); }
 
 }  // namespace dambreak::service
