@@ -3,8 +3,11 @@
 
 #include <algorithm>
 #include <limits>
+#include <numeric>
 #include <random>
 #include <set>
+#include <string>
+#include <tuple>
 #include <vector>
 
 #include "engine/neighbours/cell_list.hpp"
@@ -206,10 +209,11 @@ TEST(CellList, RebuildKeepsFieldsTogether) {
     EXPECT_LE(cells.grid().cell(s.x[i - 1], s.y[i - 1]), cells.grid().cell(s.x[i], s.y[i]));
 }
 
-// The counting sort, its keys found by the team (enough particles for one), against
-// std::stable_sort of the keys, on 1, 2 and 3 threads: a first sort from random order, then
-// re-sorts after small moves of all, jumps of a few (the time step's case: about 48 of the paper
-// case's 8,000 particles change cell an evaluation) and large moves.
+// The sort, its keys found by the team (enough particles for one), against std::stable_sort of
+// the keys, on 1, 2 and 3 threads: a first sort from random order, then re-sorts after small
+// moves of all, jumps of a few (the time step's case: about 48 of the paper case's 8,000 particles
+// change cell an evaluation; only they are sorted and merged in), large moves and the store
+// shuffled behind the list's back. Each time the index is the one a new list builds.
 
 TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
   const TeamSize restore;
@@ -220,10 +224,11 @@ TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
     CellList cells(grid);
     std::mt19937 rng(37);
     // Moves of every particle (a standard deviation), and jumps of a few (kJump): the first row's,
-    // two every kParallelMin particles, 1 % at random and one from the store's end to its start.
-    constexpr double kJump = -1.0;
+    // two every kParallelMin particles, 1 % at random and one from the store's end to its start
+    // (the rows indexed change: the lowest row empties, then fills again).
+    constexpr double kJump = -1.0, kShuffle = -2.0;
     std::uniform_real_distribution<double> anywhere(0.0, 1.0);
-    for (const double move : {0.0, 0.002, 0.002, kJump, kJump, 0.3, kJump}) {
+    for (const double move : {0.0, 0.002, 0.002, kJump, kJump, 0.3, kJump, kShuffle, kJump}) {
       if (move > 0) {
         std::normal_distribution<double> step(0.0, move);
         for (std::size_t i = 0; i < s.size(); ++i) s.x[i] += step(rng), s.y[i] += step(rng);
@@ -237,12 +242,35 @@ TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
           }
       std::vector<std::int32_t> expected(s.size());
       for (std::size_t i = 0; i < s.size(); ++i) expected[i] = static_cast<std::int32_t>(i);
+      if (move == kShuffle) {
+        std::shuffle(expected.begin(), expected.end(), rng);
+        s.permute(expected);
+        std::iota(expected.begin(), expected.end(), 0);
+      }
+      ParticleStore copy = s;
+      CellList fresh(grid);
+      fresh.rebuild(copy);
       std::stable_sort(expected.begin(), expected.end(), [&](std::int32_t a, std::int32_t b) {
         return grid.cell(s.x[a], s.y[a]) < grid.cell(s.x[b], s.y[b]);
       });
       for (std::int32_t& k : expected) k = s.id[static_cast<std::size_t>(k)];
       cells.rebuild(s);
-      ASSERT_EQ(s.id, expected) << threads << " threads, moves of " << move << " (" << kJump << ": a few jump)";
+      const std::string where = std::to_string(threads) + " threads, moves of " + std::to_string(move) + " (-1: a few jump, -2: shuffled)";
+      ASSERT_EQ(s.id, expected) << where;
+      ASSERT_EQ(copy.id, expected) << where;
+      // The same ranges as the new list's: every particle's forward stencil and every probe's.
+      auto ranges = [&](const CellList& list, double x, double y) {
+        std::vector<std::pair<std::int32_t, std::int32_t>> found;
+        list.for_each_neighbour_range(x, y, [&](IndexRange r) { found.emplace_back(r.begin, r.end); });
+        return found;
+      };
+      for (std::int32_t i = 0; i < static_cast<std::int32_t>(s.size()); i += 7) {
+        const auto a = cells.forward_ranges(i, s.x[i], s.y[i]), b = fresh.forward_ranges(i, s.x[i], s.y[i]);
+        ASSERT_EQ(std::tie(a.row.begin, a.row.end, a.above.begin, a.above.end), std::tie(b.row.begin, b.row.end, b.above.begin, b.above.end)) << where;
+        ASSERT_EQ(ranges(cells, s.x[i], s.y[i]), ranges(fresh, s.x[i], s.y[i])) << where << ", particle " << i;
+      }
+      for (double x = -0.05; x < 1.05; x += 0.011)
+        for (double y = -0.05; y < 1.05; y += 0.013) ASSERT_EQ(ranges(cells, x, y), ranges(fresh, x, y)) << where << " at (" << x << ", " << y << ")";
       // Each row's range holds exactly its particles.
       const int lowest = cells.row_of(0), highest = cells.row_of(static_cast<std::int32_t>(s.size()) - 1);
       for (int row = lowest; row <= highest; ++row) {

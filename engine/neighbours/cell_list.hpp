@@ -28,8 +28,10 @@ class CellList {
     if (sparse_) reachable_.assign(static_cast<std::size_t>(grid_.cell_count()), 0);  // nothing before the first rebuild
   }
 
-  // Sorts the store into cell order (a stable counting sort) and indexes the cells. The fields in
-  // `stale` are not moved (the caller recomputes them before reading them).
+  // Sorts the store into cell order (as a stable sort by cell would) and indexes the cells. The
+  // fields in `stale` are not moved (the caller recomputes them before reading them). After the
+  // first rebuild of a store of this size only the particles that changed cell are sorted and
+  // merged in (resort_movers); the sort starts over when too many have.
   void rebuild(ParticleStore& store, std::span<Field* const> stale = {});
   const CellGrid& grid() const { return grid_; }
   std::int32_t cell_of(std::int32_t i) const { return key_[static_cast<std::size_t>(i)]; }  // after rebuild()
@@ -92,6 +94,10 @@ class CellList {
   }
 
  private:
+  void counting_sort(ParticleStore& store, std::span<Field* const> stale, int key_min, int key_max);
+  void resort_movers(ParticleStore& store, std::span<Field* const> stale, int key_min, int key_max);
+  void index_cells_after_moves(std::int32_t n, int key_min, int key_max);
+  void set_rows(int key_min, int key_max, std::int32_t n);
   void mark_reachable();
   // The first particle of cell (row, column), row_lo_ <= row <= row_hi_ + 1 (column 0 of row_hi_ + 1: n).
   std::int32_t at(int row, int column) const { return start_[static_cast<std::size_t>((row - row_lo_) * grid_.nx + column)]; }
@@ -101,7 +107,11 @@ class CellList {
   std::vector<std::uint8_t> reachable_;  // sparse lists: some particle in the 3 rows and the columns in reach of cell c
   int row_lo_ = 0, row_hi_ = -1;         // the rows indexed: the lowest and highest particles' (none yet)
   std::vector<std::int32_t> start_{0};   // start_[c] = first particle of cell row_lo_ nx + c; start_.back() = n
-  std::vector<std::int32_t> key_, order_, fill_, sorted_key_;
+  // key_[i]: particle i's cell at the last rebuild, sorted; next_key_: the cells now, in the old order.
+  std::vector<std::int32_t> key_, next_key_, order_, fill_, next_start_, key_buffer_;
+  std::vector<std::vector<std::int32_t>> movers_by_thread_;  // the particles whose cell changed, each thread's
+  std::vector<std::int32_t> movers_, arrivals_, arrival_rank_;  // by old index; by new place; non-movers before
+  std::vector<MovedRun> runs_;
 };
 
 }  // namespace dambreak

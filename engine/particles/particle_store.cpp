@@ -16,23 +16,10 @@ void for_each_field(ParticleStore& s, F&& f) {
   for (Field& a : s.extra) f(a);
 }
 
-// The particles that change place, as runs of consecutive indices shifted alike: a particle that
-// changes cell shifts every particle stored between its old and new places by one, so from one
-// evaluation to the next a quarter of the fluid may move, but in a few dozen runs (measured on the
-// paper case: about 2,000 of 8,000 particles in about 40 runs). Moved run by run (two contiguous
-// copies through a buffer, in place) while there are fewer runs than one per this many particles;
-// else every particle is gathered.
+// permute() moves the particles run by run (moved_runs.hpp) while there are fewer runs than one
+// per this many particles (measured on the paper case: about 2,000 of 8,000 particles move in
+// about 40 runs); else it gathers every particle.
 constexpr std::size_t kParticlesPerRun = 32;
-
-// a[run.to + m] = a[run.from + m] for every run, in place: every run's source copied into the
-// buffer first, since one run's destination may be another's source.
-template <class T, class Runs>
-void move_runs(T* a, T* buffer, const Runs& runs) {
-  T* at = buffer;
-  for (const auto& r : runs) at = std::copy_n(a + r.from, r.length, at);
-  at = buffer;
-  for (const auto& r : runs) std::copy_n(at, r.length, a + r.to), at += r.length;
-}
 }  // namespace
 
 void ParticleStore::resize(std::size_t n) {
@@ -69,13 +56,28 @@ std::size_t ParticleStore::add_field() {
   return extra.size() - 1;
 }
 
-void ParticleStore::permute(const std::vector<std::int32_t>& order, std::span<Field* const> stale) {
-  const auto n = static_cast<Eigen::Index>(order.size());
+template <class F>
+void ParticleStore::for_each_moved_field(std::span<Field* const> stale, F&& f) {
   std::vector<Field*>& fields = permuted_fields_;  // kept: no allocation in the time step
   fields.clear();
   for_each_field(*this, [&](Field& a) {
     if (std::find(stale.begin(), stale.end(), &a) == stale.end()) fields.push_back(&a);
   });
+  scratch_.resize(static_cast<std::size_t>(max_threads()));
+  const auto n = static_cast<Eigen::Index>(size());
+  const auto count = static_cast<std::int64_t>(fields.size());
+  // One field per thread at a time: each thread gathers into its own scratch array and swaps it
+  // in (a pointer swap) or moves its runs through it, so the fields move in parallel.
+#pragma omp parallel for schedule(static) if (n >= kParallelMin)
+  for (std::int64_t k = 0; k < count; ++k) {
+    Field& scratch = scratch_[static_cast<std::size_t>(thread_index())];
+    if (scratch.size() != n) scratch.resize(n);
+    f(*fields[static_cast<std::size_t>(k)], scratch);
+  }
+}
+
+void ParticleStore::permute(const std::vector<std::int32_t>& order, std::span<Field* const> stale) {
+  const auto n = static_cast<Eigen::Index>(order.size());
   // From one evaluation to the next most particles keep their place, and those that move do so
   // in runs: new indices [k, k + length) holding old ones [k + d, k + d + length). The search
   // stops once there are too many runs to move them one by one.
@@ -94,26 +96,20 @@ void ParticleStore::permute(const std::vector<std::int32_t>& order, std::span<Fi
       break;
     }
   }
-  scratch_.resize(static_cast<std::size_t>(max_threads()));
-  const auto count = static_cast<std::int64_t>(fields.size());
-  // One field per thread at a time: each thread gathers into its own scratch array and swaps it
-  // in (a pointer swap) or moves its runs through it, so the fields move in parallel.
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::int64_t f = 0; f < count; ++f) {
-    Field& scratch = scratch_[static_cast<std::size_t>(thread_index())];
-    if (scratch.size() != n) scratch.resize(n);
-    Field& a = *fields[static_cast<std::size_t>(f)];
-    if (by_runs) {
-      move_runs(a.data(), scratch.data(), runs_);
-      continue;
-    }
-    for (Eigen::Index k = 0; k < n; ++k) scratch[k] = a[order[k]];
+  if (by_runs) return move_runs(runs_, stale);
+  for_each_moved_field(stale, [&](Field& a, Field& scratch) {
+    for (Eigen::Index k = 0; k < n; ++k) scratch[k] = a[order[static_cast<std::size_t>(k)]];
     a.swap(scratch);
-  }
+  });
   scratch_id_.resize(order.size());
-  if (by_runs) return move_runs(id.data(), scratch_id_.data(), runs_);
-  for (std::size_t k = 0; k < order.size(); ++k) scratch_id_[k] = id[order[k]];
+  for (std::size_t k = 0; k < order.size(); ++k) scratch_id_[k] = id[static_cast<std::size_t>(order[k])];
   id.swap(scratch_id_);
+}
+
+void ParticleStore::move_runs(std::span<const MovedRun> runs, std::span<Field* const> stale) {
+  for_each_moved_field(stale, [&](Field& a, Field& scratch) { dambreak::move_runs(a.data(), scratch.data(), runs); });
+  scratch_id_.resize(size());
+  dambreak::move_runs(id.data(), scratch_id_.data(), runs);
 }
 
 }  // namespace dambreak

@@ -9,6 +9,8 @@
 #include <span>
 #include <vector>
 
+#include "engine/particles/moved_runs.hpp"
+
 namespace dambreak {
 
 using Field = Eigen::ArrayXd;
@@ -46,17 +48,20 @@ struct ParticleStore {
   // Reorders every field so that new index k holds old index order[k]; the fields in `stale`,
   // which the caller recomputes before it reads them, are left as they are.
   void permute(const std::vector<std::int32_t>& order, std::span<Field* const> stale = {});
+  // The same reordering given as the runs of particles that change place (the others keep theirs).
+  void move_runs(std::span<const MovedRun> runs, std::span<Field* const> stale = {});
   // The fields a rate evaluation writes before it reads them: the equation of state's (p, c,
   // p/rho^2, volume) and the rates (a, drho).
   std::array<Field*, 7> rate_outputs() { return {&p, &c, &p_rho2, &volume, &ax, &ay, &drho}; }
 
  private:
+  // Calls f(field, its thread's scratch array of the store's size) for every field not in `stale`,
+  // the fields shared out among a team.
+  template <class F>
+  void for_each_moved_field(std::span<Field* const> stale, F&& f);
   std::vector<Field> scratch_;          // one per thread (permute)
   std::vector<Field*> permuted_fields_;  // permute's list of the fields
   std::vector<std::int32_t> scratch_id_;
-  struct MovedRun {  // permute(): new indices [to, to + length) take old ones [from, from + length)
-    std::int32_t to, from, length;
-  };
   std::vector<MovedRun> runs_;  // the particles that change place (permute)
 };
 
