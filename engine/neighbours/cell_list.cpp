@@ -109,13 +109,13 @@ void CellList::resort_movers(ParticleStore& store, std::span<Field* const> stale
     const std::int32_t ka = next_key_[static_cast<std::size_t>(a)], kb = next_key_[static_cast<std::size_t>(b)];
     return ka != kb ? ka < kb : a < b;
   });
-  // An arrival's rank: the old places before it (key_ is sorted by (cell, index) too) less the
-  // movers among them.
+  // An arrival's rank: the old places before it (those of the cells below its new one and of that
+  // cell's particles stored before it, as key_ is sorted by (cell, index) too, found from the old
+  // index) less the movers among them.
   arrival_rank_.resize(arrivals_.size());
   for (std::size_t m = 0; m < arrivals_.size(); ++m) {
-    const std::int32_t a = arrivals_[m];
-    const auto [lo, hi] = std::equal_range(key_.begin(), key_.end(), next_key_[static_cast<std::size_t>(a)]);
-    const auto before = std::clamp(a, static_cast<std::int32_t>(lo - key_.begin()), static_cast<std::int32_t>(hi - key_.begin()));
+    const std::int32_t a = arrivals_[m], cell = next_key_[static_cast<std::size_t>(a)];
+    const std::int32_t before = std::clamp(a, stored_before(cell, n), stored_before(cell + 1, n));
     arrival_rank_[m] = before - static_cast<std::int32_t>(std::lower_bound(movers_.begin(), movers_.end(), before) - movers_.begin());
   }
   // Departure d stood before the ranks >= movers_[d] - d; the rank r's old place is r plus the
@@ -138,6 +138,11 @@ void CellList::resort_movers(ParticleStore& store, std::span<Field* const> stale
   move_runs(next_key_.data(), key_buffer_.data(), std::span<const MovedRun>(runs_));
   key_.swap(next_key_);
   if (sparse_) mark_reachable();
+}
+
+std::int32_t CellList::stored_before(std::int32_t cell, std::int32_t n) const {
+  const std::int32_t c = cell - row_lo_ * grid_.nx, cells = static_cast<std::int32_t>(start_.size()) - 1;
+  return c <= 0 ? 0 : c >= cells ? n : start_[static_cast<std::size_t>(c)];
 }
 
 // start_ anew from the old one: the particles before cell a are those that were, plus the

@@ -97,6 +97,8 @@ class CellList {
   void counting_sort(ParticleStore& store, std::span<Field* const> stale, int key_min, int key_max);
   void resort_movers(ParticleStore& store, std::span<Field* const> stale, int key_min, int key_max);
   void index_cells_after_moves(std::int32_t n, int key_min, int key_max);
+  // The particles of the n indexed stored before grid cell `cell` (0 below the rows indexed, n above).
+  std::int32_t stored_before(std::int32_t cell, std::int32_t n) const;
   void set_rows(int key_min, int key_max, std::int32_t n);
   void mark_reachable();
   // The first particle of cell (row, column), row_lo_ <= row <= row_hi_ + 1 (column 0 of row_hi_ + 1: n).
