@@ -55,7 +55,7 @@ void CellList::rebuild(ParticleStore& store, std::span<Field* const> stale) {
       const std::int64_t hi = std::min(lo + kKeyChunk, own.end);
       if (cell_keys(grid_, store.x.data(), store.y.data(), old_key, next_key_.data(), lo, hi, key_min, key_max) == 0) continue;
       for (std::int64_t i = lo; i < hi; ++i)
-        if (next_key_[static_cast<std::size_t>(i)] != old_key[i]) movers.push_back(static_cast<std::int32_t>(i));
+        if (next_key_[i] != old_key[i]) movers.push_back(static_cast<std::int32_t>(i));
     }
   }
   if (!merge) return counting_sort(store, stale, key_min, key_max);
@@ -77,19 +77,18 @@ void CellList::counting_sort(ParticleStore& store, std::span<Field* const> stale
   const std::int32_t base = row_lo_ * grid_.nx;  // the first cell indexed
   const auto cells = static_cast<std::size_t>((row_hi_ - row_lo_ + 1) * grid_.nx);
   start_.assign(cells + 1, 0);  // allocates only when the particles span more rows than ever before
-  for (std::int32_t i = 0; i < n; ++i) ++start_[static_cast<std::size_t>(key_[static_cast<std::size_t>(i)] - base + 1)];
+  for (std::int32_t i = 0; i < n; ++i) ++start_[key_[i] - base + 1];
   for (std::size_t c = 0; c < cells; ++c) start_[c + 1] += start_[c];
   if (sparse_) mark_reachable();
   int unsorted = 0;
-  for (std::int32_t i = 1; i < n; ++i) unsorted += key_[static_cast<std::size_t>(i)] < key_[static_cast<std::size_t>(i - 1)];
+  for (std::int32_t i = 1; i < n; ++i) unsorted += key_[i] < key_[i - 1];
   if (unsorted == 0) return;  // already in cell order: nothing to move
   order_.resize(static_cast<std::size_t>(n));
   next_key_.resize(static_cast<std::size_t>(n));
   fill_.assign(start_.begin(), start_.end() - 1);
   for (std::int32_t i = 0; i < n; ++i) {  // stable counting sort; the keys placed with their particles
-    const std::int32_t key = key_[static_cast<std::size_t>(i)];
-    const std::int32_t k = fill_[static_cast<std::size_t>(key - base)]++;
-    order_[static_cast<std::size_t>(k)] = i, next_key_[static_cast<std::size_t>(k)] = key;
+    const std::int32_t k = fill_[key_[i] - base]++;
+    order_[k] = i, next_key_[k] = key_[i];
   }
   key_.swap(next_key_);
   store.permute(order_, stale);
@@ -106,32 +105,30 @@ void CellList::resort_movers(ParticleStore& store, std::span<Field* const> stale
   const auto movers = static_cast<std::int32_t>(movers_.size());
   arrivals_ = movers_;
   std::sort(arrivals_.begin(), arrivals_.end(), [&](std::int32_t a, std::int32_t b) {
-    const std::int32_t ka = next_key_[static_cast<std::size_t>(a)], kb = next_key_[static_cast<std::size_t>(b)];
-    return ka != kb ? ka < kb : a < b;
+    return next_key_[a] != next_key_[b] ? next_key_[a] < next_key_[b] : a < b;
   });
   // An arrival's rank: the old places before it (those of the cells below its new one and of that
   // cell's particles stored before it, as key_ is sorted by (cell, index) too, found from the old
   // index) less the movers among them.
   arrival_rank_.resize(arrivals_.size());
   for (std::size_t m = 0; m < arrivals_.size(); ++m) {
-    const std::int32_t a = arrivals_[m], cell = next_key_[static_cast<std::size_t>(a)];
+    const std::int32_t a = arrivals_[m], cell = next_key_[a];
     const std::int32_t before = std::clamp(a, stored_before(cell, n), stored_before(cell + 1, n));
     arrival_rank_[m] = before - static_cast<std::int32_t>(std::lower_bound(movers_.begin(), movers_.end(), before) - movers_.begin());
   }
   // Departure d stood before the ranks >= movers_[d] - d; the rank r's old place is r plus the
   // departures before it, its new one r plus the arrivals before it.
+  auto departure_rank = [&](std::int32_t d) { return movers_[d] - d; };
   runs_.clear();
   const std::int32_t kept = n - movers;
   for (std::int32_t r = 0, d = 0, m = 0; r < kept;) {
-    while (d < movers && movers_[static_cast<std::size_t>(d)] - d <= r) ++d;
-    while (m < movers && arrival_rank_[static_cast<std::size_t>(m)] <= r) ++m;
-    const std::int32_t next = std::min({kept, d < movers ? movers_[static_cast<std::size_t>(d)] - d : kept,
-                                        m < movers ? arrival_rank_[static_cast<std::size_t>(m)] : kept});
+    while (d < movers && departure_rank(d) <= r) ++d;
+    while (m < movers && arrival_rank_[m] <= r) ++m;
+    const std::int32_t next = std::min({kept, d < movers ? departure_rank(d) : kept, m < movers ? arrival_rank_[m] : kept});
     if (d != m) runs_.push_back({r + m, r + d, next - r});
     r = next;
   }
-  for (std::int32_t m = 0; m < movers; ++m)
-    runs_.push_back({arrival_rank_[static_cast<std::size_t>(m)] + m, arrivals_[static_cast<std::size_t>(m)], 1});
+  for (std::int32_t m = 0; m < movers; ++m) runs_.push_back({arrival_rank_[m] + m, arrivals_[m], 1});
   index_cells_after_moves(n, key_min, key_max);
   store.move_runs(runs_, stale);
   key_buffer_.resize(static_cast<std::size_t>(n));
@@ -142,7 +139,7 @@ void CellList::resort_movers(ParticleStore& store, std::span<Field* const> stale
 
 std::int32_t CellList::stored_before(std::int32_t cell, std::int32_t n) const {
   const std::int32_t c = cell - row_lo_ * grid_.nx, cells = static_cast<std::int32_t>(start_.size()) - 1;
-  return c <= 0 ? 0 : c >= cells ? n : start_[static_cast<std::size_t>(c)];
+  return c <= 0 ? 0 : c >= cells ? n : start_[c];
 }
 
 // start_ anew from the old one: the particles before cell a are those that were, plus the
@@ -160,17 +157,18 @@ void CellList::index_cells_after_moves(std::int32_t n, int key_min, int key_max)
   // out[a - base] = (old particles before cell a) + delta for the cells a in [a0, a1).
   auto fill = [&](std::int32_t a0, std::int32_t a1, std::int32_t delta) {
     std::int32_t a = a0;
-    for (; a < std::min(a1, old_base); ++a) out[static_cast<std::size_t>(a - base)] = delta;
-    for (const std::int32_t a_end = std::min(a1, old_base + old_cells); a < a_end; ++a)
-      out[static_cast<std::size_t>(a - base)] = start_[static_cast<std::size_t>(a - old_base)] + delta;
-    for (; a < a1; ++a) out[static_cast<std::size_t>(a - base)] = n + delta;
+    for (; a < std::min(a1, old_base); ++a) out[a - base] = delta;
+    for (const std::int32_t a_end = std::min(a1, old_base + old_cells); a < a_end; ++a) out[a - base] = start_[a - old_base] + delta;
+    for (; a < a1; ++a) out[a - base] = n + delta;
   };
+  // The departures' old cells and the arrivals' new ones, each in increasing order.
+  auto departure_cell = [&](std::int32_t d) { return key_[movers_[d]]; };
+  auto arrival_cell = [&](std::int32_t m) { return next_key_[arrivals_[m]]; };
   const std::int32_t end = base + cells + 1;
   for (std::int32_t a = base, d = 0, m = 0, delta = 0; a < end;) {
-    while (d < movers && key_[static_cast<std::size_t>(movers_[static_cast<std::size_t>(d)])] < a) ++d, --delta;
-    while (m < movers && next_key_[static_cast<std::size_t>(arrivals_[static_cast<std::size_t>(m)])] < a) ++m, ++delta;
-    const std::int32_t next = std::min({end, d < movers ? key_[static_cast<std::size_t>(movers_[static_cast<std::size_t>(d)])] + 1 : end,
-                                        m < movers ? next_key_[static_cast<std::size_t>(arrivals_[static_cast<std::size_t>(m)])] + 1 : end});
+    while (d < movers && departure_cell(d) < a) ++d, --delta;
+    while (m < movers && arrival_cell(m) < a) ++m, ++delta;
+    const std::int32_t next = std::min({end, d < movers ? departure_cell(d) + 1 : end, m < movers ? arrival_cell(m) + 1 : end});
     if (!in_place || delta != 0) fill(a, next, delta);
     a = next;
   }
