@@ -223,9 +223,14 @@ TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
     const CellGrid grid = CellGrid::covering(0, 0, 1, 1, 0.03);
     CellList cells(grid);
     std::mt19937 rng(37);
-    // Moves of every particle (a standard deviation), and jumps of a few (kJump): the first row's,
-    // two every kParallelMin particles, 1 % at random and one from the store's end to its start
-    // (the rows indexed change: the lowest row empties, then fills again).
+    // Moves of every particle (a standard deviation, against columns 0.0075 wide: far more than
+    // one particle in 48 changes cell, so counting-sorted), and jumps of a few (kJump): the first
+    // row's, two every kParallelMin particles, 1 % at random and one from the store's end to its
+    // start. A jump after moves (a tenth of the points lie in the first row, some below the grid:
+    // 1,436 and 1,325 of 12,288 movers) is counting-sorted too, and so is the shuffle (all move);
+    // the jump after a jump and the last one (139 and 142 movers, the first row emptied before)
+    // are under the one in 48 up to which only the movers are placed, and change the rows indexed
+    // (the last particle refills the emptied lowest row).
     constexpr double kJump = -1.0, kShuffle = -2.0;
     std::uniform_real_distribution<double> anywhere(0.0, 1.0);
     for (const double move : {0.0, 0.002, 0.002, kJump, kJump, 0.3, kJump, kShuffle, kJump}) {

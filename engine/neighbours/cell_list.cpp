@@ -10,8 +10,11 @@ namespace {
 // The keys are found this many particles at a time (a vectorised loop), a chunk whose keys all
 // stayed skipped at once when listing the particles that changed cell.
 constexpr std::int32_t kKeyChunk = 64;
-// With more than one particle in this many changing cell, the store is counting-sorted anew.
-constexpr std::size_t kParticlesPerMover = 16;
+// With more than one particle in this many changing cell, the store is counting-sorted anew: the
+// two cost the same near 1 in 45 (8,000 particles, 9 extra fields, one thread: at about 2.2 %
+// movers 107-116 us against 112-113 us a rebuild; at 4.4 %, 161-172 against 111-112 us; at 0.3 %,
+// 28-31 against 52-56 us).
+constexpr std::size_t kParticlesPerMover = 48;
 
 // key[i] = the cell of (x[i], y[i]) for i in [lo, hi), their range into [key_min, key_max]; returns
 // how many differ from old[i] (none without old keys). The grid by value and the arrays restrict:
@@ -154,7 +157,8 @@ void CellList::index_cells_after_moves(std::int32_t n, int key_min, int key_max)
   const bool in_place = base == old_base && cells == old_cells;
   if (!in_place) next_start_.resize(static_cast<std::size_t>(cells) + 1);
   std::vector<std::int32_t>& out = in_place ? start_ : next_start_;
-  // out[a - base] = (old particles before cell a) + delta for the cells a in [a0, a1).
+  // out[a - base] = stored_before(a) + delta for the cells a in [a0, a1), zone by zone (below the
+  // old rows, in them, above them) so that each loop vectorises.
   auto fill = [&](std::int32_t a0, std::int32_t a1, std::int32_t delta) {
     std::int32_t a = a0;
     for (; a < std::min(a1, old_base); ++a) out[a - base] = delta;
