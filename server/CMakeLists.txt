@@ -7,6 +7,7 @@ add_library(dambreak_service
   service/study_store.cpp
   service/calibration_thread.cpp
   service/http_api.cpp
+  service/http_server.cpp
   service/logger.cpp
   service/bearer_tokens.cpp
   service/result_bodies.cpp)

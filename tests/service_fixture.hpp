@@ -14,6 +14,7 @@
 #include "server/postgres/pg_job_manager.hpp"
 #include "server/postgres/pg_study_store.hpp"
 #include "server/service/http_api.hpp"
+#include "server/service/http_server.hpp"
 #include "server/service/local_job_manager.hpp"
 
 namespace dambreak::test {
@@ -37,9 +38,8 @@ class TestServer {
         study_store_(make_study_store()),
         studies_(*jobs_, *study_store_, log_),
         api_(*jobs_, studies_, limits, log_, std::move(tokens)) {
-    service::configure_http_server(server_, 16);
     api_.install(server_);
-    port_ = server_.bind_to_any_port("127.0.0.1");
+    port_ = server_.bind("127.0.0.1", 0);
     thread_ = std::thread([this] { server_.listen_after_bind(); });
     while (!server_.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
@@ -80,7 +80,7 @@ class TestServer {
   std::unique_ptr<service::StudyStore> study_store_;
   service::StudyManager studies_;
   service::HttpApi api_;
-  httplib::Server server_;
+  service::HttpServer server_{16};
   int port_ = 0;
   std::thread thread_;
 };

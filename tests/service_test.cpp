@@ -1,8 +1,15 @@
 // The service over real HTTP on loopback: submit, poll, every result kind, frames with field
 // selection, cancellation, bad input, limits, restart persistence, concurrent clients, OpenAPI.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <regex>
 #include <sstream>
@@ -251,6 +258,44 @@ TEST_P(Service, BearerTokensGuardEveryRouteButHealth) {
   EXPECT_EQ(c.Get("/jobs", {{"Authorization", "bearer another-token-abcdefgh"}})->status, 200);
   c.set_bearer_token_auth(token);
   EXPECT_EQ(c.Post("/jobs", small_paper_case().dump(), "application/json")->status, 201);
+}
+
+// A burst of new connections waits in the listen queue for the accept loop instead of being
+// dropped: with cpp-httplib's backlog of 5 the kernel dropped the SYNs past it, and each of those
+// clients waited out TCP's one-second retransmission (poll_slowdown_bench: 10 to 16 a run).
+TEST(HttpServer, ABurstOfConnectionsIsQueuedNotDropped) {
+  struct Unserved : service::HttpServer {  // bound and listening, never accepting
+    Unserved() : HttpServer(2) {}
+    ~Unserved() { ::close(svr_sock_); }
+  } server;
+  const int port = server.bind("127.0.0.1", 0);
+  ASSERT_GT(port, 0);
+  sockaddr_in at{};
+  at.sin_family = AF_INET;
+  at.sin_port = htons(static_cast<std::uint16_t>(port));
+  at.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  constexpr int kClients = 64;
+  std::vector<pollfd> fds;
+  for (int k = 0; k < kClients; ++k) {
+    const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK, 0);
+    ASSERT_GE(fd, 0);
+    const int r = ::connect(fd, reinterpret_cast<const sockaddr*>(&at), sizeof at);
+    ASSERT_TRUE(r == 0 || errno == EINPROGRESS) << std::strerror(errno);
+    fds.push_back({fd, POLLOUT, 0});
+  }
+  // A handshake the queue takes completes at once on loopback; a dropped SYN is retried after 1 s.
+  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+  int connected = 0;
+  for (pollfd& p : fds) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - std::chrono::steady_clock::now());
+    int error = -1;
+    socklen_t size = sizeof error;
+    if (::poll(&p, 1, static_cast<int>(std::max<long>(0, left.count()))) == 1 &&
+        ::getsockopt(p.fd, SOL_SOCKET, SO_ERROR, &error, &size) == 0 && error == 0)
+      ++connected;
+    ::close(p.fd);
+  }
+  EXPECT_EQ(connected, kClients);
 }
 
 TEST(BearerTokens, FilesAndLoopbackHosts) {

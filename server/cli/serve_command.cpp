@@ -17,6 +17,7 @@
 #include "server/postgres/pg_job_manager.hpp"
 #include "server/postgres/pg_study_store.hpp"
 #include "server/service/http_api.hpp"
+#include "server/service/http_server.hpp"
 #include "server/service/local_job_manager.hpp"
 
 namespace dambreak::cli {
@@ -131,11 +132,10 @@ int serve_command(const Args& args) {
   service::JobManager& jobs = *manager;
   service::StudyManager studies(jobs, *study_store, log);
   service::HttpApi api(jobs, studies, opt.limits, log, std::move(tokens));
-  httplib::Server server;
-  service::configure_http_server(server, opt.http_threads);
+  service::HttpServer server(opt.http_threads);
   api.install(server);
 
-  const int port = opt.port == 0 ? server.bind_to_any_port(opt.host) : (server.bind_to_port(opt.host, opt.port) ? opt.port : -1);
+  const int port = server.bind(opt.host, opt.port);
   if (port < 0) throw std::runtime_error("cannot listen on " + opt.host + ":" + std::to_string(opt.port));
   log->info("dambreak serving on http://{}:{} (jobs in {}, {} worker(s), memory budget {} MB, {})", opt.host, port,
             opt.database.empty() ? opt.data_dir : pg::redacted(opt.database), opt.workers,

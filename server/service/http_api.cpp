@@ -195,16 +195,6 @@ HttpApi::HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, 
                        [this, p = std::string(part)](const httplib::Request& q, httplib::Response& s) { get_result_part(q, s, p); }});
 }
 
-void configure_http_server(httplib::Server& server, int http_threads) {
-  server.new_task_queue = [n = http_threads] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
-  server.set_keep_alive_timeout(5);
-  server.set_read_timeout(10);
-  // An answer goes out as its header and then its body: with Nagle's algorithm the body waited for
-  // the client's delayed acknowledgement of the header (measured: 26 ms an answer to a client
-  // polling over one keep-alive connection, against under 1 ms without it).
-  server.set_tcp_nodelay(true);
-}
-
 void lower_thread_priority(int nice_increment) {
   thread_local bool done = false;
   if (done || nice_increment <= 0) return;

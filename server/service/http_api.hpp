@@ -99,8 +99,4 @@ class HttpApi {
 
 nlohmann::json status_document(const Job& job);
 
-// The connection settings `dambreak serve` runs with (thread pool, keep-alive and read timeouts),
-// shared with the tests and the request fuzzer so that they exercise the same server.
-void configure_http_server(httplib::Server& server, int http_threads);
-
 }  // namespace dambreak::service

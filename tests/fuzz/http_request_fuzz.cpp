@@ -28,6 +28,7 @@
 #include "api/case_json.hpp"
 #include "api/presets.hpp"
 #include "server/service/http_api.hpp"
+#include "server/service/http_server.hpp"
 #include "server/service/local_job_manager.hpp"
 
 namespace {
@@ -44,9 +45,8 @@ struct Server {
         // A fixed throughput: the study's calibration runs the engine for a moment, seconds in this
         // instrumented build (the first find of the study route); the request path is what is fuzzed.
         api(jobs, studies, limits(), log, std::move(tokens), [](const nlohmann::json&) { return orchestration::Throughput{5e6, 5000, 0.05}; }) {
-    service::configure_http_server(http, 8);
     api.install(http);
-    port = http.bind_to_any_port("127.0.0.1");
+    port = http.bind("127.0.0.1", 0);
     thread = std::thread([this] { http.listen_after_bind(); });
     while (!http.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
@@ -61,7 +61,7 @@ struct Server {
   service::FileStudyStore study_store;
   service::StudyManager studies;
   service::HttpApi api;
-  httplib::Server http;
+  service::HttpServer http{8};
   int port = 0;
   std::thread thread;
 };
