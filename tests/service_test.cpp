@@ -9,8 +9,10 @@
 
 #include <atomic>
 #include <cerrno>
+#include <condition_variable>
 #include <cstring>
 #include <fstream>
+#include <mutex>
 #include <regex>
 #include <sstream>
 #include <tuple>
@@ -22,6 +24,7 @@
 #include "engine/parallel/threads.hpp"
 #include "engine/scene/case_cost.hpp"
 #include "postgres_cluster.hpp"
+#include "server/service/elastic_thread_pool.hpp"
 #include "service_fixture.hpp"
 
 namespace dambreak::test {
@@ -296,6 +299,81 @@ TEST(HttpServer, ABurstOfConnectionsIsQueuedNotDropped) {
     ::close(p.fd);
   }
   EXPECT_EQ(connected, kClients);
+}
+
+// Connections that send nothing no longer hold every thread: with cpp-httplib's fixed pool of 32,
+// 40 of them kept GET /health waiting 4.7 s (the keep-alive timeout).
+TEST(HttpServer, SilentConnectionsDoNotHoldTheOthersUp) {
+  service::HttpServer server(256);
+  server.Get("/ping", [](const httplib::Request&, httplib::Response& res) { res.set_content("pong", "text/plain"); });
+  const int port = server.bind("127.0.0.1", 0);
+  ASSERT_GT(port, 0);
+  std::thread listener([&] { server.listen_after_bind(); });
+  while (!server.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  sockaddr_in at{};
+  at.sin_family = AF_INET;
+  at.sin_port = htons(static_cast<std::uint16_t>(port));
+  at.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  std::vector<int> silent;
+  for (int k = 0; k < 64; ++k) {
+    const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
+    EXPECT_EQ(::connect(fd, reinterpret_cast<const sockaddr*>(&at), sizeof at), 0) << std::strerror(errno);
+    silent.push_back(fd);
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // every one accepted and handed a thread
+  httplib::Client c("127.0.0.1", port);
+  c.set_read_timeout(3);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto r = c.Get("/ping");
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_TRUE(r && r->body == "pong");
+  EXPECT_LT(seconds, 1.0);
+  for (int fd : silent) ::close(fd);
+  server.stop();
+  listener.join();
+}
+
+// The pool behind it: a thread started whenever a task finds none idle, up to its limit; the ones
+// above its floor end after their linger without work; shutdown runs what is still queued.
+TEST(ElasticThreadPool, GrowsToItsLimitShrinksToItsFloorAndDrainsOnShutdown) {
+  service::ElasticThreadPool pool(2, 6, std::chrono::milliseconds(50));
+  EXPECT_EQ(pool.threads(), 2u);
+  std::mutex m;
+  std::condition_variable cv;
+  bool release = false;
+  int started = 0, finished = 0;
+  for (int k = 0; k < 10; ++k)
+    pool.enqueue([&] {
+      std::unique_lock lock(m);
+      ++started;
+      cv.notify_all();
+      cv.wait(lock, [&] { return release; });
+      ++finished;
+    });
+  {
+    std::unique_lock lock(m);
+    ASSERT_TRUE(cv.wait_for(lock, std::chrono::seconds(5), [&] { return started == 6; }));
+  }
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  EXPECT_EQ(pool.threads(), 6u);  // the limit
+  {
+    std::lock_guard lock(m);
+    EXPECT_EQ(started, 6);  // four wait in the queue
+    release = true;
+  }
+  cv.notify_all();
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while ((pool.threads() > 2 || finished < 10) && std::chrono::steady_clock::now() < until)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  EXPECT_EQ(pool.threads(), 2u);  // the floor
+  EXPECT_EQ(finished, 10);
+  pool.enqueue([] {});  // joins the threads that ended
+
+  service::ElasticThreadPool one(1, 1);
+  std::atomic<int> ran{0};
+  for (int k = 0; k < 5; ++k) one.enqueue([&] { std::this_thread::sleep_for(std::chrono::milliseconds(5)), ++ran; });
+  one.shutdown();
+  EXPECT_EQ(ran.load(), 5);
 }
 
 TEST(BearerTokens, FilesAndLoopbackHosts) {
@@ -585,7 +663,9 @@ TEST_P(Service, PlotsOfJobsWithNoSampleYet) {
       auto r = c.Get("/jobs/" + id + "/results/" + plot + ".svg?t=0.05");
       ASSERT_TRUE(r) << preset << " " << plot << ": no answer";
       EXPECT_TRUE(r->status == 200 || r->status == 404) << preset << " " << plot << ": " << r->status << " " << r->body;
-      if (r->status == 200) EXPECT_NE(r->body.find("<svg"), std::string::npos) << preset << " " << plot;
+      if (r->status == 200) {
+        EXPECT_NE(r->body.find("<svg"), std::string::npos) << preset << " " << plot;
+      }
     }
   }
   EXPECT_EQ(c.Get("/health")->status, 200);

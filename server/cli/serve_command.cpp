@@ -35,7 +35,7 @@ struct ServeOptions {
   std::string database;           // --store postgresql://... or $DAMBREAK_DATABASE_URL: the shared store
   pg::SharedQueue shared;         // its server name, lease and attempts
   int workers = 1;
-  int http_threads = 32;  // enough that slow clients cannot starve status polls
+  int http_threads = 512;  // connections served at once: silent or slow ones each hold a thread
   service::Admission admission{64, half_the_physical_memory()};
   service::ServiceLimits limits;
   std::string token_file;  // --token-file, else $DAMBREAK_TOKEN_FILE
@@ -84,7 +84,7 @@ ServeOptions parse(const Args& args) {
     else if (a == "--max-attempts") o.shared.max_attempts = static_cast<int>(number(1, 100));
     else if (a == "--token-file") o.token_file = v;
     else if (a == "--workers") o.workers = static_cast<int>(number(0, 64));
-    else if (a == "--http-threads") o.http_threads = static_cast<int>(number(2, 1024));
+    else if (a == "--http-threads") o.http_threads = static_cast<int>(number(2, 8192));
     else if (a == "--max-queue") o.admission.max_queue = static_cast<std::size_t>(number(1, 1e6));
     else if (a == "--memory-budget") o.admission.memory_budget_bytes = number(1e7, 1e15);
     else if (a == "--max-particles") o.limits.max_particles = number(1, 1e9);

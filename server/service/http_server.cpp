@@ -2,10 +2,14 @@
 
 #include <sys/socket.h>
 
+#include <algorithm>
+
+#include "server/service/elastic_thread_pool.hpp"
+
 namespace dambreak::service {
 
-HttpServer::HttpServer(int http_threads) {
-  new_task_queue = [n = http_threads] { return new httplib::ThreadPool(static_cast<std::size_t>(n)); };
+HttpServer::HttpServer(int max_threads) {
+  new_task_queue = [n = static_cast<std::size_t>(max_threads)] { return new ElasticThreadPool(std::min<std::size_t>(8, n), n); };
   set_keep_alive_timeout(5);
   set_read_timeout(10);
   // An answer goes out as its header and then its body: with Nagle's algorithm the body waited for
