@@ -263,6 +263,15 @@ TEST_P(Service, BearerTokensGuardEveryRouteButHealth) {
   EXPECT_EQ(c.Post("/jobs", small_paper_case().dump(), "application/json")->status, 201);
 }
 
+// The address of a server bound on 127.0.0.1:port, for the tests that open raw sockets.
+sockaddr_in loopback(int port) {
+  sockaddr_in at{};
+  at.sin_family = AF_INET;
+  at.sin_port = htons(static_cast<std::uint16_t>(port));
+  at.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  return at;
+}
+
 // A burst of new connections waits in the listen queue for the accept loop instead of being
 // dropped: with cpp-httplib's backlog of 5 the kernel dropped the SYNs past it, and each of those
 // clients waited out TCP's one-second retransmission (poll_slowdown_bench: 10 to 16 a run).
@@ -273,10 +282,7 @@ TEST(HttpServer, ABurstOfConnectionsIsQueuedNotDropped) {
   } server;
   const int port = server.bind("127.0.0.1", 0);
   ASSERT_GT(port, 0);
-  sockaddr_in at{};
-  at.sin_family = AF_INET;
-  at.sin_port = htons(static_cast<std::uint16_t>(port));
-  at.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const sockaddr_in at = loopback(port);
   constexpr int kClients = 64;
   std::vector<pollfd> fds;
   for (int k = 0; k < kClients; ++k) {
@@ -286,8 +292,10 @@ TEST(HttpServer, ABurstOfConnectionsIsQueuedNotDropped) {
     ASSERT_TRUE(r == 0 || errno == EINPROGRESS) << std::strerror(errno);
     fds.push_back({fd, POLLOUT, 0});
   }
-  // A handshake the queue takes completes at once on loopback; a dropped SYN is retried after 1 s.
-  const auto until = std::chrono::steady_clock::now() + std::chrono::milliseconds(500);
+  // A handshake the queue takes completes at once. One whose SYN was dropped never does here: its
+  // retries (after 1 and 3 s) find the queue still full, as nothing accepts. So the deadline only
+  // bounds a failing run; a passing one returns at once.
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
   int connected = 0;
   for (pollfd& p : fds) {
     const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - std::chrono::steady_clock::now());
@@ -310,25 +318,30 @@ TEST(HttpServer, SilentConnectionsDoNotHoldTheOthersUp) {
   ASSERT_GT(port, 0);
   std::thread listener([&] { server.listen_after_bind(); });
   while (!server.is_running()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
-  sockaddr_in at{};
-  at.sin_family = AF_INET;
-  at.sin_port = htons(static_cast<std::uint16_t>(port));
-  at.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  const sockaddr_in at = loopback(port);
   std::vector<int> silent;
   for (int k = 0; k < 64; ++k) {
     const int fd = ::socket(AF_INET, SOCK_STREAM, 0);
     EXPECT_EQ(::connect(fd, reinterpret_cast<const sockaddr*>(&at), sizeof at), 0) << std::strerror(errno);
     silent.push_back(fd);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(200));  // every one accepted and handed a thread
+  // Time for the accept loop to hand each a thread. Were it too short, the ping could get a thread
+  // first and pass without the point being made; it cannot make a good server fail.
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
   httplib::Client c("127.0.0.1", port);
-  c.set_read_timeout(3);
-  const auto t0 = std::chrono::steady_clock::now();
+  c.set_read_timeout(10);  // past the keep-alive timeout (5 s), after which a held thread is freed
   auto r = c.Get("/ping");
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_TRUE(r && r->body == "pong");
-  EXPECT_LT(seconds, 1.0);
-  for (int fd : silent) ::close(fd);
+  // Answered while every silent connection still held its thread: a pool too small answers only
+  // once the server has closed one of them at its keep-alive timeout, which shows here as an end
+  // of stream on that socket.
+  int closed_by_server = 0;
+  for (int fd : silent) {
+    pollfd p{fd, POLLIN, 0};
+    closed_by_server += ::poll(&p, 1, 0) == 1;
+    ::close(fd);
+  }
+  EXPECT_EQ(closed_by_server, 0);
   server.stop();
   listener.join();
 }
@@ -354,7 +367,6 @@ TEST(ElasticThreadPool, GrowsToItsLimitShrinksToItsFloorAndDrainsOnShutdown) {
     std::unique_lock lock(m);
     ASSERT_TRUE(cv.wait_for(lock, std::chrono::seconds(5), [&] { return started == 6; }));
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
   EXPECT_EQ(pool.threads(), 6u);  // the limit
   {
     std::lock_guard lock(m);
@@ -369,6 +381,8 @@ TEST(ElasticThreadPool, GrowsToItsLimitShrinksToItsFloorAndDrainsOnShutdown) {
   EXPECT_EQ(finished, 10);
   pool.enqueue([] {});  // joins the threads that ended
 
+  EXPECT_THROW(service::ElasticThreadPool(0, 4), std::invalid_argument);
+  EXPECT_THROW(service::ElasticThreadPool(3, 2), std::invalid_argument);
   service::ElasticThreadPool one(1, 1);
   std::atomic<int> ran{0};
   for (int k = 0; k < 5; ++k) one.enqueue([&] { std::this_thread::sleep_for(std::chrono::milliseconds(5)), ++ran; });

@@ -1,12 +1,16 @@
 #include "server/service/elastic_thread_pool.hpp"
 
-#include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <system_error>
 
 namespace dambreak::service {
 
 ElasticThreadPool::ElasticThreadPool(std::size_t floor, std::size_t limit, std::chrono::milliseconds linger)
-    : floor_(std::max<std::size_t>(1, floor)), limit_(std::max(limit, std::max<std::size_t>(1, floor))), linger_(linger) {
+    : floor_(floor), limit_(limit), linger_(linger) {
+  if (floor < 1 || limit < floor)
+    throw std::invalid_argument("a thread pool needs 1 <= floor <= limit, not floor " + std::to_string(floor) + ", limit " +
+                                std::to_string(limit));
   try {
     std::lock_guard lock(mutex_);
     while (running_.size() < floor_) start_thread();

@@ -19,6 +19,8 @@ namespace dambreak::service {
 
 class ElasticThreadPool final : public httplib::TaskQueue {
  public:
+  // floor threads always, at most limit (1 <= floor <= limit, else std::invalid_argument); those
+  // above the floor end after linger without a task.
   ElasticThreadPool(std::size_t floor, std::size_t limit, std::chrono::milliseconds linger = std::chrono::seconds(30));
   ~ElasticThreadPool() override;
   ElasticThreadPool(const ElasticThreadPool&) = delete;

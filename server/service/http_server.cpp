@@ -8,8 +8,12 @@
 
 namespace dambreak::service {
 
+namespace {
+constexpr std::size_t kThreadsKeptIdle = 8;  // enough for a few clients polling without a thread start each
+}
+
 HttpServer::HttpServer(int max_threads) {
-  new_task_queue = [n = static_cast<std::size_t>(max_threads)] { return new ElasticThreadPool(std::min<std::size_t>(8, n), n); };
+  new_task_queue = [n = static_cast<std::size_t>(max_threads)] { return new ElasticThreadPool(std::min(kThreadsKeptIdle, n), n); };
   set_keep_alive_timeout(5);
   set_read_timeout(10);
   // An answer goes out as its header and then its body: with Nagle's algorithm the body waited for
