@@ -8,6 +8,7 @@ add_library(dambreak_service
   service/calibration_thread.cpp
   service/http_api.cpp
   service/http_server.cpp
+  service/client_pacer.cpp
   service/elastic_thread_pool.cpp
   service/logger.cpp
   service/bearer_tokens.cpp

@@ -96,8 +96,11 @@ ServeOptions parse(const Args& args) {
     else if (a == "--max-stored-bytes") o.limits.max_stored_bytes = number(1e3, 1e15);
     else if (a == "--max-open-jobs") o.limits.max_open_jobs = static_cast<std::size_t>(number(1, 1e6));
     else if (a == "--http-nice") o.limits.http_nice = static_cast<int>(number(0, 19));
+    else if (a == "--client-rate") o.limits.pacing.rate = number(0, service::ClientPacer::kMaxRate);
+    else if (a == "--client-burst") o.limits.pacing.burst = number(1, service::ClientPacer::kMaxBurst);
     else throw std::invalid_argument("unknown option '" + a + "'");
   }
+  service::check_pacing(o.limits.pacing);  // at start, before the store is opened
   if (o.workers == 0 && o.database.empty())  // its jobs would never run
     throw std::invalid_argument("--workers 0 serves HTTP only, which needs a shared store whose other servers run the jobs (--store postgresql://...)");
   return o;

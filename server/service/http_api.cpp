@@ -25,6 +25,7 @@
 #include <cstdio>
 #include <regex>
 #include <sstream>
+#include <thread>
 
 namespace dambreak::service {
 
@@ -143,7 +144,8 @@ json status_document(const Job& job) {
 }
 
 HttpApi::HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, Logger log, BearerTokens tokens, orchestration::ThroughputMeter meter)
-    : jobs_(jobs), studies_(studies), limits_(limits), log_(std::move(log)), tokens_(std::move(tokens)), calibration_(std::move(meter)) {
+    : jobs_(jobs), studies_(studies), limits_(limits), log_(std::move(log)), tokens_(std::move(tokens)), calibration_(std::move(meter)),
+      pacer_(limits_.pacing) {
   auto bind = [this](auto method) { return [this, method](const httplib::Request& q, httplib::Response& s) { (this->*method)(q, s); }; };
   routes_ = {
       {"GET", "/health", "Liveness, workers and queue length",
@@ -214,8 +216,10 @@ void HttpApi::install(httplib::Server& server) const {
     else if (r.method == "DELETE") server.Delete(pattern, handler);
   }
   server.set_payload_max_length(limits_.max_body_bytes);
-  // Before routing, so an unknown path without a token learns nothing either.
+  // Before routing, so an unknown path without a token learns nothing either; paced first, so
+  // that answering a client without a token costs no more CPU than answering one with it.
   server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+    if (refuse_when_too_fast(req, res)) return httplib::Server::HandlerResponse::Handled;
     if (tokens_.empty() || req.path == "/health" || tokens_.accepts(req.get_header_value("Authorization")))
       return httplib::Server::HandlerResponse::Unhandled;
     const bool given = req.has_header("Authorization");
@@ -289,6 +293,20 @@ bool HttpApi::refuse_when_full(const httplib::Request& req, httplib::Response& r
   res.set_header("Retry-After", "60");
   send_problem(res, {503, "Too many open jobs", std::to_string(open) + " jobs are accepted or running" + (adding > 1 ? " and this asks for " + std::to_string(adding) + " more" : "") +
                                                     "; this server's limit is " + std::to_string(limits_.max_open_jobs) + " (--max-open-jobs)"}, req.path);
+  return true;
+}
+
+bool HttpApi::refuse_when_too_fast(const httplib::Request& req, httplib::Response& res) const {
+  const ClientPacer::Turn turn = pacer_.admit(req.remote_addr, ClientPacer::Clock::now());
+  if (!turn.refused) {
+    if (turn.wait > ClientPacer::Clock::duration::zero()) std::this_thread::sleep_for(turn.wait);
+    return false;
+  }
+  const auto wait_s = std::chrono::duration<double>(turn.wait).count();
+  res.set_header("Retry-After", std::to_string(static_cast<long>(std::ceil(wait_s))));
+  send_problem(res, {429, "Too many requests", "this client (" + req.remote_addr + ") asks faster than this server's limit of " + approximately(limits_.pacing.rate) +
+                                                   " requests a second, after a burst of " + approximately(limits_.pacing.burst) + " (--client-rate, --client-burst); its turn would come in " +
+                                                   approximately(wait_s) + " s"}, req.path);
   return true;
 }
 

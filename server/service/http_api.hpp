@@ -13,6 +13,7 @@
 #include "api/render/frame_picture.hpp"
 #include "server/service/bearer_tokens.hpp"
 #include "server/service/calibration_thread.hpp"
+#include "server/service/client_pacer.hpp"
 #include "server/service/result_bodies.hpp"
 #include "server/service/job_manager.hpp"
 #include "server/service/problem.hpp"
@@ -35,6 +36,7 @@ struct ServiceLimits {
   std::size_t max_open_jobs = 256; // jobs accepted or running at once
   std::size_t max_body_bytes = 1 << 20;
   int http_nice = 19;              // nice increment of HTTP threads (0: same priority as the workers)
+  PacerSettings pacing;            // requests a second per client address (--client-rate, --client-burst)
 };
 
 struct Route {
@@ -50,6 +52,7 @@ class HttpApi {
           orchestration::ThroughputMeter meter = orchestration::measure_throughput);
   void install(httplib::Server& server) const;  // routes, error and exception handlers, logging
   const std::vector<Route>& routes() const { return routes_; }
+  const ClientPacer& pacer() const { return pacer_; }
   nlohmann::json openapi() const;
 
  private:
@@ -80,6 +83,9 @@ class HttpApi {
                          double top, double frames) const;
   // Sends a 503 and returns true when `adding` more open jobs would pass --max-open-jobs.
   bool refuse_when_full(const httplib::Request& req, httplib::Response& res, std::size_t adding) const;
+  // Holds a request past its client's rate until its turn; sends a 429 and returns true when the
+  // turn is further off than the pacer holds a request.
+  bool refuse_when_too_fast(const httplib::Request& req, httplib::Response& res) const;
   struct FrameRequest {  // the job, its results and the frame number {k} in the path
     std::shared_ptr<Job> job;
     std::shared_ptr<const nlohmann::json> results;
@@ -94,6 +100,7 @@ class HttpApi {
   BearerTokens tokens_;
   mutable CalibrationThread calibration_;  // runs meter() off the HTTP threads' low priority
   mutable ResultBodies result_bodies_;      // serialised result parts, once a snapshot
+  mutable ClientPacer pacer_;               // each client address's request rate
   std::vector<Route> routes_;
 };
 

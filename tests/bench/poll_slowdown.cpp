@@ -2,10 +2,13 @@
 // the simulation down. Runs the same job alone, with 8 clients polling back to back, alone
 // again, and with 8 clients polling every 100 ms; prints the simulation's wall time for each, and
 // the answer times the clients saw (what a server that yields to the physics makes them wait).
+// `poll_slowdown_bench [REQUESTS_PER_SECOND]` sets the server's pacing of each client address
+// (--client-rate; 0 turns it off); without it, the service's default.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <thread>
 #include <vector>
 
@@ -65,8 +68,11 @@ Outcome run(TestServer& server, int clients, int pause_ms, bool nice_clients = f
 
 }  // namespace
 
-int main() {
-  TestServer server(fresh_dir("poll-bench"), 16, 1);
+int main(int argc, char** argv) {
+  dambreak::service::ServiceLimits limits;
+  if (argc > 1) limits.pacing.rate = std::atof(argv[1]);
+  std::printf("client pacing: %g requests a second per address after a burst of %g\n", limits.pacing.rate, limits.pacing.burst);
+  TestServer server(fresh_dir("poll-bench"), 16, 1, limits);
   const Outcome alone = run(server, 0, 0);
   const Outcome busy = run(server, 8, 0);
   const Outcome alone2 = run(server, 0, 0);
