@@ -26,10 +26,10 @@ endif()
 set(DAMBREAK_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list")
 # -g1 (line tables: reports keep file and line) rather than -g: measured, the full debug info made
 # the ASan + UBSan build of sph_rates.cpp take 257 s against 183 s, and http_api.cpp 109 s against 66 s.
-# ThreadSanitizer leaves the engine out (it is added after engine/ below): the engine starts no
-# thread and, in that build without OpenMP, runs each simulation on the one thread that owns it,
-# so what TSan is for (the workers, queue, stores and HTTP threads) is all instrumented, and the
-# service tests' simulations run at full speed.
+# ThreadSanitizer leaves the engine out (it is added after engine/ below) but for its thread team
+# (engine/CMakeLists.txt): in that build without OpenMP each simulation's team is the one thread
+# that owns it, so what TSan is for (the workers, queue, stores and HTTP threads, and the team in
+# thread_team_test) is instrumented, and the service tests' simulations run at full speed.
 set(sanitize_flags -fsanitize=${DAMBREAK_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all -g1)
 if(DAMBREAK_SANITIZE)
   add_link_options(-fsanitize=${DAMBREAK_SANITIZE})
@@ -52,42 +52,20 @@ add_compile_options(-Wall -Wextra)
 # (on x86-64-v3 and on SSE2; GCC's report on them said "tree could trap ... control flow in loop").
 add_compile_options(-fno-math-errno -fno-trapping-math)
 
-# OpenMP parallelises the particle loops. Off for the ThreadSanitizer and fuzz builds; the simd
-# pragmas still apply there.
+# The engine's parallel passes run on a thread team of its own (engine/parallel/thread_team.hpp);
+# OpenMP gives its size (OMP_NUM_THREADS, and omp_set_num_threads for each job's share) and the
+# simd pragmas. Off for the ThreadSanitizer and fuzz builds (one thread there); the simd pragmas
+# still apply. The team replaced libgomp's regions, whose fork, join and barrier each make a futex
+# system call, dear in a virtual machine (an empty region 2.9 us, a barrier 1.34 us on a 2-core VM);
+# LLVM's libomp, the option before it, spins at a barrier for 200 ms, which with 8 clients polling a
+# running job back to back slowed the job by +377 and +401 % (README, Speed).
 find_package(Threads REQUIRED)
-option(DAMBREAK_OPENMP "Parallelise particle loops with OpenMP" ON)
-# Its runtime: GCC's libgomp, or with -DDAMBREAK_OPENMP_RUNTIME=llvm LLVM's libomp (Debian
-# libomp-dev): GCC's code calls the GOMP_ entry points, which libomp implements too. libomp is
-# quicker for a batch run: libgomp's barrier makes a futex system call each time (to wake
-# sleepers, even when none sleeps), which a virtual machine makes dear (measured on a 2-core VM: an
-# empty region 2.9 us and a barrier 1.34 us, against 0.5 and 0.18 us with libomp; the paper case to
-# 0.15 s 3-8 % quicker, the same bytes). It is not the default because its threads spin at a barrier
-# where libgomp's soon sleep: with 8 clients polling a running job back to back
-# (poll_slowdown_bench, the builds alternating) the job took +377 and +401 % with libomp, +12.5 and
-# +8.8 % with libgomp (KMP_BLOCKTIME 0 or 1 ms, KMP_USE_YIELD=2: +126 to +325 %, and 0 slows the
-# job alone by half). `dambreak bench` names the runtime loaded.
-set(DAMBREAK_OPENMP_RUNTIME "gnu" CACHE STRING "OpenMP runtime: gnu (GCC's libgomp) or llvm (LLVM's libomp)")
-if(NOT DAMBREAK_OPENMP_RUNTIME MATCHES "^(gnu|llvm)$")
-  message(FATAL_ERROR "DAMBREAK_OPENMP_RUNTIME must be gnu or llvm, not '${DAMBREAK_OPENMP_RUNTIME}'")
-endif()
+option(DAMBREAK_OPENMP "Take the thread count from OpenMP (OMP_NUM_THREADS); off: one thread" ON)
 add_library(dambreak_openmp INTERFACE)
+target_link_libraries(dambreak_openmp INTERFACE Threads::Threads)
 if(DAMBREAK_OPENMP)
   find_package(OpenMP REQUIRED)
-  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND DAMBREAK_OPENMP_RUNTIME STREQUAL "llvm")
-    file(GLOB llvm_lib_dirs /usr/lib/llvm-*/lib)
-    find_library(DAMBREAK_LIBOMP NAMES omp PATHS ${llvm_lib_dirs})
-    set(use_libomp ${DAMBREAK_LIBOMP})
-  endif()
-  if(use_libomp)
-    message(STATUS "OpenMP runtime: LLVM's libomp (${DAMBREAK_LIBOMP})")
-    target_compile_options(dambreak_openmp INTERFACE -fopenmp)
-    target_link_libraries(dambreak_openmp INTERFACE ${DAMBREAK_LIBOMP} Threads::Threads)
-  elseif(DAMBREAK_OPENMP_RUNTIME STREQUAL "llvm")
-    message(FATAL_ERROR "DAMBREAK_OPENMP_RUNTIME=llvm but LLVM's libomp was not found (Debian: libomp-dev)")
-  else()
-    message(STATUS "OpenMP runtime: the compiler's (${OpenMP_CXX_LIBRARIES})")
-    target_link_libraries(dambreak_openmp INTERFACE OpenMP::OpenMP_CXX)
-  endif()
+  target_link_libraries(dambreak_openmp INTERFACE OpenMP::OpenMP_CXX)
 else()
   add_compile_options(-fopenmp-simd -Wno-unknown-pragmas)
 endif()

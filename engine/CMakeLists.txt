@@ -7,6 +7,7 @@ add_library(dambreak_engine
   physics/tait_eos.cpp
   physics/sph_rates.cpp
   parallel/block_partials.cpp
+  parallel/thread_team.cpp
   physics/modified_boundary.cpp
   physics/particle_shifting.cpp
   physics/sps_stress.cpp
@@ -24,5 +25,10 @@ add_library(dambreak_engine
   sim/stability_guard.cpp
   sim/simulation.cpp)
 target_include_directories(dambreak_engine PUBLIC ${PROJECT_SOURCE_DIR})
+# The thread team is the engine's one synchronisation: ThreadSanitizer checks it (thread_team_test)
+# while it leaves the rest of the engine out (CMakeLists.txt above says why).
+if(DAMBREAK_SANITIZE STREQUAL "thread")
+  set_source_files_properties(parallel/thread_team.cpp PROPERTIES COMPILE_OPTIONS "${sanitize_flags}")
+endif()
 target_link_libraries(dambreak_engine PUBLIC Eigen3::Eigen)
 target_link_libraries(dambreak_engine PUBLIC dambreak_openmp)  # empty without OpenMP

@@ -1,12 +1,12 @@
 #include "orchestration/scaling_ladder.hpp"
 
 #include <algorithm>
+#include <string>
 
 #include "api/case_json.hpp"
 #include "api/presets.hpp"
 #include "engine/neighbours/cell_grid.hpp"
 #include "engine/neighbours/lane_chunks.hpp"
-#include "engine/parallel/openmp_runtime.hpp"
 #include "engine/parallel/threads.hpp"
 #include "engine/parallel/vector_dispatch.hpp"
 #include "engine/physics/twin_pair_terms.hpp"
@@ -50,7 +50,7 @@ std::vector<ScalingRung> scaling_ladder(double particle_steps, const std::vector
 
 nlohmann::json engine_levers() {
   return {{"threads", max_threads()},
-          {"openmp_runtime", openmp_runtime()},
+          {"parallel_regions", "own thread team (spins " + std::to_string(ThreadTeam::kSpin.count()) + " us, then sleeps)"},
           {"vector_isa", vector_isa()},
           {"simd_chunk_lanes", kLanes},
           // twin_pair_terms.hpp

@@ -6,15 +6,20 @@ target_link_libraries(dambreak_test_support INTERFACE dambreak_api GTest::gtest_
 # LONG: a gtest filter (a:b:c, wildcards allowed) of the tests labelled `long` instead of `unit`:
 # whole violent runs of a minute or more under the sanitizers, whose code the shorter tests run
 # too. The default suite runs them; the ASan + UBSan pass of `.ci/run` leaves them out.
+# TIMEOUT: seconds a test of the file may take (ctest's default otherwise).
 function(dambreak_test name)
-  cmake_parse_arguments(TEST "" "LONG" "" ${ARGN})
+  cmake_parse_arguments(TEST "" "LONG;TIMEOUT" "" ${ARGN})
+  set(timeout "")
+  if(TEST_TIMEOUT)
+    set(timeout TIMEOUT ${TEST_TIMEOUT})
+  endif()
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE dambreak_test_support)
   if(TEST_LONG)
     gtest_discover_tests(${name} TEST_FILTER "-${TEST_LONG}" PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
     gtest_discover_tests(${name} TEST_FILTER "${TEST_LONG}" PROPERTIES LABELS "long" DISCOVERY_TIMEOUT 60)
   else()
-    gtest_discover_tests(${name} PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+    gtest_discover_tests(${name} PROPERTIES LABELS "unit" ${timeout} DISCOVERY_TIMEOUT 60)
   endif()
 endfunction()
 
@@ -22,6 +27,7 @@ dambreak_test(kernels_test)
 dambreak_test(tait_eos_test)
 dambreak_test(shifting_test)
 dambreak_test(cell_list_test)
+dambreak_test(thread_team_test TIMEOUT 60)  # a lost wake-up hangs: fail it soon
 dambreak_test(integrators_test)
 dambreak_test(shallow_water_test)
 dambreak_test(case_json_test)

@@ -145,19 +145,13 @@ TEST(CellGrid, ClampsEveryPositionIntoTheGrid) {
 // the stale ones. On teams of 1 to 3 threads too, with enough particles for a team (the fields
 // then move in parallel), and orders with runs where a team's stretches meet and with a part
 // reversed among few moves (runs of one: the store gathered).
-// Restores the team size when a test ends, whichever way it ends.
-struct TeamSize {
-  int before = max_threads();
-  ~TeamSize() { set_max_threads(before); }
-};
-
-void expect_permutes(int n, const std::vector<std::int32_t>& order, const std::string& where) {
+void expect_permutes(ThreadTeam& team, int n, const std::vector<std::int32_t>& order, const std::string& where) {
   ParticleStore s = random_points(n, 1.0, 11);
   const std::size_t extra = s.add_field();
   for (int i = 0; i < n; ++i) s.vx[i] = 10.0 * i + 1, s.extra[extra][i] = -i, s.p[i] = 7.0 * i;
   const ParticleStore before = s;
   Field* const stale[] = {&s.p};
-  s.permute(order, stale);
+  s.permute(order, stale, &team);
   for (int k = 0; k < n; ++k) {
     const int was = order[static_cast<std::size_t>(k)];
     ASSERT_EQ(s.id[static_cast<std::size_t>(k)], before.id[static_cast<std::size_t>(was)]) << where << ", " << k;
@@ -169,9 +163,8 @@ void expect_permutes(int n, const std::vector<std::int32_t>& order, const std::s
 }
 
 TEST(ParticleStore, PermuteMovesEveryFieldWhetherFewOrManyParticlesMove) {
-  const TeamSize restore;
   for (const int threads : {1, 2, 3}) {
-    set_max_threads(threads);
+    ThreadTeam team(threads);
     for (const int n : {400, 3 * static_cast<int>(kParallelMin)}) {
       std::vector<std::int32_t> identity(static_cast<std::size_t>(n));
       for (int k = 0; k < n; ++k) identity[static_cast<std::size_t>(k)] = k;
@@ -188,7 +181,7 @@ TEST(ParticleStore, PermuteMovesEveryFieldWhetherFewOrManyParticlesMove) {
       const std::pair<const char*, const std::vector<std::int32_t>*> orders[] = {
           {"few", &few}, {"shifted", &shifted}, {"reversed", &reversed}, {"across", &across}, {"one gathered", &one_gathered}};
       for (const auto& [name, order] : orders)
-        expect_permutes(n, *order, std::string(name) + ", " + std::to_string(n) + " particles, " + std::to_string(threads) + " threads");
+        expect_permutes(team, n, *order, std::string(name) + ", " + std::to_string(n) + " particles, " + std::to_string(threads) + " threads");
     }
   }
 }
@@ -216,9 +209,8 @@ TEST(CellList, RebuildKeepsFieldsTogether) {
 // shuffled behind the list's back. Each time the index is the one a new list builds.
 
 TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
-  const TeamSize restore;
   for (const int threads : {1, 2, 3}) {
-    set_max_threads(threads);
+    ThreadTeam team(threads);
     ParticleStore s = random_points(3 * static_cast<int>(kParallelMin), 1.0, 31);
     const CellGrid grid = CellGrid::covering(0, 0, 1, 1, 0.03);
     CellList cells(grid);
@@ -259,7 +251,7 @@ TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
         return grid.cell(s.x[a], s.y[a]) < grid.cell(s.x[b], s.y[b]);
       });
       for (std::int32_t& k : expected) k = s.id[static_cast<std::size_t>(k)];
-      cells.rebuild(s);
+      cells.rebuild(s, {}, &team);
       const std::string where = std::to_string(threads) + " threads, moves of " + std::to_string(move) + " (-1: a few jump, -2: shuffled)";
       ASSERT_EQ(s.id, expected) << where;
       ASSERT_EQ(copy.id, expected) << where;

@@ -74,23 +74,20 @@ TEST(Reproducibility, OneThreadAndThreeGiveTheSameBytesWithDoublePrecisionPairs)
 // threads or fewer, and a thread that arrives only after all the others have finished finds its
 // whole share taken by them (it waits on a count, not a clock: the same on a loaded machine).
 TEST(BlockClaims, EveryBlockRunsOnceAndALateThreadsShareIsTakenByTheOthers) {
-#ifndef _OPENMP
-  GTEST_SKIP() << "built without OpenMP: one thread only";
-#else
   BlockClaims claims;
   for (const bool late : {false, true}) {
     for (const int threads : {1, 2, 3, 5}) {
+      ThreadTeam team(threads);
       for (const std::size_t count : {0, 1, 3, 5, 16, 101}) {
         std::vector<std::atomic<int>> runs(count), runner(count);
         std::atomic<int> finished = 0;
         claims.reset(count);
-#pragma omp parallel num_threads(threads)
-        {
-          if (late && thread_index() == 0)
-            while (finished.load() < team_size() - 1) std::this_thread::yield();
-          claims.run([&](std::size_t b) { ++runs[b], runner[b] = thread_index(); });
+        team.run([&](int index) {
+          if (late && index == 0)
+            while (finished.load() < threads - 1) std::this_thread::yield();
+          claims.run(TeamMember(team, index), [&](std::size_t b) { ++runs[b], runner[b] = index; });
           ++finished;
-        }
+        });
         const std::string where = std::to_string(count) + " blocks, " + std::to_string(threads) + " threads" + (late ? ", thread 0 late" : "");
         for (std::size_t b = 0; b < count; ++b) ASSERT_EQ(runs[b], 1) << "block " << b << ": " << where;
         if (late && threads > 1)
@@ -98,7 +95,6 @@ TEST(BlockClaims, EveryBlockRunsOnceAndALateThreadsShareIsTakenByTheOthers) {
       }
     }
   }
-#endif
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ enum Saved { kVx, kVy, kRho, kAx0, kAy0, kDrho0, kAx1, kAy1, kDrho1, kCount };
 
 class Beeman final : public Integrator {
  public:
+  explicit Beeman(ThreadTeam* team) : team_(team) {}
   void start(Stores stores, const RatesFn& rates) override {
     first_ = add_integrator_fields(stores, kCount);
     rates();
@@ -50,7 +51,7 @@ class Beeman final : public Integrator {
     double* const state[] = {s.x.data(), s.y.data(), s.vx.data(), s.vy.data(), s.rho.data()};
     const double* const rates[] = {s.ax.data(), s.ay.data(), s.drho.data(), f(s, kAx0).data(), f(s, kAy0).data(), f(s, kDrho0).data()};
     double* const saved[] = {f(s, kVx).data(), f(s, kVy).data(), f(s, kRho).data()};
-    for_each_stretch(static_cast<std::int64_t>(s.size()), [&](std::int64_t lo, std::int64_t hi) {
+    for_each_stretch(team_, static_cast<std::int64_t>(s.size()), [&](std::int64_t lo, std::int64_t hi) {
       predict_stretch(lo, hi, dt, dp, state, rates, saved);
     });
     s.ax.swap(f(s, kAx1)), s.ay.swap(f(s, kAy1)), s.drho.swap(f(s, kDrho1));
@@ -91,7 +92,7 @@ class Beeman final : public Integrator {
     const std::pair<Field*, int> fields[] = {{&s.vx, kVx}, {&s.vy, kVy}, {&s.rho, kRho}};
     const Field* rates[] = {&s.ax, &s.ay, &s.drho};
     const int first_rates[] = {kAx0, kAy0, kDrho0}, second_rates[] = {kAx1, kAy1, kDrho1};
-    for_each_stretch(n, [&](std::int64_t lo, std::int64_t hi) {
+    for_each_stretch(team_, n, [&](std::int64_t lo, std::int64_t hi) {
       for (int k = 0; k < 3; ++k)
         correct_stretch(lo, hi, dt, dp, fields[k].first->data(), f(s, fields[k].second).data(), f(s, first_rates[k]).data(),
                         f(s, second_rates[k]).data(), rates[k]->data());
@@ -104,12 +105,13 @@ class Beeman final : public Integrator {
 #pragma omp simd
     for (std::int64_t i = lo; i < hi; ++i) out[i] = start[i] + half_dt * (a1[i] + a2[i]) - (k2 * (a2[i] - a1[i]) + k0 * (a0[i] - a1[i]));
   }
+  ThreadTeam* team_;
   std::size_t first_ = 0;
   double previous_dt_ = 0;
 };
 
 }  // namespace
 
-std::unique_ptr<Integrator> make_beeman() { return std::make_unique<Beeman>(); }
+std::unique_ptr<Integrator> make_beeman(ThreadTeam* team) { return std::make_unique<Beeman>(team); }
 
 }  // namespace dambreak

@@ -26,7 +26,8 @@ class Integrator {
   virtual int evaluations_per_step() const = 0;
 };
 
-std::unique_ptr<Integrator> make_integrator(IntegratorKind kind);
+// Its passes over the particles run on the team's threads (on the caller's without a team).
+std::unique_ptr<Integrator> make_integrator(IntegratorKind kind, ThreadTeam* team = nullptr);
 
 // Adds `count` integrator-owned fields to every store; returns the index of the first (the same
 // in every store, which must all hold the same number of extra fields).

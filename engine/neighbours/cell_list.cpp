@@ -38,42 +38,48 @@ DAMBREAK_VECTOR_CLONES int cell_keys(const CellGrid grid, const double* __restri
 }
 }  // namespace
 
-void CellList::rebuild(ParticleStore& store, std::span<Field* const> stale) {
+void CellList::rebuild(ParticleStore& store, std::span<Field* const> stale, ThreadTeam* team) {
   const auto n = static_cast<std::int32_t>(store.size());
   // key_ is sorted and start_ indexes it after every rebuild, so with as many particles as at the
   // last one only those whose cell changed need placing, whatever moved the store since.
   const bool merge = n > 0 && key_.size() == static_cast<std::size_t>(n);
   next_key_.resize(static_cast<std::size_t>(n));
-  movers_by_thread_.resize(static_cast<std::size_t>(max_threads()));
+  const auto threads = static_cast<std::size_t>(team_size(team));
+  if (movers_by_thread_.size() < threads) movers_by_thread_.resize(threads);  // grows only: no allocation a step
+  // A thread that runs no stretch (a pass too small for the team) leaves the empty range.
+  key_ranges_.reset(team, KeyRange{grid_.cell_count(), -1});
   for (std::vector<std::int32_t>& movers : movers_by_thread_) movers.clear();
   const std::int32_t* const old_key = merge ? key_.data() : nullptr;
   // The keys in parallel (the floor and clamp of every position), and the particles whose cell
   // changed, each thread's listed in index order.
-  int key_min = grid_.cell_count(), key_max = -1;
-#pragma omp parallel reduction(min : key_min) reduction(max : key_max) if (n >= kParallelMin)
-  {
-    const Stretch own = own_stretch(n);
-    std::vector<std::int32_t>& movers = movers_by_thread_[static_cast<std::size_t>(thread_index())];
+  parallel_region(team, n >= kParallelMin, [&](const TeamMember& member) {
+    const Stretch own = own_stretch(n, member);
+    std::vector<std::int32_t>& movers = movers_by_thread_[static_cast<std::size_t>(member.index())];
+    KeyRange keys{grid_.cell_count(), -1};
     for (std::int64_t lo = own.begin; lo < own.end; lo += kKeyChunk) {
       const std::int64_t hi = std::min(lo + kKeyChunk, own.end);
-      if (cell_keys(grid_, store.x.data(), store.y.data(), old_key, next_key_.data(), lo, hi, key_min, key_max) == 0) continue;
+      if (cell_keys(grid_, store.x.data(), store.y.data(), old_key, next_key_.data(), lo, hi, keys.min, keys.max) == 0) continue;
       for (std::int64_t i = lo; i < hi; ++i)
         if (next_key_[i] != old_key[i]) movers.push_back(static_cast<std::int32_t>(i));
     }
-  }
-  if (!merge) return counting_sort(store, stale, key_min, key_max);
+    key_ranges_[member] = keys;
+  });
+  const auto [key_min, key_max] = key_ranges_.fold(KeyRange{grid_.cell_count(), -1}, [](KeyRange a, KeyRange b) {
+    return KeyRange{std::min(a.min, b.min), std::max(a.max, b.max)};
+  });
+  if (!merge) return counting_sort(store, stale, key_min, key_max, team);
   movers_.clear();
   for (const std::vector<std::int32_t>& movers : movers_by_thread_) movers_.insert(movers_.end(), movers.begin(), movers.end());
   if (movers_.empty()) return;  // every particle kept its cell: nothing moves, and the index holds
-  if (movers_.size() * kParticlesPerMover > static_cast<std::size_t>(n)) return counting_sort(store, stale, key_min, key_max);
-  resort_movers(store, stale, key_min, key_max);
+  if (movers_.size() * kParticlesPerMover > static_cast<std::size_t>(n)) return counting_sort(store, stale, key_min, key_max, team);
+  resort_movers(store, stale, key_min, key_max, team);
 }
 
 void CellList::set_rows(int key_min, int key_max, std::int32_t n) {
   row_lo_ = n > 0 ? key_min / grid_.nx : 0, row_hi_ = n > 0 ? key_max / grid_.nx : -1;
 }
 
-void CellList::counting_sort(ParticleStore& store, std::span<Field* const> stale, int key_min, int key_max) {
+void CellList::counting_sort(ParticleStore& store, std::span<Field* const> stale, int key_min, int key_max, ThreadTeam* team) {
   const auto n = static_cast<std::int32_t>(store.size());
   key_.swap(next_key_);
   set_rows(key_min, key_max, n);
@@ -94,7 +100,7 @@ void CellList::counting_sort(ParticleStore& store, std::span<Field* const> stale
     order_[k] = i, next_key_[k] = key_[i];
   }
   key_.swap(next_key_);
-  store.permute(order_, stale);
+  store.permute(order_, stale, team);
 }
 
 // The particles that kept their cell keep their order; each one's rank r among them is its place
@@ -103,7 +109,7 @@ void CellList::counting_sort(ParticleStore& store, std::span<Field* const> stale
 // the particles that kept their cell and sort after it by (cell, index). So between the ranks where
 // a mover left or arrived, the particles that kept their cell shift alike: runs, found in
 // O(movers log n), of the ~48 of the paper case's 8,000 particles that change cell an evaluation.
-void CellList::resort_movers(ParticleStore& store, std::span<Field* const> stale, int key_min, int key_max) {
+void CellList::resort_movers(ParticleStore& store, std::span<Field* const> stale, int key_min, int key_max, ThreadTeam* team) {
   const auto n = static_cast<std::int32_t>(store.size());
   const auto movers = static_cast<std::int32_t>(movers_.size());
   arrivals_ = movers_;
@@ -133,7 +139,7 @@ void CellList::resort_movers(ParticleStore& store, std::span<Field* const> stale
   }
   for (std::int32_t m = 0; m < movers; ++m) runs_.push_back({arrival_rank_[m] + m, arrivals_[m], 1});
   index_cells_after_moves(n, key_min, key_max);
-  store.move_runs(runs_, stale);
+  store.move_runs(runs_, stale, team);
   key_buffer_.resize(static_cast<std::size_t>(n));
   move_runs(next_key_.data(), key_buffer_.data(), std::span<const MovedRun>(runs_));
   key_.swap(next_key_);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "engine/neighbours/cell_grid.hpp"
+#include "engine/parallel/threads.hpp"
 #include "engine/particles/particle_store.hpp"
 
 namespace dambreak {
@@ -31,8 +32,9 @@ class CellList {
   // Sorts the store into cell order (as a stable sort by cell would) and indexes the cells. The
   // fields in `stale` are not moved (the caller recomputes them before reading them). After the
   // first rebuild of a store of this size only the particles that changed cell are sorted and
-  // merged in (resort_movers); the sort starts over when too many have.
-  void rebuild(ParticleStore& store, std::span<Field* const> stale = {});
+  // merged in (resort_movers); the sort starts over when too many have. Its O(N) passes run on
+  // the team's threads (on this one without a team).
+  void rebuild(ParticleStore& store, std::span<Field* const> stale = {}, ThreadTeam* team = nullptr);
   const CellGrid& grid() const { return grid_; }
   std::int32_t cell_of(std::int32_t i) const { return key_[static_cast<std::size_t>(i)]; }  // after rebuild()
   int row_of(std::int32_t i) const { return cell_of(i) / grid_.nx; }
@@ -94,8 +96,8 @@ class CellList {
   }
 
  private:
-  void counting_sort(ParticleStore& store, std::span<Field* const> stale, int key_min, int key_max);
-  void resort_movers(ParticleStore& store, std::span<Field* const> stale, int key_min, int key_max);
+  void counting_sort(ParticleStore& store, std::span<Field* const> stale, int key_min, int key_max, ThreadTeam* team);
+  void resort_movers(ParticleStore& store, std::span<Field* const> stale, int key_min, int key_max, ThreadTeam* team);
   void index_cells_after_moves(std::int32_t n, int key_min, int key_max);
   // The particles of the n indexed stored before grid cell `cell` (0 below the rows indexed, n above).
   std::int32_t stored_before(std::int32_t cell, std::int32_t n) const;
@@ -112,6 +114,10 @@ class CellList {
   // key_[i]: particle i's cell at the last rebuild, sorted; next_key_: the cells now, in the old order.
   std::vector<std::int32_t> key_, next_key_, order_, fill_, next_start_, key_buffer_;
   std::vector<std::vector<std::int32_t>> movers_by_thread_;  // the particles whose cell changed, each thread's
+  struct KeyRange {
+    int min, max;
+  };
+  PerThread<KeyRange> key_ranges_;  // the lowest and highest cell each thread's particles are in
   std::vector<std::int32_t> movers_, arrivals_, arrival_rank_;  // by old index; by new place; non-movers before
   std::vector<MovedRun> runs_;
 };

@@ -101,7 +101,7 @@ void Recorders::record_due(const StateView& v) {
     gauges_at_->advance();
   }
   if (probes_at_ && probes_at_->due(v.t)) {
-    v.cells.rebuild(v.fluid);  // exact cell order for the interpolation
+    v.cells.rebuild(v.fluid, {}, v.team);  // exact cell order for the interpolation
     probes_->t.push_back(v.t);
     auto& row = probes_->pressure.emplace_back();
     for (const ProbePoint& pt : probes_->points)
@@ -128,7 +128,7 @@ void Recorders::record_due(const StateView& v) {
     runup_at_->advance();
   }
   if (wall_pressure_at_ && wall_pressure_at_->due(v.t)) {
-    v.cells.rebuild(v.fluid);
+    v.cells.rebuild(v.fluid, {}, v.team);
     wall_pressure_->t.push_back(v.t);
     auto& row = wall_pressure_->pressure.emplace_back();
     for (double y : wall_pressure_->y)
@@ -153,7 +153,7 @@ void Recorders::record_due(const StateView& v) {
   if (validation_at_ && validation_at_->due(v.t)) {
     if (validation_->reference == ReferenceKind::Buchner) {
       const double H = validation_->h0, g = cfg_.physics.gravity;
-      v.cells.rebuild(v.fluid);
+      v.cells.rebuild(v.fluid, {}, v.team);
       const double T = v.t * std::sqrt(g / H), rho_g_H = cfg_.physics.rho0 * g * H, x = wall_probe_x(cfg_, WallSide::Right);
       const auto load = [&](double y, double diameter) {  // dry: no load
         return sensor_pressure(v.rates.kernel(), v.rates.h(), v.fluid, v.cells, v.walls, x, y, diameter).value_or(0.0) / rho_g_H;

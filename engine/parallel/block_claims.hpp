@@ -27,11 +27,11 @@ class BlockClaims {
     for (std::size_t b = 0; b < count; ++b) claimed_[b].store(false, std::memory_order_relaxed);
   }
 
-  // Inside a parallel region (or outside one, on one thread): calls f(b) once for every block b,
+  // By every member of a parallel region (or a thread alone): calls f(b) once for every block b,
   // on some thread of the team. The caller's barrier after it orders the blocks' writes.
   template <class F>
-  void run(F&& f) {
-    const auto threads = static_cast<std::size_t>(team_size()), t = static_cast<std::size_t>(thread_index());
+  void run(const TeamMember& member, F&& f) {
+    const auto threads = static_cast<std::size_t>(member.size()), t = static_cast<std::size_t>(member.index());
     auto claim = [&](std::size_t b) { return !claimed_[b].exchange(true, std::memory_order_relaxed); };
     for (std::size_t b = begin(t, threads); b < begin(t + 1, threads) && claim(b); ++b) f(b);
     for (std::size_t k = 1; k < threads; ++k) {

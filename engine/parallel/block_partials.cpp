@@ -29,12 +29,12 @@ void BasicBlockPartials<T>::zero(std::size_t block) {
 }
 
 template <class T>
-DAMBREAK_VECTOR_CLONES void BasicBlockPartials<T>::reduce(std::int32_t n, std::span<double* const> out, std::span<const double> start) const {
+DAMBREAK_VECTOR_CLONES void BasicBlockPartials<T>::reduce(const TeamMember& member, std::int32_t n, std::span<double* const> out, std::span<const double> start) const {
   assert(out.size() == static_cast<std::size_t>(fields_) && start.size() == out.size());
   // Each thread takes a stretch of j and adds the blocks' buffers into it one block after another,
   // in block order: every j gets start + its blocks' values in the same order on any thread count,
   // and each block's part is one contiguous, vectorised loop.
-  const Stretch own = own_stretch(n);
+  const Stretch own = own_stretch(n, member);
   const auto j0 = static_cast<std::int32_t>(own.begin), j1 = static_cast<std::int32_t>(own.end);
   for (int f = 0; f < fields_; ++f) {
     double* __restrict sum = out[static_cast<std::size_t>(f)];

@@ -10,6 +10,8 @@
 #include <span>
 #include <vector>
 
+#include "engine/parallel/threads.hpp"
+
 namespace dambreak {
 
 struct Window {
@@ -25,9 +27,9 @@ class BasicBlockPartials {
   T* field(std::size_t block, int f) { return data_.data() + offset_[block] * fields_ + f * size(block) - windows_[block].lo; }
   void zero(std::size_t block);
   // out[f][j] = start[f] + the sum over the blocks whose windows hold j, in block order, of their
-  // field f at j, for every field f and j in [0, n); shared by the calling team (inside a parallel
-  // region: each thread sums its own_stretch(n), threads.hpp) or run alone.
-  void reduce(std::int32_t n, std::span<double* const> out, std::span<const double> start) const;
+  // field f at j, for every field f and j in [0, n); shared by the members of a parallel region
+  // (each sums its own_stretch(n), threads.hpp) or run by a thread alone.
+  void reduce(const TeamMember& member, std::int32_t n, std::span<double* const> out, std::span<const double> start) const;
 
  private:
   std::int64_t size(std::size_t block) const { return windows_[block].hi - windows_[block].lo; }

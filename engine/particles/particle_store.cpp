@@ -56,27 +56,16 @@ std::size_t ParticleStore::add_field() {
   return extra.size() - 1;
 }
 
-template <class F>
-void ParticleStore::for_each_moved_field(std::span<Field* const> stale, F&& f) {
+const std::vector<Field*>& ParticleStore::moved_fields(std::span<Field* const> stale) {
   std::vector<Field*>& fields = permuted_fields_;  // kept: no allocation in the time step
   fields.clear();
   for_each_field(*this, [&](Field& a) {
     if (std::find(stale.begin(), stale.end(), &a) == stale.end()) fields.push_back(&a);
   });
-  scratch_.resize(static_cast<std::size_t>(max_threads()));
-  const auto n = static_cast<Eigen::Index>(size());
-  const auto count = static_cast<std::int64_t>(fields.size());
-  // One field per thread at a time: each thread gathers into its own scratch array and swaps it
-  // in (a pointer swap) or moves its runs through it, so the fields move in parallel.
-#pragma omp parallel for schedule(static) if (n >= kParallelMin)
-  for (std::int64_t k = 0; k < count; ++k) {
-    Field& scratch = scratch_[static_cast<std::size_t>(thread_index())];
-    if (scratch.size() != n) scratch.resize(n);
-    f(*fields[static_cast<std::size_t>(k)], scratch);
-  }
+  return fields;
 }
 
-void ParticleStore::permute(const std::vector<std::int32_t>& order, std::span<Field* const> stale) {
+void ParticleStore::permute(const std::vector<std::int32_t>& order, std::span<Field* const> stale, ThreadTeam* team) {
   const auto n = static_cast<Eigen::Index>(order.size());
   // From one evaluation to the next most particles keep their place, and those that move do so
   // in runs: new indices [k, k + length) holding old ones [k + d, k + d + length). The search
@@ -96,18 +85,57 @@ void ParticleStore::permute(const std::vector<std::int32_t>& order, std::span<Fi
       break;
     }
   }
-  if (by_runs) return move_runs(runs_, stale);
-  for_each_moved_field(stale, [&](Field& a, Field& scratch) {
-    for (Eigen::Index k = 0; k < n; ++k) scratch[k] = a[order[static_cast<std::size_t>(k)]];
-    a.swap(scratch);
+  if (by_runs) return move_runs(runs_, stale, team);
+  const std::vector<Field*>& fields = moved_fields(stale);
+  const auto threads = static_cast<std::size_t>(team_size(team));
+  if (scratch_.size() < threads) scratch_.resize(threads);  // grows only: no allocation a step
+  // One field per thread at a time: each thread gathers into its own scratch array and swaps it
+  // in (a pointer swap), so the fields move in parallel.
+  parallel_region(team, n >= kParallelMin, [&](const TeamMember& member) {
+    Field& scratch = scratch_[static_cast<std::size_t>(member.index())];
+    if (scratch.size() != n) scratch.resize(n);
+    const Stretch own = own_stretch(static_cast<std::int64_t>(fields.size()), member);
+    for (std::int64_t f = own.begin; f < own.end; ++f) {
+      Field& a = *fields[static_cast<std::size_t>(f)];
+      for (Eigen::Index k = 0; k < n; ++k) scratch[k] = a[order[static_cast<std::size_t>(k)]];
+      a.swap(scratch);
+    }
   });
   scratch_id_.resize(order.size());
   for (std::size_t k = 0; k < order.size(); ++k) scratch_id_[k] = id[static_cast<std::size_t>(order[k])];
   id.swap(scratch_id_);
 }
 
-void ParticleStore::move_runs(std::span<const MovedRun> runs, std::span<Field* const> stale) {
-  for_each_moved_field(stale, [&](Field& a, Field& scratch) { dambreak::move_runs(a.data(), scratch.data(), runs); });
+void ParticleStore::move_runs(std::span<const MovedRun> runs, std::span<Field* const> stale, ThreadTeam* team) {
+  const std::vector<Field*>& fields = moved_fields(stale);
+  const auto threads = static_cast<std::size_t>(team_size(team));
+  if (run_buffers_.size() < threads) run_buffers_.resize(threads);
+  const auto n = static_cast<std::int64_t>(size());
+  // Each thread moves, in every field, the parts of the runs that land in its own stretch, so
+  // that the passes after the re-sort find their stretch in their own core's cache (whole fields
+  // a thread, half of every field was the other core's after each re-sort: the predictor's
+  // thread-time doubled on two threads). Every part's source is read before anything is written
+  // (a run's source may be another's destination).
+  parallel_region(team, n >= kParallelMin, [&](const TeamMember& member) {
+    const Stretch own = own_stretch(n, member);
+    std::vector<double>& buffer = run_buffers_[static_cast<std::size_t>(member.index())];
+    auto for_each_part = [&](auto&& f) {
+      for (const MovedRun& r : runs) {
+        const std::int64_t lo = std::max<std::int64_t>(r.to, own.begin), hi = std::min<std::int64_t>(r.to + r.length, own.end);
+        if (lo < hi) f(lo, r.from + (lo - r.to), hi - lo);
+      }
+    };
+    std::size_t length = 0;
+    for_each_part([&](std::int64_t, std::int64_t, std::int64_t len) { length += static_cast<std::size_t>(len); });
+    if (buffer.size() < length * fields.size()) buffer.resize(length * fields.size());
+    double* at = buffer.data();
+    for (Field* a : fields)
+      for_each_part([&](std::int64_t, std::int64_t from, std::int64_t len) { at = std::copy_n(a->data() + from, len, at); });
+    member.barrier();
+    at = buffer.data();
+    for (Field* a : fields)
+      for_each_part([&](std::int64_t to, std::int64_t, std::int64_t len) { std::copy_n(at, len, a->data() + to), at += len; });
+  });
   scratch_id_.resize(size());
   dambreak::move_runs(id.data(), scratch_id_.data(), runs);
 }

@@ -9,6 +9,7 @@
 #include <span>
 #include <vector>
 
+#include "engine/parallel/thread_team.hpp"
 #include "engine/particles/moved_runs.hpp"
 
 namespace dambreak {
@@ -46,23 +47,22 @@ struct ParticleStore {
   // Adds an integrator-owned field of the current size; returns its index into extra.
   std::size_t add_field();
   // Reorders every field so that new index k holds old index order[k]; the fields in `stale`,
-  // which the caller recomputes before it reads them, are left as they are.
-  void permute(const std::vector<std::int32_t>& order, std::span<Field* const> stale = {});
+  // which the caller recomputes before it reads them, are left as they are. The fields are
+  // shared out among the team's threads (all on this one without a team).
+  void permute(const std::vector<std::int32_t>& order, std::span<Field* const> stale = {}, ThreadTeam* team = nullptr);
   // The same reordering given as the runs of particles that change place (the others keep theirs).
-  void move_runs(std::span<const MovedRun> runs, std::span<Field* const> stale = {});
+  void move_runs(std::span<const MovedRun> runs, std::span<Field* const> stale = {}, ThreadTeam* team = nullptr);
   // The fields a rate evaluation writes before it reads them: the equation of state's (p, c,
   // p/rho^2, volume) and the rates (a, drho).
   std::array<Field*, 7> rate_outputs() { return {&p, &c, &p_rho2, &volume, &ax, &ay, &drho}; }
 
  private:
-  // Calls f(field, its thread's scratch array of the store's size) for every field not in `stale`,
-  // the fields shared out among a team.
-  template <class F>
-  void for_each_moved_field(std::span<Field* const> stale, F&& f);
+  const std::vector<Field*>& moved_fields(std::span<Field* const> stale);  // every field not in `stale`
   std::vector<Field> scratch_;          // one per thread (permute)
   std::vector<Field*> permuted_fields_;  // permute's list of the fields
   std::vector<std::int32_t> scratch_id_;
   std::vector<MovedRun> runs_;  // the particles that change place (permute)
+  std::vector<std::vector<double>> run_buffers_;  // one per thread (move_runs)
 };
 
 }  // namespace dambreak

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/parallel/threads.hpp"
+
 namespace dambreak {
 
 namespace {
@@ -37,21 +39,20 @@ GhostSums sum_at(const Kernel& k, double gx, double gy, const ParticleStore& f, 
 }  // namespace
 
 void ModifiedBoundary::extrapolate(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& fluid_cells,
-                                   ParticleStore& walls, const Field& motion_vx, const Field& motion_vy) const {
+                                   ParticleStore& walls, const Field& motion_vx, const Field& motion_vy, ThreadTeam* team) const {
   const auto n = static_cast<std::int64_t>(walls.size());
   with_kernel(kernel, h, [&](const auto& k) {
-#pragma omp parallel for schedule(static, 64)
-    for (std::int64_t i = 0; i < n; ++i) {
+    for_each_dealt(team, n, 64, [&](std::int64_t i) {
       const double ox = walls.nx[i], oy = walls.ny[i], len = std::hypot(ox, oy);
       walls.vx[i] = motion_vx[i], walls.vy[i] = motion_vy[i];
       if (len == 0) {  // no face water can touch
         walls.rho[i] = rho0;
-        continue;
+        return;
       }
       const GhostSums s = sum_at(k, walls.x[i] + 2 * ox, walls.y[i] + 2 * oy, fluid, fluid_cells);
       if (!(s.a(0, 0) > 0)) {
         walls.rho[i] = rho0;
-        continue;
+        return;
       }
       double rho = s.b(0) / s.a(0, 0);  // Shepard (zeroth order)
       if (std::abs(s.a.determinant()) >= determinant_floor) {
@@ -67,7 +68,7 @@ void ModifiedBoundary::extrapolate(KernelKind kernel, double h, const ParticleSt
       const double vn = rx * nx + ry * ny;
       if (no_slip) walls.vx[i] -= rx, walls.vy[i] -= ry;
       else walls.vx[i] += rx - 2 * vn * nx, walls.vy[i] += ry - 2 * vn * ny;
-    }
+    });
   });
 }
 

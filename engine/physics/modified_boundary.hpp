@@ -26,7 +26,7 @@ struct ModifiedBoundary {
   // Sets walls.rho and walls.vx, walls.vy (the velocity the pair terms see) from the fluid;
   // motion_vx, motion_vy are the walls' own velocities. fluid.volume must be current.
   void extrapolate(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& fluid_cells,
-                   ParticleStore& walls, const Field& motion_vx, const Field& motion_vy) const;
+                   ParticleStore& walls, const Field& motion_vx, const Field& motion_vy, ThreadTeam* team = nullptr) const;
 };
 
 }  // namespace dambreak

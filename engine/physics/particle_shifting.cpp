@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "engine/parallel/threads.hpp"
+
 namespace dambreak {
 
 namespace {
@@ -32,14 +34,13 @@ void ParticleShifting::sums(const Kernel& k, const ParticleStore& fluid, const C
                             const CellList& wall_cells) {
   const auto n = static_cast<Eigen::Index>(fluid.size());
   if (gcx_.size() != n) gcx_.resize(n), gcy_.resize(n), div_.resize(n);
-#pragma omp parallel for schedule(static, 64)
-  for (Eigen::Index i = 0; i < n; ++i) {
+  for_each_dealt(team_, n, 64, [&](Eigen::Index i) {
     ShiftSums s;
     const double x = fluid.x[i], y = fluid.y[i];
     fluid_cells.for_each_neighbour_range(x, y, [&](IndexRange r) { add_neighbours(k, x, y, fluid, r, s); });
     wall_cells.for_each_neighbour_range(x, y, [&](IndexRange r) { add_neighbours(k, x, y, walls, r, s); });
     gcx_[i] = s.gcx, gcy_[i] = s.gcy, div_[i] = s.div;
-  }
+  });
 }
 
 std::size_t ParticleShifting::apply(double dt, ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,

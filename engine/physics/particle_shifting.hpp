@@ -21,7 +21,8 @@ class ParticleShifting {
   static constexpr double kCoefficient = 2.0;        // A, Skillen et al. (2013)
   static constexpr double kSurfaceDivergence = 1.5;  // div r below this: free surface, not shifted (2D)
 
-  ParticleShifting(KernelKind kernel, double h) : kernel_(kernel), h_(h) {}
+  // Its neighbour sums run on the team's threads (on this one without a team).
+  ParticleShifting(KernelKind kernel, double h, ThreadTeam* team = nullptr) : kernel_(kernel), h_(h), team_(team) {}
 
   // Moves the fluid particles; walls only take part in the sums. The cell lists are those of the
   // last rate evaluation (the store still in their order).
@@ -39,6 +40,7 @@ class ParticleShifting {
 
   KernelKind kernel_;
   double h_;
+  ThreadTeam* team_;
   Field gcx_, gcy_, div_;
 };
 

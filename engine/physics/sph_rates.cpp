@@ -10,7 +10,7 @@
 
 namespace dambreak {
 
-SphRates::SphRates(const CaseConfig& cfg, double wall_spacing, FluidLanes lanes)
+SphRates::SphRates(const CaseConfig& cfg, double wall_spacing, FluidLanes lanes, ThreadTeam* team)
     : kernel_(cfg.schemes.kernel),
       boundary_(cfg.schemes.boundary),
       diffusion_(cfg.schemes.delta > 0 ? cfg.schemes.diffusion : DiffusionKind::None),
@@ -20,7 +20,8 @@ SphRates::SphRates(const CaseConfig& cfg, double wall_spacing, FluidLanes lanes)
       twin_lanes_(lanes == FluidLanes::TwoWhereAvailable && precision_ == PairPrecision::Single && kernel_ == KernelKind::WendlandC2 &&
                   twin_lanes_available()),
       eos_{cfg.physics.rho0, sound_speed(cfg), cfg.physics.gamma},
-      gravity_(cfg.physics.gravity) {
+      gravity_(cfg.physics.gravity),
+      team_(team) {
   const double h = smoothing_length(cfg), c0 = sound_speed(cfg);
   pair_ = PairConstants{h, 4 * h * h, 0.01 * h * h, cfg.physics.alpha, cfg.physics.beta,
                         cfg.schemes.delta * h * c0, cfg.physics.rho0 * cfg.physics.gravity / (c0 * c0)};
@@ -215,55 +216,56 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
   // Reproducible sums on any schedule and thread count: each block of particles i sums into its
   // own buffers (BlockPartials), which are added in block order, and so is the walls' power.
   // Maxima are exact in any order.
-  double max_accel2 = 0, max_mu = 0, max_c = 0;
   constexpr bool kMirrored = std::is_same_v<Real, float>;
   if constexpr (kMirrored) fluid_mirror_.resize(fluid.size());
-#pragma omp parallel reduction(max : max_accel2, max_mu, max_c)
-  {
-    {  // every thread its stretch; every block reads all of them
-      const Stretch own = own_stretch(nf);
-      if (!fluid_eos_done) eos_.update_stretch(fluid, own.begin, own.end);
-      if constexpr (kMirrored) fluid_mirror_.copy(fluid, own.begin, own.end);
-      if (kMirrored || !fluid_eos_done) {
-#pragma omp barrier
-      }
-    }
-    claims_.run([&](std::size_t b) {
+  thread_maxima_.reset(team_, Maxima{});
+  parallel_region(team_, true, [&](const TeamMember& member) {
+    Maxima& maxima = thread_maxima_[member];
+    const Stretch own = own_stretch(nf, member);
+    // Every thread its stretch; every block reads all of them.
+    if (!fluid_eos_done) eos_.update_stretch(fluid, own.begin, own.end);
+    if constexpr (kMirrored) fluid_mirror_.copy(fluid, own.begin, own.end);
+    if (kMirrored || !fluid_eos_done) member.barrier();
+    claims_.run(member, [&](std::size_t b) {
       const BlockMaxima m = sum_block<Real, Kernel, kDiffusion, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells, b);
-      max_mu = std::max(max_mu, m.mu), max_c = std::max(max_c, m.c);
+      maxima.mu = std::max(maxima.mu, m.mu), maxima.c = std::max(maxima.c, m.c);
     });
-#pragma omp barrier  // every block's buffers are complete
+    member.barrier();  // every block's buffers are complete
     const std::array<double*, 3> fluid_rates{fluid.ax.data(), fluid.ay.data(), fluid.drho.data()};
-    fluid_partials<Real>().reduce(nf, fluid_rates, std::array{0.0, -gravity_, 0.0});
+    fluid_partials<Real>().reduce(member, nf, fluid_rates, std::array{0.0, -gravity_, 0.0});
     // The largest acceleration over the stretch this thread has just summed, while it is in
     // cache and with no barrier before it.
-    const Stretch own = own_stretch(nf);
-    for (std::int64_t i = own.begin; i < own.end; ++i) max_accel2 = std::max(max_accel2, fluid.ax[i] * fluid.ax[i] + fluid.ay[i] * fluid.ay[i]);
+    double accel2 = 0;
+    for (std::int64_t i = own.begin; i < own.end; ++i) accel2 = std::max(accel2, fluid.ax[i] * fluid.ax[i] + fluid.ay[i] * fluid.ay[i]);
+    maxima.accel2 = accel2;
     const std::array<double*, 1> wall_rates{walls.drho.data()};
-    wall_partials_.reduce(nw, wall_rates, std::array{0.0});
-  }
+    wall_partials_.reduce(member, nw, wall_rates, std::array{0.0});
+  });
+  const Maxima top = thread_maxima_.fold(Maxima{}, [](Maxima a, const Maxima& b) {
+    return Maxima{std::max(a.accel2, b.accel2), std::max(a.mu, b.mu), std::max(a.c, b.c)};
+  });
   double wall_power = 0;
   for (double w : block_wall_power_) wall_power += w;
-  return {std::sqrt(max_accel2), max_mu, max_c, wall_power};
+  return {std::sqrt(top.accel2), top.mu, top.c, wall_power};
 }
 
 RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, ParticleStore& walls, CellList& wall_cells,
                               bool walls_move) const {
   // What this evaluation writes before reading it need not move with the particles.
-  fluid_cells.rebuild(fluid, fluid.rate_outputs());
-  if (walls_move) wall_cells.rebuild(walls);
+  fluid_cells.rebuild(fluid, fluid.rate_outputs(), team_);
+  if (walls_move) wall_cells.rebuild(walls, {}, team_);
   // The fluid's equation of state runs inside the pair sums' parallel region, each thread on the
   // stretch it then copies (one parallel region less an evaluation), unless a pass before the sums
   // reads the fluid's volumes: mDBC's ghost nodes and the SPS stress.
   const bool modified = modified_walls(boundary_);
   const bool fluid_eos_first = modified || turbulent_;
-  if (fluid_eos_first) eos_.update(fluid);
+  if (fluid_eos_first) eos_.update(fluid, team_);
   if (modified) {
     motion_vx_ = walls.vx, motion_vy_ = walls.vy;
-    modified_.extrapolate(kernel_, pair_.h, fluid, fluid_cells, walls, motion_vx_, motion_vy_);
+    modified_.extrapolate(kernel_, pair_.h, fluid, fluid_cells, walls, motion_vx_, motion_vy_, team_);
   }
-  eos_.update(walls);
-  if (turbulent_) sps_.update(kernel_, pair_.h, fluid, fluid_cells, walls, wall_cells);
+  eos_.update(walls, team_);
+  if (turbulent_) sps_.update(kernel_, pair_.h, fluid, fluid_cells, walls, wall_cells, team_);
   const RateSummary summary = with_kernel(kernel_, pair_.h, [&](const auto& k) {
     using K = std::decay_t<decltype(k)>;
     auto by_precision = [&]<Diffusion kD, bool kRepulsive, bool kLaminar>() {
@@ -321,19 +323,20 @@ DAMBREAK_VECTOR_CLONES void SphRates::shepard_stretch(const Kernel& k, const Par
 }
 
 void SphRates::shepard(ParticleStore& fluid, CellList& fluid_cells, Field& scratch) const {
-  fluid_cells.rebuild(fluid);
+  fluid_cells.rebuild(fluid, {}, team_);
   const auto n = static_cast<std::int64_t>(fluid.size());
   if (scratch.size() != fluid.rho.size()) scratch.resize(fluid.rho.size());
   if (shepard_volume_.size() != fluid.rho.size()) shepard_volume_.resize(fluid.rho.size());
   with_kernel(kernel_, pair_.h, [&](const auto& k) {
     // Every particle's neighbour sums: worth a team at any size (unlike the O(N) passes).
-    for_each_stretch(n, [&](std::int64_t begin, std::int64_t end) {
+    parallel_region(team_, true, [&](const TeamMember& member) {
+      const Stretch own = own_stretch(n, member);
       // m_j / rho_j once a particle, not once a pair: a division a lane beside the kernel's
       // square root and its own division held the pass to the divider's pace.
-      for (std::int64_t i = begin; i < end; ++i) shepard_volume_[i] = fluid.mass[i] / fluid.rho[i];
-#pragma omp barrier
-      shepard_stretch(k, fluid, fluid_cells, scratch.data(), begin, end);
-    }, 1);
+      for (std::int64_t i = own.begin; i < own.end; ++i) shepard_volume_[i] = fluid.mass[i] / fluid.rho[i];
+      member.barrier();
+      shepard_stretch(k, fluid, fluid_cells, scratch.data(), own.begin, own.end);
+    });
   });
   fluid.rho.swap(scratch);
 }

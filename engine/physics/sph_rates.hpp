@@ -37,7 +37,8 @@ class SphRates {
   // Single-precision fluid pairs take two particles a register where the CPU has AVX-512 (the
   // default) or one particle a register anywhere (the same sums in another order: for tests).
   enum class FluidLanes { TwoWhereAvailable, One };
-  SphRates(const CaseConfig& config, double wall_spacing, FluidLanes lanes = FluidLanes::TwoWhereAvailable);
+  // Its passes run on the team's threads (all on the calling one without a team).
+  SphRates(const CaseConfig& config, double wall_spacing, FluidLanes lanes = FluidLanes::TwoWhereAvailable, ThreadTeam* team = nullptr);
 
   // Writes ax, ay and drho of every particle of both stores (the walls' accelerations: zero)
   // before reading any of them.
@@ -110,7 +111,12 @@ class SphRates {
   // collect their share, in the buffers of the block of particle i (any thread may run a block).
   void plan_blocks(std::int32_t nf, const CellList& fluid_cells, std::int32_t nw, const CellList& wall_cells) const;
   mutable std::vector<Window> blocks_, fluid_windows_, wall_windows_;
+  ThreadTeam* team_;
   mutable BlockClaims claims_;  // which thread runs which block, own share first
+  struct Maxima {
+    double accel2 = 0, mu = 0, c = 0;
+  };
+  mutable PerThread<Maxima> thread_maxima_;
   mutable BlockPartials fluid_partials_, wall_partials_;
   mutable FloatBlockPartials fluid_partials_single_;  // single precision: the fluid's partial sums,
   mutable PairMirror fluid_mirror_;                   // and the float copies its pairs read

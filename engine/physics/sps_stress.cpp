@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "engine/parallel/threads.hpp"
+
 namespace dambreak {
 
 namespace {
@@ -23,12 +25,11 @@ void add_gradient(const Kernel& k, double x, double y, double vx, double vy, con
 
 template <class Kernel>
 void SpsStress::update_with(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
-                            const CellList& wall_cells) {
+                            const CellList& wall_cells, ThreadTeam* team) {
   const auto n = static_cast<Eigen::Index>(fluid.size());
   if (txx.size() != n) txx.resize(n), txy.resize(n), tyy.resize(n);
   const double l2 = (cs * dx) * (cs * dx), iso = 2.0 / 3.0 * ci * dx * dx;
-#pragma omp parallel for schedule(static, 64)
-  for (Eigen::Index i = 0; i < n; ++i) {
+  for_each_dealt(team, n, 64, [&](Eigen::Index i) {
     Gradient g;
     const double x = fluid.x[i], y = fluid.y[i], vx = fluid.vx[i], vy = fluid.vy[i];
     fluid_cells.for_each_neighbour_range(x, y, [&](IndexRange r) { add_gradient(k, x, y, vx, vy, fluid, r, g); });
@@ -40,12 +41,12 @@ void SpsStress::update_with(const Kernel& k, const ParticleStore& fluid, const C
     txx[i] = (2 * nu_t * sxx - 2.0 / 3.0 * nu_t * trace - iso * s2) * inv_rho;
     tyy[i] = (2 * nu_t * syy - 2.0 / 3.0 * nu_t * trace - iso * s2) * inv_rho;
     txy[i] = 2 * nu_t * sxy * inv_rho;
-  }
+  });
 }
 
 void SpsStress::update(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
-                       const CellList& wall_cells) {
-  with_kernel(kernel, h, [&](const auto& k) { update_with(k, fluid, fluid_cells, walls, wall_cells); });
+                       const CellList& wall_cells, ThreadTeam* team) {
+  with_kernel(kernel, h, [&](const auto& k) { update_with(k, fluid, fluid_cells, walls, wall_cells, team); });
 }
 
 }  // namespace dambreak

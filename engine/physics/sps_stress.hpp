@@ -19,12 +19,12 @@ struct SpsStress {
 
   // From the current velocities (walls: the velocity the pair terms see).
   void update(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
-              const CellList& wall_cells);
+              const CellList& wall_cells, ThreadTeam* team = nullptr);
 
  private:
   template <class Kernel>
   void update_with(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
-                   const CellList& wall_cells);
+                   const CellList& wall_cells, ThreadTeam* team);
 };
 
 }  // namespace dambreak

@@ -35,8 +35,8 @@ DAMBREAK_VECTOR_CLONES void TaitEos::update_stretch(ParticleStore& s, std::int64
   }
 }
 
-void TaitEos::update(ParticleStore& s) const {
-  for_each_stretch(static_cast<std::int64_t>(s.size()), [&](std::int64_t lo, std::int64_t hi) { update_stretch(s, lo, hi); });
+void TaitEos::update(ParticleStore& s, ThreadTeam* team) const {
+  for_each_stretch(team, static_cast<std::int64_t>(s.size()), [&](std::int64_t lo, std::int64_t hi) { update_stretch(s, lo, hi); });
 }
 
 }  // namespace dambreak

@@ -21,7 +21,8 @@ struct TaitEos {
     return bb / rho0 * (r_gamma_1 / (gamma - 1.0) + rho0 / rho) - bb / rho0 * (1.0 / (gamma - 1.0) + 1.0);
   }
   // Fills p, c, p/rho^2 and m/rho for every particle; gamma = 7 (the paper's) takes a pow-free path.
-  void update(ParticleStore& s) const;
+  // On the team's threads from kParallelMin particles (on this one without a team).
+  void update(ParticleStore& s, ThreadTeam* team = nullptr) const;
   // The same for particles [lo, hi) only, on the calling thread (a stretch of a team's pass).
   void update_stretch(ParticleStore& s, std::int64_t lo, std::int64_t hi) const;
 };

@@ -10,17 +10,18 @@
 namespace dambreak {
 
 Simulation::Simulation(CaseConfig config)
-    : cfg_(std::move(config)),
+    : team_(max_threads()),
+      cfg_(std::move(config)),
       scene_(build_scene(cfg_)),
       fluid_cells_(scene_.grid),
       wall_cells_(scene_.grid, CellList::Density::Sparse),
-      rates_(cfg_, scene_.wall_spacing),
-      integrator_(make_integrator(cfg_.schemes.integrator)),
+      rates_(cfg_, scene_.wall_spacing, SphRates::FluidLanes::TwoWhereAvailable, &team_),
+      integrator_(make_integrator(cfg_.schemes.integrator, &team_)),
       recorders_(cfg_, scene_.obstacle_solids),
-      guard_(cfg_, scene_, cfg_.guard.dt_floor_ratio * acoustic_time_step(cfg_)),
+      guard_(cfg_, scene_, cfg_.guard.dt_floor_ratio * acoustic_time_step(cfg_), &team_),
       stores_{&scene_.fluid, &scene_.walls} {
-  wall_cells_.rebuild(scene_.walls);
-  if (cfg_.schemes.shifting == ShiftingKind::Fickian) shifting_.emplace(cfg_.schemes.kernel, smoothing_length(cfg_));
+  wall_cells_.rebuild(scene_.walls, {}, &team_);
+  if (cfg_.schemes.shifting == ShiftingKind::Fickian) shifting_.emplace(cfg_.schemes.kernel, smoothing_length(cfg_), &team_);
   rates_fn_ = [this] { compute_rates(); };
   initial_energy_ = fluid_energy(scene_.fluid, rates_.eos(), cfg_.physics.gravity, 0).total();
   integrator_->start(stores_, rates_fn_);
@@ -83,10 +84,10 @@ void Simulation::after_step(double dt) {
 
 void Simulation::record() {
   if (!recorders_.any_due(t_)) return;  // most steps sample nothing: skip the equation-of-state pass
-  rates_.eos().update(scene_.fluid);   // pressures of the state being sampled
+  rates_.eos().update(scene_.fluid, &team_);   // pressures of the state being sampled
   std::optional<WallParticles> walls;
   if (modified_walls(cfg_.schemes.boundary)) walls.emplace(WallParticles{scene_.walls, wall_cells_});
-  recorders_.record_due({scene_.fluid, fluid_cells_, rates_, t_, wall_work_, walls});
+  recorders_.record_due({scene_.fluid, fluid_cells_, rates_, t_, wall_work_, walls, &team_});
 }
 
 void Simulation::finish(RunStatus status, std::string message) {
@@ -98,7 +99,6 @@ RunResult Simulation::run(const RunControl& control) {
   using clock = std::chrono::steady_clock;
   const auto start = clock::now();
   const double wall_before = wall_seconds_;
-  threads_ = max_threads();
   auto after = [](clock::time_point t, double seconds) { return t + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(seconds)); };
   auto next_report = after(start, control.progress_interval);
   auto report = [&] {
@@ -134,7 +134,7 @@ RunResult Simulation::result() const {
   s.rate_evaluations = evaluations_;
   s.simulated_time = t_;
   s.wall_seconds = wall_seconds_;
-  s.threads = threads_;
+  s.threads = team_.size();
   s.particle_steps_per_second = wall_seconds_ > 0 ? static_cast<double>(s.fluid_particles + s.wall_particles) * steps_ / wall_seconds_ : 0;
   s.dt_min = dt_min_, s.dt_max = dt_max_;
   s.max_density_deviation = guard_.max_density_deviation();

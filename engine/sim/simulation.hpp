@@ -58,6 +58,10 @@ class Simulation {
   void record();
   void finish(RunStatus status, std::string message);
 
+  // The threads of every parallel pass, as many as the OpenMP setting (OMP_NUM_THREADS,
+  // omp_set_num_threads) of the thread that built the simulation; first, so that the parts
+  // below that keep a pointer to it are destroyed before it.
+  ThreadTeam team_;
   CaseConfig cfg_;
   Scene scene_;
   CellList fluid_cells_, wall_cells_;
@@ -73,7 +77,6 @@ class Simulation {
   static constexpr long kEnergyCheckEvery = 10;  // steps between energy-budget checks (an O(N) pass)
   double t_ = 0, dt_min_ = 0, dt_max_ = 0, wall_seconds_ = 0, wall_work_ = 0, initial_energy_ = 0;
   long steps_ = 0, evaluations_ = 0;
-  int threads_ = 1;  // the OpenMP team the last run() had: its calling thread's setting
   RunStatus status_ = RunStatus::Running;
   std::string message_;
 };

@@ -10,14 +10,15 @@
 
 namespace dambreak {
 
-StabilityGuard::StabilityGuard(const CaseConfig& cfg, const Scene& scene, double dt_floor)
+StabilityGuard::StabilityGuard(const CaseConfig& cfg, const Scene& scene, double dt_floor, ThreadTeam* team)
     : rho0_(cfg.physics.rho0),
       rho_lo_(cfg.guard.density_min * cfg.physics.rho0),
       rho_hi_(cfg.guard.density_max * cfg.physics.rho0),
       band_lo_(cfg.guard.density_min),
       band_hi_(cfg.guard.density_max),
       dt_floor_(dt_floor),
-      energy_growth_(cfg.guard.energy_growth) {
+      energy_growth_(cfg.guard.energy_growth),
+      team_(team) {
   const double half = 0.5 * cfg.resolution.dx;
   x_lo_ = -half, x_hi_ = cfg.tank.length + half, y_lo_ = -half;
   for (const Box& b : scene.obstacle_solids)
@@ -77,12 +78,12 @@ void StabilityGuard::Scan::merge(const Scan& o) {
 std::optional<std::string> StabilityGuard::check(const ParticleStore& f, double dt, double t, long step) {
   const auto n = static_cast<Eigen::Index>(f.size());
   // One pass in parallel over what every step checks; the culprit is looked for only on failure.
-  Scan all;
-  for_each_stretch(n, [&](std::int64_t begin, std::int64_t end) {
-    const Scan part = scan(f, begin, end);
-#pragma omp critical(dambreak_guard_scan)
-    all.merge(part);
+  scans_.reset(team_, Scan{});
+  parallel_region(team_, n >= kParallelMin, [&](const TeamMember& member) {
+    const Stretch own = own_stretch(n, member);
+    scans_[member] = scan(f, own.begin, own.end);
   });
+  const Scan all = scans_.fold(Scan{}, [](Scan sum, const Scan& part) { return sum.merge(part), sum; });
   const auto [lo, hi, x_min, x_max, y_min, finite, in_obstacle] = all;
   if (finite) max_deviation_ = std::max(max_deviation_, std::max(hi / rho0_ - 1.0, 1.0 - lo / rho0_));
   const bool contained = x_min >= x_lo_ && x_max <= x_hi_ && y_min >= y_lo_;

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "engine/parallel/threads.hpp"
 #include "engine/particles/particle_store.hpp"
 #include "engine/scene/scene.hpp"
 
@@ -13,7 +14,8 @@ namespace dambreak {
 
 class StabilityGuard {
  public:
-  StabilityGuard(const CaseConfig& config, const Scene& scene, double dt_floor);
+  // Its checks run on the team's threads (on the caller's without a team).
+  StabilityGuard(const CaseConfig& config, const Scene& scene, double dt_floor, ThreadTeam* team = nullptr);
   // The reason to stop, or nothing. Also tracks the worst density deviation seen.
   std::optional<std::string> check(const ParticleStore& fluid, double dt, double t, long step);
   // Energy the scheme created by itself: E(t) - W_walls(t) - E(0), as a fraction of E(0).
@@ -36,6 +38,8 @@ class StabilityGuard {
   std::vector<Box> obstacles_;  // obstacle solids shrunk by half a spacing
   double max_deviation_ = 0;
   std::size_t lost_ = 0;
+  ThreadTeam* team_;
+  PerThread<Scan> scans_;  // one a thread, merged after the pass
 };
 
 }  // namespace dambreak
