@@ -52,9 +52,10 @@ struct ParticleStore {
   void permute(const std::vector<std::int32_t>& order, std::span<Field* const> stale = {}, ThreadTeam* team = nullptr);
   // The same reordering given as the runs of particles that change place (the others keep theirs).
   void move_runs(std::span<const MovedRun> runs, std::span<Field* const> stale = {}, ThreadTeam* team = nullptr);
-  // The fields a rate evaluation writes before it reads them: the equation of state's (p, c,
-  // p/rho^2, volume) and the rates (a, drho).
-  std::array<Field*, 7> rate_outputs() { return {&p, &c, &p_rho2, &volume, &ax, &ay, &drho}; }
+  // The fields a re-sort of the fluid before a rate evaluation need not move: those the evaluation
+  // writes before it reads them (the equation of state's p, c, p/rho^2, volume and the rates a,
+  // drho) and the wall normals (nx, ny), zero in a fluid store and read only from the walls'.
+  std::array<Field*, 9> fluid_resort_stale() { return {&p, &c, &p_rho2, &volume, &ax, &ay, &drho, &nx, &ny}; }
 
  private:
   const std::vector<Field*>& moved_fields(std::span<Field* const> stale);  // every field not in `stale`

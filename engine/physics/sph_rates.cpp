@@ -4,6 +4,7 @@
 #include "engine/parallel/vector_dispatch.hpp"
 
 #include <algorithm>
+#include <cassert>
 #include <array>
 
 #include <cmath>
@@ -251,8 +252,10 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
 
 RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, ParticleStore& walls, CellList& wall_cells,
                               bool walls_move) const {
-  // What this evaluation writes before reading it need not move with the particles.
-  fluid_cells.rebuild(fluid, fluid.rate_outputs(), team_);
+  // What this evaluation writes before reading it, and the wall normals a fluid store leaves at
+  // zero, need not move with the particles.
+  assert((fluid.nx == 0).all() && (fluid.ny == 0).all());
+  fluid_cells.rebuild(fluid, fluid.fluid_resort_stale(), team_);
   if (walls_move) wall_cells.rebuild(walls, {}, team_);
   // The fluid's equation of state runs inside the pair sums' parallel region, each thread on the
   // stretch it then copies (one parallel region less an evaluation), unless a pass before the sums
