@@ -212,6 +212,8 @@ TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
   for (const int threads : {1, 2, 3}) {
     ThreadTeam team(threads);
     ParticleStore s = random_points(3 * static_cast<int>(kParallelMin), 1.0, 31);
+    const std::size_t tag = s.add_field();  // a field tied to the id: each particle's fields move together
+    for (std::size_t i = 0; i < s.size(); ++i) s.extra[tag][i] = 3.0 * s.id[i] + 0.5, s.vx[i] = -2.0 * s.id[i];
     const CellGrid grid = CellGrid::covering(0, 0, 1, 1, 0.03);
     CellList cells(grid);
     std::mt19937 rng(37);
@@ -255,6 +257,14 @@ TEST(CellList, RebuildOnATeamSortsAsAStableSortDoes) {
       const std::string where = std::to_string(threads) + " threads, moves of " + std::to_string(move) + " (-1: a few jump, -2: shuffled)";
       ASSERT_EQ(s.id, expected) << where;
       ASSERT_EQ(copy.id, expected) << where;
+      // Every field moved with its particle (on a team, the re-sort moves the fields, not the ids,
+      // in parallel and partly in place).
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        ASSERT_EQ(s.x[i], copy.x[i]) << where << ", " << i;
+        ASSERT_EQ(s.y[i], copy.y[i]) << where << ", " << i;
+        ASSERT_EQ(s.vx[i], -2.0 * s.id[i]) << where << ", " << i;
+        ASSERT_EQ(s.extra[tag][i], 3.0 * s.id[i] + 0.5) << where << ", " << i;
+      }
       // The same ranges as the new list's: every particle's forward stencil and every probe's.
       auto ranges = [&](const CellList& list, double x, double y) {
         std::vector<std::pair<std::int32_t, std::int32_t>> found;

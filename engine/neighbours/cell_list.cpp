@@ -139,7 +139,7 @@ void CellList::resort_movers(ParticleStore& store, std::span<Field* const> stale
   }
   for (std::int32_t m = 0; m < movers; ++m) runs_.push_back({arrival_rank_[m] + m, arrivals_[m], 1});
   index_cells_after_moves(n, key_min, key_max);
-  store.move_runs(runs_, stale, team);
+  store.move_runs(runs_, stale, team, runs_.size() - static_cast<std::size_t>(movers));  // the kept particles' runs in order
   key_buffer_.resize(static_cast<std::size_t>(n));
   move_runs(next_key_.data(), key_buffer_.data(), std::span<const MovedRun>(runs_));
   key_.swap(next_key_);

@@ -106,7 +106,7 @@ void ParticleStore::permute(const std::vector<std::int32_t>& order, std::span<Fi
   id.swap(scratch_id_);
 }
 
-void ParticleStore::move_runs(std::span<const MovedRun> runs, std::span<Field* const> stale, ThreadTeam* team) {
+void ParticleStore::move_runs(std::span<const MovedRun> runs, std::span<Field* const> stale, ThreadTeam* team, std::size_t in_order) {
   const std::vector<Field*>& fields = moved_fields(stale);
   const auto threads = static_cast<std::size_t>(team_size(team));
   if (run_buffers_.size() < threads) run_buffers_.resize(threads);
@@ -114,27 +114,54 @@ void ParticleStore::move_runs(std::span<const MovedRun> runs, std::span<Field* c
   // Each thread moves, in every field, the parts of the runs that land in its own stretch, so
   // that the passes after the re-sort find their stretch in their own core's cache (whole fields
   // a thread, half of every field was the other core's after each re-sort: the predictor's
-  // thread-time doubled on two threads). Every part's source is read before anything is written
-  // (a run's source may be another's destination).
+  // thread-time doubled on two threads).
   parallel_region(team, n >= kParallelMin, [&](const TeamMember& member) {
     const Stretch own = own_stretch(n, member);
     std::vector<double>& buffer = run_buffers_[static_cast<std::size_t>(member.index())];
-    auto for_each_part = [&](auto&& f) {
-      for (const MovedRun& r : runs) {
+    // f(to, from, length) for the part of each run k in [first, last) that lands in this stretch.
+    auto for_each_part = [&](std::size_t first, std::size_t last, auto&& f) {
+      for (std::size_t k = first; k < last; ++k) {
+        const MovedRun& r = runs[k];
         const std::int64_t lo = std::max<std::int64_t>(r.to, own.begin), hi = std::min<std::int64_t>(r.to + r.length, own.end);
         if (lo < hi) f(lo, r.from + (lo - r.to), hi - lo);
       }
     };
+    // A part is moved in place when its run keeps its order and its source lies in this stretch
+    // (no other thread writes there); the rest are read into the buffer before any thread writes.
+    auto in_place = [&](std::size_t k, std::int64_t from, std::int64_t len) { return k < in_order && from >= own.begin && from + len <= own.end; };
+    auto for_each_buffered = [&](auto&& f) {
+      for (std::size_t k = 0; k < runs.size(); ++k)
+        for_each_part(k, k + 1, [&](std::int64_t to, std::int64_t from, std::int64_t len) {
+          if (!in_place(k, from, len)) f(to, from, len);
+        });
+    };
     std::size_t length = 0;
-    for_each_part([&](std::int64_t, std::int64_t, std::int64_t len) { length += static_cast<std::size_t>(len); });
+    for_each_buffered([&](std::int64_t, std::int64_t, std::int64_t len) { length += static_cast<std::size_t>(len); });
     if (buffer.size() < length * fields.size()) buffer.resize(length * fields.size());
     double* at = buffer.data();
     for (Field* a : fields)
-      for_each_part([&](std::int64_t, std::int64_t from, std::int64_t len) { at = std::copy_n(a->data() + from, len, at); });
+      for_each_buffered([&](std::int64_t, std::int64_t from, std::int64_t len) { at = std::copy_n(a->data() + from, len, at); });
     member.barrier();
+    // In place, in an order that reads every source before it is overwritten: the runs in order
+    // keep the particles' order, so a run shifted down writes only below its own source and above
+    // the sources of the runs before it shifted down (moved already) or up (whose sources end
+    // below its destination), and likewise upwards; the sources of the particles that changed
+    // cell are in the buffer. So runs shifted down go first, lowest first, then those shifted up,
+    // highest first, each one copied in its own direction.
+    for (Field* a : fields) {
+      double* v = a->data();
+      for (std::size_t k = 0; k < in_order; ++k)
+        for_each_part(k, k + 1, [&](std::int64_t to, std::int64_t from, std::int64_t len) {
+          if (to < from && in_place(k, from, len)) std::copy(v + from, v + from + len, v + to);
+        });
+      for (std::size_t k = in_order; k-- > 0;)
+        for_each_part(k, k + 1, [&](std::int64_t to, std::int64_t from, std::int64_t len) {
+          if (to > from && in_place(k, from, len)) std::copy_backward(v + from, v + from + len, v + to + len);
+        });
+    }
     at = buffer.data();
     for (Field* a : fields)
-      for_each_part([&](std::int64_t to, std::int64_t, std::int64_t len) { std::copy_n(at, len, a->data() + to), at += len; });
+      for_each_buffered([&](std::int64_t to, std::int64_t, std::int64_t len) { std::copy_n(at, len, a->data() + to), at += len; });
   });
   scratch_id_.resize(size());
   dambreak::move_runs(id.data(), scratch_id_.data(), runs);

@@ -51,7 +51,11 @@ struct ParticleStore {
   // shared out among the team's threads (all on this one without a team).
   void permute(const std::vector<std::int32_t>& order, std::span<Field* const> stale = {}, ThreadTeam* team = nullptr);
   // The same reordering given as the runs of particles that change place (the others keep theirs).
-  void move_runs(std::span<const MovedRun> runs, std::span<Field* const> stale = {}, ThreadTeam* team = nullptr);
+  // The first `in_order` runs keep their particles' order among themselves (to and from both
+  // increase along them: the particles that kept their cell in a re-sort), so they may be moved in
+  // place; the others, any order (the particles that changed cell), go through a buffer.
+  void move_runs(std::span<const MovedRun> runs, std::span<Field* const> stale = {}, ThreadTeam* team = nullptr,
+                 std::size_t in_order = 0);
   // The fields a re-sort of the fluid before a rate evaluation need not move: those the evaluation
   // writes before it reads them (the equation of state's p, c, p/rho^2, volume and the rates a,
   // drho) and the wall normals (nx, ny), zero in a fluid store and read only from the walls'.
