@@ -40,6 +40,9 @@ namespace {
 // out a core slowed for a moment, few enough that the windows' overlap (up to two rows of cells a
 // block) stays small beside the store.
 constexpr std::int32_t kBlockParticles = 128, kMaxBlocks = 16;
+// Particles an equation-of-state chunk: its fields and their single-precision copies, about 120 kB,
+// stay in a core's 1 MB L2 cache between the two loops.
+constexpr std::int64_t kEosChunk = 1024;
 
 ParticleI particle_i(const ParticleStore& f, std::int32_t i) {
   return {f.x[i], f.y[i], f.vx[i], f.vy[i], f.rho[i], f.p_rho2[i], f.c[i], f.mass[i], f.volume[i]};
@@ -223,9 +226,14 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
   parallel_region(team_, true, [&](const TeamMember& member) {
     Maxima& maxima = thread_maxima_[member];
     const Stretch own = own_stretch(nf, member);
-    // Every thread its stretch; every block reads all of them.
-    if (!fluid_eos_done) eos_.update_stretch(fluid, own.begin, own.end);
-    if constexpr (kMirrored) fluid_mirror_.copy(fluid, own.begin, own.end);
+    // Every thread its stretch; every block reads all of them. A chunk at a time, so that the
+    // copy reads what the equation of state has just written while it is in cache (a stretch of
+    // a large tank is far larger than the cache).
+    for (std::int64_t lo = own.begin; lo < own.end; lo += kEosChunk) {
+      const std::int64_t hi = std::min(own.end, lo + kEosChunk);
+      if (!fluid_eos_done) eos_.update_stretch(fluid, lo, hi);
+      if constexpr (kMirrored) fluid_mirror_.copy(fluid, lo, hi);
+    }
     if (kMirrored || !fluid_eos_done) member.barrier();
     claims_.run(member, [&](std::size_t b) {
       const BlockMaxima m = sum_block<Real, Kernel, kDiffusion, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells, b);
