@@ -8,6 +8,7 @@ add_library(dambreak_engine
   physics/sph_rates.cpp
   parallel/block_partials.cpp
   parallel/thread_team.cpp
+  parallel/core_round_trip.cpp
   physics/modified_boundary.cpp
   physics/particle_shifting.cpp
   physics/sps_stress.cpp
@@ -25,10 +26,11 @@ add_library(dambreak_engine
   sim/stability_guard.cpp
   sim/simulation.cpp)
 target_include_directories(dambreak_engine PUBLIC ${PROJECT_SOURCE_DIR})
-# The thread team is the engine's one synchronisation: ThreadSanitizer checks it (thread_team_test)
+# The thread team is the engine's one synchronisation: ThreadSanitizer checks it (thread_team_test,
+# core_round_trip_test)
 # while it leaves the rest of the engine out (CMakeLists.txt above says why).
 if(DAMBREAK_SANITIZE STREQUAL "thread")
-  set_source_files_properties(parallel/thread_team.cpp PROPERTIES COMPILE_OPTIONS "${sanitize_flags}")
+  set_source_files_properties(parallel/thread_team.cpp parallel/core_round_trip.cpp PROPERTIES COMPILE_OPTIONS "${sanitize_flags}")
 endif()
 target_link_libraries(dambreak_engine PUBLIC Eigen3::Eigen)
 target_link_libraries(dambreak_engine PUBLIC dambreak_openmp)  # empty without OpenMP

@@ -28,6 +28,7 @@ dambreak_test(tait_eos_test)
 dambreak_test(shifting_test)
 dambreak_test(cell_list_test)
 dambreak_test(thread_team_test TIMEOUT 60)  # a lost wake-up hangs: fail it soon
+dambreak_test(core_round_trip_test TIMEOUT 60)  # a probe that waits for its partner hangs
 dambreak_test(integrators_test)
 dambreak_test(shallow_water_test)
 dambreak_test(case_json_test)

@@ -1,10 +1,16 @@
 // Throughput benchmark: particle-steps per second on a preset (default paper-obstacle-solid),
 // with its outputs switched off so only the solver is timed; --scaling runs the whole ladder.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
+#include <string>
+#include <thread>
 
 #include "api/case_json.hpp"
 #include "api/result_json.hpp"
+#include "engine/parallel/core_round_trip.hpp"
+#include "engine/parallel/threads.hpp"
 #include "engine/scene/scheme_names.hpp"
 #include "engine/sim/simulation.hpp"
 #include "orchestration/scaling_ladder.hpp"
@@ -15,6 +21,14 @@
 namespace dambreak::cli {
 
 namespace {
+
+// The cache-line round trip between two threads of this process (core_round_trip.hpp), null on a
+// machine of one CPU: which of a VM's spells a timing had, on one thread as on two.
+ThreadTeam round_trip_team() { return ThreadTeam(std::thread::hardware_concurrency() >= 2 ? 2 : 1); }
+nlohmann::json round_trip(ThreadTeam& team) {
+  const std::optional<double> ns = core_round_trip_ns(team);
+  return ns ? nlohmann::json(*ns) : nlohmann::json(nullptr);
+}
 
 nlohmann::json bench_row(const CaseConfig& config, const RunResult& r) {
   const RunStats& s = r.stats;
@@ -33,20 +47,36 @@ nlohmann::json bench_row(const CaseConfig& config, const RunResult& r) {
   return out;
 }
 
+// Runs the case between two round-trip probes (the spell can change within a run) and gives its row.
+nlohmann::json timed_row(const CaseConfig& config, ThreadTeam& probe_team, RunStatus& status) {
+  const nlohmann::json before = round_trip(probe_team);
+  Simulation sim(config);
+  const RunResult r = sim.run();
+  nlohmann::json row = bench_row(config, r);
+  row["core_round_trip_ns"] = {{"before", before}, {"after", round_trip(probe_team)}};
+  status = r.status;
+  return row;
+}
+
+std::string round_trip_text(const nlohmann::json& ns) { return ns.is_null() ? "-" : std::to_string(static_cast<long>(std::lround(ns.get<double>()))); }
+
 int scaling_bench(double particle_steps, const Overrides& overrides) {
   nlohmann::json rows = nlohmann::json::array();
   bool all_completed = true;
-  std::fprintf(stderr, "%-32s %9s %7s %8s %12s %9s\n", "case", "particles", "steps", "wall [s]", "p-steps/s", "ns/p-step");
+  ThreadTeam probe_team = round_trip_team();
+  std::fprintf(stderr, "%-32s %9s %7s %8s %12s %9s %13s\n", "case", "particles", "steps", "wall [s]", "p-steps/s", "ns/p-step", "round trip ns");
   for (const orchestration::ScalingRung& rung : orchestration::scaling_ladder(particle_steps, overrides)) {
     const CaseConfig config = api::parse_and_validate_case(rung.case_json);
-    Simulation sim(config);
-    const RunResult r = sim.run();
-    nlohmann::json row = bench_row(config, r);
+    RunStatus status{};
+    nlohmann::json row = timed_row(config, probe_team, status);
     row["label"] = rung.label;
-    const RunStats& s = r.stats;
-    std::fprintf(stderr, "%-32s %9zu %7ld %8.2f %12.3g %9.1f\n", rung.label.c_str(), s.fluid_particles + s.wall_particles, s.steps,
-                 s.wall_seconds, s.particle_steps_per_second, row["ns_per_particle_step"].get<double>());
-    all_completed = all_completed && r.status == RunStatus::Completed;
+    const nlohmann::json& trip = row["core_round_trip_ns"];
+    const std::string trips = round_trip_text(trip["before"]) + "/" + round_trip_text(trip["after"]);
+    std::fprintf(stderr, "%-32s %9ld %7ld %8.2f %12.3g %9.1f %13s\n", rung.label.c_str(),
+                 row["fluid_particles"].get<long>() + row["wall_particles"].get<long>(), row["steps"].get<long>(),
+                 row["wall_seconds"].get<double>(), row["particle_steps_per_second"].get<double>(), row["ns_per_particle_step"].get<double>(),
+                 trips.c_str());
+    all_completed = all_completed && status == RunStatus::Completed;
     rows.push_back(std::move(row));
   }
   std::cout << nlohmann::json{{"levers", orchestration::engine_levers()}, {"particle_steps_per_rung", particle_steps}, {"rows", rows}}.dump(2)
@@ -83,12 +113,12 @@ int bench_command(const Args& given) {
   body.erase("outputs");
   body.erase("validation");
   const CaseConfig config = api::parse_and_validate_case(body);
-  Simulation sim(config);
-  const RunResult r = sim.run();
-  nlohmann::json out = bench_row(config, r);
+  ThreadTeam probe_team = round_trip_team();
+  RunStatus status{};
+  nlohmann::json out = timed_row(config, probe_team, status);
   out["levers"] = orchestration::engine_levers();
   std::cout << out.dump(2) << "\n";
-  return r.status == RunStatus::Completed ? 0 : 3;
+  return status == RunStatus::Completed ? 0 : 3;
 }
 
 }  // namespace dambreak::cli
