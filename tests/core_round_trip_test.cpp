@@ -3,8 +3,8 @@
 // cannot keep up stops at its budget instead of waiting for it.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
-#include <cmath>
 #include <stdexcept>
 
 #include "engine/parallel/core_round_trip.hpp"
@@ -20,14 +20,18 @@ TEST(CoreRoundTrip, ATeamOfOneHasNone) {
 TEST(CoreRoundTrip, TwoOrMoreThreadsGiveAPositiveTime) {
   for (const int threads : {2, 3}) {
     ThreadTeam team(threads);
-    const std::optional<double> ns = core_round_trip_ns(team, {.rounds = 500, .batches = 3});
+    const auto start = std::chrono::steady_clock::now();
+    const std::optional<double> ns = core_round_trip_ns(team, {.rounds = 500, .batches = 1});
+    const double call_ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
     ASSERT_TRUE(ns.has_value()) << threads;
     EXPECT_GT(*ns, 0) << threads;
-    EXPECT_TRUE(std::isfinite(*ns)) << threads;
+    // A round trip (per answered round, at least one) lies inside the call that measured it: a
+    // figure in the wrong unit or divided by the wrong count would not.
+    EXPECT_LE(*ns, call_ns) << threads;
     // The team is still whole: a later region runs on every member.
-    int ran = 0;
-    team.run([&](int) { __atomic_add_fetch(&ran, 1, __ATOMIC_RELAXED); });
-    EXPECT_EQ(ran, threads);
+    std::atomic<int> ran{0};
+    team.run([&](int) { ran.fetch_add(1, std::memory_order_relaxed); });
+    EXPECT_EQ(ran.load(), threads);
   }
 }
 

@@ -24,22 +24,21 @@ double one_batch(ThreadTeam& team, const RoundTripProbe& probe) {
     if (member == 0) {
       using clock = std::chrono::steady_clock;
       const auto start = clock::now(), deadline = start + probe.batch_budget;
+      // True once member 1 has answered `want`, false past the deadline.
+      auto answered_by_deadline = [&](std::int64_t want) {
+        for (std::int64_t spins = 1; ball.value.load(std::memory_order_acquire) != want; ++spins)
+          if (spins % 1024 == 0 && clock::now() > deadline) return false;
+        return true;
+      };
       std::int64_t answered = 0;
-      for (std::int64_t r = 1; r <= probe.rounds; ++r) {
+      while (answered < probe.rounds) {
+        const std::int64_t r = answered + 1;
         ball.value.store(2 * r - 1, std::memory_order_release);
-        bool late = false;
-        for (std::int64_t spins = 1; ball.value.load(std::memory_order_acquire) != 2 * r; ++spins)
-          if (spins % 1024 == 0 && clock::now() > deadline) {
-            late = true;
-            break;
-          }
-        if (late) {
-          if (ball.value.exchange(kStop, std::memory_order_acq_rel) == 2 * r) answered = r;  // answered just in time
-          break;
-        }
+        if (!answered_by_deadline(2 * r)) break;
         answered = r;
       }
-      if (answered == probe.rounds) ball.value.store(kStop, std::memory_order_release);
+      // Stops member 1 either way; an answer that came in just before counts.
+      if (ball.value.exchange(kStop, std::memory_order_acq_rel) == 2 * (answered + 1)) ++answered;
       ns = std::chrono::duration<double, std::nano>(clock::now() - start).count() / static_cast<double>(std::max<std::int64_t>(1, answered));
     } else if (member == 1) {
       for (std::int64_t r = 1;; ++r) {

@@ -22,15 +22,27 @@ namespace dambreak::cli {
 
 namespace {
 
-// The cache-line round trip between two threads of this process (core_round_trip.hpp), null on a
+// The cache-line round trip between two threads of this process (core_round_trip.hpp), none on a
 // machine of one CPU: which of a VM's spells a timing had, on one thread as on two.
 ThreadTeam round_trip_team() { return ThreadTeam(std::thread::hardware_concurrency() >= 2 ? 2 : 1); }
-nlohmann::json round_trip(ThreadTeam& team) {
-  const std::optional<double> ns = core_round_trip_ns(team);
-  return ns ? nlohmann::json(*ns) : nlohmann::json(nullptr);
+nlohmann::json json_or_null(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+std::string text_or_dash(const std::optional<double>& v) { return v ? std::to_string(std::lround(*v)) : "-"; }
+
+// A run between two round-trip probes (the spell can change within a run).
+struct TimedRun {
+  RunResult result;
+  std::optional<double> trip_before, trip_after;
+};
+TimedRun timed_run(const CaseConfig& config, ThreadTeam& probe_team) {
+  TimedRun t;
+  t.trip_before = core_round_trip_ns(probe_team);
+  t.result = Simulation(config).run();
+  t.trip_after = core_round_trip_ns(probe_team);
+  return t;
 }
 
-nlohmann::json bench_row(const CaseConfig& config, const RunResult& r) {
+nlohmann::json bench_row(const CaseConfig& config, const TimedRun& t) {
+  const RunResult& r = t.result;
   const RunStats& s = r.stats;
   const double particles = static_cast<double>(s.fluid_particles + s.wall_particles);
   nlohmann::json out{{"case", config.name},
@@ -44,21 +56,9 @@ nlohmann::json bench_row(const CaseConfig& config, const RunResult& r) {
   // Fluid-only throughput too: wall particles cost less than fluid ones.
   out["fluid_particle_steps_per_second"] = s.wall_seconds > 0 ? static_cast<double>(s.fluid_particles) * s.steps / s.wall_seconds : 0.0;
   out["ns_per_particle_step"] = s.steps > 0 ? 1e9 * s.wall_seconds / (particles * s.steps) : 0.0;
+  out["core_round_trip_ns"] = {{"before", json_or_null(t.trip_before)}, {"after", json_or_null(t.trip_after)}};
   return out;
 }
-
-// Runs the case between two round-trip probes (the spell can change within a run) and gives its row.
-nlohmann::json timed_row(const CaseConfig& config, ThreadTeam& probe_team, RunStatus& status) {
-  const nlohmann::json before = round_trip(probe_team);
-  Simulation sim(config);
-  const RunResult r = sim.run();
-  nlohmann::json row = bench_row(config, r);
-  row["core_round_trip_ns"] = {{"before", before}, {"after", round_trip(probe_team)}};
-  status = r.status;
-  return row;
-}
-
-std::string round_trip_text(const nlohmann::json& ns) { return ns.is_null() ? "-" : std::to_string(static_cast<long>(std::lround(ns.get<double>()))); }
 
 int scaling_bench(double particle_steps, const Overrides& overrides) {
   nlohmann::json rows = nlohmann::json::array();
@@ -67,16 +67,14 @@ int scaling_bench(double particle_steps, const Overrides& overrides) {
   std::fprintf(stderr, "%-32s %9s %7s %8s %12s %9s %13s\n", "case", "particles", "steps", "wall [s]", "p-steps/s", "ns/p-step", "round trip ns");
   for (const orchestration::ScalingRung& rung : orchestration::scaling_ladder(particle_steps, overrides)) {
     const CaseConfig config = api::parse_and_validate_case(rung.case_json);
-    RunStatus status{};
-    nlohmann::json row = timed_row(config, probe_team, status);
+    const TimedRun t = timed_run(config, probe_team);
+    nlohmann::json row = bench_row(config, t);
     row["label"] = rung.label;
-    const nlohmann::json& trip = row["core_round_trip_ns"];
-    const std::string trips = round_trip_text(trip["before"]) + "/" + round_trip_text(trip["after"]);
-    std::fprintf(stderr, "%-32s %9ld %7ld %8.2f %12.3g %9.1f %13s\n", rung.label.c_str(),
-                 row["fluid_particles"].get<long>() + row["wall_particles"].get<long>(), row["steps"].get<long>(),
-                 row["wall_seconds"].get<double>(), row["particle_steps_per_second"].get<double>(), row["ns_per_particle_step"].get<double>(),
-                 trips.c_str());
-    all_completed = all_completed && status == RunStatus::Completed;
+    const RunStats& s = t.result.stats;
+    const std::string trips = text_or_dash(t.trip_before) + "/" + text_or_dash(t.trip_after);
+    std::fprintf(stderr, "%-32s %9zu %7ld %8.2f %12.3g %9.1f %13s\n", rung.label.c_str(), s.fluid_particles + s.wall_particles, s.steps,
+                 s.wall_seconds, s.particle_steps_per_second, row["ns_per_particle_step"].get<double>(), trips.c_str());
+    all_completed = all_completed && t.result.status == RunStatus::Completed;
     rows.push_back(std::move(row));
   }
   std::cout << nlohmann::json{{"levers", orchestration::engine_levers()}, {"particle_steps_per_rung", particle_steps}, {"rows", rows}}.dump(2)
@@ -114,11 +112,11 @@ int bench_command(const Args& given) {
   body.erase("validation");
   const CaseConfig config = api::parse_and_validate_case(body);
   ThreadTeam probe_team = round_trip_team();
-  RunStatus status{};
-  nlohmann::json out = timed_row(config, probe_team, status);
+  const TimedRun t = timed_run(config, probe_team);
+  nlohmann::json out = bench_row(config, t);
   out["levers"] = orchestration::engine_levers();
   std::cout << out.dump(2) << "\n";
-  return status == RunStatus::Completed ? 0 : 3;
+  return t.result.status == RunStatus::Completed ? 0 : 3;
 }
 
 }  // namespace dambreak::cli
