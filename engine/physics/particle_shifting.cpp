@@ -1,8 +1,10 @@
 #include "engine/physics/particle_shifting.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/parallel/threads.hpp"
+#include "engine/parallel/vector_dispatch.hpp"
 
 namespace dambreak {
 
@@ -13,7 +15,7 @@ struct ShiftSums {
 // Branch-free so the compiler vectorises over j: beyond the support the term is masked to zero,
 // and the self term (r = 0) adds nothing to either sum.
 template <class Kernel>
-void add_neighbours(const Kernel& k, double xi, double yi, const ParticleStore& s, IndexRange r, ShiftSums& out) {
+[[gnu::always_inline]] inline void add_neighbours(const Kernel& k, double xi, double yi, const ParticleStore& s, IndexRange r, ShiftSums& out) {
   const double support2 = k.support * k.support;
   const double* __restrict x = s.x.data();
   const double* __restrict y = s.y.data();
@@ -22,23 +24,27 @@ void add_neighbours(const Kernel& k, double xi, double yi, const ParticleStore& 
 #pragma omp simd reduction(+ : gcx, gcy, div)
   for (std::int32_t j = r.begin; j < r.end; ++j) {
     const double dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
-    const double f = r2 < support2 ? k.grad_factor(r2) * vol[j] : 0.0;  // V_j grad_i W_ij = f (x_i - x_j)
+    // The kernel's gradient at r = 2h is zero: clamped to the support, no branch is left to keep
+    // the loop from vectorising (with one, it ran scalar: 68 % of Buchner's run at dx 0.01 m).
+    const double f = k.grad_factor(std::min(r2, support2)) * vol[j];  // V_j grad_i W_ij = f (x_i - x_j)
     gcx += f * dx, gcy += f * dy, div -= f * r2;
   }
   out.gcx += gcx, out.gcy += gcy, out.div += div;
 }
 }  // namespace
 
+// Built for each vector ISA where the build dispatches by CPU, as the rates' pair passes: this is
+// a full neighbour pass over fluid and walls every step.
 template <class Kernel>
-void ParticleShifting::sums(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
+DAMBREAK_VECTOR_CLONES void ParticleShifting::sums(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
                             const CellList& wall_cells) {
   const auto n = static_cast<Eigen::Index>(fluid.size());
   if (gcx_.size() != n) gcx_.resize(n), gcy_.resize(n), div_.resize(n);
   for_each_dealt(team_, n, 64, [&](Eigen::Index i) {
     ShiftSums s;
     const double x = fluid.x[i], y = fluid.y[i];
-    fluid_cells.for_each_neighbour_range(x, y, [&](IndexRange r) { add_neighbours(k, x, y, fluid, r, s); });
-    wall_cells.for_each_neighbour_range(x, y, [&](IndexRange r) { add_neighbours(k, x, y, walls, r, s); });
+    fluid_cells.for_each_neighbour_range(x, y, [&](IndexRange r) __attribute__((always_inline)) { add_neighbours(k, x, y, fluid, r, s); });
+    wall_cells.for_each_neighbour_range(x, y, [&](IndexRange r) __attribute__((always_inline)) { add_neighbours(k, x, y, walls, r, s); });
     gcx_[i] = s.gcx, gcy_[i] = s.gcy, div_[i] = s.div;
   });
 }
