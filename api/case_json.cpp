@@ -169,6 +169,7 @@ CaseConfig parse_case(const json& body) {
         s.shepard_every = r.integer("shepard_every", s.shepard_every);
         s.diffusion = r.choice("diffusion", kDiffusionNames, s.diffusion);
         s.delta = r.number("delta", s.delta);
+        s.pressure = r.choice("pressure", kPressureNames, s.pressure);
         s.shifting = r.choice("shifting", kShiftingNames, s.shifting);
         s.pair_precision = r.choice("pair_precision", kPairPrecisionNames, s.pair_precision);
         return s;
@@ -229,6 +230,7 @@ CaseConfig parse_case(const json& body) {
       WallPressureOutput out{w, numbers(q.array("y", kEmptyArray), q.at("y")), schedule(q)};
       out.diameter = q.number("diameter", 0.0);
       out.cutoff_hz = q.number("cutoff_hz", 0.0);
+      out.placement = q.choice("placement", kSensorPlacementNames, SensorPlacement::Face);
       return out;
     });
     c.outputs.cavities = optional_object<CavityOutput>(r, "cavities", [](ObjectReader& q) { return CavityOutput{schedule(q)}; });
@@ -309,6 +311,7 @@ json case_to_json(const CaseConfig& c) {
                   {"shepard_every", c.schemes.shepard_every},
                   {"diffusion", to_name(kDiffusionNames, c.schemes.diffusion)},
                   {"delta", c.schemes.delta},
+                  {"pressure", to_name(kPressureNames, c.schemes.pressure)},
                   {"shifting", to_name(kShiftingNames, c.schemes.shifting)},
                   {"pair_precision", to_name(kPairPrecisionNames, c.schemes.pair_precision)}};
   j["time"] = {{"end", c.time.end}, {"cfl", c.time.cfl}};
@@ -334,6 +337,7 @@ json case_to_json(const CaseConfig& c) {
     w["wall"] = wall_name(c.outputs.wall_pressure->wall), w["y"] = c.outputs.wall_pressure->y;
     if (c.outputs.wall_pressure->diameter > 0) w["diameter"] = c.outputs.wall_pressure->diameter;
     if (c.outputs.wall_pressure->cutoff_hz > 0) w["cutoff_hz"] = c.outputs.wall_pressure->cutoff_hz;
+    w["placement"] = to_name(kSensorPlacementNames, c.outputs.wall_pressure->placement);
     o["wall_pressure"] = w;
   }
   if (c.outputs.cavities) o["cavities"] = schedule_json(c.outputs.cavities->when);

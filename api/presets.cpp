@@ -76,13 +76,15 @@ const char* kMartinMoyce = R"({
 })";
 
 // Buchner (2002) / Zhou et al. (1999): tank 3.22 m, column 1.2 m x 0.6 m, pressure sensor P1 on
-// the right wall at y = 0.16 m; 2.0 s covers T = t sqrt(g/H) up to 8 (data to T = 7.3).
+// the right wall at y = 0.16 m; 2.0 s covers T = t sqrt(g/H) up to 8 (data to T = 7.3). The walls'
+// load is what this case is read for: pressure-extrapolated walls, the Riemann pressure term and
+// particle shifting (docs/paper-reproduction.md, "Impact loads near the floor", says why).
 const char* kBuchner = R"({
   "name": "buchner",
   "tank": {"length": 3.22, "height": 2.0},
   "water": [{"x_min": 0.0, "x_max": 1.2, "depth": 0.6}],
   "resolution": {"dx": 0.02},
-  "schemes": {"boundary": "dynamic", "diffusion": "fourtakas", "delta": 0.1, "shepard_every": 0},
+  "schemes": {"boundary": "adami-slip", "pressure": "riemann", "diffusion": "none", "shifting": "fickian", "shepard_every": 0},
   "time": {"end": 2.0},
   "outputs": {"wall_pressure": {"wall": "right", "y": [0.16, 0.584, 1.0], "every": 0.005}},
   "validation": {"reference": "buchner"}

@@ -55,7 +55,11 @@ json wall_pressure_json(const WallPressureSeries& w) {
                        {"peak_over_rho_g_H", s.peak / ref},
                        {"noise_rms_over_rho_g_H", s.noise_rms / ref}});
   }
-  json j = {{"x", w.x}, {"y", w.y}, {"diameter", w.diameter}, {"t", w.t}, {"pressure", optional_rows(w.pressure)},
+  const bool face = w.placement == SensorPlacement::Face;
+  json j = {{"placement", to_name(kSensorPlacementNames, w.placement)},
+            {"reading", face ? "on the wall face: the fluid's pressure extrapolated to it with the hydrostatic head (Adami et al. 2012, eq. 27)"
+                             : "2h into the water from the face: the Shepard mean of the fluid's pressure at that point"},
+            {"x", w.x}, {"y", w.y}, {"diameter", w.diameter}, {"t", w.t}, {"pressure", optional_rows(w.pressure)},
             {"units", {{"x", "m"}, {"y", "m"}, {"t", "s"}, {"pressure", "Pa"}, {"rho_g_H", "Pa"}}},
             {"rho_g_H", w.reference_pressure},
             {"sensors", sensors},
@@ -145,6 +149,17 @@ json validation_json(const ValidationResult& v, const RunStats& s, double dx) {
     j["wall_load"] = {{"reference", "De Courcy et al. (2024), CMAME 420:116700: incompressible delta-SPH at H/400, 8.4 mm sensors"},
                       {"units", "mean of P = p/(rho g H) over T = t sqrt(g/H) in [3, 4] and [4, 5], at y [m] on the right wall; null when the run ends before T = 5"},
                       {"sensors", load}};
+    json impact = json::array();
+    for (const ImpactLoadFit& f : v.impact_load)
+      impact.push_back({{"y", f.y}, {"mean_P_sim", f.mean_sim}, {"mean_P_ref", f.mean_ref}, {"rise_T_sim", f.rise_T_sim},
+                        {"rise_T_ref", f.rise_T_ref}, {"first_peak_P_sim", f.peak_sim}, {"first_peak_P_ref", f.peak_ref},
+                        {"first_peak_T_sim", f.peak_T_sim}, {"first_peak_T_ref", f.peak_T_ref}, {"lowest_P_after_rise_sim", f.lowest_sim},
+                        {"rms_dP", f.rms}});
+    j["impact_load"] = {{"reference", "De Courcy et al. (2024), CMAME 420:116700, H/400, 8.4 mm sensors on the face"},
+                        {"units", "T = t sqrt(g/H), P = p/(rho g H); sampled every 0.01 in T (the wall_pressure output samples finer)"},
+                        {"measures", "mean over T in [3, 5]; rise: first P > 0.3; first peak: largest P within 0.3 in T of the rise; "
+                                     "lowest P from the rise on; RMS of P_sim - P_ref over T in [2.4, 5]; null where the run lacks it"},
+                        {"sensors", impact}};
     return j;
   }
   if (v.reference == ReferenceKind::MartinMoyce) {

@@ -10,6 +10,7 @@ add_library(dambreak_engine
   parallel/thread_team.cpp
   parallel/core_round_trip.cpp
   physics/modified_boundary.cpp
+  physics/extrapolated_boundary.cpp
   physics/particle_shifting.cpp
   physics/sps_stress.cpp
   integrators/beeman.cpp
@@ -18,6 +19,7 @@ add_library(dambreak_engine
   reference/shallow_water.cpp
   reference/martin_moyce.cpp
   reference/buchner.cpp
+  reference/decourcy_series.cpp
   observe/free_surface.cpp
   observe/cavities.cpp
   observe/field_samplers.cpp

@@ -60,6 +60,20 @@ TEST(CaseJson, BadInputNamesTheField) {
   EXPECT_EQ(field_of_error(b), "/outputs/wall_pressure/diameter");
   b = preset("paper-obstacle-perforated"), b["schemes"]["boundary"] = "mdbc-slip";
   EXPECT_EQ(field_of_error(b), "/obstacles/0/slots/0/y_max");  // a 0.02 m slot is under 4 h
+  b["schemes"]["boundary"] = "adami-slip";
+  EXPECT_EQ(field_of_error(b), "/obstacles/0/slots/0/y_max");  // Adami's walls leak there too
+  b = ok, b["outputs"]["wall_pressure"] = {{"y", {0.1}}, {"every", 0.001}, {"placement", "inside"}};
+  EXPECT_EQ(case_to_json(parse_and_validate_case(b))["outputs"]["wall_pressure"]["placement"], "inside");
+  b["outputs"]["wall_pressure"]["placement"] = "ceiling";
+  EXPECT_EQ(field_of_error(b), "/outputs/wall_pressure/placement");
+  b = ok, b["schemes"]["pressure"] = "riemann", b["schemes"]["diffusion"] = "fourtakas";
+  EXPECT_EQ(field_of_error(b), "/schemes/diffusion");  // the Riemann term dissipates density itself
+  b["schemes"]["diffusion"] = "none";
+  EXPECT_EQ(field_of_error(b), "(accepted)");
+  b["schemes"]["boundary"] = "repulsive";
+  EXPECT_EQ(field_of_error(b), "/schemes/boundary");
+  b["schemes"]["pressure"] = "godunov";
+  EXPECT_EQ(field_of_error(b), "/schemes/pressure");
   b = ok, b["surprise"] = 1;
   EXPECT_EQ(field_of_error(b), "/surprise");
   b = ok, b.erase("tank");

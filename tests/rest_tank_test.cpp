@@ -3,12 +3,14 @@
 
 #include <cmath>
 
+#include "engine/kernels/wendland_c2.hpp"
 #include "engine/sim/simulation.hpp"
 
 namespace dambreak {
 namespace {
 
-CaseConfig rest_tank(BoundaryKind boundary, ShiftingKind shifting = ShiftingKind::None, PairPrecision precision = PairPrecision::Double) {
+CaseConfig rest_tank(BoundaryKind boundary, ShiftingKind shifting = ShiftingKind::None, PairPrecision precision = PairPrecision::Double,
+                     PressureKind pressure = PressureKind::Central) {
   CaseConfig c;
   c.name = "rest";
   c.tank = {0.5, 0.5};
@@ -17,6 +19,8 @@ CaseConfig rest_tank(BoundaryKind boundary, ShiftingKind shifting = ShiftingKind
   c.schemes.boundary = boundary;
   c.schemes.shifting = shifting;
   c.schemes.pair_precision = precision;
+  c.schemes.pressure = pressure;
+  if (pressure == PressureKind::Riemann) c.schemes.diffusion = DiffusionKind::None;  // it has its own
   c.time.end = 1.0;
   c.outputs.probes = ProbeOutput{{{0.25, 0.10}, {0.25, 0.22}}, Schedule{0.05, {}}};
   c.outputs.energy = EnergyOutput{Schedule{0.1, {}}};
@@ -28,8 +32,9 @@ CaseConfig rest_tank(BoundaryKind boundary, ShiftingKind shifting = ShiftingKind
 double repulsive_gap_allowance(BoundaryKind b) { return b == BoundaryKind::Repulsive ? 0.04 : 0.005; }
 
 void expect_at_rest(BoundaryKind boundary, double speed_tol, double pressure_tol, double gradient_tol,
-                    ShiftingKind shifting = ShiftingKind::None, PairPrecision precision = PairPrecision::Double) {
-  Simulation sim(rest_tank(boundary, shifting, precision));
+                    ShiftingKind shifting = ShiftingKind::None, PairPrecision precision = PairPrecision::Double,
+                    PressureKind pressure = PressureKind::Central) {
+  Simulation sim(rest_tank(boundary, shifting, precision, pressure));
   const RunResult r = sim.run();
   ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
   const double g = 9.81, H = 0.3, scale = std::sqrt(g * H);
@@ -66,18 +71,23 @@ TEST(RestTank, DynamicWallsWithShiftingStayAtRest) { expect_at_rest(BoundaryKind
 
 TEST(RestTank, ModifiedSlipWallsStayAtRest) { expect_at_rest(BoundaryKind::ModifiedSlip, 0.02, 0.03, 0.03); }
 TEST(RestTank, ModifiedNoSlipWallsStayAtRest) { expect_at_rest(BoundaryKind::ModifiedNoSlip, 0.02, 0.03, 0.03); }
+TEST(RestTank, AdamiSlipWallsStayAtRest) { expect_at_rest(BoundaryKind::AdamiSlip, 0.02, 0.03, 0.03); }
+TEST(RestTank, AdamiNoSlipWallsStayAtRest) { expect_at_rest(BoundaryKind::AdamiNoSlip, 0.02, 0.03, 0.03); }
+// The Riemann pressure term (Zhang, Hu & Adams 2017) dissipates only where pairs close in: at rest
+// it must leave the hydrostatic balance alone, on the walls of Buchner's preset and on dynamic ones.
+TEST(RestTank, RiemannPressureTermStaysAtRest) {
+  for (BoundaryKind b : {BoundaryKind::AdamiSlip, BoundaryKind::Dynamic}) {
+    SCOPED_TRACE(static_cast<int>(b));
+    expect_at_rest(b, 0.02, 0.03, 0.03, ShiftingKind::Fickian, PairPrecision::Single, PressureKind::Riemann);
+  }
+}
 
-// mDBC (English et al. 2022) leaves no gap: after 1 s the first fluid layer still sits half a
-// spacing from the floor and the side walls (within 0.1 dx), and a sensor on the wall face
-// reads the hydrostatic pressure within 1 %: the weight of the water above it per unit area,
-// g sum_{y_j > y} m_j / L, at two heights between particle layers. No-slip meets 1 %
-// (measured +0.40 %, -0.14 %). Slip does not: +1.07 % and +0.69 %, and the bias stays over a
-// 3 s run (+1.2 % at y = 0.10 m averaged over 2-3 s), so it is a bias, not sloshing. Its bound
-// (1.5 %) guards against it growing; it is not the goal, which slip still misses.
-TEST(RestTank, ModifiedWallsKeepNoGapAndReadHydrostaticPressureOnTheFace) {
-  for (BoundaryKind b : {BoundaryKind::ModifiedSlip, BoundaryKind::ModifiedNoSlip}) {
+// mDBC (English et al. 2022) and Adami's walls leave no gap: after 1 s the first fluid layer still
+// sits half a spacing from the floor and the side walls (within 0.1 dx). (Their face sensor: below.)
+TEST(RestTank, WallsTakenFromTheFluidKeepNoGap) {
+  for (BoundaryKind b : {BoundaryKind::ModifiedSlip, BoundaryKind::ModifiedNoSlip, BoundaryKind::AdamiSlip, BoundaryKind::AdamiNoSlip}) {
+    SCOPED_TRACE(static_cast<int>(b));
     CaseConfig c = rest_tank(b);
-    c.outputs.wall_pressure = WallPressureOutput{WallSide::Right, {0.10, 0.16}, Schedule{0.05, {}}, 0.0, 0.0};
     Simulation sim(c);
     const RunResult r = sim.run();
     ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
@@ -96,8 +106,43 @@ TEST(RestTank, ModifiedWallsKeepNoGapAndReadHydrostaticPressureOnTheFace) {
     EXPECT_NEAR(floor_layer / nf, 0.5 * dx, 0.1 * dx);
     EXPECT_NEAR(left_layer / nl, 0.5 * dx, 0.1 * dx);
     EXPECT_NEAR(right_layer / nr, 0.5 * dx, 0.1 * dx);
+  }
+}
+
+// SPH's pressure gradient on the square lattice the water starts on, sum_j V_j (y_j - y_i) dW/dy
+// over a full support: -1 for an exact gradient. At h = 1.4 dx with Wendland C2 it is -0.9905, so
+// the water at rest holds its weight with a pressure 0.95 % above it.
+double lattice_gradient(const CaseConfig& c) {
+  const double dx = c.resolution.dx, h = smoothing_length(c);
+  const WendlandC2 k{h};
+  double sum = 0;
+  for (int i = -4; i <= 4; ++i)
+    for (int j = -4; j <= 4; ++j) {
+      const double r2 = (i * i + j * j) * dx * dx;
+      if (r2 > 0 && r2 < 4 * h * h) sum += dx * dx * (j * dx) * k.grad_factor(r2) * (j * dx);  // V (y_j - y_i) dW/dy
+    }
+  return -sum;
+}
+
+// The face sensor (the fluid's pressure extrapolated to the wall with the hydrostatic head,
+// Adami et al. 2012 eq. 27) on every kind of layered wall, at two heights between particle layers,
+// averaged over the last half second, against the weight of the water above it: measured +0.74 to
+// +1.26 % (dynamic +0.81, +0.82; mDBC +0.74 to +1.14; Adami +0.90 to +1.26), the same at dx 0.01.
+// That is the lattice's pressure gradient above (+0.95 %), not the sensor: against the weight over
+// it, each reading is within 0.4 %. Repulsive walls stand the column on a gap: the face then is
+// not where the water is.
+TEST(RestTank, FaceSensorReadsHydrostaticPressureOnEveryLayeredWall) {
+  for (BoundaryKind b : {BoundaryKind::Dynamic, BoundaryKind::ModifiedSlip, BoundaryKind::ModifiedNoSlip, BoundaryKind::AdamiSlip,
+                         BoundaryKind::AdamiNoSlip}) {
+    SCOPED_TRACE(static_cast<int>(b));
+    CaseConfig c = rest_tank(b);
+    c.outputs.wall_pressure = WallPressureOutput{WallSide::Right, {0.10, 0.16}, Schedule{0.01, {}}, 0.0084, 0.0};
+    Simulation sim(c);
+    const RunResult r = sim.run();
+    ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
     ASSERT_TRUE(r.wall_pressure);
     EXPECT_DOUBLE_EQ(r.wall_pressure->x, c.tank.length);  // on the face
+    const ParticleStore& f = sim.fluid();
     for (std::size_t k = 0; k < 2; ++k) {
       double mean = 0;
       int n = 0;
@@ -108,9 +153,23 @@ TEST(RestTank, ModifiedWallsKeepNoGapAndReadHydrostaticPressureOnTheFace) {
       for (Eigen::Index i = 0; i < f.x.size(); ++i)
         if (f.y[i] > r.wall_pressure->y[k]) above += f.mass[i];
       const double expected = 9.81 * above / c.tank.length;
-      EXPECT_NEAR(mean / expected, 1.0, b == BoundaryKind::ModifiedNoSlip ? 0.01 : 0.015) << "y = " << r.wall_pressure->y[k] << ": " << mean << " Pa against " << expected;
+      // mDBC slip's bias (the test above): +1.14 % at 0.10 m here.
+      EXPECT_NEAR(mean / expected, 1.0, 0.015) << "y = " << r.wall_pressure->y[k];
+      EXPECT_NEAR(mean * lattice_gradient(c) / expected, 1.0, 0.004) << "y = " << r.wall_pressure->y[k] << ": " << mean << " Pa against " << expected;
     }
   }
+}
+
+TEST(RestTank, InsideSensorSitsTwoSmoothingLengthsIntoTheWater) {
+  CaseConfig c = rest_tank(BoundaryKind::Dynamic);
+  c.time.end = 0.1;
+  c.outputs.wall_pressure = WallPressureOutput{WallSide::Right, {0.10}, Schedule{0.05, {}}, 0.0, 0.0, SensorPlacement::Inside};
+  Simulation sim(c);
+  const RunResult r = sim.run();
+  ASSERT_TRUE(r.wall_pressure);
+  EXPECT_DOUBLE_EQ(r.wall_pressure->x, c.tank.length - 2 * smoothing_length(c));
+  EXPECT_EQ(r.wall_pressure->placement, SensorPlacement::Inside);
+  EXPECT_NEAR(r.wall_pressure->pressure.back()[0].value() / (1000 * 9.81 * 0.2), 1.0, 0.03);
 }
 
 TEST(RestTank, MassIsConservedExactly) {

@@ -11,19 +11,24 @@ namespace {
 
 // band: the guard's density band is [1 - band, 1 + band] rho0 (its default 0.3), and the largest
 // deviation must stay inside it.
-void expect_contained(const std::string& preset, const std::string& boundary, const std::string& shifting = "none", double band = 0.3) {
+void expect_contained(const std::string& preset, const std::string& boundary, const std::string& shifting = "none", double band = 0.3,
+                      const std::string& pressure = "central") {
   const std::string guard_band = "[" + std::to_string(1 - band) + ", " + std::to_string(1 + band) + "]";
-  Simulation sim(test::preset_case(preset, {{"resolution.dx", "0.01"}, {"schemes.boundary", "\"" + boundary + "\""},
-                                            {"schemes.shifting", "\"" + shifting + "\""}, {"guard.density_band", guard_band}}));
+  std::vector<std::pair<std::string, std::string>> overrides{{"resolution.dx", "0.01"}, {"schemes.boundary", "\"" + boundary + "\""},
+                                                                   {"schemes.shifting", "\"" + shifting + "\""}, {"guard.density_band", guard_band},
+                            {"schemes.pressure", "\"" + pressure + "\""}};
+  if (pressure == "riemann") overrides.push_back({"schemes.diffusion", "\"none\""});
+  Simulation sim(test::preset_case(preset, overrides));
   const RunResult r = sim.run();
   EXPECT_EQ(r.status, RunStatus::Completed) << r.message;
   EXPECT_EQ(r.stats.particles_lost, 0u);
   EXPECT_DOUBLE_EQ(r.stats.simulated_time, 1.0);
-  // Independent of the guard: every particle is inside the tank and outside the obstacle. mDBC
-  // walls keep no gap and stop an impact with a contact spring behind the face: within 0.1 dx.
+  // Independent of the guard: every particle is inside the tank and outside the obstacle. mDBC and
+  // Adami walls keep no gap and stop an impact with a contact spring behind the face: within 0.1 dx.
   const ParticleStore& f = sim.fluid();
   const auto& o = sim.config().obstacles.front();
-  const double tol = boundary.rfind("mdbc", 0) == 0 ? 0.1 * sim.config().resolution.dx : 0.0;
+  const bool spring = boundary.rfind("mdbc", 0) == 0 || boundary.rfind("adami", 0) == 0;
+  const double tol = spring ? 0.1 * sim.config().resolution.dx : 0.0;
   for (Eigen::Index i = 0; i < f.x.size(); ++i) {
     ASSERT_GE(f.x[i], -tol);
     ASSERT_LE(f.x[i], 1.2 + tol);
@@ -42,6 +47,13 @@ TEST(ViolentBreak, SolidObstacleDynamicWalls) { expect_contained("paper-obstacle
 TEST(ViolentBreak, PerforatedObstacleDynamicWalls) { expect_contained("paper-obstacle-perforated", "dynamic"); }
 TEST(ViolentBreak, SolidObstacleDynamicWallsWithShifting) { expect_contained("paper-obstacle-solid", "dynamic", "fickian"); }
 TEST(ViolentBreak, SolidObstacleModifiedSlipWalls) { expect_contained("paper-obstacle-solid", "mdbc-slip"); }
+// Buchner's load scheme (pressure-extrapolated walls, Riemann pressure term, shifting) on the
+// paper's solid obstacle, and the Riemann term on dynamic walls through the perforated one (whose
+// 2 dx slots mDBC and Adami walls refuse: validate_case).
+TEST(ViolentBreak, SolidObstacleAdamiSlipWallsRiemann) { expect_contained("paper-obstacle-solid", "adami-slip", "fickian", 0.3, "riemann"); }
+TEST(ViolentBreak, PerforatedObstacleDynamicWallsRiemann) {
+  expect_contained("paper-obstacle-perforated", "dynamic", "fickian", 0.3, "riemann");
+}
 // No-slip mDBC walls with the artificial viscosity stretch the water at the right wall's foot as the
 // run-up falls back (t = 0.7 s), to the edge of the default band: with dx moved by up to 4e-7 of
 // itself (eight runs a precision) the largest deviation was 0.15-0.31 in single precision and

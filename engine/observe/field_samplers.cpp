@@ -3,9 +3,15 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/physics/extrapolated_boundary.hpp"
+
 namespace dambreak {
 
 namespace {
+// A face point is wet from a quarter of the threshold inside the water: the water fills at most
+// half the kernel there, and dynamic walls hold it off the face (Buchner's impact wall at dx
+// 0.01 m: the nearest fluid 1.2-1.5 dx off, coverage 0.09-0.15 at t = 1 s with water against it).
+constexpr double kFaceCoverageShare = 0.25;
 struct WeightedSum {
   double num = 0, den = 0;
 };
@@ -26,26 +32,29 @@ WeightedSum pressure_sum(KernelKind kernel, double h, const ParticleStore& s, co
 
 std::optional<double> probe_pressure(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells,
                                      double x, double y, double min_coverage) {
-  return sensor_pressure(kernel, h, fluid, cells, std::nullopt, x, y, 0.0, min_coverage);
+  const WeightedSum f = pressure_sum(kernel, h, fluid, cells, x, y);
+  if (f.den < min_coverage) return std::nullopt;
+  return f.num / f.den;
 }
 
-std::optional<double> sensor_pressure(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells,
-                                      const std::optional<WallParticles>& walls, double x, double y, double diameter,
-                                      double min_coverage) {
+std::optional<double> sensor_pressure(KernelKind kernel, double h, double gravity, const ParticleStore& fluid, const CellList& cells,
+                                      const SensorSite& site, double min_coverage) {
   // A point every h/4 across the face, 3 to 64 of them (a wide face at a fine dx costs no more).
+  const double diameter = site.diameter;
   const int points = diameter > 0 ? std::clamp(static_cast<int>(std::ceil(std::min(diameter / (0.25 * h), 64.0))), 3, 64) : 1;
   double load = 0;
   bool wet = false;
   for (int k = 0; k < points; ++k) {
-    const double yk = diameter > 0 ? y - 0.5 * diameter + diameter * (k + 0.5) / points : y;
-    const WeightedSum f = pressure_sum(kernel, h, fluid, cells, x, yk);
-    if (f.den < min_coverage) continue;  // this part of the face is dry: no load
-    WeightedSum all = f;
-    if (walls) {
-      const WeightedSum w = pressure_sum(kernel, h, walls->store, walls->cells, x, yk);
-      all.num += w.num, all.den += w.den;
+    const double yk = diameter > 0 ? site.y - 0.5 * diameter + diameter * (k + 0.5) / points : site.y;
+    std::optional<double> p;
+    if (site.placement == SensorPlacement::Face) {
+      const ExtrapolatedPressure e = extrapolated_pressure(kernel, h, gravity, fluid, cells, site.x, yk);
+      if (e.coverage >= kFaceCoverageShare * min_coverage) p = e.p;
+    } else {
+      p = probe_pressure(kernel, h, fluid, cells, site.x, yk, min_coverage);
     }
-    load += all.num / all.den;
+    if (!p) continue;  // this part of the sensor is dry: no load
+    load += *p;
     wet = true;
   }
   if (!wet) return std::nullopt;

@@ -18,19 +18,17 @@ namespace dambreak {
 std::optional<double> probe_pressure(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells,
                                      double x, double y, double min_coverage = 0.2);
 
-// Pressure on a wall sensor's face of finite diameter, centred at (x, y) and lying along y:
-// the mean of point interpolations spread evenly over the face (one point for diameter 0),
-// where a dry point loads the sensor with zero. With `walls` (modified dynamic walls, whose
-// pressure is the fluid's extrapolated to them) their particles join the interpolation, so the
-// sensor can sit on the wall face; coverage (the dry test) counts the fluid alone. Dry
-// (nullopt) when every point is dry.
-struct WallParticles {
-  const ParticleStore& store;
-  const CellList& cells;
+// Pressure on a wall sensor of finite diameter, centred at (x, y) and lying along y: the mean of
+// point readings spread evenly over it (one point for diameter 0), where a dry point loads the
+// sensor with zero. On the face (x on the wall) a point reads the fluid's pressure extrapolated
+// to it (extrapolated_boundary.hpp), whatever the walls; inside the water, the Shepard mean
+// above. Dry (nullopt) when every point is dry: the fluid covers less than `min_coverage` of it.
+struct SensorSite {
+  SensorPlacement placement = SensorPlacement::Face;
+  double x = 0, y = 0, diameter = 0;
 };
-std::optional<double> sensor_pressure(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells,
-                                      const std::optional<WallParticles>& walls, double x, double y, double diameter,
-                                      double min_coverage = 0.2);
+std::optional<double> sensor_pressure(KernelKind kernel, double h, double gravity, const ParticleStore& fluid, const CellList& cells,
+                                      const SensorSite& site, double min_coverage = 0.2);
 
 struct EnergySample {
   double t = 0, kinetic = 0, potential = 0, internal = 0;

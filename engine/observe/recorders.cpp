@@ -48,7 +48,8 @@ Recorders::Recorders(const CaseConfig& cfg, const std::vector<Box>& obstacle_sol
   if (o.wall_pressure) {
     wall_pressure_at_.emplace(o.wall_pressure->when);
     WallPressureSeries& s = wall_pressure_.emplace();
-    s.x = wall_probe_x(cfg, o.wall_pressure->wall), s.y = o.wall_pressure->y;
+    s.placement = o.wall_pressure->placement;
+    s.x = wall_sensor_x(cfg, o.wall_pressure->wall, s.placement), s.y = o.wall_pressure->y;
     s.diameter = o.wall_pressure->diameter, s.cutoff_hz = o.wall_pressure->cutoff_hz;
     s.reference_pressure = cfg.physics.rho0 * cfg.physics.gravity * highest_water_level(cfg);
   }
@@ -132,7 +133,8 @@ void Recorders::record_due(const StateView& v) {
     wall_pressure_->t.push_back(v.t);
     auto& row = wall_pressure_->pressure.emplace_back();
     for (double y : wall_pressure_->y)
-      row.push_back(sensor_pressure(v.rates.kernel(), v.rates.h(), v.fluid, v.cells, v.walls, wall_pressure_->x, y, wall_pressure_->diameter));
+      row.push_back(sensor_pressure(v.rates.kernel(), v.rates.h(), cfg_.physics.gravity, v.fluid, v.cells,
+                                    {wall_pressure_->placement, wall_pressure_->x, y, wall_pressure_->diameter}));
     wall_pressure_at_->advance();
   }
   if (cavities_at_ && cavities_at_->due(v.t)) {
@@ -154,9 +156,11 @@ void Recorders::record_due(const StateView& v) {
     if (validation_->reference == ReferenceKind::Buchner) {
       const double H = validation_->h0, g = cfg_.physics.gravity;
       v.cells.rebuild(v.fluid, {}, v.team);
-      const double T = v.t * std::sqrt(g / H), rho_g_H = cfg_.physics.rho0 * g * H, x = wall_probe_x(cfg_, WallSide::Right);
+      // On the face, as the experiment's sensors and the reference's.
+      const double T = v.t * std::sqrt(g / H), rho_g_H = cfg_.physics.rho0 * g * H;
+      const double x = wall_sensor_x(cfg_, WallSide::Right, SensorPlacement::Face);
       const auto load = [&](double y, double diameter) {  // dry: no load
-        return sensor_pressure(v.rates.kernel(), v.rates.h(), v.fluid, v.cells, v.walls, x, y, diameter).value_or(0.0) / rho_g_H;
+        return sensor_pressure(v.rates.kernel(), v.rates.h(), g, v.fluid, v.cells, {SensorPlacement::Face, x, y, diameter}).value_or(0.0) / rho_g_H;
       };
       validation_->pressure.push_back({T, load(validation_->sensor_y, 0.0)});
       if (buchner_sensor_p2().y < cfg_.tank.height) validation_->pressure_p2.push_back({T, load(buchner_sensor_p2().y, 0.0)});
@@ -246,6 +250,8 @@ void Recorders::fill(RunResult& out) const {
     const auto reference = decourcy_wall_load();
     for (std::size_t k = 0; k < reference.size(); ++k)
       out.validation->wall_load.push_back(compare_wall_load(reference[k], out.validation->wall_load_series[k]));
+    for (std::size_t k = 0; k < reference.size(); ++k)
+      out.validation->impact_load.push_back(compare_impact_load(k, out.validation->wall_load_series[k]));
   }
 }
 

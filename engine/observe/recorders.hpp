@@ -31,7 +31,6 @@ struct StateView {
   const SphRates& rates;
   double t;
   double wall_work = 0;  // work the walls have done on the fluid so far
-  std::optional<WallParticles> walls;  // modified dynamic walls only: their pressure is the fluid's
   ThreadTeam* team = nullptr;          // the simulation's, for re-sorting the fluid into cell order
 };
 

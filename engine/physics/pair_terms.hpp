@@ -23,9 +23,14 @@ struct PairConstantsOf {
   Real delta_h_c0 = 0;        // density diffusion coefficient delta h c0
   Real hydrostatic_drho = 0;  // rho0 g / c0^2 (Fourtakas et al. 2019), per metre of height
   Real four_nu = 0;           // 4 nu, laminar viscosity (Lo & Shao 2002)
+  Real eta = 0;               // 0.1 h: the least distance a pair's closing speed is taken over
+  Real rho0_c0 = 0, inv_rho0_c0 = 0, inv_c0 = 0;  // acoustic impedance, its inverse, 1 / c0 (Riemann solver)
+  Real rho0_g = 0;                                  // rho0 g: the hydrostatic pressure gradient
   template <class To>
   PairConstantsOf<To> as() const {
-    return {To(h), To(support2), To(eta2), To(alpha), To(beta), To(delta_h_c0), To(hydrostatic_drho), To(four_nu)};
+    return {To(h),       To(support2),         To(eta2),     To(alpha),   To(beta),
+            To(delta_h_c0), To(hydrostatic_drho), To(four_nu), To(eta), To(rho0_c0),
+            To(inv_rho0_c0), To(inv_c0), To(rho0_g)};
   }
 };
 using PairConstants = PairConstantsOf<double>;
@@ -48,7 +53,9 @@ struct RateAccumulatorsOf {  // what the particles j collect (one set per block)
 };
 using RateAccumulators = RateAccumulatorsOf<double>;
 
-enum class Diffusion { Off, Plain, Hydrostatic };
+// Density diffusion in the continuity equation: none, Molteni & Colagrossi's, Fourtakas et al.'s,
+// or the Riemann solver's pressure jump (Zhang, Hu & Adams 2017).
+enum class Diffusion { Off, Plain, Hydrostatic, Riemann };
 
 // Pairs (i, j), j in r, both particles moving and carrying momentum:
 //  continuity (paper eq. 7):  drho_i = rho_i sum_j V_j v_ij . grad_i W_ij
@@ -59,8 +66,18 @@ enum class Diffusion { Off, Plain, Hydrostatic };
 //                             a_i  += sum_j m_j 4 nu (x_ij . grad_i W_ij) / ((rho_i + rho_j)(r^2 + eta^2)) v_ij
 //  diffusion (Molteni & Colagrossi 2009; Fourtakas et al. 2019 subtracts the hydrostatic part):
 //    drho_i += delta h c0 sum_j 2 (rho_j - rho_i - rho^H_ji) (x_ji . grad_i W_ij) / (r^2 + eta^2) V_j
+//  Riemann solver (kRiemann; Zhang, Hu & Adams 2017, eqs. 12-19), in place of p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij:
+//    a_i = -sum_j m_j 2 P* / (rho_i rho_j) grad_i W_ij,  2 P* = p_i + p_j + rho0 c0 beta U,
+//    U = (v_i - v_j) . e_ij the pair's closing speed (e_ij = x_ji / r), beta = min(1, 3 max(U, 0) / c0)
+//    (the low-dissipation limiter: no dissipation as the pair separates); and with
+//    Diffusion::Riemann the interface velocity v* = v_mean + (p_i - p_j) / (2 rho0 c0) e_ij in the
+//    continuity equation, drho_i = 2 rho_i sum_j V_j (v_i - v*) . grad_i W_ij, which adds
+//    drho_i += rho_i V_j (p_i - p_j - p^H_ij) / (rho0 c0) (x_ij . grad_i W_ij) / r, less the
+//    hydrostatic jump p^H_ij = -rho0 g (y_i - y_j), as Fourtakas et al. (2019) do for the density
+//    diffusion: whole, it diffuses the hydrostatic gradient itself (a tank at rest, dx 0.02 m:
+//    the column rose 5.5 mm in 1 s and its floor pressure fell 5-6 %).
 // With kJMomentum false (dynamic wall particles j) only drho_j is collected for j.
-template <Diffusion kDiffusion, bool kJMomentum, bool kLaminar, class Kernel, class Real>
+template <Diffusion kDiffusion, bool kJMomentum, bool kLaminar, bool kRiemann = false, class Kernel, class Real>
 [[gnu::always_inline]] inline void add_pair_terms(const Kernel k, const PairConstantsOf<Real> pc, const ParticleOf<Real> pi,
                                                   const PairSource<Real> s, IndexRange r, LaneSumsOf<Real>& out,
                                                   const RateAccumulatorsOf<Real>& acc) {
@@ -89,8 +106,18 @@ template <Diffusion kDiffusion, bool kJMomentum, bool kLaminar, class Kernel, cl
     const Real mu = pc.h * vr * inv_r2e;
     Real visc = kZero, lam = kZero;
     if constexpr (kLaminar) lam = pc.four_nu * f * r2 * inv;  // times v_ij: a_i += m_j lam v_ij, a_j -= m_i lam v_ij
-    else visc = vr < kZero ? (-pc.alpha * kHalf * (pi.c + c[j]) * mu + pc.beta * mu * mu) * kTwo * inv * r2e : kZero;
-    const Real force = (pi.p_over_rho2 + pr2[j] + visc) * f;  // a_i -= m_j force x_ij, a_j += m_i force x_ij
+    else if constexpr (!kRiemann) visc = vr < kZero ? (-pc.alpha * kHalf * (pi.c + c[j]) * mu + pc.beta * mu * mu) * kTwo * inv * r2e : kZero;
+    Real force;  // a_i -= m_j force x_ij, a_j += m_i force x_ij
+    [[maybe_unused]] Real r = kZero, p_i = kZero, p_j = kZero;
+    if constexpr (kRiemann) {
+      r = std::sqrt(r2);
+      p_i = pi.p_over_rho2 * pi.rho * pi.rho, p_j = pr2[j] * rho[j] * rho[j];
+      const Real closing = -vr / std::max(r, pc.eta);
+      const Real limiter = std::min(kOne, Real(3) * std::max(closing, kZero) * pc.inv_c0);
+      force = (p_i + p_j + pc.rho0_c0 * limiter * closing) / (pi.rho * rho[j]) * f;
+    } else {
+      force = (pi.p_over_rho2 + pr2[j] + visc) * f;
+    }
     out.ax[l] -= m[j] * force * dx;
     out.ay[l] -= m[j] * force * dy;
     if constexpr (kLaminar) out.ax[l] += m[j] * lam * dvx, out.ay[l] += m[j] * lam * dvy;
@@ -98,7 +125,12 @@ template <Diffusion kDiffusion, bool kJMomentum, bool kLaminar, class Kernel, cl
     out.drho[l] += pi.rho * vol[j] * fvr;
     Real drho_j = rho[j] * pi.volume * fvr;
     out.mu_max[l] = std::max(out.mu_max[l], inside * std::abs(mu));
-    if constexpr (kDiffusion != Diffusion::Off) {
+    if constexpr (kDiffusion == Diffusion::Riemann) {
+      static_assert(kRiemann, "the Riemann pressure jump goes with the Riemann momentum term");
+      const Real jump = (p_i - p_j + pc.rho0_g * dy) * pc.inv_rho0_c0 * f * r;  // times rho V of the other particle
+      out.drho[l] += pi.rho * vol[j] * jump;
+      drho_j -= rho[j] * pi.volume * jump;
+    } else if constexpr (kDiffusion != Diffusion::Off) {
       Real drho_ji = rho[j] - pi.rho;
       if constexpr (kDiffusion == Diffusion::Hydrostatic) drho_ji -= pc.hydrostatic_drho * dy;
       const Real d = pc.delta_h_c0 * kTwo * drho_ji * (-f * r2) * inv_r2e;

@@ -18,8 +18,9 @@ SphRates::SphRates(const CaseConfig& cfg, double wall_spacing, FluidLanes lanes,
       laminar_(cfg.physics.viscosity != ViscosityKind::Artificial),
       turbulent_(cfg.physics.viscosity == ViscosityKind::LaminarSps),
       precision_(cfg.schemes.pair_precision),
+      riemann_(cfg.schemes.pressure == PressureKind::Riemann),
       twin_lanes_(lanes == FluidLanes::TwoWhereAvailable && precision_ == PairPrecision::Single && kernel_ == KernelKind::WendlandC2 &&
-                  twin_lanes_available()),
+                  !riemann_ && twin_lanes_available()),
       eos_{cfg.physics.rho0, sound_speed(cfg), cfg.physics.gamma},
       gravity_(cfg.physics.gravity),
       team_(team) {
@@ -27,12 +28,16 @@ SphRates::SphRates(const CaseConfig& cfg, double wall_spacing, FluidLanes lanes,
   pair_ = PairConstants{h, 4 * h * h, 0.01 * h * h, cfg.physics.alpha, cfg.physics.beta,
                         cfg.schemes.delta * h * c0, cfg.physics.rho0 * cfg.physics.gravity / (c0 * c0)};
   if (laminar_) pair_.alpha = pair_.beta = 0, pair_.four_nu = 4 * cfg.physics.nu;  // laminar replaces Pi_ij
+  pair_.eta = 0.1 * h;
+  pair_.rho0_c0 = cfg.physics.rho0 * c0, pair_.inv_rho0_c0 = 1 / pair_.rho0_c0, pair_.inv_c0 = 1 / c0;
+  pair_.rho0_g = cfg.physics.rho0 * cfg.physics.gravity;
   slip_pair_ = pair_;
   slip_pair_.alpha = slip_pair_.beta = 0;  // repulsive walls are slip walls (paper sec. 2.3)
   repulsive_ = RepulsiveConstants{h, wall_spacing, c0, highest_water_level(cfg)};
   contact_ = ContactConstants::for_spacing(cfg.resolution.dx, c0);
   sps_.dx = cfg.resolution.dx;
   modified_ = ModifiedBoundary{boundary_ == BoundaryKind::ModifiedNoSlip, cfg.physics.rho0};
+  extrapolated_ = ExtrapolatedBoundary{boundary_ == BoundaryKind::AdamiNoSlip, eos_, gravity_};
 }
 
 namespace {
@@ -80,12 +85,12 @@ void SphRates::plan_blocks(std::int32_t nf, const CellList& fluid_cells, std::in
     if (f->size() != nf) f->resize(nf);
 }
 
-template <class Kernel, bool kRepulsive, bool kLaminar>
+template <class Kernel, bool kRepulsive, bool kLaminar, bool kRiemann>
 DAMBREAK_VECTOR_CLONES double SphRates::sum_wall_pairs(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells,
                                                        const ParticleStore& walls, const CellList& wall_cells, std::size_t u) const {
   const RateAccumulators wa{nullptr, nullptr, wall_partials_.field(u, 0)};
   const PairSource<double> wall_source = pair_source(walls);
-  const bool push_only_walls = modified_walls(boundary_);
+  const bool push_only_walls = walls_from_fluid(boundary_);
   double wall_power = 0, max_mu = 0;
   // On one grid (a simulation's lists share it) a fluid particle's cell is its key already.
   const bool one_grid = fluid_cells.grid() == wall_cells.grid();
@@ -97,7 +102,7 @@ DAMBREAK_VECTOR_CLONES double SphRates::sum_wall_pairs(const Kernel& k, const Pa
     }
     const ParticleI pi = particle_i(fluid, i);
     LaneSums by_walls;  // kept apart to account for the work the walls do on the fluid
-    // Modified walls push and never pull: a fluid particle in tension (p < 0, the stretched
+    // Walls that take their state from the fluid push and never pull: a fluid particle in tension (p < 0, the stretched
     // tongue of a dam break) is not drawn into the wall, whose own pressure is >= 0.
     ParticleI pw = pi;
     if (push_only_walls) pw.p_over_rho2 = std::max(0.0, pi.p_over_rho2);
@@ -106,7 +111,7 @@ DAMBREAK_VECTOR_CLONES double SphRates::sum_wall_pairs(const Kernel& k, const Pa
     wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
       near_walls = true;
       // Repulsive walls are slip walls: no viscous term of either kind.
-      add_pair_terms<Diffusion::Off, false, kLaminar && !kRepulsive>(k, kRepulsive ? slip_pair_ : pair_, pw, wall_source, r, by_walls, wa);
+      add_pair_terms<Diffusion::Off, false, kLaminar && !kRepulsive, kRiemann>(k, kRepulsive ? slip_pair_ : pair_, pw, wall_source, r, by_walls, wa);
       if constexpr (kRepulsive) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
       else if (push_only_walls) find_contact(contact_, pi, walls, r, contact);
     });
@@ -136,7 +141,7 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_fluid_pairs(const Ker
   const PairConstantsOf<Real> fluid_pair = pair_.as<Real>();
   bool twins = false;  // the block's pairs summed two particles a register (twin_pair_terms.hpp)
 #if DAMBREAK_TWIN_LANES
-  if constexpr (std::is_same_v<Real, float> && std::is_same_v<Kernel, WendlandC2>) {
+  if constexpr (std::is_same_v<Real, float> && std::is_same_v<Kernel, WendlandC2> && kDiffusion != Diffusion::Riemann) {
     if (twin_lanes_ && fluid_source.n >= kLanes) {
       maxima = sum_twin_fluid_pairs<kDiffusion, kLaminar>(k, fluid, fluid_source, fluid_cells, u);
       twins = true;
@@ -148,7 +153,7 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_fluid_pairs(const Ker
     const ParticleOf<Real> pi_real = pi.as<Real>();
     LaneSumsOf<Real> sums;
     fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
-      add_pair_terms<kDiffusion, true, kLaminar>(k, fluid_pair, pi_real, fluid_source, r, sums, fa);
+      add_pair_terms<kDiffusion, true, kLaminar, kDiffusion == Diffusion::Riemann>(k, fluid_pair, pi_real, fluid_source, r, sums, fa);
     });
     add_particle_totals(fa, fluid, i, sums.total_ax(), sums.total_ay(), sums.total_drho(), sums.max_mu(), maxima);
   }
@@ -205,7 +210,8 @@ SphRates::BlockMaxima SphRates::sum_block(const Kernel& k, const ParticleStore& 
                                           const CellList& wall_cells, std::size_t u) const {
   fluid_partials<Real>().zero(u), wall_partials_.zero(u);
   // The walls first: the fluid pass adds their totals with its own, one sum per particle.
-  const double wall_mu = sum_wall_pairs<Kernel, kRepulsive, kLaminar>(k, fluid, fluid_cells, walls, wall_cells, u);
+  const double wall_mu =
+      sum_wall_pairs<Kernel, kRepulsive, kLaminar, kDiffusion == Diffusion::Riemann>(k, fluid, fluid_cells, walls, wall_cells, u);
   BlockMaxima maxima = sum_fluid_pairs<Real, Kernel, kDiffusion, kLaminar>(k, fluid, fluid_cells, u);
   maxima.mu = std::max(maxima.mu, wall_mu);
   return maxima;
@@ -267,13 +273,14 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
   if (walls_move) wall_cells.rebuild(walls, {}, team_);
   // The fluid's equation of state runs inside the pair sums' parallel region, each thread on the
   // stretch it then copies (one parallel region less an evaluation), unless a pass before the sums
-  // reads the fluid's volumes: mDBC's ghost nodes and the SPS stress.
-  const bool modified = modified_walls(boundary_);
-  const bool fluid_eos_first = modified || turbulent_;
+  // reads the fluid's volumes or pressures: the walls taken from the fluid and the SPS stress.
+  const bool from_fluid = walls_from_fluid(boundary_);
+  const bool fluid_eos_first = from_fluid || turbulent_;
   if (fluid_eos_first) eos_.update(fluid, team_);
-  if (modified) {
+  if (from_fluid) {
     motion_vx_ = walls.vx, motion_vy_ = walls.vy;
-    modified_.extrapolate(kernel_, pair_.h, fluid, fluid_cells, walls, motion_vx_, motion_vy_, team_);
+    if (adami_walls(boundary_)) extrapolated_.extrapolate(kernel_, pair_.h, fluid, fluid_cells, walls, motion_vx_, motion_vy_, team_);
+    else modified_.extrapolate(kernel_, pair_.h, fluid, fluid_cells, walls, motion_vx_, motion_vy_, team_);
   }
   eos_.update(walls, team_);
   if (turbulent_) sps_.update(kernel_, pair_.h, fluid, fluid_cells, walls, wall_cells, team_);
@@ -288,9 +295,12 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
       return laminar_ ? by_precision.template operator()<kD, kRepulsive, true>() : by_precision.template operator()<kD, kRepulsive, false>();
     };
     auto by_boundary = [&]<Diffusion kD>() {
-      return boundary_ == BoundaryKind::Repulsive ? by_viscosity.template operator()<kD, true>()
-                                                  : by_viscosity.template operator()<kD, false>();
+      if constexpr (kD == Diffusion::Riemann) return by_viscosity.template operator()<kD, false>();  // layered walls only (validate_case)
+      else
+        return boundary_ == BoundaryKind::Repulsive ? by_viscosity.template operator()<kD, true>()
+                                                    : by_viscosity.template operator()<kD, false>();
     };
+    if (riemann_) return by_boundary.template operator()<Diffusion::Riemann>();
     switch (diffusion_) {
       case DiffusionKind::Molteni: return by_boundary.template operator()<Diffusion::Plain>();
       case DiffusionKind::Fourtakas: return by_boundary.template operator()<Diffusion::Hydrostatic>();
@@ -298,7 +308,7 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
     }
     return by_boundary.template operator()<Diffusion::Off>();
   });
-  if (modified) {  // their density comes from the fluid, not from continuity; their motion is their own
+  if (from_fluid) {  // their density comes from the fluid, not from continuity; their motion is their own
     walls.drho.setZero();
     walls.vx.swap(motion_vx_), walls.vy.swap(motion_vy_);
   }

@@ -7,7 +7,9 @@
 //  repulsive walls (the paper, sec. 2.3): one layer, slip (no viscosity), plus the Monaghan &
 //  Kos (1999) short-range repulsion that keeps fluid particles from crossing;
 //  modified dynamic walls (English et al. 2022): dynamic layers whose density and velocity are
-//  taken from the fluid at mirrored ghost nodes before each evaluation (modified_boundary.hpp).
+//  taken from the fluid at mirrored ghost nodes before each evaluation (modified_boundary.hpp);
+//  pressure-extrapolated walls (Adami et al. 2012): layers whose pressure is extrapolated from the
+//  fluid about each wall particle before each evaluation (extrapolated_boundary.hpp).
 #include <type_traits>
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "engine/parallel/block_claims.hpp"
 #include "engine/parallel/block_partials.hpp"
 #include "engine/particles/particle_store.hpp"
+#include "engine/physics/extrapolated_boundary.hpp"
 #include "engine/physics/modified_boundary.hpp"
 #include "engine/physics/pair_source.hpp"
 #include "engine/physics/pair_terms.hpp"
@@ -72,7 +75,7 @@ class SphRates {
                         const CellList& wall_cells, std::size_t u) const;
   // The walls' pair terms (in double) and forces on each particle i of block u, into the walls'
   // buffers and wall_ax_, wall_ay_, wall_drho_ at i (zero where no wall is near); returns the largest mu.
-  template <class Kernel, bool kRepulsive, bool kLaminar>
+  template <class Kernel, bool kRepulsive, bool kLaminar, bool kRiemann>
   double sum_wall_pairs(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
                         const CellList& wall_cells, std::size_t u) const;
   // The fluid pairs of block u in precision Real, each particle's own sums added with its wall totals.
@@ -99,11 +102,13 @@ class SphRates {
   DiffusionKind diffusion_;
   bool laminar_, turbulent_;
   PairPrecision precision_;  // of the fluid-fluid pairs; the walls' are in double
+  bool riemann_;             // the Riemann solver's pressure term (diffusion then none)
   bool twin_lanes_;          // single-precision fluid pairs two particles at a time (AVX-512, Wendland C2)
   TaitEos eos_;
   PairConstants pair_, slip_pair_;
   RepulsiveConstants repulsive_;
   ModifiedBoundary modified_;
+  ExtrapolatedBoundary extrapolated_;
   ContactConstants contact_;
   mutable SpsStress sps_;  // laminar + SPS only: per-particle stress of the current evaluation
   double gravity_;

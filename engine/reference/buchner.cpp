@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 namespace dambreak {
 
@@ -96,6 +97,41 @@ PressureFit compare_pressure(const BuchnerSensor& sensor, const std::vector<Fron
 std::span<const WallLoadReference> decourcy_wall_load() {
   static constexpr WallLoadReference data[] = {{0.006, 1.119, 0.941}, {0.030, 1.037, 0.879}, {0.060, 0.888, 0.795}, {0.160, 0.251, 0.410}};
   return data;
+}
+
+namespace {
+struct RiseAndPeak {
+  double rise_T = NAN, peak = NAN, peak_T = NAN, lowest = NAN;
+};
+template <class Range>
+RiseAndPeak rise_and_peak(const Range& r) {
+  constexpr double kLevel = 0.3, kPeakWindow = 0.3;
+  RiseAndPeak out;
+  for (const FrontPoint& p : r) {
+    if (std::isnan(out.rise_T) && p.z_star > kLevel) out.rise_T = p.t_star;
+    if (std::isnan(out.rise_T)) continue;
+    if (p.t_star <= out.rise_T + kPeakWindow && !(p.z_star <= out.peak)) out.peak = p.z_star, out.peak_T = p.t_star;
+    out.lowest = std::isnan(out.lowest) ? p.z_star : std::min(out.lowest, p.z_star);
+  }
+  return out;
+}
+}  // namespace
+
+ImpactLoadFit compare_impact_load(std::size_t sensor, const std::vector<FrontPoint>& sim) {
+  const std::span<const FrontPoint> ref = decourcy_series(sensor);
+  const std::vector<FrontPoint> ref_series(ref.begin(), ref.end());
+  ImpactLoadFit f;
+  f.y = decourcy_wall_load()[sensor].y;
+  f.mean_ref = mean_over(ref, 3.0, 5.0), f.mean_sim = mean_over(sim, 3.0, 5.0);
+  const RiseAndPeak r = rise_and_peak(ref), s = rise_and_peak(sim);
+  f.rise_T_ref = r.rise_T, f.peak_ref = r.peak, f.peak_T_ref = r.peak_T;
+  f.rise_T_sim = s.rise_T, f.peak_sim = s.peak, f.peak_T_sim = s.peak_T, f.lowest_sim = s.lowest;
+  double sum = 0;
+  int n = 0;
+  for (const FrontPoint& p : sim)
+    if (p.t_star >= 2.4 && p.t_star <= 5.0) sum += std::pow(p.z_star - interpolate(ref_series, p.t_star), 2), ++n;
+  if (n > 0 && !sim.empty() && sim.back().t_star >= 5.0) f.rms = std::sqrt(sum / n);
+  return f;
 }
 
 WallLoadComparison compare_wall_load(const WallLoadReference& reference, const std::vector<FrontPoint>& sim) {

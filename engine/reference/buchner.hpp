@@ -59,6 +59,26 @@ struct WallLoadReference {
 };
 std::span<const WallLoadReference> decourcy_wall_load();
 
+// That solution's whole series at its sensor k (0-3: y = 6, 30, 60, 160 mm), sorted by T
+// (decourcy_series.cpp, with its provenance).
+std::span<const FrontPoint> decourcy_series(std::size_t sensor);
+
+// A wall-load series against that solution on what a designer reads off an impact, at equal T
+// and with one measure for both: the mean over T in [3, 5] (time average of the piecewise-linear
+// series); the first rise, where P first exceeds 0.3; the first peak, the largest P within 0.3 in T
+// of it, and when; the lowest P from the rise on (a negative dip is a wall pulling, not a load);
+// the RMS of P_sim - P_ref over the run's samples in T in [2.4, 5]. NaN where a run lacks it (it
+// ended early, or never rose).
+struct ImpactLoadFit {
+  double y = 0;
+  double mean_sim = NAN, mean_ref = NAN;
+  double rise_T_sim = NAN, rise_T_ref = NAN;
+  double peak_sim = NAN, peak_ref = NAN, peak_T_sim = NAN, peak_T_ref = NAN;
+  double lowest_sim = NAN;
+  double rms = NAN;
+};
+ImpactLoadFit compare_impact_load(std::size_t sensor, const std::vector<FrontPoint>& simulated);
+
 struct WallLoadComparison {
   double y = 0;
   double sim_T3_4 = 0, sim_T4_5 = 0;  // this run's means over the same windows

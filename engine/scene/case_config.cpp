@@ -48,8 +48,8 @@ double smoothing_length(const CaseConfig& c) { return c.resolution.h_over_dx * c
 
 double acoustic_time_step(const CaseConfig& c) { return c.time.cfl * smoothing_length(c) / sound_speed(c); }
 
-double wall_probe_x(const CaseConfig& c, WallSide wall) {
-  const double inset = modified_walls(c.schemes.boundary) ? 0.0 : 2 * smoothing_length(c);
+double wall_sensor_x(const CaseConfig& c, WallSide wall, SensorPlacement placement) {
+  const double inset = placement == SensorPlacement::Face ? 0.0 : 2 * smoothing_length(c);
   return wall == WallSide::Left ? inset : c.tank.length - inset;
 }
 
@@ -126,8 +126,10 @@ void validate_case(const CaseConfig& c) {
       require(s.y_max <= o.height, sat + "/y_max", "slot must lie inside the obstacle");
       // mDBC mirrors wall particles up to 2h across the face: in a narrower slot the ghost nodes
       // of one side land in the solid of the other and the wall leaks (measured: a 2 dx slot).
-      require(!modified_walls(c.schemes.boundary) || s.y_max - s.y_min >= 4 * smoothing_length(c), sat + "/y_max",
-              "with mdbc walls a slot must be at least 4 h = " + std::to_string(4 * smoothing_length(c)) +
+      // Adami's walls leak there too (the paper's perforated obstacle at dx 0.01 m: fluid inside
+      // the bar above the lowest slot at t = 0.165 s, with either pressure term).
+      require(!walls_from_fluid(c.schemes.boundary) || s.y_max - s.y_min >= 4 * smoothing_length(c), sat + "/y_max",
+              "with mdbc or adami walls a slot must be at least 4 h = " + std::to_string(4 * smoothing_length(c)) +
                   " m high (use a finer dx, or dynamic or repulsive walls)");
       below = s.y_max;
     }
@@ -143,6 +145,10 @@ void validate_case(const CaseConfig& c) {
   require(std::isfinite(ph.nu) && ph.nu > 0 && ph.nu <= 1.0, "/physics/nu", "kinematic viscosity must lie in (0, 1] m^2/s");
   require(c.schemes.shepard_every >= 0, "/schemes/shepard_every", "must be >= 0 (0: never)");
   require(std::isfinite(c.schemes.delta) && c.schemes.delta >= 0 && c.schemes.delta <= 1, "/schemes/delta", "must lie in [0, 1]");
+  require(c.schemes.pressure != PressureKind::Riemann || c.schemes.diffusion == DiffusionKind::None, "/schemes/diffusion",
+          "the riemann pressure term dissipates density jumps itself: set diffusion to none with it");
+  require(c.schemes.pressure != PressureKind::Riemann || c.schemes.boundary != BoundaryKind::Repulsive, "/schemes/boundary",
+          "the riemann pressure term needs layered walls (dynamic, mdbc-* or adami-*), not the repulsive line");
   require(std::isfinite(c.time.end) && c.time.end > 0, "/time/end", "must be > 0");
   require(std::isfinite(c.time.cfl) && c.time.cfl > 0 && c.time.cfl <= 1, "/time/cfl", "must lie in (0, 1]");
   const auto& o = c.outputs;

@@ -14,12 +14,25 @@ enum class IntegratorKind { Beeman, Symplectic };
 // Wall particles: dynamic (Crespo et al. 2007), the paper's repulsive line (Monaghan & Kos
 // 1999), or modified dynamic (mDBC, English et al. 2022): dynamic layers whose density is
 // extrapolated from the fluid at a ghost node mirrored across the wall face, with the wall's
-// tangential velocity taken from the fluid (slip) or mirrored (no-slip).
-enum class BoundaryKind { Dynamic, Repulsive, ModifiedSlip, ModifiedNoSlip };
-// Dynamic and modified walls are layers as thick as the kernel support; repulsive walls one line.
+// tangential velocity taken from the fluid (slip) or mirrored (no-slip); or pressure-extrapolated
+// dummy particles (Adami, Hu & Adams 2012): layers whose pressure is the fluid's about them plus
+// the hydrostatic head, with the fluid's velocity mirrored normal to the face (slip) or whole
+// (no-slip).
+enum class BoundaryKind { Dynamic, Repulsive, ModifiedSlip, ModifiedNoSlip, AdamiSlip, AdamiNoSlip };
+// Every kind but the repulsive line is layers as thick as the kernel support.
 inline bool layered_walls(BoundaryKind b) { return b != BoundaryKind::Repulsive; }
 inline bool modified_walls(BoundaryKind b) { return b == BoundaryKind::ModifiedSlip || b == BoundaryKind::ModifiedNoSlip; }
+// Walls whose state is taken from the fluid before each evaluation (mDBC and Adami's), not
+// evolved by continuity: they push and never pull, and their pressure is the fluid's at the wall.
+inline bool adami_walls(BoundaryKind b) { return b == BoundaryKind::AdamiSlip || b == BoundaryKind::AdamiNoSlip; }
+inline bool walls_from_fluid(BoundaryKind b) { return modified_walls(b) || adami_walls(b); }
 enum class DiffusionKind { None, Molteni, Fourtakas };
+// The pressure term of the momentum and continuity equations: central (the paper's eqs. 7-8, the
+// symmetric mean of the pair's pressures, with the viscous term for dissipation), or the
+// linearised Riemann solver of Zhang, Hu & Adams (2017, JCP 335:605) with its low-dissipation
+// limiter, whose interface pressure and velocity dissipate in place of the artificial viscosity
+// and the density diffusion.
+enum class PressureKind { Central, Riemann };
 enum class ShiftingKind { None, Fickian };
 enum class PairPrecision { Double, Single };  // of the fluid's pair arithmetic (engine/physics/pair_source.hpp)
 // Viscous term: Monaghan's artificial viscosity (the paper's eq. 6), laminar viscosity of a
@@ -74,6 +87,7 @@ struct Schemes {
   int shepard_every = 30;  // 0: never
   DiffusionKind diffusion = DiffusionKind::None;
   double delta = 0.1;      // density-diffusion coefficient
+  PressureKind pressure = PressureKind::Central;
   ShiftingKind shifting = ShiftingKind::None;  // particle shifting after each step (particle_shifting.hpp)
   // Single: the fluid's pair sums in float (pair_source.hpp), as DualSPHysics computes its pair terms;
   // the protocol errors move by under 1 % against double (README, Speed), and the paper case runs
@@ -100,12 +114,17 @@ struct EnergyOutput { Schedule when; };
 enum class WallSide { Left, Right };
 struct SplashOutput { double x_min = 0, x_max = 0; Schedule when; };     // highest water in an x window
 struct RunupOutput { WallSide wall = WallSide::Right; double distance = 0; Schedule when; };  // highest water near a wall
+// Where a wall-pressure sensor reads: on the wall face, the fluid's pressure extrapolated to it
+// with the hydrostatic head (Adami et al. 2012, eq. 27; any kind of wall), or at a point 2h into
+// the water, the Shepard mean of the fluid's pressure there.
+enum class SensorPlacement { Face, Inside };
 struct WallPressureOutput {  // pressure sensors up a wall
   WallSide wall = WallSide::Right;
   std::vector<double> y;     // sensor centres [m]
   Schedule when;
   double diameter = 0;       // sensor face [m]; 0: a point
   double cutoff_hz = 0;      // > 0: also serve the series low-passed at this frequency (needs `every`)
+  SensorPlacement placement = SensorPlacement::Face;
 };
 struct CavityOutput { Schedule when; };                                  // enclosed air
 
@@ -156,14 +175,11 @@ struct CaseError : std::invalid_argument {
       : std::invalid_argument(what), field(std::move(field_pointer)) {}
 };
 
-// Where a wall-pressure sensor sits. On the wall face with modified dynamic walls, whose
-// particles carry the fluid's pressure extrapolated to them and join the interpolation.
-// Otherwise 2h into the water from the face: its kernel then just reaches the wall, and it does
-// not sit on the first fluid layer, which dynamic and repulsive walls leave rarefied. Measured on
-// the Buchner case at dx = 0.02 m with dynamic walls, RMS error of P1: 0.25 at 2h, 0.28 at
-// 1.5 dx, 0.27 at 3h; with the dynamic wall particles' pressure in the sum, 2.4 (their density
-// ratchets up).
-double wall_probe_x(const CaseConfig& config, WallSide wall);
+// Where a wall-pressure sensor sits: on the face, or 2h into the water from it (its kernel then
+// just reaches the wall, and it does not sit on the first fluid layer, which dynamic and
+// repulsive walls leave rarefied). Dynamic walls' own pressure is never read: their density
+// ratchets up (Buchner at dx = 0.02 m, RMS error of P1 2.4 with it in the sum).
+double wall_sensor_x(const CaseConfig& config, WallSide wall, SensorPlacement placement);
 
 // The most entries each list of a case may hold: enough for any study, bounded so that one
 // request cannot ask for unbounded memory or work (40,000 gauges once took 500 MB). README

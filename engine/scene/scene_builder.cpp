@@ -161,7 +161,7 @@ Scene build_scene(const CaseConfig& cfg) {
     emit_solid(*gate, false);
     for (std::size_t i = first; i < walls.size(); ++i) walls[i].vy = cfg.gate->lift_speed;
   }
-  if (modified_walls(cfg.schemes.boundary)) b.point_at_faces(walls);
+  if (walls_from_fluid(cfg.schemes.boundary)) b.point_at_faces(walls);  // for the contact spring, and mDBC's ghost nodes
   scene.fluid.assign(fluid);
   scene.walls.assign(walls);
   // The grid spans the tank and its walls, with headroom for splashes (clamped above that).

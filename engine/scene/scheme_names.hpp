@@ -15,12 +15,15 @@ using NameTable = std::array<std::pair<std::string_view, E>, N>;
 
 inline constexpr NameTable<KernelKind, 2> kKernelNames{{{"wendland-c2", KernelKind::WendlandC2}, {"cubic-spline", KernelKind::CubicSpline}}};
 inline constexpr NameTable<IntegratorKind, 2> kIntegratorNames{{{"beeman", IntegratorKind::Beeman}, {"symplectic", IntegratorKind::Symplectic}}};
-inline constexpr NameTable<BoundaryKind, 4> kBoundaryNames{{{"dynamic", BoundaryKind::Dynamic},
+inline constexpr NameTable<BoundaryKind, 6> kBoundaryNames{{{"dynamic", BoundaryKind::Dynamic},
                                                             {"repulsive", BoundaryKind::Repulsive},
                                                             {"mdbc-slip", BoundaryKind::ModifiedSlip},
-                                                            {"mdbc-no-slip", BoundaryKind::ModifiedNoSlip}}};
+                                                            {"mdbc-no-slip", BoundaryKind::ModifiedNoSlip},
+                                                            {"adami-slip", BoundaryKind::AdamiSlip},
+                                                            {"adami-no-slip", BoundaryKind::AdamiNoSlip}}};
 inline constexpr NameTable<DiffusionKind, 3> kDiffusionNames{
     {{"none", DiffusionKind::None}, {"molteni", DiffusionKind::Molteni}, {"fourtakas", DiffusionKind::Fourtakas}}};
+inline constexpr NameTable<PressureKind, 2> kPressureNames{{{"central", PressureKind::Central}, {"riemann", PressureKind::Riemann}}};
 inline constexpr NameTable<ShiftingKind, 2> kShiftingNames{{{"none", ShiftingKind::None}, {"fickian", ShiftingKind::Fickian}}};
 inline constexpr NameTable<PairPrecision, 2> kPairPrecisionNames{{{"double", PairPrecision::Double}, {"single", PairPrecision::Single}}};
 inline constexpr NameTable<ViscosityKind, 3> kViscosityNames{
@@ -29,6 +32,8 @@ inline constexpr NameTable<ReferenceKind, 4> kReferenceNames{{{"ritter", Referen
                                                               {"stoker", ReferenceKind::Stoker},
                                                               {"martin-moyce", ReferenceKind::MartinMoyce},
                                                               {"buchner", ReferenceKind::Buchner}}};
+
+inline constexpr NameTable<SensorPlacement, 2> kSensorPlacementNames{{{"face", SensorPlacement::Face}, {"inside", SensorPlacement::Inside}}};
 
 template <class E, std::size_t N>
 constexpr std::optional<E> from_name(const NameTable<E, N>& table, std::string_view name) {

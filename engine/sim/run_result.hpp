@@ -29,6 +29,7 @@ struct HeightSeries {  // splash height or run-up: the highest water [m] against
   std::vector<double> t, height;
 };
 struct WallPressureSeries {
+  SensorPlacement placement = SensorPlacement::Face;
   double x = 0;             // where the sensors sit
   std::vector<double> y, t;
   double diameter = 0;      // sensor face [m]
@@ -79,6 +80,7 @@ struct ValidationResult {
   // Buchner: simulated P(T) at the heights of the fine published solution, and the comparison.
   std::vector<std::vector<FrontPoint>> wall_load_series;
   std::vector<WallLoadComparison> wall_load;
+  std::vector<ImpactLoadFit> impact_load;  // the same series on the impact's measures
 };
 
 struct RunStats {

@@ -85,9 +85,7 @@ void Simulation::after_step(double dt) {
 void Simulation::record() {
   if (!recorders_.any_due(t_)) return;  // most steps sample nothing: skip the equation-of-state pass
   rates_.eos().update(scene_.fluid, &team_);   // pressures of the state being sampled
-  std::optional<WallParticles> walls;
-  if (modified_walls(cfg_.schemes.boundary)) walls.emplace(WallParticles{scene_.walls, wall_cells_});
-  recorders_.record_due({scene_.fluid, fluid_cells_, rates_, t_, wall_work_, walls, &team_});
+  recorders_.record_due({scene_.fluid, fluid_cells_, rates_, t_, wall_work_, &team_});
 }
 
 void Simulation::finish(RunStatus status, std::string message) {

@@ -1,0 +1,73 @@
+#include "engine/physics/extrapolated_boundary.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/parallel/threads.hpp"
+
+namespace dambreak {
+
+namespace {
+
+struct FluidSums {  // the sums of eq. 27 and the Shepard velocity about a point
+  double w = 0, vw = 0, pw = 0, head = 0, vx = 0, vy = 0;
+};
+
+template <class Kernel>
+FluidSums sum_about(const Kernel& k, double gravity, double x, double y, const ParticleStore& f, const CellList& cells) {
+  FluidSums s;
+  const double support2 = k.support * k.support;
+  cells.for_each_neighbour_range(x, y, [&](IndexRange r) {
+    for (std::int32_t j = r.begin; j < r.end; ++j) {
+      const double rx = x - f.x[j], ry = y - f.y[j], r2 = rx * rx + ry * ry;
+      if (r2 >= support2) continue;
+      const double w = k.w(std::sqrt(r2));
+      s.w += w, s.vw += f.volume[j] * w;
+      s.pw += f.p[j] * w;
+      s.head += f.rho[j] * (-gravity * ry) * w;  // g . (x_w - x_f) rho_f W, g = (0, -gravity)
+      s.vx += f.vx[j] * w, s.vy += f.vy[j] * w;
+    }
+  });
+  return s;
+}
+
+}  // namespace
+
+void ExtrapolatedBoundary::extrapolate(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& fluid_cells,
+                                       ParticleStore& walls, const Field& motion_vx, const Field& motion_vy, ThreadTeam* team) const {
+  const auto n = static_cast<std::int64_t>(walls.size());
+  const double inv_b = 1.0 / eos.b(), inv_gamma = 1.0 / eos.gamma;
+  with_kernel(kernel, h, [&](const auto& k) {
+    for_each_dealt(team, n, 64, [&](std::int64_t i) {
+      walls.vx[i] = motion_vx[i], walls.vy[i] = motion_vy[i];
+      const FluidSums s = sum_about(k, gravity, walls.x[i], walls.y[i], fluid, fluid_cells);
+      if (!(s.w > 0)) {  // deep in the wall: no fluid within reach
+        walls.rho[i] = eos.rho0;
+        return;
+      }
+      const double p = (s.pw + s.head) / s.w;
+      // Tait inverted, at least half rho0: far below what the guard lets the fluid reach (0.7 rho0)
+      // that sets it, and never zero, which the equation of state divides by.
+      walls.rho[i] = eos.rho0 * std::max(0.5, std::pow(std::max(0.0, 1.0 + p * inv_b), inv_gamma));
+      const double vx = s.vx / s.w - motion_vx[i], vy = s.vy / s.w - motion_vy[i];  // the fluid's, relative to the wall
+      if (no_slip) {
+        walls.vx[i] -= vx, walls.vy[i] -= vy;
+        return;
+      }
+      const double ox = walls.nx[i], oy = walls.ny[i], len = std::hypot(ox, oy);
+      if (len == 0) return;  // no wet face: no normal to mirror across
+      const double nx = ox / len, ny = oy / len, vn = vx * nx + vy * ny;
+      walls.vx[i] += vx - 2 * vn * nx, walls.vy[i] += vy - 2 * vn * ny;
+    });
+  });
+}
+
+ExtrapolatedPressure extrapolated_pressure(KernelKind kernel, double h, double gravity, const ParticleStore& fluid,
+                                           const CellList& fluid_cells, double x, double y) {
+  return with_kernel(kernel, h, [&](const auto& k) {
+    const FluidSums s = sum_about(k, gravity, x, y, fluid, fluid_cells);
+    return s.w > 0 ? ExtrapolatedPressure{(s.pw + s.head) / s.w, s.vw} : ExtrapolatedPressure{};
+  });
+}
+
+}  // namespace dambreak
