@@ -1,6 +1,7 @@
-// dambreak report [--out docs/paper-reproduction.md] [--quick]: reruns the paper's cases, the
-// experiments and the error-against-run-time studies, and writes the report with its figures
-// (docs/figures/). --quick uses coarse resolutions (for a smoke test).
+// dambreak report [--out docs/paper-reproduction.md] [--quick] [--impact-loads]: reruns the paper's
+// cases, the experiments and the error-against-run-time studies, and writes the report with its
+// figures (docs/figures/). --quick uses coarse resolutions (for a smoke test); --impact-loads
+// writes the section on the load near the floor alone.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -41,11 +42,18 @@ void write(const fs::path& file, const std::string& content) { std::ofstream(fil
 
 int report_command(const Args& args) {
   std::string out = "docs/paper-reproduction.md";
-  bool quick = false;
+  bool quick = false, impact_loads_only = false;
   for (std::size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--out" && i + 1 < args.size()) out = args[++i];
     else if (args[i] == "--quick") quick = true;
+    else if (args[i] == "--impact-loads") impact_loads_only = true;
     else throw std::invalid_argument("unknown option '" + args[i] + "'");
+  }
+  if (impact_loads_only) {  // that section alone, to look at it without rerunning the rest
+    VariantRuns runs;
+    write(out, impact_load_section(quick, runs));
+    std::cerr << "wrote " << out << "\n";
+    return 0;
   }
   const fs::path doc(out), figures = doc.parent_path() / "figures";
   fs::create_directories(figures);
@@ -163,7 +171,8 @@ int report_command(const Args& args) {
      << num(pf["impact_T_exp"], "%.2f") << "); first peak P = " << num(pf["peak_P_sim"], "%.2f") << " (data " << num(pf["peak_P_exp"], "%.2f")
      << ") | dx = 0.02 m, " << num(bu["stats"]["wall_seconds"], "%.1f") << " s |\n\n"
      << "![Martin & Moyce](figures/martin_moyce_front.svg)\n\n![Buchner P1](figures/buchner_p1.svg)\n\n"
-     << wall_pressure_section(quick, runs) << wall_load_section(quick, runs) << surge_front_section(quick, runs) << defaults_section(quick, runs);
+     << wall_pressure_section(quick, runs) << wall_load_section(quick, runs) << impact_load_section(quick, runs) << surge_front_section(quick, runs)
+     << defaults_section(quick, runs);
 
   // 3. Error against run time.
   md << "## Error against run time\n\n";

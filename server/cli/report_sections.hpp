@@ -17,6 +17,11 @@ std::string surge_front_section(bool quick, VariantRuns& runs);
 // Buchner's wall load at four heights beside a fine published 2D solution (De Courcy et al. 2024).
 std::string wall_load_section(bool quick, VariantRuns& runs);
 
+// The load near the floor at impact: each wall and pressure-term variant on Buchner against the
+// converged 2D solution at its four heights, as ensembles at three spacings, with the observed
+// order and Richardson limit, and a scorecard of issue 32's goals (impact_load_section.cpp).
+std::string impact_load_section(bool quick, VariantRuns& runs);
+
 // One goal of issue 8 on one variant's runs: its figure and whether it meets the goal.
 struct ScoredGoal {
   const char* name;

@@ -16,6 +16,8 @@ const json& VariantRuns::run(const char* preset, const Variant& v, const Setting
   api::set_by_dotted_path(body, "schemes.boundary", v.boundary);
   api::set_by_dotted_path(body, "physics.viscosity", v.viscosity);
   api::set_by_dotted_path(body, "schemes.shifting", v.shifting);
+  api::set_by_dotted_path(body, "schemes.pressure", v.pressure);
+  api::set_by_dotted_path(body, "schemes.diffusion", v.diffusion);
   if (std::string(v.viscosity) == "artificial") api::set_by_dotted_path(body, "physics.alpha", v.alpha);
   if (body.contains("validation") && body["validation"]["reference"] == "buchner") api::set_by_dotted_path(body, "validation.sensor_y", v.sensor_y);
   for (const auto& [k, value] : set) api::set_by_dotted_path(body, k, value);

@@ -17,6 +17,8 @@ struct Variant {
   const char* shifting = "none";
   double alpha = 0.1;      // Monaghan's alpha (artificial viscosity only)
   double sensor_y = 0.16;  // Buchner: the height compared with the data [m]
+  const char* pressure = "central";     // the paper's pressure term (riemann: Zhang, Hu & Adams 2017)
+  const char* diffusion = "fourtakas";  // density diffusion (none with riemann)
 };
 
 using Settings = std::vector<std::pair<std::string, nlohmann::json>>;
