@@ -230,7 +230,7 @@ CaseConfig parse_case(const json& body) {
       WallPressureOutput out{w, numbers(q.array("y", kEmptyArray), q.at("y")), schedule(q)};
       out.diameter = q.number("diameter", 0.0);
       out.cutoff_hz = q.number("cutoff_hz", 0.0);
-      out.placement = q.choice("placement", kSensorPlacementNames, SensorPlacement::Face);
+      if (q.find("placement")) out.placement = q.choice("placement", kSensorPlacementNames, SensorPlacement::Face);
       return out;
     });
     c.outputs.cavities = optional_object<CavityOutput>(r, "cavities", [](ObjectReader& q) { return CavityOutput{schedule(q)}; });
@@ -337,7 +337,7 @@ json case_to_json(const CaseConfig& c) {
     w["wall"] = wall_name(c.outputs.wall_pressure->wall), w["y"] = c.outputs.wall_pressure->y;
     if (c.outputs.wall_pressure->diameter > 0) w["diameter"] = c.outputs.wall_pressure->diameter;
     if (c.outputs.wall_pressure->cutoff_hz > 0) w["cutoff_hz"] = c.outputs.wall_pressure->cutoff_hz;
-    w["placement"] = to_name(kSensorPlacementNames, c.outputs.wall_pressure->placement);
+    w["placement"] = to_name(kSensorPlacementNames, c.outputs.wall_pressure->placement.value_or(default_sensor_placement(c.schemes.boundary)));
     o["wall_pressure"] = w;
   }
   if (c.outputs.cavities) o["cavities"] = schedule_json(c.outputs.cavities->when);

@@ -78,7 +78,7 @@ const char* kMartinMoyce = R"({
 // Buchner (2002) / Zhou et al. (1999): tank 3.22 m, column 1.2 m x 0.6 m, pressure sensor P1 on
 // the right wall at y = 0.16 m; 2.0 s covers T = t sqrt(g/H) up to 8 (data to T = 7.3). The walls'
 // load is what this case is read for: pressure-extrapolated walls, the Riemann pressure term and
-// particle shifting (docs/paper-reproduction.md, "Impact loads near the floor", says why).
+// particle shifting (docs/impact-loads.md says why).
 const char* kBuchner = R"({
   "name": "buchner",
   "tank": {"length": 3.22, "height": 2.0},

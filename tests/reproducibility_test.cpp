@@ -63,6 +63,14 @@ void expect_one_thread_and_three_give_the_same_bytes([[maybe_unused]] const Case
 // Any last-bit difference shows in the frame's positions.
 TEST(Reproducibility, OneThreadAndThreeGiveTheSameBytes) { expect_one_thread_and_three_give_the_same_bytes(violent_case("0.25")); }
 
+// Buchner's impact-load schemes (Adami walls, the Riemann pressure term, shifting), through the
+// impact and with sensors on the face: their extrapolation and the shifting pass too.
+TEST(Reproducibility, ImpactLoadSchemesGiveTheSameBytesOnOneThreadAndThree) {
+  expect_one_thread_and_three_give_the_same_bytes(test::preset_case(
+      "buchner", {{"resolution.dx", "0.04"}, {"time.end", "0.7"}, {"outputs.frames", R"({"times": [0.7]})"},
+                  {"outputs.wall_pressure", R"({"y": [0.006, 0.06], "every": 0.005, "diameter": 0.0084})"}}));
+}
+
 // Double-precision pair sums (the default is single): their partial sums too are added in block order.
 TEST(Reproducibility, OneThreadAndThreeGiveTheSameBytesWithDoublePrecisionPairs) {
   CaseConfig c = violent_case("0.15");

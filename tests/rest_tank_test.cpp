@@ -136,7 +136,7 @@ TEST(RestTank, FaceSensorReadsHydrostaticPressureOnEveryLayeredWall) {
                          BoundaryKind::AdamiNoSlip}) {
     SCOPED_TRACE(static_cast<int>(b));
     CaseConfig c = rest_tank(b);
-    c.outputs.wall_pressure = WallPressureOutput{WallSide::Right, {0.10, 0.16}, Schedule{0.01, {}}, 0.0084, 0.0};
+    c.outputs.wall_pressure = WallPressureOutput{WallSide::Right, {0.10, 0.16}, Schedule{0.01, {}}, 0.0084, 0.0, SensorPlacement::Face};
     Simulation sim(c);
     const RunResult r = sim.run();
     ASSERT_EQ(r.status, RunStatus::Completed) << r.message;

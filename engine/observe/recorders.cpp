@@ -48,7 +48,7 @@ Recorders::Recorders(const CaseConfig& cfg, const std::vector<Box>& obstacle_sol
   if (o.wall_pressure) {
     wall_pressure_at_.emplace(o.wall_pressure->when);
     WallPressureSeries& s = wall_pressure_.emplace();
-    s.placement = o.wall_pressure->placement;
+    s.placement = o.wall_pressure->placement.value_or(default_sensor_placement(cfg.schemes.boundary));
     s.x = wall_sensor_x(cfg, o.wall_pressure->wall, s.placement), s.y = o.wall_pressure->y;
     s.diameter = o.wall_pressure->diameter, s.cutoff_hz = o.wall_pressure->cutoff_hz;
     s.reference_pressure = cfg.physics.rho0 * cfg.physics.gravity * highest_water_level(cfg);
@@ -156,11 +156,12 @@ void Recorders::record_due(const StateView& v) {
     if (validation_->reference == ReferenceKind::Buchner) {
       const double H = validation_->h0, g = cfg_.physics.gravity;
       v.cells.rebuild(v.fluid, {}, v.team);
-      // On the face, as the experiment's sensors and the reference's.
+      // On the face, as the experiment's sensors and the reference's, where the walls let the water touch it.
       const double T = v.t * std::sqrt(g / H), rho_g_H = cfg_.physics.rho0 * g * H;
-      const double x = wall_sensor_x(cfg_, WallSide::Right, SensorPlacement::Face);
+      const SensorPlacement placement = default_sensor_placement(cfg_.schemes.boundary);
+      const double x = wall_sensor_x(cfg_, WallSide::Right, placement);
       const auto load = [&](double y, double diameter) {  // dry: no load
-        return sensor_pressure(v.rates.kernel(), v.rates.h(), g, v.fluid, v.cells, {SensorPlacement::Face, x, y, diameter}).value_or(0.0) / rho_g_H;
+        return sensor_pressure(v.rates.kernel(), v.rates.h(), g, v.fluid, v.cells, {placement, x, y, diameter}).value_or(0.0) / rho_g_H;
       };
       validation_->pressure.push_back({T, load(validation_->sensor_y, 0.0)});
       if (buchner_sensor_p2().y < cfg_.tank.height) validation_->pressure_p2.push_back({T, load(buchner_sensor_p2().y, 0.0)});

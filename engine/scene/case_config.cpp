@@ -53,6 +53,10 @@ double wall_sensor_x(const CaseConfig& c, WallSide wall, SensorPlacement placeme
   return wall == WallSide::Left ? inset : c.tank.length - inset;
 }
 
+SensorPlacement default_sensor_placement(BoundaryKind walls) {
+  return walls_from_fluid(walls) ? SensorPlacement::Face : SensorPlacement::Inside;
+}
+
 double highest_water_level(const CaseConfig& c) {
   double h = 0;
   for (const auto& w : c.water) h = std::max(h, w.depth);

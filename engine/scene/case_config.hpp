@@ -118,13 +118,17 @@ struct RunupOutput { WallSide wall = WallSide::Right; double distance = 0; Sched
 // with the hydrostatic head (Adami et al. 2012, eq. 27; any kind of wall), or at a point 2h into
 // the water, the Shepard mean of the fluid's pressure there.
 enum class SensorPlacement { Face, Inside };
+// Unless a case says: on the face where the walls are taken from the fluid (mDBC, Adami), whose
+// water touches the face; 2h inside on dynamic and repulsive walls, whose gap leaves the face
+// nearly dry (Buchner at dx 0.01 m with dynamic walls: the face read 36-52 % under the converged
+// 2D load over T in [3, 5], the inside point 13-15 % under; docs/impact-loads.md).
 struct WallPressureOutput {  // pressure sensors up a wall
   WallSide wall = WallSide::Right;
   std::vector<double> y;     // sensor centres [m]
   Schedule when;
   double diameter = 0;       // sensor face [m]; 0: a point
   double cutoff_hz = 0;      // > 0: also serve the series low-passed at this frequency (needs `every`)
-  SensorPlacement placement = SensorPlacement::Face;
+  std::optional<SensorPlacement> placement;  // absent: default_sensor_placement of the case's walls
 };
 struct CavityOutput { Schedule when; };                                  // enclosed air
 
@@ -180,6 +184,7 @@ struct CaseError : std::invalid_argument {
 // repulsive walls leave rarefied). Dynamic walls' own pressure is never read: their density
 // ratchets up (Buchner at dx = 0.02 m, RMS error of P1 2.4 with it in the sum).
 double wall_sensor_x(const CaseConfig& config, WallSide wall, SensorPlacement placement);
+SensorPlacement default_sensor_placement(BoundaryKind walls);
 
 // The most entries each list of a case may hold: enough for any study, bounded so that one
 // request cannot ask for unbounded memory or work (40,000 gauges once took 500 MB). README
