@@ -121,7 +121,7 @@ enum class SensorPlacement { Face, Inside };
 // Unless a case says: on the face where the walls are taken from the fluid (mDBC, Adami), whose
 // water touches the face; 2h inside on dynamic and repulsive walls, whose gap leaves the face
 // nearly dry (Buchner at dx 0.01 m with dynamic walls: the face read 36-52 % under the converged
-// 2D load over T in [3, 5], the inside point 13-15 % under; docs/impact-loads.md).
+// 2D load over T in [3, 5], the inside point 13-15 % under at 6-60 mm; docs/impact-loads.md).
 struct WallPressureOutput {  // pressure sensors up a wall
   WallSide wall = WallSide::Right;
   std::vector<double> y;     // sensor centres [m]
