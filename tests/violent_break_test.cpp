@@ -47,10 +47,11 @@ TEST(ViolentBreak, SolidObstacleDynamicWalls) { expect_contained("paper-obstacle
 TEST(ViolentBreak, PerforatedObstacleDynamicWalls) { expect_contained("paper-obstacle-perforated", "dynamic"); }
 TEST(ViolentBreak, SolidObstacleDynamicWallsWithShifting) { expect_contained("paper-obstacle-solid", "dynamic", "fickian"); }
 TEST(ViolentBreak, SolidObstacleModifiedSlipWalls) { expect_contained("paper-obstacle-solid", "mdbc-slip"); }
-// Buchner's load scheme (pressure-extrapolated walls, Riemann pressure term, shifting) on the
-// paper's solid obstacle, and the Riemann term on dynamic walls through the perforated one (whose
-// 2 dx slots mDBC and Adami walls refuse: validate_case).
+// Buchner's load scheme (pressure-extrapolated walls, Riemann pressure term, shifting) and Adami's
+// no-slip walls with the paper's terms on the solid obstacle, and the Riemann term on dynamic walls
+// through the perforated one (whose 2 dx slots mDBC and Adami walls refuse: validate_case).
 TEST(ViolentBreak, SolidObstacleAdamiSlipWallsRiemann) { expect_contained("paper-obstacle-solid", "adami-slip", "fickian", 0.3, "riemann"); }
+TEST(ViolentBreak, SolidObstacleAdamiNoSlipWalls) { expect_contained("paper-obstacle-solid", "adami-no-slip"); }
 TEST(ViolentBreak, PerforatedObstacleDynamicWallsRiemann) {
   expect_contained("paper-obstacle-perforated", "dynamic", "fickian", 0.3, "riemann");
 }
