@@ -101,6 +101,27 @@ std::vector<StabilityCase> stability_suite(bool fast_only) {
         c, c0 > 0 ? Expect::Completes : Expect::Either, true);
   }
   {
+    // Buchner's impact-load schemes (Adami walls, Riemann term, shifting) on the paper's break, with
+    // its Shepard filter every 30 steps (without it one particle of the run-up's spray crossed the
+    // 2 m wall's top at t = 0.98 s); it completes, none lost, but its energy once stood 0.46 % over
+    // its start (the quick subset holds completed runs to 0.2 %), so it is in the whole sweep only.
+    // The fast jet the guard stops: at Mach 0.1 the fluid's energy rose 2.0-3.1 % over its start at
+    // CFL 0.05-0.2, where the term on dynamic walls completes.
+    const json impact = {{"boundary", "adami-slip"}, {"pressure", "riemann"}, {"diffusion", "none"}, {"shifting", "fickian"}, {"shepard_every", 0}};
+    json c = paper_coarse();
+    c["schemes"] = impact;
+    c["schemes"]["shepard_every"] = 30;
+    add("impact-load schemes", "the paper's break, dx = 0.01 m", c, Expect::Completes, false);
+    json jet{{"tank", {{"length", 1.0}, {"height", 0.5}}},
+             {"water", {{{"x_min", 0.3}, {"x_max", 0.5}, {"depth", 0.05}, {"velocity", {20.0, 0.0}}}}},
+             {"resolution", {{"dx", 0.005}}},
+             {"physics", {{"c0", 200.0}}},
+             {"schemes", impact},
+             {"time", {{"end", 0.06}}},
+             {"outputs", {{"energy", {{"every", 0.001}}}}}};
+    add("impact-load schemes", "20 m/s onto a wall, c0 = 200 m/s (Mach 0.1)", jet, Expect::Either, true);
+  }
+  {
     json c = paper_coarse();
     c["gate"] = {{"lift_speed", 0.2}};
     c["obstacles"] = json::array();

@@ -70,6 +70,9 @@ TEST(CaseJson, BadInputNamesTheField) {
   EXPECT_EQ(field_of_error(b), "/schemes/diffusion");  // the Riemann term dissipates density itself
   b["schemes"]["diffusion"] = "none";
   EXPECT_EQ(field_of_error(b), "(accepted)");
+  b["time"]["cfl"] = 0.25;
+  EXPECT_EQ(field_of_error(b), "/time/cfl");  // unstable there with Beeman (validate_case)
+  b["time"]["cfl"] = 0.2;
   b["schemes"]["boundary"] = "repulsive";
   EXPECT_EQ(field_of_error(b), "/schemes/boundary");
   b["schemes"]["pressure"] = "godunov";

@@ -151,6 +151,12 @@ void validate_case(const CaseConfig& c) {
   require(std::isfinite(c.schemes.delta) && c.schemes.delta >= 0 && c.schemes.delta <= 1, "/schemes/delta", "must lie in [0, 1]");
   require(c.schemes.pressure != PressureKind::Riemann || c.schemes.diffusion == DiffusionKind::None, "/schemes/diffusion",
           "the riemann pressure term dissipates density jumps itself: set diffusion to none with it");
+  // Explicit in time, the Riemann term's dissipation has a step limit of its own, just above the
+  // default: on the paper's obstacle at dx 0.01 m with Beeman, CFL 0.22 drove the density out of
+  // the guard's band by t = 0.1 s and 0.25-0.4 grew the energy by 2.3-50 %, on Adami and dynamic
+  // walls alike; 0.2 ran every case of the report.
+  require(c.schemes.pressure != PressureKind::Riemann || c.schemes.integrator != IntegratorKind::Beeman || c.time.cfl <= 0.2 + 1e-12,
+          "/time/cfl", "with the riemann pressure term and the beeman integrator the step must keep CFL <= 0.2 (measured unstable at 0.22)");
   require(c.schemes.pressure != PressureKind::Riemann || c.schemes.boundary != BoundaryKind::Repulsive, "/schemes/boundary",
           "the riemann pressure term needs layered walls (dynamic, mdbc-* or adami-*), not the repulsive line");
   require(std::isfinite(c.time.end) && c.time.end > 0, "/time/end", "must be > 0");
