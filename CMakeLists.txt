@@ -58,7 +58,7 @@ add_compile_options(-fno-math-errno -fno-trapping-math)
 # still apply. The team replaced libgomp's regions, whose fork, join and barrier each make a futex
 # system call, dear in a virtual machine (an empty region 2.9 us, a barrier 1.34 us on a 2-core VM);
 # LLVM's libomp, the option before it, spins at a barrier for 200 ms, which with 8 clients polling a
-# running job back to back slowed the job by +377 and +401 % (README, Speed).
+# running job back to back slowed the job by +377 and +401 % (docs/performance.md).
 find_package(Threads REQUIRED)
 option(DAMBREAK_OPENMP "Take the thread count from OpenMP (OMP_NUM_THREADS); off: one thread" ON)
 add_library(dambreak_openmp INTERFACE)

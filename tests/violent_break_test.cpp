@@ -61,7 +61,7 @@ TEST(ViolentBreak, PerforatedObstacleDynamicWallsRiemann) {
 // 0.20-0.30 in double, and one single run (like the sanitizer build's) left the band at 0.698 rho0
 // at t = 0.72 s. With a band of 0.4 all sixteen completed, none lost, the largest deviation 0.369
 // (the others at most 0.297). Containment is what this test guards, so it runs with that band
-// (README: known limits).
+// (a known limit).
 TEST(ViolentBreak, SolidObstacleModifiedNoSlipWalls) { expect_contained("paper-obstacle-solid", "mdbc-no-slip", "none", 0.4); }
 
 // The contact spring behind modified walls on a fluid particle at (x, y), over every wall particle.

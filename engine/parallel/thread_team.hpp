@@ -3,7 +3,7 @@
 // call while its threads are awake: a waiting thread spins for kSpin before it sleeps on a futex,
 // and a thread that releases others calls the kernel only when one of them sleeps. libgomp, which
 // ran the engine's regions before, calls futex() at every fork, join and barrier, and a system
-// call is dear in a virtual machine (README, Speed). The spin is short so that a thread whose
+// call is dear in a virtual machine (docs/performance.md). The spin is short so that a thread whose
 // partner was taken off its core soon gives its own up (libomp's 200 ms spin did not).
 #include <cassert>
 #include <atomic>

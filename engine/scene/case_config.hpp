@@ -90,7 +90,7 @@ struct Schemes {
   PressureKind pressure = PressureKind::Central;
   ShiftingKind shifting = ShiftingKind::None;  // particle shifting after each step (particle_shifting.hpp)
   // Single: the fluid's pair sums in float (pair_source.hpp), as DualSPHysics computes its pair terms;
-  // the protocol errors move by under 1 % against double (README, Speed), and the paper case runs
+  // the protocol errors move by under 1 % against double (docs/performance.md), and the paper case runs
   // 13-23 % faster.
   PairPrecision pair_precision = PairPrecision::Single;
 };
@@ -187,7 +187,7 @@ double wall_sensor_x(const CaseConfig& config, WallSide wall, SensorPlacement pl
 SensorPlacement default_sensor_placement(BoundaryKind walls);
 
 // The most entries each list of a case may hold: enough for any study, bounded so that one
-// request cannot ask for unbounded memory or work (40,000 gauges once took 500 MB). README
+// request cannot ask for unbounded memory or work (40,000 gauges once took 500 MB). docs/service.md
 // lists them by these names.
 struct CountLimits {
   static constexpr std::size_t max_water_blocks = 16;

@@ -57,7 +57,7 @@ std::string wall_pressure_section(bool quick, VariantRuns& runs) {
   md << "### Buchner P1, by wall, viscosity and shifting\n\n"
      << "T = t sqrt(g/H), P = p/(rho g H), H = 0.6 m; the data: impact (P first above 0.3) at T = 2.62, sustained rise (the mean over the "
         "next 0.04 in T, 10 ms, first above 0.3) at T = 2.62, first peak 0.69, mean 0.55 over T in [3, 5]. A first-contact spike can set the "
-        "impact but not the sustained rise. The sensor sits on the wall face with mDBC walls, 2h into the water otherwise (README). Noise: RMS of "
+        "impact but not the sustained rise. The sensor sits on the wall face with mDBC walls, 2h into the water otherwise (docs/method.md). Noise: RMS of "
         "the series (every 5 ms) minus its 10 ms running mean after the impact. Runs to t = 1.25 s (T = 5.06). Artificial viscosity has alpha = 0.1 unless the row says otherwise. The sensor is at the data's stated height, "
         "y = 0.16 m, unless the row says 0.12 m (0.2 H, where SPHinXsys and PySPH set this curve; see the next section for why).\n\n"
      << kP1Header;

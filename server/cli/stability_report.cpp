@@ -35,7 +35,7 @@ std::string stability_markdown(const std::vector<StabilityRow>& rows, bool fast)
         "(positions, densities, the walls' terms and the update in double, as DualSPHysics does), where they "
         "subtract pressures of order rho g H = 5e3 Pa to resolve differences of order 10 Pa across a kernel: the "
         "rates move by about 1e-6 of their largest value against double, and the closed-form and Martin & Moyce "
-        "errors by under 4e-5 of theirs (README, Speed); `schemes.pair_precision: \"double\"` computes them in "
+        "errors by under 4e-5 of theirs (docs/performance.md); `schemes.pair_precision: \"double\"` computes them in "
         "double. These runs are in single.\n";
   return md.str();
 }
