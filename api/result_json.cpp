@@ -129,9 +129,9 @@ json pressure_fit_json(const PressureFit& f, const BuchnerSensor& sensor, double
 }
 }  // namespace
 
-json validation_json(const ValidationResult& v, const RunStats& s, double dx) {
+json validation_json(const ValidationResult& v, const RunStats& s) {
   json j{{"reference", to_name(kReferenceNames, v.reference)},
-         {"cost", {{"wall_seconds", s.wall_seconds}, {"particles", s.fluid_particles + s.wall_particles}, {"steps", s.steps}, {"dx", dx}}}};
+         {"cost", {{"wall_seconds", s.wall_seconds}, {"particles", s.fluid_particles + s.wall_particles}, {"steps", s.steps}, {"dx", s.dx}}}};
   if (v.reference == ReferenceKind::Buchner) {
     j["water_depth"] = v.h0;
     j["pressure_T_P"] = points_json(v.pressure);
@@ -199,7 +199,7 @@ json validation_json(const ValidationResult& v, const RunStats& s, double dx) {
   return j;
 }
 
-json result_json(const RunResult& r, double dx) {
+json result_json(const RunResult& r) {
   json j{{"status", status_name(r.status)}, {"message", r.message}, {"stats", stats_json(r.stats)}};
   if (r.front) j["front"] = front_json(*r.front);
   if (r.gauges) j["gauges"] = gauges_json(*r.gauges);
@@ -214,7 +214,7 @@ json result_json(const RunResult& r, double dx) {
   if (r.runup) j["runup"] = height_json(*r.runup);
   if (r.wall_pressure) j["wall_pressure"] = wall_pressure_json(*r.wall_pressure);
   if (r.cavities) j["cavities"] = cavities_json(*r.cavities);
-  if (r.validation) j["validation"] = validation_json(*r.validation, r.stats, dx);
+  if (r.validation) j["validation"] = validation_json(*r.validation, r.stats);
   return j;
 }
 

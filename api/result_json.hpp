@@ -2,7 +2,7 @@
 // RunResult -> JSON. Each part appears only if the case asked for it.
 #include <nlohmann/json.hpp>
 
-#include "engine/sim/run_result.hpp"
+#include "engine/observe/run_result.hpp"
 
 namespace dambreak::api {
 
@@ -15,8 +15,8 @@ nlohmann::json height_json(const HeightSeries& heights);
 nlohmann::json wall_pressure_json(const WallPressureSeries& series);
 nlohmann::json cavities_json(const CavitySeries& series);
 nlohmann::json frame_json(const Frame& frame, const std::vector<std::string>& fields = {});
-// Errors against the reference beside what the run cost (wall time, particles, steps, dx).
-nlohmann::json validation_json(const ValidationResult& v, const RunStats& stats, double dx);
-nlohmann::json result_json(const RunResult& result, double dx);
+// Errors against the reference beside what the run cost (wall time, particles, steps, the dx it ran at).
+nlohmann::json validation_json(const ValidationResult& v, const RunStats& stats);
+nlohmann::json result_json(const RunResult& result);
 
 }  // namespace dambreak::api

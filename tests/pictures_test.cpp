@@ -26,7 +26,7 @@ using nlohmann::json;
 json paper_result() {
   const CaseConfig c = test::preset_case("paper-obstacle-solid", {{"resolution.dx", "0.02"}, {"time.end", "0.3"}, {"outputs.frames.times", "[0.0, 0.25]"}});
   Simulation sim(c);
-  json r = api::result_json(sim.run(), c.resolution.dx);
+  json r = api::result_json(sim.run());
   r["case"] = api::case_to_json(c);
   return r;
 }

@@ -23,7 +23,7 @@ namespace {
 
 std::string result_bytes(const CaseConfig& config) {
   Simulation sim(config);
-  nlohmann::json r = api::result_json(sim.run(), config.resolution.dx);
+  nlohmann::json r = api::result_json(sim.run());
   r["stats"].erase("wall_seconds");
   r["stats"].erase("particle_steps_per_second");
   r["stats"].erase("threads");  // the team the run had, which is what the thread test changes

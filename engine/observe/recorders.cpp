@@ -258,6 +258,7 @@ void Recorders::fill(RunResult& out) const {
 
 RunResult initial_result(const CaseConfig& config) {
   RunResult r;
+  r.stats.dx = config.resolution.dx, r.stats.h = smoothing_length(config);
   Recorders(config, {}).fill(r);
   return r;
 }

@@ -9,7 +9,7 @@
 #include "engine/physics/sph_rates.hpp"
 #include "engine/reference/shallow_water.hpp"
 #include "engine/scene/scene.hpp"
-#include "engine/sim/run_result.hpp"
+#include "engine/observe/run_result.hpp"
 
 namespace dambreak {
 

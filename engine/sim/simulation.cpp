@@ -126,6 +126,7 @@ RunResult Simulation::result() const {
   r.status = status_;
   r.message = message_;
   RunStats& s = r.stats;
+  s.dx = cfg_.resolution.dx, s.h = smoothing_length(cfg_);
   s.fluid_particles = scene_.fluid.size();
   s.wall_particles = scene_.walls.size();
   s.steps = steps_;

@@ -13,7 +13,7 @@
 #include "engine/physics/particle_shifting.hpp"
 #include "engine/physics/sph_rates.hpp"
 #include "engine/scene/scene.hpp"
-#include "engine/sim/run_result.hpp"
+#include "engine/observe/run_result.hpp"
 #include "engine/sim/stability_guard.hpp"
 
 namespace dambreak {

@@ -19,7 +19,7 @@ nlohmann::json run_case_json(const nlohmann::json& body, bool progress) {
   Simulation sim(config);
   RunControl control;
   if (progress) control.on_progress = [](const Progress& p) { print_progress(p); };
-  nlohmann::json r = api::result_json(sim.run(control), config.resolution.dx);
+  nlohmann::json r = api::result_json(sim.run(control));
   r["case"] = api::case_to_json(config);
   return r;
 }

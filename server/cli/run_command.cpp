@@ -52,7 +52,7 @@ int run_command(const Args& given) {
   RunControl control;
   if (!quiet) control.on_progress = [](const Progress& p) { print_progress(p); };
   const RunResult result = sim.run(control);
-  nlohmann::json j = api::result_json(result, config.resolution.dx);
+  nlohmann::json j = api::result_json(result);
   j["case"] = api::case_to_json(config);
   if (out_file.empty()) {
     std::cout << j.dump(2) << "\n";

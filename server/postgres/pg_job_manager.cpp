@@ -133,7 +133,7 @@ std::shared_ptr<Job> PgJobManager::submit(nlohmann::json case_json, CaseConfig c
     if (stopping_) throw service::QueueFull("the server is shutting down");
   }
   const double memory = estimate_cost(config).memory_bytes;
-  const auto empty = api::result_json(initial_result(config), config.resolution.dx);
+  const auto empty = api::result_json(initial_result(config));
   const std::string now = service::utc_now();
   auto c = pool_.acquire();
   Transaction t(*c);

@@ -15,12 +15,11 @@ void run_job(Job& job, double snapshot_interval, const RunHooks& hooks) {
     r.started = r.updated = utc_now();
   });
   hooks.progress(job);
-  const double dx = job.config.resolution.dx;
   std::shared_ptr<const nlohmann::json> final_results;
   try {
     Simulation sim(job.config);
     auto keep = [&](const RunResult& result) {
-      auto snapshot = std::make_shared<const nlohmann::json>(api::result_json(result, dx));
+      auto snapshot = std::make_shared<const nlohmann::json>(api::result_json(result));
       job.set_results(snapshot);
       return snapshot;
     };

@@ -76,7 +76,7 @@ std::shared_ptr<Job> LocalJobManager::submit(nlohmann::json case_json, CaseConfi
     });
     store_.save_case(id, job->case_json);
     // The results index is answerable from the start: each part the case asks for, still empty.
-    auto empty = std::make_shared<const nlohmann::json>(api::result_json(initial_result(job->config), job->config.resolution.dx));
+    auto empty = std::make_shared<const nlohmann::json>(api::result_json(initial_result(job->config)));
     store_.save_results(id, *empty);
     job->set_results(std::move(empty));
     persist(*job);

@@ -84,6 +84,7 @@ struct ValidationResult {
 };
 
 struct RunStats {
+  double dx = 0, h = 0;                  // the particle spacing and smoothing length the run used [m]
   std::size_t fluid_particles = 0, wall_particles = 0;
   long steps = 0, rate_evaluations = 0;
   double simulated_time = 0, wall_seconds = 0;
