@@ -24,8 +24,9 @@ endif()
 
 # Sanitizer builds (see CMakePresets.json): e.g. -DDAMBREAK_SANITIZE=address,undefined or thread.
 set(DAMBREAK_SANITIZE "" CACHE STRING "Comma-separated -fsanitize= list")
-# -g1 (line tables: reports keep file and line) rather than -g: measured, the full debug info made
-# the ASan + UBSan build of sph_rates.cpp take 257 s against 183 s, and http_api.cpp 109 s against 66 s.
+# -g1 (line tables: reports keep file and line) rather than -g: the full debug info makes the
+# ASan + UBSan build of the largest files (sph_rates.cpp, http_api.cpp) markedly slower to compile
+# (measured: docs/performance.md).
 # ThreadSanitizer leaves the engine out (it is added after engine/ below) but for its thread team
 # (engine/CMakeLists.txt): in that build without OpenMP each simulation's team is the one thread
 # that owns it, so what TSan is for (the workers, queue, stores and HTTP threads, and the team in
@@ -56,9 +57,9 @@ add_compile_options(-fno-math-errno -fno-trapping-math)
 # OpenMP gives its size (OMP_NUM_THREADS, and omp_set_num_threads for each job's share) and the
 # simd pragmas. Off for the ThreadSanitizer and fuzz builds (one thread there); the simd pragmas
 # still apply. The team replaced libgomp's regions, whose fork, join and barrier each make a futex
-# system call, dear in a virtual machine (an empty region 2.9 us, a barrier 1.34 us on a 2-core VM);
-# LLVM's libomp, the option before it, spins at a barrier for 200 ms, which with 8 clients polling a
-# running job back to back slowed the job by +377 and +401 % (docs/performance.md).
+# system call, dear in a virtual machine; LLVM's libomp, the option before it, spins at a barrier
+# for 200 ms (its KMP_BLOCKTIME default), which with 8 clients polling a running job back to back
+# slowed the job several times over (measured: docs/performance.md).
 find_package(Threads REQUIRED)
 option(DAMBREAK_OPENMP "Take the thread count from OpenMP (OMP_NUM_THREADS); off: one thread" ON)
 add_library(dambreak_openmp INTERFACE)
@@ -80,8 +81,7 @@ pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)
 add_subdirectory(engine)
 # Sanitizer and fuzz builds: -O1 for everything but the engine. The engine keeps -O3, so the
 # long physics tests run at the same speed under the sanitizers; the JSON, HTTP and test code
-# compiles in well under half the time: measured on a 2-core AVX2 machine, GCC with ASan + UBSan
-# took 289 s for server/service/http_api.cpp at -O3 and 120 s at -O1.
+# compiles much faster (measured: docs/performance.md).
 if(DAMBREAK_SANITIZE OR DAMBREAK_FUZZ)
   add_compile_options(-O1)
 endif()

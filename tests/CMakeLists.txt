@@ -4,8 +4,9 @@ add_library(dambreak_test_support INTERFACE)
 target_link_libraries(dambreak_test_support INTERFACE dambreak_api GTest::gtest_main)
 
 # LONG: a gtest filter (a:b:c, wildcards allowed) of the tests labelled `long` instead of `unit`:
-# whole violent runs of a minute or more under the sanitizers, whose code the shorter tests run
-# too. The default suite runs them; the ASan + UBSan pass of `.ci/run` leaves them out.
+# whole violent runs, slow under the sanitizers (measured: docs/performance.md), whose code the
+# shorter tests run too. The default suite runs them; the ASan + UBSan pass of `.ci/run` leaves
+# them out.
 # TIMEOUT: seconds a test of the file may take (ctest's default otherwise).
 function(dambreak_test name)
   cmake_parse_arguments(TEST "" "LONG;TIMEOUT" "" ${ARGN})

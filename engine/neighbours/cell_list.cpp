@@ -11,9 +11,8 @@ namespace {
 // stayed skipped at once when listing the particles that changed cell.
 constexpr std::int32_t kKeyChunk = 64;
 // With more than one particle in this many changing cell, the store is counting-sorted anew: the
-// two cost the same near 1 in 45 (8,000 particles, 9 extra fields, one thread: at about 2.2 %
-// movers 107-116 us against 112-113 us a rebuild; at 4.4 %, 161-172 against 111-112 us; at 0.3 %,
-// 28-31 against 52-56 us).
+// two cost the same near 1 in 45 (measured on 8,000 particles with 9 extra fields, one thread:
+// docs/performance.md).
 constexpr std::size_t kParticlesPerMover = 48;
 
 // key[i] = the cell of (x[i], y[i]) for i in [lo, hi), their range into [key_min, key_max]; returns

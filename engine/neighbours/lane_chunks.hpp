@@ -53,7 +53,8 @@ using LaneSums = LaneSumsOf<double>;
 // LaneIndex: the width of the live lanes' compares, that of the lanes' values (64 bits for
 // doubles, 32 for floats): other widths cost the packing or widening of their masks (measured).
 // Always inlined, and so must the lane be (the callers mark theirs): a lane called as a function
-// cannot be vectorised, and GCC stops inlining in the large rate functions (measured: 2x slower).
+// cannot be vectorised, and GCC stops inlining in the large rate functions (measured:
+// docs/performance.md).
 template <class LaneIndex = std::int64_t, class Keep, class Lane>
 [[gnu::always_inline]] inline void for_each_kept_chunk(IndexRange r, std::int32_t n, Keep&& keep, Lane&& lane) {
   if (n < kLanes) {

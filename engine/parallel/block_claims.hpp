@@ -4,10 +4,10 @@
 // (own_stretch, threads.hpp) wrote and whose data sit in its core's cache, then takes what is
 // left of the other threads' shares from their far ends. A core slowed for a moment (by another
 // job or an HTTP request) still does not hold the other at the barrier, as with a dynamic
-// schedule, but each block runs where its data are. Measured on a 2-core AMD EPYC (Zen 5), the
-// paper case to 0.15 s, three rounds in one sitting: its two threads spent 2.38-2.43 s in the
-// blocks under a dynamic schedule (half of each thread's blocks read particles the other core had
-// written), 1.83-1.85 s own share first, against 1.77-1.79 s for one thread alone.
+// schedule, but each block runs where its data are: under a dynamic schedule half of each
+// thread's blocks read particles the other core had written, and the two threads spent much
+// longer in the blocks than one thread alone; own share first comes close to one thread alone
+// (measured: docs/performance.md).
 // Each block is claimed once (an atomic exchange): an owner stops at the first block a thief has
 // claimed and a thief at the first one its owner (or an earlier thief) has, so an owner's blocks
 // are a prefix of its share and the thieves' a suffix.

@@ -2,8 +2,8 @@
 // How far apart a team's first two threads run: the time a cache line takes to go from one core
 // to the other and back (two hand-offs of one atomic). On a virtual machine the host puts two
 // vCPUs on the two hyperthreads of one core, on cores that share a cache or on cores apart, and
-// the guest can neither see nor choose which (on the 2-core EPYC of docs/performance.md: 63-81 ns
-// a round trip and two threads 1.19x one; 93-102 ns and 1.86-1.88x; 299-397 ns and 1.54-1.55x).
+// the guest can neither see nor choose which, and which one it is decides what two threads gain
+// (measured: docs/performance.md).
 // `dambreak bench` prints it beside each timing so a timing says which it had.
 #include <chrono>
 #include <optional>

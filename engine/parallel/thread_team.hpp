@@ -4,7 +4,8 @@
 // and a thread that releases others calls the kernel only when one of them sleeps. libgomp, which
 // ran the engine's regions before, calls futex() at every fork, join and barrier, and a system
 // call is dear in a virtual machine (docs/performance.md). The spin is short so that a thread whose
-// partner was taken off its core soon gives its own up (libomp's 200 ms spin did not).
+// partner was taken off its core soon gives its own up (libomp's spin, 200 ms by its KMP_BLOCKTIME
+// default, did not).
 #include <cassert>
 #include <atomic>
 #include <chrono>

@@ -15,8 +15,8 @@
 namespace dambreak {
 
 // Below this many particles an O(N) pass (sorting, the equation of state, the integrator's
-// update, the guard) runs on one thread: starting a team costs more than it saves (measured:
-// Martin & Moyce's 1,868 particles ran 1.8x slower with those passes parallel).
+// update, the guard) runs on one thread: starting a team costs more than it saves (measured on
+// Martin & Moyce's 1,868 particles: docs/performance.md).
 inline constexpr long kParallelMin = 4096;
 
 inline int max_threads() {
@@ -38,7 +38,7 @@ inline void set_max_threads(int n) {
 
 // The threads each of `workers` jobs running at once gets, so that together they do not
 // outnumber this process's threads (at least one each): two paper-case jobs at once on two cores
-// took 16.0-16.9 s as a batch on one thread each, 19.2-20.9 s on two threads each.
+// finish sooner as a batch on one thread each than on two threads each (measured: docs/service.md).
 inline int threads_per_worker(int workers) { return workers > 1 ? std::max(1, max_threads() / workers) : max_threads(); }
 
 // Which thread of a parallel region this is (index, of size) and the barrier the region's

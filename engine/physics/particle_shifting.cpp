@@ -25,7 +25,8 @@ template <class Kernel>
   for (std::int32_t j = r.begin; j < r.end; ++j) {
     const double dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
     // The kernel's gradient at r = 2h is zero: clamped to the support, no branch is left to keep
-    // the loop from vectorising (with one, it ran scalar: 68 % of Buchner's run at dx 0.01 m).
+    // the loop from vectorising (with one, it ran scalar and took most of Buchner's run at
+    // dx 0.01 m: measured, docs/performance.md).
     const double f = k.grad_factor(std::min(r2, support2)) * vol[j];  // V_j grad_i W_ij = f (x_i - x_j)
     gcx += f * dx, gcy += f * dy, div -= f * r2;
   }

@@ -3,7 +3,8 @@
 // AVX-512: the 8 particles j of a chunk are loaded once into both halves of a 16-float register,
 // the low half paired with particle i0 and the high half with i1, the next particle of the same
 // row, over the union of their neighbour ranges. One particle's 8 float lanes fill half an AVX-512
-// register (16 consecutive j for one i instead ran 6 % slower, most of the extra lanes dead), and
+// register (16 consecutive j for one i instead ran slower, most of the extra lanes dead: measured,
+// docs/performance.md), and
 // a row's consecutive particles, in one or two neighbouring cells, have nearly the same ranges.
 // Each pair of particles also shares the ranges' lookups and the per-particle sums (a tree of
 // the lanes, where LaneSumsOf adds them in lane order): measured, about half the pair loop's time
@@ -127,7 +128,8 @@ DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2& k, const PairCon
     const __m512i j = _mm512_add_epi32(_mm512_set1_epi32(first), lane_j);
     const __mmask16 live = _mm512_cmpge_epi32_mask(j, _mm512_max_epi32(from, _mm512_set1_epi32(b))) & _mm512_cmplt_epi32_mask(j, end);
     // The skip test needs no margin here (it is the lanes' own r^2) but keeps one: with the lanes'
-    // own compare as the test, bit-identical, the paper case ran 1.20-1.23 s against 1.15-1.17 s.
+    // own compare as the test the results were bit-identical but the paper case ran slower
+    // (measured: docs/performance.md).
     if ((_mm512_cmp_ps_mask(r2, skip_beyond2, _CMP_LT_OQ) & live) == 0) continue;  // no neighbour of either in this chunk
     const __mmask16 inside = live & _mm512_cmp_ps_mask(r2, support2, _CMP_LT_OQ);
     // grad_i W_ij = f (x_i - x_j), f = grad_scale (1 - q/2)^3 (wendland_c2.hpp), zero outside.

@@ -1,8 +1,9 @@
 #pragma once
 // Runs a study's cost-model calibrations one at a time on a thread of its own, created with the
 // server (at the workers' priority). HTTP threads run at nice 19 so that polling never slows the
-// physics; a calibration run there, beside busy workers, was starved for over 30 s. One at a time
-// also bounds what concurrent study requests can take from the workers.
+// physics; a calibration run there, beside busy workers, was starved (measured:
+// docs/performance.md). One at a time also bounds what concurrent study requests can take from
+// the workers.
 #include <condition_variable>
 #include <deque>
 #include <functional>

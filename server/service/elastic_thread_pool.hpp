@@ -1,7 +1,8 @@
 #pragma once
 // The HTTP server's threads. cpp-httplib runs each connection on one pool thread from its first
 // byte to its close, keep-alive included, so a fixed pool of 32 was held by 32 connections that
-// sent nothing: with 40 such connections open, GET /health took 4.7 s (the keep-alive timeout).
+// sent nothing: with 40 such connections open, GET /health waited until one of them reached the
+// keep-alive timeout (measured: docs/service.md).
 // This pool starts a thread whenever a connection finds none idle, up to a high limit, and lets
 // the threads above its floor end after a while without work.
 #include <httplib.h>

@@ -17,8 +17,8 @@ HttpServer::HttpServer(int max_threads) {
   set_keep_alive_timeout(5);
   set_read_timeout(10);
   // An answer goes out as its header and then its body: with Nagle's algorithm the body waited for
-  // the client's delayed acknowledgement of the header (measured: 26 ms an answer to a client
-  // polling over one keep-alive connection, against under 1 ms without it).
+  // the client's delayed acknowledgement of the header, on every answer to a client polling over
+  // one keep-alive connection (measured: docs/performance.md).
   set_tcp_nodelay(true);
 }
 
