@@ -1,4 +1,4 @@
-add_library(dambreak_api case_json.cpp json_input.cpp formats/csv_series.cpp formats/vtk_frames.cpp result_json.cpp presets.cpp stability_suite.cpp comparison.cpp
+add_library(dambreak_api json/case_json.cpp json/json_input.cpp json/result_json.cpp presets/presets.cpp formats/csv_series.cpp formats/vtk_frames.cpp
   render/png_image.cpp render/pictures.cpp render/bitmap_font.cpp render/colour_scale.cpp render/frame_picture.cpp
   render/gif_animation.cpp)
 # libpng (Debian's libpng-dev) encodes the particle snapshots.

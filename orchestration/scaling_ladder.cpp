@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <string>
 
-#include "api/case_json.hpp"
-#include "api/presets.hpp"
+#include "api/json/case_json.hpp"
+#include "api/presets/presets.hpp"
 #include "engine/neighbours/cell_grid.hpp"
 #include "engine/neighbours/lane_chunks.hpp"
 #include "engine/parallel/threads.hpp"

@@ -18,7 +18,7 @@ target_link_libraries(dambreak_service PUBLIC dambreak_orchestration PkgConfig::
 add_library(dambreak_postgres postgres/connection.cpp postgres/migrations.cpp postgres/pg_job_manager.cpp postgres/pg_study_store.cpp)
 target_link_libraries(dambreak_postgres PUBLIC dambreak_service PkgConfig::LIBPQ)
 
-add_library(dambreak_cli cli/case_source.cpp cli/option_values.cpp cli/stability_command.cpp cli/stability_report.cpp cli/compare_command.cpp cli/study_command.cpp cli/render_command.cpp cli/report_command.cpp cli/report_sections.cpp cli/variant_runs.cpp cli/defaults_scorecard.cpp cli/impact_load_section.cpp)
+add_library(dambreak_cli cli/case_source.cpp cli/option_values.cpp cli/stability_command.cpp cli/compare_command.cpp cli/study_command.cpp cli/render_command.cpp cli/report_command.cpp)
 target_link_libraries(dambreak_cli PUBLIC dambreak_orchestration)
 
 add_executable(dambreak main.cpp cli/run_command.cpp cli/bench_command.cpp cli/serve_command.cpp cli/presets_command.cpp)

@@ -67,12 +67,12 @@ target_link_libraries(poll_slowdown_bench PRIVATE dambreak_service dambreak_post
 
 # Quick subset of the stability sweep (label stability).
 add_executable(stability_test stability_test.cpp)
-target_link_libraries(stability_test PRIVATE dambreak_test_support dambreak_cli)
+target_link_libraries(stability_test PRIVATE dambreak_test_support dambreak_orchestration)
 gtest_discover_tests(stability_test PROPERTIES LABELS "stability" DISCOVERY_TIMEOUT 60)
 
-# The report's scorecard of issue 8's goals (server/cli), on result JSON made by hand.
+# The report's scorecard of issue 8's goals (orchestration/report), on result JSON made by hand.
 add_executable(report_scorecard_test report_scorecard_test.cpp)
-target_link_libraries(report_scorecard_test PRIVATE dambreak_test_support dambreak_cli)
+target_link_libraries(report_scorecard_test PRIVATE dambreak_test_support dambreak_orchestration)
 gtest_discover_tests(report_scorecard_test PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
 # The command line, end to end: a preset runs and prints its validation.

@@ -1,9 +1,9 @@
 // The case schema: presets parse and round-trip; bad input names the field at fault.
 #include <gtest/gtest.h>
 
-#include "api/case_json.hpp"
-#include "api/json_input.hpp"
-#include "api/presets.hpp"
+#include "api/json/case_json.hpp"
+#include "api/json/json_input.hpp"
+#include "api/presets/presets.hpp"
 
 namespace dambreak::api {
 namespace {

@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "api/result_json.hpp"
+#include "api/json/result_json.hpp"
 #include "engine/observe/cavities.hpp"
 #include "engine/reference/buchner.hpp"
 #include "engine/reference/martin_moyce.hpp"

@@ -7,14 +7,14 @@
 #include <regex>
 #include <tuple>
 
-#include "api/case_json.hpp"
-#include "api/presets.hpp"
+#include "api/json/case_json.hpp"
+#include "api/presets/presets.hpp"
 #include "api/render/bitmap_font.hpp"
 #include "api/render/frame_picture.hpp"
 #include "api/render/gif_animation.hpp"
 #include "api/render/pictures.hpp"
 #include "api/render/png_image.hpp"
-#include "api/result_json.hpp"
+#include "api/json/result_json.hpp"
 #include "engine/sim/simulation.hpp"
 #include "test_cases.hpp"
 

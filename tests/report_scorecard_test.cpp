@@ -4,9 +4,9 @@
 
 #include <cmath>
 
-#include "server/cli/report_sections.hpp"
+#include "orchestration/report/report_sections.hpp"
 
-namespace dambreak::cli {
+namespace dambreak::orchestration {
 namespace {
 
 using nlohmann::json;
@@ -99,4 +99,4 @@ TEST(ReportScorecard, ARunThatStoppedEarlyMeetsNothingItHasNoFigureFor) {
 }
 
 }  // namespace
-}  // namespace dambreak::cli
+}  // namespace dambreak::orchestration

@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "api/result_json.hpp"
+#include "api/json/result_json.hpp"
 #include "engine/parallel/block_claims.hpp"
 #include "engine/parallel/threads.hpp"
 #include "engine/sim/simulation.hpp"

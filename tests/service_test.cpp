@@ -17,8 +17,8 @@
 #include <sstream>
 #include <tuple>
 
-#include "api/case_json.hpp"
-#include "api/presets.hpp"
+#include "api/json/case_json.hpp"
+#include "api/presets/presets.hpp"
 #include "api/render/gif_animation.hpp"
 #include "api/render/png_image.hpp"
 #include "engine/parallel/threads.hpp"

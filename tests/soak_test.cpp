@@ -7,8 +7,8 @@
 #include <fstream>
 #include <random>
 
-#include "api/case_json.hpp"
-#include "api/presets.hpp"
+#include "api/json/case_json.hpp"
+#include "api/presets/presets.hpp"
 #include "engine/scene/case_cost.hpp"
 #include "service_fixture.hpp"
 

@@ -3,20 +3,19 @@
 // energy never grows (fixed walls do no work on the fluid).
 #include <gtest/gtest.h>
 
-#include "api/stability_suite.hpp"
-#include "server/cli/stability_report.hpp"
+#include "orchestration/stability/stability_report.hpp"
 
 namespace dambreak {
-namespace api {
+namespace orchestration {
 void PrintTo(const StabilityCase& c, std::ostream* os) { *os << c.group << ": " << c.name; }
-}  // namespace api
+}  // namespace orchestration
 namespace {
 
-class QuickStability : public ::testing::TestWithParam<api::StabilityCase> {};
+class QuickStability : public ::testing::TestWithParam<orchestration::StabilityCase> {};
 
 TEST_P(QuickStability, CompletesOrStopsWithAReason) {
-  const api::StabilityCase& sc = GetParam();
-  const cli::StabilityRow row = cli::run_stability_case(sc);
+  const orchestration::StabilityCase& sc = GetParam();
+  const orchestration::StabilityRow row = orchestration::run_stability_case(sc);
   EXPECT_TRUE(row.as_expected) << sc.name << ": expected " << row.expected << ", got " << row.status << " " << row.reason;
   EXPECT_EQ(row.lost, 0u) << row.reason;
   if (row.status == "completed") {
@@ -29,8 +28,8 @@ TEST_P(QuickStability, CompletesOrStopsWithAReason) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Sweep, QuickStability, ::testing::ValuesIn(api::stability_suite(true)),
-                         [](const ::testing::TestParamInfo<api::StabilityCase>& info) {
+INSTANTIATE_TEST_SUITE_P(Sweep, QuickStability, ::testing::ValuesIn(orchestration::stability_suite(true)),
+                         [](const ::testing::TestParamInfo<orchestration::StabilityCase>& info) {
                            std::string n = info.param.group + "_" + std::to_string(info.index);
                            for (char& ch : n)
                              if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';

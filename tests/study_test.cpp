@@ -5,12 +5,12 @@
 
 #include <cmath>
 
-#include "api/case_json.hpp"
+#include "api/json/case_json.hpp"
 #include "engine/scene/case_cost.hpp"
-#include "api/presets.hpp"
+#include "api/presets/presets.hpp"
 #include "orchestration/scaling_ladder.hpp"
-#include "orchestration/study_plan.hpp"
-#include "orchestration/study_report.hpp"
+#include "orchestration/study/study_plan.hpp"
+#include "orchestration/study/study_report.hpp"
 
 namespace dambreak {
 namespace {

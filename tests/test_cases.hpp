@@ -4,8 +4,8 @@
 #include <utility>
 #include <vector>
 
-#include "api/case_json.hpp"
-#include "api/presets.hpp"
+#include "api/json/case_json.hpp"
+#include "api/presets/presets.hpp"
 
 namespace dambreak::test {
 

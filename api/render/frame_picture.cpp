@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "api/case_json.hpp"
+#include "api/json/case_json.hpp"
 #include "api/render/bitmap_font.hpp"
 #include "api/render/gif_animation.hpp"
 #include "engine/scene/case_config.hpp"

@@ -7,8 +7,8 @@
 #include <string>
 #include <thread>
 
-#include "api/case_json.hpp"
-#include "api/result_json.hpp"
+#include "api/json/case_json.hpp"
+#include "api/json/result_json.hpp"
 #include "engine/parallel/core_round_trip.hpp"
 #include "engine/parallel/threads.hpp"
 #include "engine/scene/scheme_names.hpp"

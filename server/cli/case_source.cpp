@@ -4,8 +4,8 @@
 #include <iterator>
 #include <stdexcept>
 
-#include "api/json_input.hpp"
-#include "api/presets.hpp"
+#include "api/json/json_input.hpp"
+#include "api/presets/presets.hpp"
 
 namespace dambreak::cli {
 

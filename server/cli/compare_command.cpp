@@ -3,26 +3,13 @@
 #include <fstream>
 #include <iostream>
 
-#include "api/case_json.hpp"
-#include "api/comparison.hpp"
-#include "api/presets.hpp"
-#include "api/result_json.hpp"
-#include "engine/sim/simulation.hpp"
+#include "orchestration/comparison.hpp"
+#include "orchestration/case_run.hpp"
 #include "server/cli/case_source.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/progress_bar.hpp"
 
 namespace dambreak::cli {
-
-nlohmann::json run_case_json(const nlohmann::json& body, bool progress) {
-  const CaseConfig config = api::parse_and_validate_case(body);
-  Simulation sim(config);
-  RunControl control;
-  if (progress) control.on_progress = [](const Progress& p) { print_progress(p); };
-  nlohmann::json r = api::result_json(sim.run(control));
-  r["case"] = api::case_to_json(config);
-  return r;
-}
 
 int compare_command(const Args& args) {
   std::vector<std::string> names;
@@ -49,9 +36,9 @@ int compare_command(const Args& args) {
     (n.size() > 5 && n.substr(n.size() - 5) == ".json" ? source.file : source.preset) = n;
     source.overrides = overrides;
     std::cerr << n << "\n";
-    results.push_back(run_case_json(load_case_json(source), true));
+    results.push_back(orchestration::run_case_json(load_case_json(source), [](const Progress& p) { print_progress(p); }));
   }
-  const nlohmann::json cmp = api::compare_results(names[0], results[0], names[1], results[1]);
+  const nlohmann::json cmp = orchestration::compare_results(names[0], results[0], names[1], results[1]);
   if (out.empty()) std::cout << cmp.dump(2) << "\n";
   else std::ofstream(out) << cmp.dump(2) << "\n";
   return 0;

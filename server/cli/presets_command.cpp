@@ -1,7 +1,7 @@
 #include <iostream>
 #include <stdexcept>
 
-#include "api/presets.hpp"
+#include "api/presets/presets.hpp"
 #include "server/cli/commands.hpp"
 
 namespace dambreak::cli {

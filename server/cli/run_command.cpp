@@ -3,9 +3,9 @@
 #include <fstream>
 #include <iostream>
 
-#include "api/case_json.hpp"
+#include "api/json/case_json.hpp"
 #include "api/formats/vtk_frames.hpp"
-#include "api/result_json.hpp"
+#include "api/json/result_json.hpp"
 #include "server/cli/case_source.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/progress_bar.hpp"

@@ -7,11 +7,13 @@
 #include <iostream>
 #include <sstream>
 
-#include "orchestration/study_plan.hpp"
-#include "orchestration/study_report.hpp"
+#include "orchestration/case_run.hpp"
+#include "orchestration/study/study_plan.hpp"
+#include "orchestration/study/study_report.hpp"
 #include "server/cli/case_source.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/option_values.hpp"
+#include "server/cli/progress_bar.hpp"
 
 namespace dambreak::cli {
 
@@ -63,7 +65,7 @@ int study_command(const Args& given) {
   std::vector<orchestration::StudyRun> runs;
   for (const auto& rung : plan.rungs) {
     std::cerr << rung.variant.dump() << " dx = " << rung.dx << " (predicted " << rung.predicted_seconds << " s)\n";
-    runs.push_back({rung.variant, rung.dx, run_case_json(rung.case_json, true), rung.predicted_seconds});
+    runs.push_back({rung.variant, rung.dx, orchestration::run_case_json(rung.case_json, [](const Progress& p) { print_progress(p); }), rung.predicted_seconds});
   }
   nlohmann::json table = orchestration::study_table(runs);
   table["plan"] = plan.summary;

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <set>
 
-#include "api/case_json.hpp"
-#include "api/result_json.hpp"
+#include "api/json/case_json.hpp"
+#include "api/json/result_json.hpp"
 #include "engine/observe/recorders.hpp"
 #include "engine/parallel/threads.hpp"
 #include "engine/scene/case_cost.hpp"

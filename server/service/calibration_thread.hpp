@@ -11,7 +11,7 @@
 #include <mutex>
 #include <thread>
 
-#include "orchestration/study_plan.hpp"
+#include "orchestration/study/study_plan.hpp"
 
 namespace dambreak::service {
 

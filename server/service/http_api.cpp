@@ -1,17 +1,17 @@
 // Engine headers (Eigen) before httplib.h, whose macros upset Eigen's templates.
-#include "api/case_json.hpp"
-#include "api/comparison.hpp"
+#include "api/json/case_json.hpp"
+#include "orchestration/comparison.hpp"
 #include "api/formats/csv_series.hpp"
 #include "api/formats/vtk_frames.hpp"
-#include "api/json_input.hpp"
+#include "api/json/json_input.hpp"
 #include "api/render/frame_picture.hpp"
 #include "api/render/pictures.hpp"
-#include "api/presets.hpp"
-#include "api/result_json.hpp"
+#include "api/presets/presets.hpp"
+#include "api/json/result_json.hpp"
 #include "engine/observe/recorders.hpp"
 #include "engine/scene/case_cost.hpp"
-#include "orchestration/study_plan.hpp"
-#include "orchestration/study_report.hpp"
+#include "orchestration/study/study_plan.hpp"
+#include "orchestration/study/study_report.hpp"
 #include "server/service/http_api.hpp"
 #include "server/service/problem.hpp"
 
@@ -644,7 +644,7 @@ void HttpApi::get_comparison(const httplib::Request& req, httplib::Response& res
     }
     results[k] = jobs_.results(*job);
   }
-  send_json(res, api::compare_results(ids[0], results[0] ? *results[0] : json::object(), ids[1], results[1] ? *results[1] : json::object()));
+  send_json(res, orchestration::compare_results(ids[0], results[0] ? *results[0] : json::object(), ids[1], results[1] ? *results[1] : json::object()));
 }
 
 json HttpApi::openapi() const {

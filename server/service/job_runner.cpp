@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <memory>
 
-#include "api/result_json.hpp"
+#include "api/json/result_json.hpp"
 #include "engine/sim/simulation.hpp"
 #include "server/service/job_manager.hpp"
 

@@ -4,8 +4,8 @@
 
 #include <cstdio>
 
-#include "api/case_json.hpp"
-#include "orchestration/study_report.hpp"
+#include "api/json/case_json.hpp"
+#include "orchestration/study/study_report.hpp"
 
 namespace dambreak::service {
 

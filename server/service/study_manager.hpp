@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "orchestration/study_plan.hpp"
+#include "orchestration/study/study_plan.hpp"
 #include "server/service/job_manager.hpp"
 #include "server/service/logger.hpp"
 #include "server/service/study_store.hpp"

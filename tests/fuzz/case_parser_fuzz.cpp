@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <string>
 
-#include "api/case_json.hpp"
-#include "api/json_input.hpp"
+#include "api/json/case_json.hpp"
+#include "api/json/json_input.hpp"
 #include "engine/scene/case_cost.hpp"
 #include "engine/scene/scene.hpp"
 

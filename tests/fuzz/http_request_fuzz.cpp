@@ -25,8 +25,8 @@
 #include <string>
 #include <thread>
 
-#include "api/case_json.hpp"
-#include "api/presets.hpp"
+#include "api/json/case_json.hpp"
+#include "api/presets/presets.hpp"
 #include "server/service/http_api.hpp"
 #include "server/service/http_server.hpp"
 #include "server/service/local_job_manager.hpp"

@@ -9,11 +9,11 @@
 #include <vector>
 
 #include "engine/reference/buchner.hpp"
-#include "orchestration/ensemble.hpp"
-#include "orchestration/study_report.hpp"
-#include "server/cli/report_sections.hpp"
+#include "orchestration/report/ensemble.hpp"
+#include "orchestration/study/study_report.hpp"
+#include "orchestration/report/report_sections.hpp"
 
-namespace dambreak::cli {
+namespace dambreak::orchestration {
 
 using nlohmann::json;
 using orchestration::Spread;
@@ -283,4 +283,4 @@ std::string impact_load_section(bool quick, VariantRuns& runs) {
   return md.str() + "\n" + (stops.str().empty() ? "" : "Runs that did not complete:\n\n" + stops.str() + "\n");
 }
 
-}  // namespace dambreak::cli
+}  // namespace dambreak::orchestration

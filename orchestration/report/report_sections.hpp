@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "server/cli/variant_runs.hpp"
+#include "orchestration/report/variant_runs.hpp"
 
-namespace dambreak::cli {
+namespace dambreak::orchestration {
 
 // Buchner P1 for each wall and viscosity variant at each dx: impact, first peak, mean over
 // T in [3, 5], lowest sample after the impact, RMS error, noise, run time.
@@ -42,4 +42,4 @@ VariantScore score_variant(const nlohmann::json& buchner, const nlohmann::json& 
 // closed forms: which one meets most, beside today's default.
 std::string defaults_section(bool quick, VariantRuns& runs);
 
-}  // namespace dambreak::cli
+}  // namespace dambreak::orchestration

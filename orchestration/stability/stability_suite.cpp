@@ -1,11 +1,11 @@
-#include "api/stability_suite.hpp"
+#include "orchestration/stability/stability_suite.hpp"
 
 #include <cmath>
 #include <cstdio>
 
-#include "api/presets.hpp"
+#include "api/presets/presets.hpp"
 
-namespace dambreak::api {
+namespace dambreak::orchestration {
 
 using nlohmann::json;
 
@@ -21,7 +21,7 @@ std::string fmt(const char* f, double v) {
 
 // The paper's solid-obstacle break at dx = 0.01 m, recording only energy.
 json paper_coarse() {
-  json c = preset("paper-obstacle-solid");
+  json c = api::preset("paper-obstacle-solid");
   c["resolution"]["dx"] = 0.01;
   c["outputs"] = {{"energy", {{"every", 0.01}}}};
   return c;
@@ -53,7 +53,7 @@ std::vector<StabilityCase> stability_suite(bool fast_only) {
   }
   // Martin & Moyce column (H = 2a = 0.1143 m) from H/10 to H/200.
   for (int n : {10, 25, 50, 100, 200}) {
-    json c = preset("martin-moyce");
+    json c = api::preset("martin-moyce");
     c["resolution"]["dx"] = 0.1143 / n;
     c["outputs"] = {{"energy", {{"every", 0.003}}}};
     c.erase("validation");
@@ -83,7 +83,7 @@ std::vector<StabilityCase> stability_suite(bool fast_only) {
     add("large channel", "paper's Stoker channel, 40 m, 10 m over 5 m, dx = 0.25 m", c, Expect::Completes, false);
   }
   {
-    json c = preset("martin-moyce");
+    json c = api::preset("martin-moyce");
     c["physics"]["gravity"] = 10 * g;
     c["outputs"] = {{"energy", {{"every", 0.001}}}};
     c["time"]["end"] = 0.1;
@@ -140,4 +140,4 @@ std::vector<StabilityCase> stability_suite(bool fast_only) {
   return all;
 }
 
-}  // namespace dambreak::api
+}  // namespace dambreak::orchestration

@@ -1,4 +1,4 @@
-#include "orchestration/study_report.hpp"
+#include "orchestration/study/study_report.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "server/cli/report_sections.hpp"
+#include "orchestration/report/report_sections.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,7 +8,7 @@
 
 #include "engine/reference/buchner.hpp"
 
-namespace dambreak::cli {
+namespace dambreak::orchestration {
 
 using nlohmann::json;
 
@@ -164,4 +164,4 @@ std::string surge_front_section(bool quick, VariantRuns& runs) {
   return md.str();
 }
 
-}  // namespace dambreak::cli
+}  // namespace dambreak::orchestration

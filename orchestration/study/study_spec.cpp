@@ -1,8 +1,8 @@
-#include "orchestration/study_spec.hpp"
+#include "orchestration/study/study_spec.hpp"
 
 #include <cmath>
 
-#include "api/presets.hpp"
+#include "api/presets/presets.hpp"
 #include "engine/scene/case_config.hpp"
 
 namespace dambreak::orchestration {

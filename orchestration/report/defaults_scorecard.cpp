@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "server/cli/report_sections.hpp"
+#include "orchestration/report/report_sections.hpp"
 
-namespace dambreak::cli {
+namespace dambreak::orchestration {
 
 using nlohmann::json;
 
@@ -150,4 +150,4 @@ std::string defaults_section(bool quick, VariantRuns& runs) {
   return md.str();
 }
 
-}  // namespace dambreak::cli
+}  // namespace dambreak::orchestration

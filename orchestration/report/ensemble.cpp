@@ -1,4 +1,4 @@
-#include "orchestration/ensemble.hpp"
+#include "orchestration/report/ensemble.hpp"
 
 #include <algorithm>
 #include <cmath>

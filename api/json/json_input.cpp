@@ -1,4 +1,4 @@
-#include "api/json_input.hpp"
+#include "api/json/json_input.hpp"
 
 namespace dambreak::api {
 

@@ -1,9 +1,9 @@
-#include "server/cli/stability_report.hpp"
+#include "orchestration/stability/stability_report.hpp"
 
 #include <cstdio>
 #include <sstream>
 
-namespace dambreak::cli {
+namespace dambreak::orchestration {
 
 std::string stability_markdown(const std::vector<StabilityRow>& rows, bool fast) {
   std::ostringstream md;
@@ -40,4 +40,4 @@ std::string stability_markdown(const std::vector<StabilityRow>& rows, bool fast)
   return md.str();
 }
 
-}  // namespace dambreak::cli
+}  // namespace dambreak::orchestration

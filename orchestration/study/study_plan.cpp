@@ -1,4 +1,4 @@
-#include "orchestration/study_plan.hpp"
+#include "orchestration/study/study_plan.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "api/case_json.hpp"
+#include "api/json/case_json.hpp"
 #include "engine/scene/case_cost.hpp"
 #include "engine/sim/simulation.hpp"
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace dambreak::api {
+namespace dambreak::orchestration {
 
 // Summary of one result: splash height, cavity area and run-up at each time (nearest sample;
 // null where the case did not record it), the peak right-wall pressure within 0.05 s of each
@@ -16,4 +16,4 @@ nlohmann::json observables_at(const nlohmann::json& result, const std::vector<do
 nlohmann::json compare_results(const std::string& name_a, const nlohmann::json& result_a, const std::string& name_b,
                                const nlohmann::json& result_b, const std::vector<double>& times = {0.25, 0.7, 0.9});
 
-}  // namespace dambreak::api
+}  // namespace dambreak::orchestration

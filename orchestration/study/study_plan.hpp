@@ -7,7 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
-#include "orchestration/study_spec.hpp"
+#include "orchestration/study/study_spec.hpp"
 
 namespace dambreak::orchestration {
 

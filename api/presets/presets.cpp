@@ -1,9 +1,9 @@
-#include "api/presets.hpp"
+#include "api/presets/presets.hpp"
 
 #include <algorithm>
 #include <map>
 
-#include "api/json_input.hpp"
+#include "api/json/json_input.hpp"
 #include "engine/scene/case_config.hpp"
 
 namespace dambreak::api {

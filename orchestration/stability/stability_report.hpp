@@ -3,9 +3,9 @@
 #include <string>
 #include <vector>
 
-#include "api/stability_suite.hpp"
+#include "orchestration/stability/stability_suite.hpp"
 
-namespace dambreak::cli {
+namespace dambreak::orchestration {
 
 struct StabilityRow {
   std::string group, name, expected;
@@ -20,7 +20,8 @@ struct StabilityRow {
   bool as_expected = true;
 };
 
-StabilityRow run_stability_case(const api::StabilityCase& c);
+// Runs one case of the sweep: whether it completed or what stopped it, its cost, density, energy.
+StabilityRow run_stability_case(const StabilityCase& c);
 std::string stability_markdown(const std::vector<StabilityRow>& rows, bool fast);
 
-}  // namespace dambreak::cli
+}  // namespace dambreak::orchestration

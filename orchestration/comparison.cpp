@@ -1,8 +1,8 @@
-#include "api/comparison.hpp"
+#include "orchestration/comparison.hpp"
 
 #include <cmath>
 
-namespace dambreak::api {
+namespace dambreak::orchestration {
 
 using nlohmann::json;
 
@@ -106,4 +106,4 @@ json compare_results(const std::string& name_a, const json& a, const std::string
   return out;
 }
 
-}  // namespace dambreak::api
+}  // namespace dambreak::orchestration

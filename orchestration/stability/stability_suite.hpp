@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace dambreak::api {
+namespace dambreak::orchestration {
 
 enum class Expect { Completes, Stops, Either };
 
@@ -20,4 +20,4 @@ struct StabilityCase {
 std::vector<StabilityCase> stability_suite(bool fast_only);
 const char* expect_name(Expect e);
 
-}  // namespace dambreak::api
+}  // namespace dambreak::orchestration

@@ -1,4 +1,4 @@
-#include "api/result_json.hpp"
+#include "api/json/result_json.hpp"
 
 #include <algorithm>
 #include <cmath>

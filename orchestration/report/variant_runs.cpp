@@ -1,13 +1,11 @@
-#include "server/cli/variant_runs.hpp"
+#include "orchestration/report/variant_runs.hpp"
 
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 
-#include "api/presets.hpp"
-#include "server/cli/commands.hpp"
+#include "api/presets/presets.hpp"
 
-namespace dambreak::cli {
+namespace dambreak::orchestration {
 
 using nlohmann::json;
 
@@ -23,10 +21,17 @@ const json& VariantRuns::run(const char* preset, const Variant& v, const Setting
   for (const auto& [k, value] : set) api::set_by_dotted_path(body, k, value);
   const std::string key = body.dump();
   if (const auto it = done_.find(key); it != done_.end()) return it->second;
-  std::cerr << preset << " " << v.label;
-  for (const auto& [k, value] : set) std::cerr << " " << k << "=" << value.dump();
-  std::cerr << "\n";
-  return done_.emplace(key, run_case_json(body, true)).first->second;
+  if (announce_) {
+    std::string line = std::string(preset) + " " + v.label;
+    for (const auto& [k, value] : set) line += " " + k + "=" + value.dump();
+    announce_(line);
+  }
+  return done_.emplace(key, run_case_json(body, progress_)).first->second;
+}
+
+json VariantRuns::run_case(const std::string& label, const json& body) {
+  if (announce_) announce_(label);
+  return run_case_json(body, progress_);
 }
 
 std::string format_number(const json& v, const char* f) {
@@ -36,4 +41,4 @@ std::string format_number(const json& v, const char* f) {
   return buf;
 }
 
-}  // namespace dambreak::cli
+}  // namespace dambreak::orchestration

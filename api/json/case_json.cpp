@@ -1,4 +1,4 @@
-#include "api/case_json.hpp"
+#include "api/json/case_json.hpp"
 
 #include <set>
 
