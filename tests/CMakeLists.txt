@@ -2,19 +2,25 @@ include(GoogleTest)
 
 add_library(dambreak_test_support INTERFACE)
 target_link_libraries(dambreak_test_support INTERFACE dambreak_api GTest::gtest_main)
+# support/: the cases, servers and PostgreSQL clusters the tests share.
+target_include_directories(dambreak_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 
 # LONG: a gtest filter (a:b:c, wildcards allowed) of the tests labelled `long` instead of `unit`:
 # whole violent runs, slow under the sanitizers (measured: docs/performance.md), whose code the
 # shorter tests run too. The default suite runs them; the ASan + UBSan pass of `.ci/run` leaves
 # them out.
 # TIMEOUT: seconds a test of the file may take (ctest's default otherwise).
-function(dambreak_test name)
+# The tests mirror the source: engine/, api/, orchestration/, server/ (unit and in-process
+# service suites), process/ (the executable as a process), fuzz/, bench/ (benchmarks, not tests).
+# dambreak_test(DIR/NAME ...): the executable NAME from DIR/NAME.cpp.
+function(dambreak_test path)
+  get_filename_component(name ${path} NAME)
   cmake_parse_arguments(TEST "" "LONG;TIMEOUT" "" ${ARGN})
   set(timeout "")
   if(TEST_TIMEOUT)
     set(timeout TIMEOUT ${TEST_TIMEOUT})
   endif()
-  add_executable(${name} ${name}.cpp)
+  add_executable(${name} ${path}.cpp)
   target_link_libraries(${name} PRIVATE dambreak_test_support)
   if(TEST_LONG)
     gtest_discover_tests(${name} TEST_FILTER "-${TEST_LONG}" PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
@@ -24,40 +30,44 @@ function(dambreak_test name)
   endif()
 endfunction()
 
-dambreak_test(kernels_test)
-dambreak_test(tait_eos_test)
-dambreak_test(shifting_test)
-dambreak_test(cell_list_test)
-dambreak_test(thread_team_test TIMEOUT 60)  # a lost wake-up hangs: fail it soon
-dambreak_test(core_round_trip_test TIMEOUT 60)  # a probe that waits for its partner hangs
-dambreak_test(integrators_test)
-dambreak_test(shallow_water_test)
-dambreak_test(case_json_test)
-dambreak_test(rest_tank_test)
-dambreak_test(dam_break_test LONG DamBreak.BuchnerP1AndP2OnTheFaceOfModifiedWalls)
+dambreak_test(engine/kernels_test)
+dambreak_test(engine/tait_eos_test)
+dambreak_test(engine/shifting_test)
+dambreak_test(engine/cell_list_test)
+dambreak_test(engine/thread_team_test TIMEOUT 60)  # a lost wake-up hangs: fail it soon
+dambreak_test(engine/core_round_trip_test TIMEOUT 60)  # a probe that waits for its partner hangs
+dambreak_test(engine/integrators_test)
+dambreak_test(engine/shallow_water_test)
+dambreak_test(api/case_json_test)
+target_compile_definitions(case_json_test PRIVATE DAMBREAK_PRESET_DIR="${PROJECT_SOURCE_DIR}/api/presets/cases")
+dambreak_test(engine/rest_tank_test)
+dambreak_test(engine/dam_break_test LONG DamBreak.BuchnerP1AndP2OnTheFaceOfModifiedWalls)
 # Under ASan the mDBC no-slip run on the solid obstacle and the repulsive run on the perforated one stay.
-dambreak_test(violent_break_test LONG "ViolentBreak.SolidObstacleModifiedSlipWalls:ViolentBreak.SolidObstacleDynamicWalls:ViolentBreak.SolidObstacleDynamicWallsWithShifting:ViolentBreak.SolidObstacleRepulsiveWalls:ViolentBreak.PerforatedObstacleDynamicWalls")
-dambreak_test(guard_test)
-dambreak_test(reproducibility_test LONG Reproducibility.TwoRunsOfAViolentCaseAreBitIdentical)
-dambreak_test(study_test)
+dambreak_test(engine/violent_break_test LONG "ViolentBreak.SolidObstacleModifiedSlipWalls:ViolentBreak.SolidObstacleDynamicWalls:ViolentBreak.SolidObstacleDynamicWallsWithShifting:ViolentBreak.SolidObstacleRepulsiveWalls:ViolentBreak.PerforatedObstacleDynamicWalls")
+dambreak_test(engine/guard_test)
+dambreak_test(engine/reproducibility_test LONG Reproducibility.TwoRunsOfAViolentCaseAreBitIdentical)
+dambreak_test(orchestration/study_test)
 target_link_libraries(study_test PRIVATE dambreak_orchestration)
-dambreak_test(sensor_signal_test)
-dambreak_test(viscosity_test)
-dambreak_test(pair_precision_test)
-dambreak_test(riemann_pressure_test)
-dambreak_test(observables_test LONG "Observables.BuchnerWallPressure:Observables.BuchnerLoadMatchesAFinePublishedSolutionAtEachHeight")
-dambreak_test(pictures_test)
-dambreak_test(service_test)
-target_link_libraries(service_test PRIVATE dambreak_service dambreak_postgres)
-target_compile_definitions(service_test PRIVATE DAMBREAK_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-dambreak_test(client_pacer_test)
+dambreak_test(engine/sensor_signal_test)
+dambreak_test(engine/viscosity_test)
+dambreak_test(engine/pair_precision_test)
+dambreak_test(engine/riemann_pressure_test)
+dambreak_test(engine/observables_test LONG "Observables.BuchnerWallPressure:Observables.BuchnerLoadMatchesAFinePublishedSolutionAtEachHeight")
+dambreak_test(api/pictures_test)
+# The service in process, over real HTTP on loopback, one suite a resource.
+foreach(suite service_jobs_test service_results_test service_studies_test service_http_test)
+  dambreak_test(server/${suite})
+  target_link_libraries(${suite} PRIVATE dambreak_service dambreak_postgres)
+  target_compile_definitions(${suite} PRIVATE DAMBREAK_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+endforeach()
+dambreak_test(server/client_pacer_test)
 target_link_libraries(client_pacer_test PRIVATE dambreak_service dambreak_postgres)
-dambreak_test(shared_store_test)
+dambreak_test(server/shared_store_test)
 target_link_libraries(shared_store_test PRIVATE dambreak_service dambreak_postgres)
 target_compile_definitions(shared_store_test PRIVATE DAMBREAK_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 # Soak: 200 jobs from several clients over loopback, bounded in time (label soak).
-add_executable(soak_test soak_test.cpp)
+add_executable(soak_test server/soak_test.cpp)
 target_link_libraries(soak_test PRIVATE dambreak_test_support dambreak_service dambreak_postgres)
 gtest_discover_tests(soak_test PROPERTIES LABELS "soak" DISCOVERY_TIMEOUT 60 TIMEOUT 1300)
 
@@ -66,33 +76,33 @@ add_executable(poll_slowdown_bench bench/poll_slowdown.cpp)
 target_link_libraries(poll_slowdown_bench PRIVATE dambreak_service dambreak_postgres)
 
 # Quick subset of the stability sweep (label stability).
-add_executable(stability_test stability_test.cpp)
+add_executable(stability_test orchestration/stability_test.cpp)
 target_link_libraries(stability_test PRIVATE dambreak_test_support dambreak_orchestration)
 gtest_discover_tests(stability_test PROPERTIES LABELS "stability" DISCOVERY_TIMEOUT 60)
 
 # The report's scorecard of issue 8's goals (orchestration/report), on result JSON made by hand.
-add_executable(report_scorecard_test report_scorecard_test.cpp)
+add_executable(report_scorecard_test orchestration/report_scorecard_test.cpp)
 target_link_libraries(report_scorecard_test PRIVATE dambreak_test_support dambreak_orchestration)
 gtest_discover_tests(report_scorecard_test PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
 # The command line, end to end: a preset runs and prints its validation.
 add_test(NAME cli_run_martin_moyce
-         COMMAND ${CMAKE_COMMAND} -DDAMBREAK=$<TARGET_FILE:dambreak> -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.cmake)
+         COMMAND ${CMAKE_COMMAND} -DDAMBREAK=$<TARGET_FILE:dambreak> -P ${CMAKE_CURRENT_SOURCE_DIR}/process/cli_run.cmake)
 set_tests_properties(cli_run_martin_moyce PROPERTIES LABELS "unit")
 
 # The service as a process: the README's curl session as written, and recovery after kill -9.
-add_test(NAME serve_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/serve_process_test.sh $<TARGET_FILE:dambreak> ${PROJECT_SOURCE_DIR}/README.md)
+add_test(NAME serve_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/process/serve_process_test.sh $<TARGET_FILE:dambreak> ${PROJECT_SOURCE_DIR}/README.md)
 set_tests_properties(serve_process PROPERTIES LABELS "unit" RUN_SERIAL TRUE TIMEOUT 300)
-add_test(NAME shared_store_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shared_store_process_test.sh $<TARGET_FILE:dambreak> ${CMAKE_CURRENT_SOURCE_DIR}/postgres_cluster.sh)
+add_test(NAME shared_store_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/process/shared_store_process_test.sh $<TARGET_FILE:dambreak> ${CMAKE_CURRENT_SOURCE_DIR}/support/postgres_cluster.sh)
 set_tests_properties(shared_store_process PROPERTIES LABELS "unit" RUN_SERIAL TRUE TIMEOUT 400 SKIP_RETURN_CODE 77)
 # ParaView frames read back by meshio (python3-meshio, for /usr/bin/python3).
-add_test(NAME vtk_read_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/vtk_read_back.py $<TARGET_FILE:dambreak>)
+add_test(NAME vtk_read_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/vtk_read_back.py $<TARGET_FILE:dambreak>)
 set_tests_properties(vtk_read_back PROPERTIES LABELS "unit" TIMEOUT 120)
 
 # Fine-resolution runs: `cmake -DDAMBREAK_VALIDATION=ON`, then `ctest -L validation`.
 option(DAMBREAK_VALIDATION "Build the fine-resolution validation tests" OFF)
 if(DAMBREAK_VALIDATION)
-  add_executable(validation_test validation_test.cpp)
+  add_executable(validation_test engine/validation_test.cpp)
   target_link_libraries(validation_test PRIVATE dambreak_test_support)
   gtest_discover_tests(validation_test PROPERTIES LABELS "validation" DISCOVERY_TIMEOUT 60)
 endif()

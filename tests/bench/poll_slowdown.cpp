@@ -12,7 +12,7 @@
 #include <thread>
 #include <vector>
 
-#include "../service_fixture.hpp"
+#include "../support/service_fixture.hpp"
 
 using namespace dambreak::test;
 using nlohmann::json;

@@ -10,7 +10,7 @@ set -euo pipefail
 DAMBREAK=$(realpath "$1")
 JOBS=${2:-40}
 REPEATS=${3:-3}
-CLUSTER=$(dirname "$(realpath "$0")")/../postgres_cluster.sh
+CLUSTER=$(dirname "$(realpath "$0")")/../support/postgres_cluster.sh
 work=$(mktemp -d)
 chmod 755 "$work"
 trap 'kill -9 $(jobs -p) 2>/dev/null || true; "$CLUSTER" stop "$work/pg" || true; rm -rf "$work"' EXIT

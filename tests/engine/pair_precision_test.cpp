@@ -8,7 +8,7 @@
 
 #include "engine/physics/sph_rates.hpp"
 #include "engine/sim/simulation.hpp"
-#include "test_cases.hpp"
+#include "support/test_cases.hpp"
 
 namespace dambreak {
 namespace {

@@ -73,7 +73,7 @@ class TempCluster {
   }
 
  private:
-  static std::string script() { return std::string(DAMBREAK_TEST_SOURCE_DIR) + "/postgres_cluster.sh"; }
+  static std::string script() { return std::string(DAMBREAK_TEST_SOURCE_DIR) + "/support/postgres_cluster.sh"; }
   static std::filesystem::path make_fresh_dir() {
     std::string path = (std::filesystem::temp_directory_path() / "dambreak-pg-XXXXXX").string();
     return ::mkdtemp(path.data()) ? std::filesystem::path(path) : std::filesystem::path();

@@ -16,7 +16,7 @@
 #include "api/render/png_image.hpp"
 #include "api/json/result_json.hpp"
 #include "engine/sim/simulation.hpp"
-#include "test_cases.hpp"
+#include "support/test_cases.hpp"
 
 namespace dambreak {
 namespace {

@@ -16,7 +16,7 @@
 #include "engine/parallel/block_claims.hpp"
 #include "engine/parallel/threads.hpp"
 #include "engine/sim/simulation.hpp"
-#include "test_cases.hpp"
+#include "support/test_cases.hpp"
 
 namespace dambreak {
 namespace {

@@ -9,7 +9,7 @@
 #include "engine/scene/scene.hpp"
 #include "engine/sim/simulation.hpp"
 #include "engine/sim/stability_guard.hpp"
-#include "test_cases.hpp"
+#include "support/test_cases.hpp"
 
 namespace dambreak {
 namespace {

@@ -1,6 +1,9 @@
 // The case schema: presets parse and round-trip; bad input names the field at fault.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
+
 #include "api/json/case_json.hpp"
 #include "api/json/json_input.hpp"
 #include "api/presets/presets.hpp"
@@ -26,6 +29,20 @@ TEST(CaseJson, EveryPresetParsesAndRoundTrips) {
     EXPECT_EQ(case_to_json(again), case_to_json(c)) << name;
     EXPECT_EQ(c.name, name);
   }
+}
+
+// The built-in cases are the files of api/presets/cases/, read here by their own parser: the
+// executable serves each one unchanged, and none besides them.
+TEST(CaseJson, PresetsAreTheCaseFiles) {
+  std::size_t files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(DAMBREAK_PRESET_DIR)) {
+    if (entry.path().extension() != ".json") continue;
+    ++files;
+    std::ifstream in(entry.path());
+    const json on_disk = json::parse(in);
+    EXPECT_EQ(preset(entry.path().stem().string()), on_disk) << entry.path();
+  }
+  EXPECT_EQ(files, preset_names().size());
 }
 
 TEST(CaseJson, BadInputNamesTheField) {

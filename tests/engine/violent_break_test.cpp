@@ -4,7 +4,7 @@
 
 #include "engine/physics/pair_terms.hpp"
 #include "engine/sim/simulation.hpp"
-#include "test_cases.hpp"
+#include "support/test_cases.hpp"
 
 namespace dambreak {
 namespace {

@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "engine/sim/simulation.hpp"
-#include "test_cases.hpp"
+#include "support/test_cases.hpp"
 
 namespace dambreak {
 namespace {

@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "engine/sim/simulation.hpp"
-#include "test_cases.hpp"
+#include "support/test_cases.hpp"
 
 namespace dambreak {
 namespace {

@@ -10,7 +10,7 @@
 #include "api/json/case_json.hpp"
 #include "api/presets/presets.hpp"
 #include "engine/scene/case_cost.hpp"
-#include "service_fixture.hpp"
+#include "support/service_fixture.hpp"
 
 namespace dambreak::test {
 namespace {

@@ -9,7 +9,7 @@
 #include "engine/reference/buchner.hpp"
 #include "engine/reference/martin_moyce.hpp"
 #include "engine/sim/simulation.hpp"
-#include "test_cases.hpp"
+#include "support/test_cases.hpp"
 
 namespace dambreak {
 namespace {

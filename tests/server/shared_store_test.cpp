@@ -4,9 +4,9 @@
 // writes fenced off, cancellation reaching another server, and a database that goes away.
 #include <gtest/gtest.h>
 
-#include "postgres_cluster.hpp"
+#include "support/postgres_cluster.hpp"
 #include "server/postgres/migrations.hpp"
-#include "service_fixture.hpp"
+#include "support/service_fixture.hpp"
 
 namespace dambreak::test {
 namespace {

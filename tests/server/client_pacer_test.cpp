@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "server/service/client_pacer.hpp"
-#include "service_fixture.hpp"
+#include "support/service_fixture.hpp"
 
 using namespace dambreak;
 using namespace dambreak::test;
