@@ -7,6 +7,11 @@ add_library(dambreak_service
   service/study_store.cpp
   service/calibration_thread.cpp
   service/http_api.cpp
+  service/http_api_jobs.cpp
+  service/http_api_results.cpp
+  service/http_api_pictures.cpp
+  service/http_api_studies.cpp
+  service/http_request.cpp
   service/http_server.cpp
   service/client_pacer.cpp
   service/elastic_thread_pool.cpp
