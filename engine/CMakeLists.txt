@@ -3,7 +3,7 @@ add_library(dambreak_engine
   neighbours/cell_list.cpp
   scene/case_config.cpp
   scene/scene_builder.cpp
-  scene/case_cost.cpp
+  cost/case_cost.cpp
   physics/tait_eos.cpp
   physics/sph_rates.cpp
   parallel/block_partials.cpp
@@ -25,6 +25,9 @@ add_library(dambreak_engine
   observe/field_samplers.cpp
   observe/sensor_signal.cpp
   observe/recorders.cpp
+  observe/series_recorders.cpp
+  observe/validation_recorder.cpp
+  observe/output_table.cpp
   sim/stability_guard.cpp
   sim/simulation.cpp)
 target_include_directories(dambreak_engine PUBLIC ${PROJECT_SOURCE_DIR})

@@ -10,7 +10,7 @@
 #include "engine/parallel/threads.hpp"
 #include "engine/parallel/vector_dispatch.hpp"
 #include "engine/physics/twin_pair_terms.hpp"
-#include "engine/scene/case_cost.hpp"
+#include "engine/cost/case_cost.hpp"
 
 namespace dambreak::orchestration {
 

@@ -1,5 +1,7 @@
 #include "api/formats/csv_series.hpp"
 
+#include "engine/observe/output_table.hpp"
+
 #include <charconv>
 #include <sstream>
 #include <stdexcept>
@@ -92,9 +94,8 @@ std::string validation_csv(const json& v) {
 }  // namespace
 
 bool has_csv(const std::string& part) {
-  for (const char* p : {"front", "gauges", "pressure", "energy", "splash", "runup", "wall_pressure", "cavities", "validation"})
-    if (part == p) return true;
-  return false;
+  const OutputSpec* o = output_by_route(part);
+  return o && o->time_series;
 }
 
 std::string series_csv(const std::string& part, const json& s) {

@@ -1,5 +1,7 @@
 #include "api/json/result_json.hpp"
 
+#include "engine/observe/output_table.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -199,22 +201,34 @@ json validation_json(const ValidationResult& v, const RunStats& s) {
   return j;
 }
 
+namespace {
+// The part of the result an output recorded, by its row in the output table; null if none.
+json part_json(OutputKind kind, const RunResult& r) {
+  switch (kind) {
+    case OutputKind::Front: return r.front ? front_json(*r.front) : json();
+    case OutputKind::Gauges: return r.gauges ? gauges_json(*r.gauges) : json();
+    case OutputKind::Probes: return r.probes ? probes_json(*r.probes) : json();
+    case OutputKind::Splash: return r.splash ? height_json(*r.splash) : json();
+    case OutputKind::Runup: return r.runup ? height_json(*r.runup) : json();
+    case OutputKind::WallPressure: return r.wall_pressure ? wall_pressure_json(*r.wall_pressure) : json();
+    case OutputKind::Cavities: return r.cavities ? cavities_json(*r.cavities) : json();
+    case OutputKind::Energy: return r.energy ? energy_json(*r.energy) : json();
+    case OutputKind::Validation: return r.validation ? validation_json(*r.validation, r.stats) : json();
+    case OutputKind::Frames: {
+      if (r.frames.empty()) return json();
+      json frames = json::array();
+      for (const auto& f : r.frames) frames.push_back(frame_json(f));
+      return frames;
+    }
+  }
+  return json();
+}
+}  // namespace
+
 json result_json(const RunResult& r) {
   json j{{"status", status_name(r.status)}, {"message", r.message}, {"stats", stats_json(r.stats)}};
-  if (r.front) j["front"] = front_json(*r.front);
-  if (r.gauges) j["gauges"] = gauges_json(*r.gauges);
-  if (r.probes) j["probes"] = probes_json(*r.probes);
-  if (!r.frames.empty()) {
-    json frames = json::array();
-    for (const auto& f : r.frames) frames.push_back(frame_json(f));
-    j["frames"] = frames;
-  }
-  if (r.energy) j["energy"] = energy_json(*r.energy);
-  if (r.splash) j["splash"] = height_json(*r.splash);
-  if (r.runup) j["runup"] = height_json(*r.runup);
-  if (r.wall_pressure) j["wall_pressure"] = wall_pressure_json(*r.wall_pressure);
-  if (r.cavities) j["cavities"] = cavities_json(*r.cavities);
-  if (r.validation) j["validation"] = validation_json(*r.validation, r.stats);
+  for (const OutputSpec& o : output_table())
+    if (json part = part_json(o.kind, r); !part.is_null()) j[std::string(o.name)] = std::move(part);
   return j;
 }
 

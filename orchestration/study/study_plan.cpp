@@ -7,7 +7,7 @@
 #include <cstdlib>
 
 #include "api/json/case_json.hpp"
-#include "engine/scene/case_cost.hpp"
+#include "engine/cost/case_cost.hpp"
 #include "engine/sim/simulation.hpp"
 
 namespace dambreak::orchestration {

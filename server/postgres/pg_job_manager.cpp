@@ -12,7 +12,7 @@
 #include "api/json/result_json.hpp"
 #include "engine/observe/recorders.hpp"
 #include "engine/parallel/threads.hpp"
-#include "engine/scene/case_cost.hpp"
+#include "engine/cost/case_cost.hpp"
 #include "server/postgres/migrations.hpp"
 #include "server/service/job_runner.hpp"
 

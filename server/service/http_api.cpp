@@ -6,7 +6,8 @@
 #include "api/formats/vtk_frames.hpp"
 #include "api/render/frame_picture.hpp"
 #include "api/presets/presets.hpp"
-#include "engine/scene/case_cost.hpp"
+#include "engine/cost/case_cost.hpp"
+#include "engine/observe/output_table.hpp"
 #include "server/service/http_api.hpp"
 #include "server/service/http_request.hpp"
 #include "server/service/problem.hpp"
@@ -71,10 +72,14 @@ HttpApi::HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, 
       {"DELETE", "/studies/{id}", "Cancel a study's queued and running rungs", bind(&HttpApi::delete_study)},
       {"GET", "/studies/{id}/plot.svg", "Each error against wall time, log-log", bind(&HttpApi::get_study_plot)},
   };
-  for (const char* part : {"front", "gauges", "pressure", "energy", "splash", "runup", "wall_pressure", "cavities", "validation", "stats"})
-    routes_.push_back({"GET", std::string("/jobs/{id}/results/") + part,
-                       std::string("The ") + part + " results so far" + (api::has_csv(part) ? " (CSV with ?format=csv or Accept: text/csv)" : ""),
-                       [this, p = std::string(part)](const httplib::Request& q, httplib::Response& s) { get_result_part(q, s, p); }});
+  std::vector<std::string> parts;  // each output served whole, by the output table, and the run's figures
+  for (const OutputSpec& o : output_table())
+    if (o.part_route) parts.emplace_back(o.route);
+  parts.emplace_back("stats");
+  for (const std::string& part : parts)
+    routes_.push_back({"GET", "/jobs/{id}/results/" + part,
+                       "The " + part + " results so far" + (api::has_csv(part) ? " (CSV with ?format=csv or Accept: text/csv)" : ""),
+                       [this, part](const httplib::Request& q, httplib::Response& s) { get_result_part(q, s, part); }});
 }
 
 void lower_thread_priority(int nice_increment) {

@@ -1,3 +1,5 @@
+// Engine headers (Eigen) before httplib.h, whose macros upset Eigen's templates.
+#include "engine/observe/output_table.hpp"
 #include "server/service/http_request.hpp"
 
 #include "api/json/json_input.hpp"
@@ -72,22 +74,16 @@ std::string approximately(double v) {
 // The results a case produces, and only those (by the name of their route).
 std::vector<std::string> outputs_of(const CaseConfig& c) {
   std::vector<std::string> out;
-  if (c.outputs.front) out.push_back("front");
-  if (c.outputs.gauges) out.push_back("gauges");
-  if (c.outputs.probes) out.push_back("pressure");
-  if (c.outputs.energy) out.push_back("energy");
-  if (c.outputs.splash) out.push_back("splash");
-  if (c.outputs.runup) out.push_back("runup");
-  if (c.outputs.wall_pressure) out.push_back("wall_pressure");
-  if (c.outputs.cavities) out.push_back("cavities");
-  if (c.outputs.frames) out.push_back("frames");
-  if (c.validation) out.push_back("validation");
+  for (const OutputSpec& o : output_table())
+    if (o.requested(c)) out.emplace_back(o.route);
   out.push_back("stats");
   return out;
 }
 
-// Route name -> key of the result JSON.
-std::string result_key(const std::string& part) { return part == "pressure" ? "probes" : part; }
+std::string result_key(const std::string& part) {
+  const OutputSpec* o = output_by_route(part);
+  return o ? std::string(o->name) : part;
+}
 
 std::string to_regex(const std::string& path) {
   const std::string escaped = std::regex_replace(path, std::regex(R"(\.)"), R"(\.)");

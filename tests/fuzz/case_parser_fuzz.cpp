@@ -7,7 +7,7 @@
 
 #include "api/json/case_json.hpp"
 #include "api/json/json_input.hpp"
-#include "engine/scene/case_cost.hpp"
+#include "engine/cost/case_cost.hpp"
 #include "engine/scene/scene.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

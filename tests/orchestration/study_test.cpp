@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "api/json/case_json.hpp"
-#include "engine/scene/case_cost.hpp"
+#include "engine/cost/case_cost.hpp"
 #include "api/presets/presets.hpp"
 #include "orchestration/scaling_ladder.hpp"
 #include "orchestration/study/study_plan.hpp"

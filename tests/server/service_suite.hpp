@@ -23,7 +23,7 @@
 #include "api/render/gif_animation.hpp"
 #include "api/render/png_image.hpp"
 #include "engine/parallel/threads.hpp"
-#include "engine/scene/case_cost.hpp"
+#include "engine/cost/case_cost.hpp"
 #include "support/postgres_cluster.hpp"
 #include "server/service/elastic_thread_pool.hpp"
 #include "support/service_fixture.hpp"

@@ -9,7 +9,7 @@
 
 #include "api/json/case_json.hpp"
 #include "api/presets/presets.hpp"
-#include "engine/scene/case_cost.hpp"
+#include "engine/cost/case_cost.hpp"
 #include "support/service_fixture.hpp"
 
 namespace dambreak::test {

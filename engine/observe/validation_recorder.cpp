@@ -1,0 +1,150 @@
+#include "engine/observe/validation_recorder.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "engine/observe/field_samplers.hpp"
+#include "engine/reference/shallow_water.hpp"
+
+namespace dambreak {
+
+namespace {
+
+// The sampling interval of the experiments' comparisons, in their own time scales.
+Schedule validation_schedule(const CaseConfig& cfg, const Validation& v, const WaterBlock& res) {
+  if (v.reference == ReferenceKind::MartinMoyce) return Schedule{0.02 / std::sqrt(2 * cfg.physics.gravity / (res.x_max - res.x_min)), {}};  // dT = 0.02
+  if (v.reference == ReferenceKind::Buchner) return Schedule{0.01 / std::sqrt(cfg.physics.gravity / res.depth), {}};  // dT = 0.01
+  return Schedule{0, v.times};
+}
+
+class ValidationRecorder final : public Recorder {
+ public:
+  explicit ValidationRecorder(const RecorderSetup& s)
+      : Recorder(validation_schedule(s.config, *s.config.validation, reservoir(s.config))), cfg_(s.config), x_dam_(s.x_dam) {
+    const CaseConfig& cfg = s.config;
+    const Validation& v = *cfg.validation;
+    const WaterBlock& res = reservoir(cfg);
+    validation_.reference = v.reference;
+    if (v.reference == ReferenceKind::MartinMoyce) {
+      validation_.h0 = res.x_max - res.x_min;
+    } else if (v.reference == ReferenceKind::Buchner) {
+      validation_.h0 = res.depth;
+      validation_.sensor_y = v.sensor_y;
+      validation_.wall_load_series.resize(decourcy_wall_load().size());
+    } else {
+      validation_.h0 = res.depth;
+      const double h1 = cfg.water.size() > 1 ? std::min_element(cfg.water.begin(), cfg.water.end(), [](auto& a, auto& b) { return a.depth < b.depth; })->depth : 0.0;
+      exact_.emplace(res.depth, h1, x_dam_, cfg.physics.gravity);
+    }
+  }
+  bool reads_surface() const override { return true; }
+  void fill(RunResult& out) const override;
+
+ private:
+  void sample(const StateView& v, const FreeSurface& surface) override;
+  void buchner_loads(const StateView& v);
+  // Depth profile against the closed form over the compared region; the front is the leading
+  // edge on a dry bed, and on a wet bed the bore: the last x where the depth exceeds (hm + h1)/2.
+  ProtocolComparison protocol_comparison(const FreeSurface& surface, double t) const {
+    const Validation& spec = *cfg_.validation;
+    const double h0 = validation_.h0, step = 0.05;
+    const bool ritter = spec.reference == ReferenceKind::Ritter;
+    const double reach = ritter ? exact_->front(t) : spec.x_max;
+    ProtocolComparison p;
+    double sum = 0;
+    const double h1 = ritter ? 0.0 : exact_->depth(cfg_.tank.length, t), level = 0.5 * (exact_->middle_depth() + h1);
+    double bore = x_dam_;
+    for (int k = 0;; ++k) {
+      const double x = spec.x_min + k * step;
+      if (x > spec.x_max + 1e-9) break;
+      const double hs = surface.top(x);
+      if (!ritter && x >= x_dam_ && hs > level) bore = x;
+      if (x > reach + 1e-9) continue;
+      sum += std::abs(hs - exact_->depth(x, t));
+      ++p.points;
+    }
+    p.l1 = p.points > 0 ? sum / p.points / h0 : 0.0;
+    p.front_sim = ritter ? surface.supported_front() : bore;
+    p.front_error = p.front_sim - exact_->front(t);
+    return p;
+  }
+
+  void compare_profile(const StateView& v, const FreeSurface& surface) {
+    const Validation& spec = *cfg_.validation;
+    const double dx = cfg_.resolution.dx, h0 = validation_.h0;
+    ProfileComparison c;
+    c.t = v.t;
+    double sum = 0;
+    for (double x = spec.x_min; x <= spec.x_max + 1e-9; x += dx) {
+      const double hs = surface.depth(x), he = exact_->depth(x, v.t);
+      c.x.push_back(x), c.depth_sim.push_back(hs), c.depth_exact.push_back(he);
+      sum += std::abs(hs - he);
+      c.linf = std::max(c.linf, std::abs(hs - he) / h0);
+    }
+    c.l1 = sum / static_cast<double>(c.x.size()) / h0;
+    c.front_exact = exact_->front(v.t);
+    if (spec.reference == ReferenceKind::Ritter) {
+      c.front_sim = surface.front(x_dam_ - 0.5 * dx);
+    } else {
+      const double h1 = exact_->depth(cfg_.tank.length, v.t), level = 0.5 * (exact_->middle_depth() + h1);
+      c.front_sim = x_dam_;
+      for (double x = x_dam_; x <= cfg_.tank.length; x += dx)
+        if (surface.depth(x) > level) c.front_sim = x;
+    }
+    c.front_error = (c.front_sim - c.front_exact) / h0;
+    c.protocol = protocol_comparison(surface, v.t);
+    validation_.profiles.push_back(std::move(c));
+  }
+
+  const CaseConfig& cfg_;
+  double x_dam_;
+  ValidationResult validation_;
+  std::optional<DamBreakSolution> exact_;
+};
+
+void ValidationRecorder::sample(const StateView& v, const FreeSurface& surface) {
+  if (validation_.reference == ReferenceKind::Buchner) {
+    buchner_loads(v);
+  } else if (validation_.reference == ReferenceKind::MartinMoyce) {
+    const double a = validation_.h0;
+    validation_.front.push_back({v.t * std::sqrt(2 * cfg_.physics.gravity / a), surface.front(x_dam_ - 0.5 * cfg_.resolution.dx) / a});
+  } else {
+    compare_profile(v, surface);
+  }
+}
+
+void ValidationRecorder::buchner_loads(const StateView& v) {
+  const double H = validation_.h0, g = cfg_.physics.gravity;
+  v.cells.rebuild(v.fluid, {}, v.team);
+  // On the face, as the experiment's sensors and the reference's, where the walls let the water touch it.
+  const double T = v.t * std::sqrt(g / H), rho_g_H = cfg_.physics.rho0 * g * H;
+  const SensorPlacement placement = default_sensor_placement(cfg_.schemes.boundary);
+  const double x = wall_sensor_x(cfg_, WallSide::Right, placement);
+  const auto load = [&](double y, double diameter) {  // dry: no load
+    return sensor_pressure(v.rates.kernel(), v.rates.h(), g, v.fluid, v.cells, {placement, x, y, diameter}).value_or(0.0) / rho_g_H;
+  };
+  validation_.pressure.push_back({T, load(validation_.sensor_y, 0.0)});
+  if (buchner_sensor_p2().y < cfg_.tank.height) validation_.pressure_p2.push_back({T, load(buchner_sensor_p2().y, 0.0)});
+  const auto reference = decourcy_wall_load();
+  for (std::size_t k = 0; k < reference.size(); ++k)
+    validation_.wall_load_series[k].push_back({T, load(reference[k].y, 0.0084)});  // their sensors' 8.4 mm face
+}
+
+void ValidationRecorder::fill(RunResult& out) const {
+  out.validation = validation_;
+  ValidationResult& v = *out.validation;
+  if (v.reference == ReferenceKind::MartinMoyce && v.front.size() >= 2) v.clock_fit = fit_clock_shift(v.front);
+  if (v.reference == ReferenceKind::Buchner && v.pressure.size() >= 2) {
+    v.pressure_fit = compare_pressure(buchner_sensor_p1(), v.pressure);
+    if (v.pressure_p2.size() >= 2) v.p2_fit = compare_pressure(buchner_sensor_p2(), v.pressure_p2);
+    const auto reference = decourcy_wall_load();
+    for (std::size_t k = 0; k < reference.size(); ++k) v.wall_load.push_back(compare_wall_load(reference[k], v.wall_load_series[k]));
+    for (std::size_t k = 0; k < reference.size(); ++k) v.impact_load.push_back(compare_impact_load(k, v.wall_load_series[k]));
+  }
+}
+
+}  // namespace
+
+std::unique_ptr<Recorder> validation_recorder(const RecorderSetup& s) { return std::make_unique<ValidationRecorder>(s); }
+
+}  // namespace dambreak
