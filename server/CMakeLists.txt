@@ -1,5 +1,6 @@
 add_library(dambreak_service
   service/job.cpp
+  service/accepted_case.cpp
   service/job_store.cpp
   service/local_job_manager.cpp
   service/job_runner.cpp

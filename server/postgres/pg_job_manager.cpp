@@ -109,31 +109,28 @@ PgJobManager::~PgJobManager() { shutdown(); }
 
 std::shared_ptr<Job> PgJobManager::job_from_row(const Result& r, int row) const {
   JobRecord rec = record_from_row(r, row);
-  std::shared_ptr<const ParsedCase> parsed;
+  std::shared_ptr<const service::AcceptedCase> parsed;
   {
     std::lock_guard lock(cases_mutex_);
     if (auto it = cases_.find(rec.id); it != cases_.end()) parsed = it->second;
   }
   if (!parsed) {
-    nlohmann::json case_json = nlohmann::json::parse(r.text(row, r.column("case_json")));
-    CaseConfig config = api::parse_and_validate_case(case_json);
-    const double memory = estimate_cost(config).memory_bytes;
-    parsed = std::make_shared<const ParsedCase>(ParsedCase{std::move(case_json), std::move(config), memory});
+    parsed = std::make_shared<const service::AcceptedCase>(service::accept_case(nlohmann::json::parse(r.text(row, r.column("case_json")))));
     std::lock_guard lock(cases_mutex_);
     cases_.emplace(rec.id, parsed);
   }
-  auto job = std::make_shared<Job>(rec.id, parsed->case_json, parsed->config, parsed->memory_bytes);
+  auto job = service::job_of(rec.id, *parsed);
   job->update([&](JobRecord& r) { r = std::move(rec); });
   return job;
 }
 
-std::shared_ptr<Job> PgJobManager::submit(nlohmann::json case_json, CaseConfig config) {
+std::shared_ptr<Job> PgJobManager::submit(service::AcceptedCase accepted) {
   {
     std::lock_guard lock(mutex_);
     if (stopping_) throw service::QueueFull("the server is shutting down");
   }
-  const double memory = estimate_cost(config).memory_bytes;
-  const auto empty = api::result_json(initial_result(config));
+  const double memory = accepted.cost.memory_bytes;
+  const auto empty = service::empty_results(accepted.config);
   const std::string now = service::utc_now();
   auto c = pool_.acquire();
   Transaction t(*c);
@@ -144,19 +141,12 @@ std::shared_ptr<Job> PgJobManager::submit(nlohmann::json case_json, CaseConfig c
   const std::string id = service::job_id(n);
   c->exec("INSERT INTO dambreak_jobs (number, id, case_json, case_name, memory_bytes, status, end_time, created, updated) "
           "VALUES ($1, $2, $3::jsonb, $4, $5, 'accepted', $6, $7, $7)",
-          {std::to_string(n), id, case_json.dump(), config.name, number(memory), number(config.time.end), now});
+          {std::to_string(n), id, accepted.case_json.dump(), accepted.config.name, number(memory), number(accepted.config.time.end), now});
   c->exec("INSERT INTO dambreak_results (id, body) VALUES ($1, $2)", {id, empty.dump()});
   c->exec("SELECT pg_notify('dambreak_queue', $1)", {id});
   t.commit();
-  log_->info("job {} accepted ({})", id, config.name);
-  auto job = std::make_shared<Job>(id, std::move(case_json), std::move(config), memory);
-  job->update([&](JobRecord& r) {
-    r.id = id;
-    r.case_name = job->config.name;
-    r.end_time = job->config.time.end;
-    r.created = r.updated = now;
-  });
-  return job;
+  log_->info("job {} accepted ({})", id, accepted.config.name);
+  return service::new_job(id, std::move(accepted), now);
 }
 
 std::shared_ptr<Job> PgJobManager::find(const std::string& id) const {

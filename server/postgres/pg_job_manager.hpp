@@ -38,7 +38,7 @@ class PgJobManager final : public service::JobManager {
   PgJobManager(const PgJobManager&) = delete;
   PgJobManager& operator=(const PgJobManager&) = delete;
 
-  std::shared_ptr<service::Job> submit(nlohmann::json case_json, CaseConfig config) override;
+  std::shared_ptr<service::Job> submit(service::AcceptedCase accepted) override;
   std::shared_ptr<service::Job> find(const std::string& id) const override;
   std::vector<std::shared_ptr<service::Job>> list() const override;
   bool dismiss(const std::shared_ptr<service::Job>& job) override;
@@ -55,11 +55,6 @@ class PgJobManager final : public service::JobManager {
   struct Running {
     std::shared_ptr<service::Job> job;
     long attempt;  // with the server's name, the fence on every write of this run
-  };
-  struct ParsedCase {
-    nlohmann::json case_json;
-    CaseConfig config;
-    double memory_bytes;
   };
   void work();
   void keep();
@@ -91,7 +86,7 @@ class PgJobManager final : public service::JobManager {
   std::mutex claim_mutex_;  // one claim at a time, so two workers cannot both spend the free budget
 
   mutable std::mutex cases_mutex_;
-  mutable std::map<std::string, std::shared_ptr<const ParsedCase>> cases_;
+  mutable std::map<std::string, std::shared_ptr<const service::AcceptedCase>> cases_;
   static constexpr std::size_t kCachedResults = 8;
   mutable std::mutex results_mutex_;
   mutable std::vector<std::tuple<std::string, long, std::shared_ptr<const nlohmann::json>>> results_cache_;  // most recent last

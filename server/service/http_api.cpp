@@ -148,8 +148,7 @@ void HttpApi::install(httplib::Server& server) const {
   });
 }
 
-std::optional<Problem> HttpApi::over_a_limit(const CaseConfig& config) const {
-  const CaseCost cost = estimate_cost(config);
+std::optional<Problem> HttpApi::over_a_limit(const CaseConfig& config, const CaseCost& cost) const {
   // Values may be far beyond any integer type (dx = 1e-308): printed, never converted.
   auto over = [&](double value, double limit, const char* what, const char* pointer, const char* flag) -> std::optional<Problem> {
     if (value <= limit) return std::nullopt;

@@ -76,7 +76,7 @@ class HttpApi {
   void get_study_plot(const httplib::Request& req, httplib::Response& res) const;
   std::shared_ptr<Job> job_or_404(const httplib::Request& req, httplib::Response& res) const;
   // The 422 a case over one of this server's limits (or alone over the memory budget) gets.
-  std::optional<Problem> over_a_limit(const CaseConfig& config) const;
+  std::optional<Problem> over_a_limit(const CaseConfig& config, const CaseCost& cost) const;
   // Sends a 400 naming `width` (and the width that fits) and returns true when `frames` pictures
   // whose particles reach `top` would pass --max-animation-pixels or the largest side.
   bool picture_too_large(const httplib::Request& req, httplib::Response& res, const api::TankView& view, const api::FrameStyle& style,

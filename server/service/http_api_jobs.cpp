@@ -25,22 +25,20 @@ void HttpApi::post_job(const httplib::Request& req, httplib::Response& res) cons
   const auto parsed = body_or_400(req, res);
   if (!parsed) return;
   const json& body = *parsed;
-  json case_json;
-  CaseConfig config;
+  std::optional<AcceptedCase> accepted;
   try {
-    case_json = api::case_from_body(body);
-    config = api::parse_and_validate_case(case_json);
+    accepted = accept_submission(api::case_from_body(body));
   } catch (const CaseError& e) {
     send_case_error(req, res, e, "Invalid case");
     return;
   }
-  if (auto problem = over_a_limit(config)) {
+  if (auto problem = over_a_limit(accepted->config, accepted->cost)) {
     send_problem(res, *problem, req.path);
     return;
   }
   if (refuse_when_full(req, res, 1)) return;
   submit_or_503(req, res, [&] {
-    auto job = jobs_.submit(api::case_to_json(config), config);
+    auto job = jobs_.submit(std::move(*accepted));
     res.set_header("Location", job_href(job->id));
     send_json(res, status_document(*job), 201);
   });

@@ -20,7 +20,8 @@ void HttpApi::post_study(const httplib::Request& req, httplib::Response& res) co
   orchestration::StudyPlan plan;
   // A rung over one of this server's limits refuses the whole study, with the rung's place in it.
   auto over_for_rung = [&](const json& rung_case, const json& variant, double dx, const std::string& pointer) {
-    auto problem = over_a_limit(api::parse_and_validate_case(rung_case));
+    const AcceptedCase rung = accept_case(rung_case);
+    auto problem = over_a_limit(rung.config, rung.cost);
     if (!problem) return false;
     problem->detail = "the rung at dx " + approximately(dx) + " m" + (variant.empty() ? "" : " of variant " + variant.dump()) + ": " + problem->detail;
     problem->pointer = pointer;

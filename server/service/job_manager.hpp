@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "server/service/accepted_case.hpp"
 #include "server/service/job.hpp"
 
 namespace dambreak::service {
@@ -34,9 +35,9 @@ struct Admission {
 class JobManager {
  public:
   virtual ~JobManager() = default;
-  // Queues a validated case; throws QueueFull when max_queue jobs are waiting, OverMemoryBudget
+  // Queues an accepted case; throws QueueFull when max_queue jobs are waiting, OverMemoryBudget
   // when the jobs that could run beside it would exceed the memory budget.
-  virtual std::shared_ptr<Job> submit(nlohmann::json case_json, CaseConfig config) = 0;
+  virtual std::shared_ptr<Job> submit(AcceptedCase accepted) = 0;
   virtual std::shared_ptr<Job> find(const std::string& id) const = 0;  // null when unknown
   virtual std::vector<std::shared_ptr<Job>> list() const = 0;          // oldest first
   // Dismisses a queued job at once, or asks a running one to stop within one time step (or, on

@@ -24,9 +24,7 @@ LocalJobManager::LocalJobManager(JobStore& store, Logger log, Admission admissio
     if (std::sscanf(rec.id.c_str(), "job-%ld", &number) == 1) next_number_ = std::max(next_number_, number + 1);
     std::shared_ptr<Job> job;
     try {
-      CaseConfig config = api::parse_and_validate_case(stored.case_json);
-      const double memory = estimate_cost(config).memory_bytes;
-      job = std::make_shared<Job>(rec.id, stored.case_json, std::move(config), memory);
+      job = job_of(rec.id, accept_case(stored.case_json));
     } catch (const std::exception& e) {
       log_->warn("job {}: stored case no longer valid ({}); skipped", rec.id, e.what());
       continue;
@@ -54,29 +52,23 @@ LocalJobManager::~LocalJobManager() { shutdown(); }
 
 std::string LocalJobManager::next_id() { return job_id(next_number_++); }
 
-std::shared_ptr<Job> LocalJobManager::submit(nlohmann::json case_json, CaseConfig config) {
+std::shared_ptr<Job> LocalJobManager::submit(AcceptedCase accepted) {
   std::shared_ptr<Job> job;
   {
     std::lock_guard lock(mutex_);
     if (stopping_) throw QueueFull("the server is shutting down");
     if (queue_.size() >= admission_.max_queue) throw QueueFull("the queue holds " + std::to_string(queue_.size()) + " jobs, its limit");
-    const double needed = estimate_cost(config).memory_bytes, committed = committed_locked(needed);
+    const double needed = accepted.cost.memory_bytes, committed = committed_locked(needed);
     if (committed > admission_.memory_budget_bytes)
       throw OverMemoryBudget("with this job (an estimated " + std::to_string(static_cast<long>(needed / 1e6)) + " MB), the " +
                              std::to_string(parallel_) + " largest open jobs, which can run at once (one a worker), would hold an estimated " +
                              std::to_string(static_cast<long>(committed / 1e6)) + " MB; the memory budget is " +
                              std::to_string(static_cast<long>(admission_.memory_budget_bytes / 1e6)) + " MB (--memory-budget)");
     const std::string id = next_id();
-    job = std::make_shared<Job>(id, std::move(case_json), std::move(config), needed);
-    job->update([&](JobRecord& r) {
-      r.id = id;
-      r.case_name = job->config.name;
-      r.end_time = job->config.time.end;
-      r.created = r.updated = utc_now();
-    });
+    job = new_job(id, std::move(accepted), utc_now());
     store_.save_case(id, job->case_json);
     // The results index is answerable from the start: each part the case asks for, still empty.
-    auto empty = std::make_shared<const nlohmann::json>(api::result_json(initial_result(job->config)));
+    auto empty = std::make_shared<const nlohmann::json>(empty_results(job->config));
     store_.save_results(id, *empty);
     job->set_results(std::move(empty));
     persist(*job);

@@ -29,7 +29,7 @@ class LocalJobManager final : public JobManager {
   // Queues a validated case; throws QueueFull when max_queue jobs are waiting, OverMemoryBudget
   // when the largest open jobs that can run at once (one a worker), this one among them, would
   // together exceed the memory budget.
-  std::shared_ptr<Job> submit(nlohmann::json case_json, CaseConfig config) override;
+  std::shared_ptr<Job> submit(AcceptedCase accepted) override;
   std::shared_ptr<Job> find(const std::string& id) const override;
   std::vector<std::shared_ptr<Job>> list() const override;  // oldest first
   // Dismisses a queued job at once, or asks a running one to stop within one time step.

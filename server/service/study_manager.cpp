@@ -64,7 +64,7 @@ StudyManager::Study* StudyManager::find_locked(const std::string& id) {
   return it == studies_.end() ? nullptr : &it->second;
 }
 
-std::string StudyManager::submit_rung(const json& case_json) { return jobs_.submit(case_json, api::parse_and_validate_case(case_json))->id; }
+std::string StudyManager::submit_rung(const json& case_json) { return jobs_.submit(accept_case(case_json))->id; }
 
 void StudyManager::resume(Study& s) {
   if (s.cancelled || s.table) return;
