@@ -1,5 +1,7 @@
 #include "api/json/case_json.hpp"
 
+#include "engine/observe/output_table.hpp"
+
 #include <set>
 
 #include "engine/scene/scheme_names.hpp"
@@ -100,20 +102,19 @@ std::optional<T> optional_object(ObjectReader& parent, const std::string& key, F
   return out;
 }
 
-}  // namespace
+Tank read_tank(ObjectReader& root) {
+  const json* t = root.find("tank");
+  if (!t) throw CaseError("/tank", "required object is missing");
+  Tank tank;
+  ObjectReader r(*t, "/tank");
+  tank.length = r.required_number("length");
+  tank.height = r.required_number("height");
+  r.finish();
+  return tank;
+}
 
-CaseConfig parse_case(const json& body) {
-  CaseConfig c;
-  ObjectReader root(body, "");
-  c.name = root.string("name", "case");
-  {
-    const json* t = root.find("tank");
-    if (!t) throw CaseError("/tank", "required object is missing");
-    ObjectReader r(*t, "/tank");
-    c.tank.length = r.required_number("length");
-    c.tank.height = r.required_number("height");
-    r.finish();
-  }
+std::vector<WaterBlock> read_water(ObjectReader& root) {
+  std::vector<WaterBlock> blocks;
   const json& water = root.array("water", kEmptyArray);
   for (std::size_t i = 0; i < water.size(); ++i) {
     ObjectReader r(water[i], "/water/" + std::to_string(i));
@@ -125,8 +126,13 @@ CaseConfig parse_case(const json& body) {
       w.vx = vs[0], w.vy = vs[1];
     }
     r.finish();
-    c.water.push_back(w);
+    blocks.push_back(w);
   }
+  return blocks;
+}
+
+std::vector<Obstacle> read_obstacles(ObjectReader& root) {
+  std::vector<Obstacle> list;
   const json& obstacles = root.array("obstacles", kEmptyArray);
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const std::string at = "/obstacles/" + std::to_string(i);
@@ -139,55 +145,50 @@ CaseConfig parse_case(const json& body) {
       s.finish();
     }
     r.finish();
-    c.obstacles.push_back(std::move(o));
+    list.push_back(std::move(o));
   }
-  c.gate = optional_object<Gate>(root, "gate", [](ObjectReader& r) { return Gate{r.required_number("lift_speed")}; });
-  if (auto res = optional_object<Resolution>(root, "resolution", [](ObjectReader& r) {
-        return Resolution{r.required_number("dx"), r.number("h_over_dx", 1.4)};
-      }))
-    c.resolution = *res;
-  else
-    throw CaseError("/resolution", "required object is missing (give at least dx)");
-  if (auto ph = optional_object<Physics>(root, "physics", [](ObjectReader& r) {
-        Physics p;
-        p.rho0 = r.number("rho0", p.rho0);
-        p.gravity = r.number("gravity", p.gravity);
-        if (r.find("c0")) p.c0 = r.number("c0", 0);
-        p.gamma = r.number("gamma", p.gamma);
-        p.alpha = r.number("alpha", p.alpha);
-        p.beta = r.number("beta", p.beta);
-        p.viscosity = r.choice("viscosity", kViscosityNames, p.viscosity);
-        p.nu = r.number("nu", p.nu);
-        return p;
-      }))
-    c.physics = *ph;
-  if (auto sc = optional_object<Schemes>(root, "schemes", [](ObjectReader& r) {
-        Schemes s;
-        s.kernel = r.choice("kernel", kKernelNames, s.kernel);
-        s.integrator = r.choice("integrator", kIntegratorNames, s.integrator);
-        s.boundary = r.choice("boundary", kBoundaryNames, s.boundary);
-        s.shepard_every = r.integer("shepard_every", s.shepard_every);
-        s.diffusion = r.choice("diffusion", kDiffusionNames, s.diffusion);
-        s.delta = r.number("delta", s.delta);
-        s.pressure = r.choice("pressure", kPressureNames, s.pressure);
-        s.shifting = r.choice("shifting", kShiftingNames, s.shifting);
-        s.pair_precision = r.choice("pair_precision", kPairPrecisionNames, s.pair_precision);
-        return s;
-      }))
-    c.schemes = *sc;
-  if (auto tc = optional_object<TimeControl>(root, "time", [](ObjectReader& r) {
-        return TimeControl{r.required_number("end"), r.number("cfl", 0.2)};
-      }))
-    c.time = *tc;
-  else
-    throw CaseError("/time", "required object is missing (give at least end)");
-  if (const json* o = root.find("outputs")) {
-    ObjectReader r(*o, "/outputs");
-    c.outputs.front = optional_object<FrontOutput>(r, "front", [](ObjectReader& q) { return FrontOutput{schedule(q)}; });
-    c.outputs.gauges = optional_object<GaugeOutput>(r, "gauges", [](ObjectReader& q) {
-      return GaugeOutput{numbers(q.array("x", kEmptyArray), q.at("x")), schedule(q)};
-    });
-    c.outputs.probes = optional_object<ProbeOutput>(r, "probes", [](ObjectReader& q) {
+  return list;
+}
+
+Physics read_physics(ObjectReader& r) {
+  Physics p;
+  p.rho0 = r.number("rho0", p.rho0);
+  p.gravity = r.number("gravity", p.gravity);
+  if (r.find("c0")) p.c0 = r.number("c0", 0);
+  p.gamma = r.number("gamma", p.gamma);
+  p.alpha = r.number("alpha", p.alpha);
+  p.beta = r.number("beta", p.beta);
+  p.viscosity = r.choice("viscosity", kViscosityNames, p.viscosity);
+  p.nu = r.number("nu", p.nu);
+  return p;
+}
+
+Schemes read_schemes(ObjectReader& r) {
+  Schemes s;
+  s.kernel = r.choice("kernel", kKernelNames, s.kernel);
+  s.integrator = r.choice("integrator", kIntegratorNames, s.integrator);
+  s.boundary = r.choice("boundary", kBoundaryNames, s.boundary);
+  s.shepard_every = r.integer("shepard_every", s.shepard_every);
+  s.diffusion = r.choice("diffusion", kDiffusionNames, s.diffusion);
+  s.delta = r.number("delta", s.delta);
+  s.pressure = r.choice("pressure", kPressureNames, s.pressure);
+  s.shifting = r.choice("shifting", kShiftingNames, s.shifting);
+  s.pair_precision = r.choice("pair_precision", kPairPrecisionNames, s.pair_precision);
+  return s;
+}
+
+WallSide read_wall(ObjectReader& q) {
+  const std::string w = q.string("wall", "right");
+  if (w != "left" && w != "right") throw CaseError(q.at("wall"), "must be left or right");
+  return w == "left" ? WallSide::Left : WallSide::Right;
+}
+
+// One row of the output table from outputs.NAME.
+void read_output(OutputKind kind, ObjectReader& q, Outputs& o) {
+  switch (kind) {
+    case OutputKind::Front: o.front = FrontOutput{schedule(q)}; return;
+    case OutputKind::Gauges: o.gauges = GaugeOutput{numbers(q.array("x", kEmptyArray), q.at("x")), schedule(q)}; return;
+    case OutputKind::Probes: {
       ProbeOutput p;
       const json& pts = q.array("points", kEmptyArray);
       for (std::size_t i = 0; i < pts.size(); ++i) {
@@ -196,9 +197,10 @@ CaseConfig parse_case(const json& body) {
         pt.finish();
       }
       p.when = schedule(q);
-      return p;
-    });
-    c.outputs.frames = optional_object<FrameOutput>(r, "frames", [](ObjectReader& q) {
+      o.probes = p;
+      return;
+    }
+    case OutputKind::Frames: {
       FrameOutput f;
       f.when = schedule(q);
       const json& fields = q.array("fields", kEmptyArray);
@@ -207,63 +209,108 @@ CaseConfig parse_case(const json& body) {
         f.fields.push_back(fields[i].get<std::string>());
       }
       if (f.fields.empty()) f.fields = {"x", "y", "vx", "vy", "p", "rho"};
-      return f;
-    });
-    c.outputs.energy = optional_object<EnergyOutput>(r, "energy", [](ObjectReader& q) { return EnergyOutput{schedule(q)}; });
-    c.outputs.splash = optional_object<SplashOutput>(r, "splash", [](ObjectReader& q) {
+      o.frames = f;
+      return;
+    }
+    case OutputKind::Energy: o.energy = EnergyOutput{schedule(q)}; return;
+    case OutputKind::Splash: {
       const json& range = q.array("x_range", kEmptyArray);
       if (range.size() != 2) throw CaseError(q.at("x_range"), "must be [x_min, x_max]");
       const auto xs = numbers(range, q.at("x_range"));
-      return SplashOutput{xs[0], xs[1], schedule(q)};
-    });
-    auto wall_of = [](ObjectReader& q) {
-      const std::string w = q.string("wall", "right");
-      if (w != "left" && w != "right") throw CaseError(q.at("wall"), "must be left or right");
-      return w == "left" ? WallSide::Left : WallSide::Right;
-    };
-    c.outputs.runup = optional_object<RunupOutput>(r, "runup", [&](ObjectReader& q) {
-      const WallSide w = wall_of(q);
-      return RunupOutput{w, q.required_number("distance"), schedule(q)};
-    });
-    c.outputs.wall_pressure = optional_object<WallPressureOutput>(r, "wall_pressure", [&](ObjectReader& q) {
-      const WallSide w = wall_of(q);
+      o.splash = SplashOutput{xs[0], xs[1], schedule(q)};
+      return;
+    }
+    case OutputKind::Runup: {
+      const WallSide w = read_wall(q);
+      o.runup = RunupOutput{w, q.required_number("distance"), schedule(q)};
+      return;
+    }
+    case OutputKind::WallPressure: {
+      const WallSide w = read_wall(q);
       WallPressureOutput out{w, numbers(q.array("y", kEmptyArray), q.at("y")), schedule(q)};
       out.diameter = q.number("diameter", 0.0);
       out.cutoff_hz = q.number("cutoff_hz", 0.0);
       if (q.find("placement")) out.placement = q.choice("placement", kSensorPlacementNames, SensorPlacement::Face);
-      return out;
-    });
-    c.outputs.cavities = optional_object<CavityOutput>(r, "cavities", [](ObjectReader& q) { return CavityOutput{schedule(q)}; });
-    r.finish();
-  }
-  c.validation = optional_object<Validation>(root, "validation", [](ObjectReader& r) {
-    Validation v;
-    if (!r.find("reference")) throw CaseError(r.at("reference"), "required: ritter, stoker, martin-moyce or buchner");
-    v.reference = r.choice("reference", kReferenceNames, v.reference);
-    v.times = numbers(r.array("times", kEmptyArray), r.at("times"));
-    const json& range = r.array("x_range", kEmptyArray);
-    if (v.reference == ReferenceKind::Ritter || v.reference == ReferenceKind::Stoker) {
-      if (range.size() != 2) throw CaseError(r.at("x_range"), "must be [x_min, x_max]");
-      const auto xs = numbers(range, r.at("x_range"));
-      v.x_min = xs[0], v.x_max = xs[1];
+      o.wall_pressure = out;
+      return;
     }
-    if (r.find("sensor_y") && v.reference != ReferenceKind::Buchner) throw CaseError(r.at("sensor_y"), "only with reference buchner (the wall sensor's height)");
-    v.sensor_y = r.number("sensor_y", v.sensor_y);
-    return v;
-  });
-  if (auto guard = optional_object<Guard>(root, "guard", [](ObjectReader& r) {
-        Guard g;
-        const json& band = r.array("density_band", kEmptyArray);
-        if (!band.empty()) {
-          if (band.size() != 2) throw CaseError(r.at("density_band"), "must be [min, max] as multiples of rho0");
-          const auto b = numbers(band, r.at("density_band"));
-          g.density_min = b[0], g.density_max = b[1];
-        }
-        g.dt_floor_ratio = r.number("dt_floor_ratio", g.dt_floor_ratio);
-        g.energy_growth = r.number("energy_growth", g.energy_growth);
-        return g;
+    case OutputKind::Cavities: o.cavities = CavityOutput{schedule(q)}; return;
+    case OutputKind::Validation: return;  // a section of the case, not under outputs
+  }
+}
+
+Outputs read_outputs(const json& section) {
+  Outputs out;
+  ObjectReader r(section, "/outputs");
+  for (const OutputSpec& spec : output_table()) {
+    if (spec.kind == OutputKind::Validation) continue;
+    const std::string name(spec.name);
+    const json* v = r.find(name);
+    if (!v) continue;
+    ObjectReader q(*v, r.at(name));
+    read_output(spec.kind, q, out);
+    q.finish();
+  }
+  r.finish();
+  return out;
+}
+
+Validation read_validation(ObjectReader& r) {
+  Validation v;
+  if (!r.find("reference")) throw CaseError(r.at("reference"), "required: ritter, stoker, martin-moyce or buchner");
+  v.reference = r.choice("reference", kReferenceNames, v.reference);
+  v.times = numbers(r.array("times", kEmptyArray), r.at("times"));
+  const json& range = r.array("x_range", kEmptyArray);
+  if (v.reference == ReferenceKind::Ritter || v.reference == ReferenceKind::Stoker) {
+    if (range.size() != 2) throw CaseError(r.at("x_range"), "must be [x_min, x_max]");
+    const auto xs = numbers(range, r.at("x_range"));
+    v.x_min = xs[0], v.x_max = xs[1];
+  }
+  if (r.find("sensor_y") && v.reference != ReferenceKind::Buchner) throw CaseError(r.at("sensor_y"), "only with reference buchner (the wall sensor's height)");
+  v.sensor_y = r.number("sensor_y", v.sensor_y);
+  return v;
+}
+
+Guard read_guard(ObjectReader& r) {
+  Guard g;
+  const json& band = r.array("density_band", kEmptyArray);
+  if (!band.empty()) {
+    if (band.size() != 2) throw CaseError(r.at("density_band"), "must be [min, max] as multiples of rho0");
+    const auto b = numbers(band, r.at("density_band"));
+    g.density_min = b[0], g.density_max = b[1];
+  }
+  g.dt_floor_ratio = r.number("dt_floor_ratio", g.dt_floor_ratio);
+  g.energy_growth = r.number("energy_growth", g.energy_growth);
+  return g;
+}
+
+}  // namespace
+
+CaseConfig parse_case(const json& body) {
+  CaseConfig c;
+  ObjectReader root(body, "");
+  c.name = root.string("name", "case");
+  c.tank = read_tank(root);
+  c.water = read_water(root);
+  c.obstacles = read_obstacles(root);
+  c.gate = optional_object<Gate>(root, "gate", [](ObjectReader& r) { return Gate{r.required_number("lift_speed")}; });
+  if (auto res = optional_object<Resolution>(root, "resolution", [](ObjectReader& r) {
+        return Resolution{r.required_number("dx"), r.number("h_over_dx", 1.4)};
       }))
-    c.guard = *guard;
+    c.resolution = *res;
+  else
+    throw CaseError("/resolution", "required object is missing (give at least dx)");
+  if (auto ph = optional_object<Physics>(root, "physics", read_physics)) c.physics = *ph;
+  if (auto sc = optional_object<Schemes>(root, "schemes", read_schemes)) c.schemes = *sc;
+  if (auto tc = optional_object<TimeControl>(root, "time", [](ObjectReader& r) {
+        return TimeControl{r.required_number("end"), r.number("cfl", 0.2)};
+      }))
+    c.time = *tc;
+  else
+    throw CaseError("/time", "required object is missing (give at least end)");
+  if (const json* o = root.find("outputs")) c.outputs = read_outputs(*o);
+  c.validation = optional_object<Validation>(root, "validation", read_validation);
+  if (auto guard = optional_object<Guard>(root, "guard", read_guard)) c.guard = *guard;
   root.finish();
   return c;
 }
@@ -280,6 +327,50 @@ json schedule_json(const Schedule& s) {
   if (s.every > 0) j["every"] = s.every;
   if (!s.times.empty()) j["times"] = s.times;
   return j;
+}
+
+const char* wall_name(WallSide w) { return w == WallSide::Left ? "left" : "right"; }
+
+// One requested row of the output table as outputs.NAME.
+json output_json(OutputKind kind, const CaseConfig& c) {
+  const Outputs& out = c.outputs;
+  json o;
+  switch (kind) {
+    case OutputKind::Front: return schedule_json(out.front->when);
+    case OutputKind::Gauges:
+      o = schedule_json(out.gauges->when);
+      o["x"] = out.gauges->x;
+      return o;
+    case OutputKind::Probes:
+      o = schedule_json(out.probes->when);
+      for (const auto& pt : out.probes->points) o["points"].push_back({{"x", pt.x}, {"y", pt.y}});
+      return o;
+    case OutputKind::Frames:
+      o = schedule_json(out.frames->when);
+      o["fields"] = out.frames->fields;
+      return o;
+    case OutputKind::Energy: return schedule_json(out.energy->when);
+    case OutputKind::Splash:
+      o = schedule_json(out.splash->when);
+      o["x_range"] = {out.splash->x_min, out.splash->x_max};
+      return o;
+    case OutputKind::Runup:
+      o = schedule_json(out.runup->when);
+      o["wall"] = wall_name(out.runup->wall), o["distance"] = out.runup->distance;
+      return o;
+    case OutputKind::WallPressure: {
+      const WallPressureOutput& w = *out.wall_pressure;
+      o = schedule_json(w.when);
+      o["wall"] = wall_name(w.wall), o["y"] = w.y;
+      if (w.diameter > 0) o["diameter"] = w.diameter;
+      if (w.cutoff_hz > 0) o["cutoff_hz"] = w.cutoff_hz;
+      o["placement"] = to_name(kSensorPlacementNames, w.placement.value_or(default_sensor_placement(c.schemes.boundary)));
+      return o;
+    }
+    case OutputKind::Cavities: return schedule_json(out.cavities->when);
+    case OutputKind::Validation: break;  // a section of the case (validation_json)
+  }
+  return o;
 }
 }  // namespace
 
@@ -316,31 +407,8 @@ json case_to_json(const CaseConfig& c) {
                   {"pair_precision", to_name(kPairPrecisionNames, c.schemes.pair_precision)}};
   j["time"] = {{"end", c.time.end}, {"cfl", c.time.cfl}};
   json o = json::object();
-  if (c.outputs.front) o["front"] = schedule_json(c.outputs.front->when);
-  if (c.outputs.gauges) (o["gauges"] = schedule_json(c.outputs.gauges->when))["x"] = c.outputs.gauges->x;
-  if (c.outputs.probes) {
-    json p = schedule_json(c.outputs.probes->when);
-    for (const auto& pt : c.outputs.probes->points) p["points"].push_back({{"x", pt.x}, {"y", pt.y}});
-    o["probes"] = p;
-  }
-  if (c.outputs.frames) (o["frames"] = schedule_json(c.outputs.frames->when))["fields"] = c.outputs.frames->fields;
-  if (c.outputs.energy) o["energy"] = schedule_json(c.outputs.energy->when);
-  auto wall_name = [](WallSide w) { return w == WallSide::Left ? "left" : "right"; };
-  if (c.outputs.splash) (o["splash"] = schedule_json(c.outputs.splash->when))["x_range"] = {c.outputs.splash->x_min, c.outputs.splash->x_max};
-  if (c.outputs.runup) {
-    json r = schedule_json(c.outputs.runup->when);
-    r["wall"] = wall_name(c.outputs.runup->wall), r["distance"] = c.outputs.runup->distance;
-    o["runup"] = r;
-  }
-  if (c.outputs.wall_pressure) {
-    json w = schedule_json(c.outputs.wall_pressure->when);
-    w["wall"] = wall_name(c.outputs.wall_pressure->wall), w["y"] = c.outputs.wall_pressure->y;
-    if (c.outputs.wall_pressure->diameter > 0) w["diameter"] = c.outputs.wall_pressure->diameter;
-    if (c.outputs.wall_pressure->cutoff_hz > 0) w["cutoff_hz"] = c.outputs.wall_pressure->cutoff_hz;
-    w["placement"] = to_name(kSensorPlacementNames, c.outputs.wall_pressure->placement.value_or(default_sensor_placement(c.schemes.boundary)));
-    o["wall_pressure"] = w;
-  }
-  if (c.outputs.cavities) o["cavities"] = schedule_json(c.outputs.cavities->when);
+  for (const OutputSpec& spec : output_table())
+    if (spec.kind != OutputKind::Validation && spec.requested(c)) o[std::string(spec.name)] = output_json(spec.kind, c);
   j["outputs"] = o;
   if (c.validation) {
     json v{{"reference", to_name(kReferenceNames, c.validation->reference)}};

@@ -9,6 +9,7 @@
 #include "api/render/bitmap_font.hpp"
 #include "api/render/gif_animation.hpp"
 #include "engine/scene/case_config.hpp"
+#include "engine/text/printf_string.hpp"
 
 namespace dambreak::api {
 
@@ -55,9 +56,7 @@ double highest(const json& f) {
 }
 
 std::string number(double v, const char* format = "%.3g") {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, format, std::abs(v) < 1e-12 ? 0.0 : v);
-  return buf;
+  return printf_string(format, std::abs(v) < 1e-12 ? 0.0 : v);
 }
 
 // A tick spacing of 1, 2 or 5 times a power of ten giving at most about `ticks` intervals.

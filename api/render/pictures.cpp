@@ -8,6 +8,7 @@
 
 #include "engine/reference/buchner.hpp"
 #include "engine/reference/martin_moyce.hpp"
+#include "engine/text/printf_string.hpp"
 
 namespace dambreak::api {
 
@@ -37,14 +38,11 @@ std::string svg_plot(const PlotSpec& spec, const std::vector<Series>& series, in
       << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       << "<text x=\"" << width / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"14\">" << spec.title << "</text>\n"
       << "<rect x=\"" << left << "\" y=\"" << top << "\" width=\"" << pw << "\" height=\"" << ph << "\" fill=\"none\" stroke=\"black\"/>\n";
-  char buf[160];
   for (int t = 0; t <= 4; ++t) {  // ticks
     const double vx = x0 + (x1 - x0) * t / 4, vy = y0 + (y1 - y0) * t / 4;
     const double lx = spec.log_x ? std::pow(10, vx) : vx, ly = spec.log_y ? std::pow(10, vy) : vy;
-    std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%.3g</text>\n", left + pw * t / 4, top + ph + 18, lx);
-    svg << buf;
-    std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%.3g</text>\n", left - 6, top + ph - ph * t / 4 + 4, ly);
-    svg << buf;
+    svg << printf_string("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"middle\">%.3g</text>\n", left + pw * t / 4, top + ph + 18, lx);
+    svg << printf_string("<text x=\"%.1f\" y=\"%.1f\" text-anchor=\"end\">%.3g</text>\n", left - 6, top + ph - ph * t / 4 + 4, ly);
   }
   svg << "<text x=\"" << left + pw / 2 << "\" y=\"" << height - 12 << "\" text-anchor=\"middle\">" << spec.x_label << "</text>\n"
       << "<text transform=\"translate(16," << top + ph / 2 << ") rotate(-90)\" text-anchor=\"middle\">" << spec.y_label << "</text>\n";
@@ -55,21 +53,18 @@ std::string svg_plot(const PlotSpec& spec, const std::vector<Series>& series, in
     if (s.points) {
       for (std::size_t i = 0; i < s.x.size(); ++i) {
         if (!std::isfinite(tx(s.x[i])) || !std::isfinite(ty(s.y[i]))) continue;
-        std::snprintf(buf, sizeof buf, "<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" fill=\"none\" stroke=\"%s\"/>\n", px(s.x[i]), py(s.y[i]), colour);
-        svg << buf;
+        svg << printf_string("<circle cx=\"%.1f\" cy=\"%.1f\" r=\"3\" fill=\"none\" stroke=\"%s\"/>\n", px(s.x[i]), py(s.y[i]), colour);
       }
     } else {
       svg << "<polyline fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"1.5\" points=\"";
       for (std::size_t i = 0; i < s.x.size(); ++i) {
         if (!std::isfinite(tx(s.x[i])) || !std::isfinite(ty(s.y[i]))) continue;
-        std::snprintf(buf, sizeof buf, "%.1f,%.1f ", px(s.x[i]), py(s.y[i]));
-        svg << buf;
+        svg << printf_string("%.1f,%.1f ", px(s.x[i]), py(s.y[i]));
       }
       svg << "\"/>\n";
     }
     svg << "</g>\n";
-    std::snprintf(buf, sizeof buf, "<text x=\"%.1f\" y=\"%.1f\" fill=\"%s\">%s</text>\n", left + pw + 10, top + 16.0 + 18.0 * k, colour, s.label.c_str());
-    svg << buf;
+    svg << printf_string("<text x=\"%.1f\" y=\"%.1f\" fill=\"%s\">%s</text>\n", left + pw + 10, top + 16.0 + 18.0 * k, colour, s.label.c_str());
   }
   svg << "</svg>\n";
   return svg.str();

@@ -1,4 +1,5 @@
 #include "engine/scene/case_config.hpp"
+#include "engine/text/printf_string.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,9 +18,7 @@ void require_count(std::size_t count, std::size_t limit, const std::string& fiel
                                      " are allowed (" + limit_name + ")");
 }
 std::string seconds(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g s", s);
-  return buf;
+  return printf_string("%.3g s", s);
 }
 // Samples are taken at step ends, steps shortened to land on them; a step cannot exceed the
 // acoustic one, so samples closer than it would force ever shorter steps until the guard's
@@ -90,8 +89,10 @@ void check_counts(const CaseConfig& c) {
 }
 }  // namespace
 
-void validate_case(const CaseConfig& c) {
-  check_counts(c);
+namespace {
+
+// The tank and the spacing.
+void validate_tank_and_resolution(const CaseConfig& c) {
   const double dx = c.resolution.dx;
   require(std::isfinite(c.tank.length) && c.tank.length > 0, "/tank/length", "must be > 0");
   require(std::isfinite(c.tank.height) && c.tank.height > 0, "/tank/height", "must be > 0");
@@ -99,6 +100,11 @@ void validate_case(const CaseConfig& c) {
   require(dx <= c.tank.length / 4, "/resolution/dx", "spacing must resolve the tank (dx <= length / 4)");
   require(std::isfinite(c.resolution.h_over_dx) && c.resolution.h_over_dx >= 1.0 && c.resolution.h_over_dx <= 3.0,
           "/resolution/h_over_dx", "must lie in [1, 3]");
+}
+
+// The water blocks: inside the tank, resolved, apart.
+void validate_water(const CaseConfig& c) {
+  const double dx = c.resolution.dx;
   require(!c.water.empty(), "/water", "the case needs at least one water block");
   for (std::size_t i = 0; i < c.water.size(); ++i) {
     const auto& w = c.water[i];
@@ -113,6 +119,11 @@ void validate_case(const CaseConfig& c) {
       require(w.x_min >= c.water[j].x_max - 1e-12 || w.x_max <= c.water[j].x_min + 1e-12, at,
               "water blocks must not overlap (block " + std::to_string(j) + ")");
   }
+}
+
+// The obstacles and their slots.
+void validate_obstacles(const CaseConfig& c) {
+  const double dx = c.resolution.dx;
   for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
     const auto& o = c.obstacles[i];
     const auto at = idx("obstacles", i);
@@ -138,6 +149,10 @@ void validate_case(const CaseConfig& c) {
       below = s.y_max;
     }
   }
+}
+
+// The gate and the physical constants.
+void validate_gate_and_physics(const CaseConfig& c) {
   if (c.gate) require(std::isfinite(c.gate->lift_speed) && c.gate->lift_speed > 0, "/gate/lift_speed", "must be > 0 (omit the gate to remove it at t = 0)");
   const auto& ph = c.physics;
   require(std::isfinite(ph.rho0) && ph.rho0 > 0, "/physics/rho0", "must be > 0");
@@ -147,6 +162,10 @@ void validate_case(const CaseConfig& c) {
   require(std::isfinite(ph.alpha) && ph.alpha >= 0, "/physics/alpha", "must be >= 0");
   require(std::isfinite(ph.beta) && ph.beta >= 0, "/physics/beta", "must be >= 0");
   require(std::isfinite(ph.nu) && ph.nu > 0 && ph.nu <= 1.0, "/physics/nu", "kinematic viscosity must lie in (0, 1] m^2/s");
+}
+
+// The schemes, the combinations they refuse, and the time control.
+void validate_schemes_and_time(const CaseConfig& c) {
   require(c.schemes.shepard_every >= 0, "/schemes/shepard_every", "must be >= 0 (0: never)");
   require(std::isfinite(c.schemes.delta) && c.schemes.delta >= 0 && c.schemes.delta <= 1, "/schemes/delta", "must lie in [0, 1]");
   require(c.schemes.pressure != PressureKind::Riemann || c.schemes.diffusion == DiffusionKind::None, "/schemes/diffusion",
@@ -161,6 +180,10 @@ void validate_case(const CaseConfig& c) {
           "the riemann pressure term needs layered walls (dynamic, mdbc-* or adami-*), not the repulsive line");
   require(std::isfinite(c.time.end) && c.time.end > 0, "/time/end", "must be > 0");
   require(std::isfinite(c.time.cfl) && c.time.cfl > 0 && c.time.cfl <= 1, "/time/cfl", "must lie in (0, 1]");
+}
+
+// Each output: its schedule and where it samples.
+void validate_outputs(const CaseConfig& c) {
   const auto& o = c.outputs;
   if (o.front) check_schedule(o.front->when, "/outputs/front", c);
   if (o.gauges) {
@@ -212,6 +235,10 @@ void validate_case(const CaseConfig& c) {
               "must lie on the wall, in [0, tank.height]");
   }
   if (o.cavities) check_schedule(o.cavities->when, "/outputs/cavities", c);
+}
+
+// The reference compared with, and the stability guard.
+void validate_validation_and_guard(const CaseConfig& c) {
   if (c.validation) {
     const auto& v = *c.validation;
     if (v.reference == ReferenceKind::Buchner) {
@@ -239,6 +266,19 @@ void validate_case(const CaseConfig& c) {
   require(c.guard.density_min > 0 && c.guard.density_min < 1 && c.guard.density_max > 1, "/guard", "density band must bracket 1");
   require(c.guard.dt_floor_ratio > 0 && c.guard.dt_floor_ratio < 1, "/guard/dt_floor_ratio", "must lie in (0, 1)");
   require(std::isfinite(c.guard.energy_growth) && c.guard.energy_growth > 0, "/guard/energy_growth", "must be > 0");
+}
+
+}  // namespace
+
+void validate_case(const CaseConfig& c) {
+  check_counts(c);
+  validate_tank_and_resolution(c);
+  validate_water(c);
+  validate_obstacles(c);
+  validate_gate_and_physics(c);
+  validate_schemes_and_time(c);
+  validate_outputs(c);
+  validate_validation_and_guard(c);
 }
 
 }  // namespace dambreak

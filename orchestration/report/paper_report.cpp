@@ -19,13 +19,6 @@ using nlohmann::json;
 
 namespace {
 
-std::string num(const json& v, const char* fmt = "%.3f") {
-  if (!v.is_number()) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, fmt, v.get<double>());
-  return buf;
-}
-
 json with(json body, const std::vector<std::pair<std::string, json>>& set) {
   for (const auto& [k, v] : set) api::set_by_dotted_path(body, k, v);
   return body;
@@ -45,11 +38,11 @@ std::string paper_obstacles_section(bool quick, const fs::path& figures, Variant
      << "Tank 1.2 m, column 0.4 x 0.5 m, obstacle 0.2 m high and 0.04 m wide at x = 0.6 m (perforated: three slots "
         "0.02 m high at y = 0.03, 0.09, 0.15 m), dx = " << solid["case"]["resolution"]["dx"] << " m, h = 1.4 dx, repulsive walls, "
         "Beeman, Shepard every 30 steps. Solid: " << solid["stats"]["fluid_particles"] << " fluid + " << solid["stats"]["wall_particles"]
-     << " wall particles, " << solid["stats"]["steps"] << " steps, " << num(solid["stats"]["wall_seconds"], "%.1f")
-     << " s; perforated: " << holes["stats"]["steps"] << " steps, " << num(holes["stats"]["wall_seconds"], "%.1f") << " s.\n\n";
+     << " wall particles, " << solid["stats"]["steps"] << " steps, " << format_number(solid["stats"]["wall_seconds"], "%.1f")
+     << " s; perforated: " << holes["stats"]["steps"] << " steps, " << format_number(holes["stats"]["wall_seconds"], "%.1f") << " s.\n\n";
   md << "| t [s] | solid | perforated |\n|---|---|---|\n";
   for (std::size_t k = 0; k < solid["frames"].size(); ++k) {
-    const std::string t = num(solid["frames"][k]["t"], "%.2f");
+    const std::string t = format_number(solid["frames"][k]["t"], "%.2f");
     for (const auto& [name, r] : {std::pair<std::string, const json*>{"solid", &solid}, {"perforated", &holes}})
       write(figures / ("paper_" + name + "_" + t + ".png"), api::frame_png(*r, k, api::FrameStyle{"p", api::ScaleMode::Fixed, 720}, api::view_of_case((*r)["case"])));
     md << "| " << t << " | ![solid " << t << "](figures/paper_solid_" << t << ".png) | ![perforated " << t << "](figures/paper_perforated_" << t
@@ -86,28 +79,28 @@ std::string paper_obstacles_section(bool quick, const fs::path& figures, Variant
                            {"run-up on the right wall at 0.9 s [m]", "runup", "2"}};
   for (const auto& row : rows) {
     const std::size_t k = static_cast<std::size_t>(row[2][0] - '0');
-    md << "| " << row[0] << " | " << num(cmp["a"]["at"][k][row[1]], "%.4f") << " | " << num(cmp["b"]["at"][k][row[1]], "%.4f") << " | "
-       << num(cmp["difference_b_minus_a"]["at"][k][row[1]], "%+.4f") << " |\n";
+    md << "| " << row[0] << " | " << format_number(cmp["a"]["at"][k][row[1]], "%.4f") << " | " << format_number(cmp["b"]["at"][k][row[1]], "%.4f") << " | "
+       << format_number(cmp["difference_b_minus_a"]["at"][k][row[1]], "%+.4f") << " |\n";
   }
   auto peak = [](const json& p) { return p.is_object() ? p["pressure"] : json(nullptr); };
-  md << "| peak right-wall pressure within 0.05 s of 0.9 s [Pa] | " << num(peak(cmp["a"]["at"][2]["peak_wall_pressure"]), "%.0f") << " | "
-     << num(peak(cmp["b"]["at"][2]["peak_wall_pressure"]), "%.0f") << " | " << num(cmp["difference_b_minus_a"]["at"][2]["peak_wall_pressure"], "%+.0f")
+  md << "| peak right-wall pressure within 0.05 s of 0.9 s [Pa] | " << format_number(peak(cmp["a"]["at"][2]["peak_wall_pressure"]), "%.0f") << " | "
+     << format_number(peak(cmp["b"]["at"][2]["peak_wall_pressure"]), "%.0f") << " | " << format_number(cmp["difference_b_minus_a"]["at"][2]["peak_wall_pressure"], "%+.0f")
      << " |\n"
-     << "| mean force on the right wall below 0.3 m within 0.05 s of 0.9 s [N per m] | " << num(cmp["a"]["at"][2]["mean_wall_force"], "%.1f")
-     << " | " << num(cmp["b"]["at"][2]["mean_wall_force"], "%.1f") << " | " << num(cmp["difference_b_minus_a"]["at"][2]["mean_wall_force"], "%+.1f")
+     << "| mean force on the right wall below 0.3 m within 0.05 s of 0.9 s [N per m] | " << format_number(cmp["a"]["at"][2]["mean_wall_force"], "%.1f")
+     << " | " << format_number(cmp["b"]["at"][2]["mean_wall_force"], "%.1f") << " | " << format_number(cmp["difference_b_minus_a"]["at"][2]["mean_wall_force"], "%+.1f")
      << " |\n"
-     << "| energy dissipated by 1.0 s (fraction of the initial) | " << num(cmp["a"]["energy"]["dissipated_fraction"]) << " | "
-     << num(cmp["b"]["energy"]["dissipated_fraction"]) << " | " << num(cmp["difference_b_minus_a"]["dissipated_fraction"], "%+.3f") << " |\n"
-     << "| energy left in the fluid at 1.0 s (fraction) | " << num(cmp["a"]["energy"]["fraction_remaining"]) << " | "
-     << num(cmp["b"]["energy"]["fraction_remaining"]) << " | |\n\n"
+     << "| energy dissipated by 1.0 s (fraction of the initial) | " << format_number(cmp["a"]["energy"]["dissipated_fraction"]) << " | "
+     << format_number(cmp["b"]["energy"]["dissipated_fraction"]) << " | " << format_number(cmp["difference_b_minus_a"]["dissipated_fraction"], "%+.3f") << " |\n"
+     << "| energy left in the fluid at 1.0 s (fraction) | " << format_number(cmp["a"]["energy"]["fraction_remaining"]) << " | "
+     << format_number(cmp["b"]["energy"]["fraction_remaining"]) << " | |\n\n"
      << "Dissipated = E(0) + W_walls - E(1 s): energy lost inside the fluid (artificial viscosity, the density filter), "
         "net of the work the wall forces did on it.\n\n";
   // The paper's four claims, each judged by the numbers above.
   auto verdict = [&](const std::string& claim, const json& a, const json& b, bool perforated_should_be_lower) {
     if (!a.is_number() || !b.is_number()) return "- " + claim + ": not measured\n";
     const bool lower = b.get<double>() < a.get<double>();
-    return "- " + claim + ": " + (lower == perforated_should_be_lower ? "agrees" : "**disagrees**") + " (solid " + num(a, "%.4g") +
-           ", perforated " + num(b, "%.4g") + ")\n";
+    return "- " + claim + ": " + (lower == perforated_should_be_lower ? "agrees" : "**disagrees**") + " (solid " + format_number(a, "%.4g") +
+           ", perforated " + format_number(b, "%.4g") + ")\n";
   };
   md << "The paper's claims against these numbers:\n\n"
      << verdict("splash lower with holes at 0.25 s", cmp["a"]["at"][0]["splash_height"], cmp["b"]["at"][0]["splash_height"], true)
@@ -137,11 +130,11 @@ std::string experiments_section(bool quick, const fs::path& figures, VariantRuns
   const json& cf = mm["validation"]["clock_fit"];
   const json& pf = bu["validation"]["pressure_fit"];
   md << "## Experiments\n\n| experiment | error | run |\n|---|---|---|\n"
-     << "| Martin & Moyce (1952) surge front | RMS dZ " << num(cf["rms_dZ"]) << " after a clock shift dT = " << num(cf["shift_T"])
-     << " (" << cf["points"] << " points) | dx = a/20, " << num(mm["stats"]["wall_seconds"], "%.1f") << " s |\n"
-     << "| Buchner (2002) P1 | RMS dP " << num(pf["rms_dP"]) << "; impact at T = " << num(pf["impact_T_sim"], "%.2f") << " (data "
-     << num(pf["impact_T_exp"], "%.2f") << "); first peak P = " << num(pf["peak_P_sim"], "%.2f") << " (data " << num(pf["peak_P_exp"], "%.2f")
-     << ") | dx = 0.02 m, " << num(bu["stats"]["wall_seconds"], "%.1f") << " s |\n\n"
+     << "| Martin & Moyce (1952) surge front | RMS dZ " << format_number(cf["rms_dZ"]) << " after a clock shift dT = " << format_number(cf["shift_T"])
+     << " (" << cf["points"] << " points) | dx = a/20, " << format_number(mm["stats"]["wall_seconds"], "%.1f") << " s |\n"
+     << "| Buchner (2002) P1 | RMS dP " << format_number(pf["rms_dP"]) << "; impact at T = " << format_number(pf["impact_T_sim"], "%.2f") << " (data "
+     << format_number(pf["impact_T_exp"], "%.2f") << "); first peak P = " << format_number(pf["peak_P_sim"], "%.2f") << " (data " << format_number(pf["peak_P_exp"], "%.2f")
+     << ") | dx = 0.02 m, " << format_number(bu["stats"]["wall_seconds"], "%.1f") << " s |\n\n"
      << "![Martin & Moyce](figures/martin_moyce_front.svg)\n\n![Buchner P1](figures/buchner_p1.svg)\n\n"
      << wall_pressure_section(quick, runs) << wall_load_section(quick, runs) << impact_load_section(quick, runs) << surge_front_section(quick, runs)
      << defaults_section(quick, runs);

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "api/presets/presets.hpp"
+#include "engine/text/printf_string.hpp"
 
 namespace dambreak::orchestration {
 
@@ -36,9 +37,7 @@ json VariantRuns::run_case(const std::string& label, const json& body) {
 
 std::string format_number(const json& v, const char* f) {
   if (!v.is_number() || !std::isfinite(v.get<double>())) return "n/a";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v.get<double>());
-  return buf;
+  return printf_string(f, v.get<double>());
 }
 
 }  // namespace dambreak::orchestration

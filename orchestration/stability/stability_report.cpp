@@ -1,4 +1,5 @@
 #include "orchestration/stability/stability_report.hpp"
+#include "engine/text/printf_string.hpp"
 
 #include <cstdio>
 #include <sstream>
@@ -20,13 +21,11 @@ std::string stability_markdown(const std::vector<StabilityRow>& rows, bool fast)
         "created by itself, which must stay at zero up to round-off and acoustic exchange.\n\n"
      << "| group | case | particles | expected | result | simulated [s] | wall [s] | steps | max abs(rho/rho0 - 1) | energy drift | wall work W/E0 | energy growth | lost |\n"
      << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  char buf[512];
   for (const auto& r : rows) {
     const std::string result = r.status == "completed" ? "completed" : r.status + ": " + r.reason;
-    std::snprintf(buf, sizeof buf, "| %s | %s | %zu | %s | %s | %.3f | %.1f | %ld | %.3f | %+.4f | %+.4f | %+.4f | %zu |\n", r.group.c_str(),
+    md << printf_string("| %s | %s | %zu | %s | %s | %.3f | %.1f | %ld | %.3f | %+.4f | %+.4f | %+.4f | %zu |\n", r.group.c_str(),
                   r.name.c_str(), r.particles, r.expected.c_str(), result.c_str(), r.simulated, r.wall_seconds, r.steps,
                   r.max_density_deviation, r.energy_drift, r.wall_work, r.energy_growth, r.lost);
-    md << buf;
   }
   md << "\n## Precision\n\n"
         "The engine integrates in double precision. A particle moves about 1e-4 m per step (0.03 of dx = "

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "api/presets/presets.hpp"
+#include "engine/text/printf_string.hpp"
 
 namespace dambreak::orchestration {
 
@@ -14,9 +15,7 @@ const char* expect_name(Expect e) { return e == Expect::Completes ? "completes" 
 namespace {
 
 std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
+  return printf_string(f, v);
 }
 
 // The paper's solid-obstacle break at dx = 0.01 m, recording only energy.

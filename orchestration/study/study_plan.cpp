@@ -9,6 +9,7 @@
 #include "api/json/case_json.hpp"
 #include "engine/cost/case_cost.hpp"
 #include "engine/sim/simulation.hpp"
+#include "engine/text/printf_string.hpp"
 
 namespace dambreak::orchestration {
 
@@ -22,18 +23,15 @@ double particle_steps(const json& case_json) {
 }
 
 std::string seconds_text(double s) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", s);
-  return buf;
+  return printf_string("%.3g", s);
 }
 
 // Rounds a spacing up to three significant digits: a ladder a person can read, never finer
 // (so never dearer) than the one the budget allows.
 double round_up(double dx) {
   const double unit = std::pow(10, std::floor(std::log10(dx)) - 2);
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", std::ceil(dx / unit - 1e-9) * unit);  // printed and read back: 0.0564, not 0.056400000000000006
-  return std::strtod(buf, nullptr);
+  // printed and read back: 0.0564, not 0.056400000000000006
+  return std::strtod(printf_string("%.3g", std::ceil(dx / unit - 1e-9) * unit).c_str(), nullptr);
 }
 
 // A calibration runs in the request: never more than this many particles.
@@ -96,9 +94,7 @@ StudyPlan plan_study(const StudySpec& spec, const ThroughputMeter& measure, Plan
     auto ladder_of = [n](double fine) {
       std::vector<double> l;
       for (int k = n - 1; k >= 0; --k) {
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.12g", fine * std::pow(2.0, k));  // no binary noise in the spacings shown
-        l.push_back(std::strtod(buf, nullptr));
+        l.push_back(std::strtod(printf_string("%.12g", fine * std::pow(2.0, k)).c_str(), nullptr));  // no binary noise in the spacings shown
       }
       return l;
     };

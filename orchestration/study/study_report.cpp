@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "api/render/pictures.hpp"
+#include "engine/text/printf_string.hpp"
 
 namespace dambreak::orchestration {
 
@@ -156,18 +157,12 @@ json study_table(const std::vector<StudyRun>& runs) {
 namespace {
 std::string named_numbers(const json& values, const char* format) {
   std::string out;
-  char buf[96];
-  for (const auto& [n, v] : values.items()) {
-    if (v.is_number()) std::snprintf(buf, sizeof buf, format, n.c_str(), v.get<double>());
-    else std::snprintf(buf, sizeof buf, "%s n/a", n.c_str());
-    out += (out.empty() ? "" : ", ") + std::string(buf);
-  }
+  for (const auto& [n, v] : values.items())
+    out += (out.empty() ? "" : ", ") + (v.is_number() ? printf_string(format, n.c_str(), v.get<double>()) : printf_string("%s n/a", n.c_str()));
   return out;
 }
 std::string seconds(const json& v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v.get<double>());
-  return buf;
+  return printf_string("%.1f", v.get<double>());
 }
 }  // namespace
 
@@ -189,7 +184,6 @@ std::string study_markdown(const json& table) {
   if (table.contains("estimates") && !table["estimates"].empty()) {
     md << "\nThe finest rung's error from the ladder itself (Richardson extrapolation of the three finest rungs):\n\n"
           "| variant | dx [m] | quantity | finest | order | extrapolated | error estimate | note |\n|---|---|---|---|---|---|---|---|\n";
-    char buf[256];
     for (const auto& e : table["estimates"]) {
       if (e.contains("reason")) {
         md << "| " << e["variant"].dump() << " | " << e["dx"].get<double>() << " | | | | | | " << e["reason"].get<std::string>() << " |\n";
@@ -199,10 +193,9 @@ std::string study_markdown(const json& table) {
         const json& q = quantity;  // a plain reference: clang 14 cannot capture a structured binding
         auto num = [&](const char* key) -> std::string {
           if (!q.contains(key) || !q[key].is_number()) return "";
-          std::snprintf(buf, sizeof buf, "%.4g", q[key].get<double>());
-          return buf;
+          return printf_string("%.4g", q[key].get<double>());
         };
-        const std::string finest = q.contains("values") ? (std::snprintf(buf, sizeof buf, "%.4g", q["values"][2].get<double>()), std::string(buf)) : "";
+        const std::string finest = q.contains("values") ? printf_string("%.4g", q["values"][2].get<double>()) : "";
         md << "| " << e["variant"].dump() << " | " << e["dx"].get<double>() << " | " << name << " | " << finest << " | " << num("order") << " | "
            << num("extrapolated") << " | " << num("error_estimate") << " | " << q.value("reason", "") << " |\n";
       }

@@ -1,4 +1,5 @@
 #include "server/cli/option_values.hpp"
+#include "engine/text/printf_string.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -10,9 +11,7 @@ namespace dambreak::cli {
 
 namespace {
 std::string bound(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
+  return printf_string("%.6g", v);
 }
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include "server/cli/case_source.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/progress_bar.hpp"
+#include "engine/text/printf_string.hpp"
 
 namespace dambreak::cli {
 
@@ -24,8 +25,7 @@ void write_vtk(const std::filesystem::path& dir, const nlohmann::json& result, c
   };
   std::vector<std::pair<double, std::string>> files;
   for (std::size_t k = 0; result.contains("frames") && k < result["frames"].size(); ++k) {
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%04zu.vtu", k);
+    const std::string name = printf_string("frame_%04zu.vtu", k);
     write(name, api::frame_vtu(result, k));
     files.emplace_back(result["frames"][k]["t"].get<double>(), name);
   }

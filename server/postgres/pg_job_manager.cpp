@@ -15,6 +15,7 @@
 #include "engine/cost/case_cost.hpp"
 #include "server/postgres/migrations.hpp"
 #include "server/service/job_runner.hpp"
+#include "engine/text/printf_string.hpp"
 
 namespace dambreak::pg {
 
@@ -29,9 +30,7 @@ constexpr const char* kColumns =
     "message, server, attempts";
 
 std::string number(double v) {  // round-trips a double through PostgreSQL's text form
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  return printf_string("%.17g", v);
 }
 Param text_or_null(const std::string& s) { return s.empty() ? Param() : Param(s); }
 std::string text_or_empty(const Result& r, int row, const char* col) {

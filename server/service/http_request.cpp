@@ -3,6 +3,7 @@
 #include "server/service/http_request.hpp"
 
 #include "api/json/json_input.hpp"
+#include "engine/text/printf_string.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -66,9 +67,7 @@ std::optional<api::FrameStyle> frame_style_or_400(const httplib::Request& req, h
 // A count or size for a message: whole below 1e15, else in exponent form, "unbounded" if infinite.
 std::string approximately(double v) {
   if (!std::isfinite(v)) return "unbounded";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, v < 1e15 ? "%.0f" : "%.3g", v);
-  return buf;
+  return printf_string(v < 1e15 ? "%.0f" : "%.3g", v);
 }
 
 // The results a case produces, and only those (by the name of their route).

@@ -1,4 +1,5 @@
 #include "server/service/job.hpp"
+#include "engine/text/printf_string.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -36,15 +37,11 @@ std::string utc_now() {
   gmtime_r(&t, &tm);
   char buf[40];
   std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", &tm);
-  char out[48];
-  std::snprintf(out, sizeof out, "%s.%03dZ", buf, static_cast<int>(ms));
-  return out;
+  return printf_string("%s.%03dZ", buf, static_cast<int>(ms));
 }
 
 std::string numbered_id(const std::string& prefix, long number) {
-  char digits[32];
-  std::snprintf(digits, sizeof digits, "%06ld", number);
-  return prefix + digits;
+  return prefix + printf_string("%06ld", number);
 }
 
 std::string job_id(long number) { return numbered_id("job-", number); }

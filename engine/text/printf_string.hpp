@@ -1,0 +1,10 @@
+#pragma once
+// printf into a std::string of whatever length it needs: the one number formatter of the project
+// (messages, tables, SVG, CSV headers), so that no caller sizes a buffer of its own.
+#include <string>
+
+namespace dambreak {
+
+[[gnu::format(printf, 1, 2)]] std::string printf_string(const char* format, ...);
+
+}  // namespace dambreak
