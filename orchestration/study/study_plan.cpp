@@ -67,97 +67,124 @@ Throughput measure_throughput(const json& case_json) {
 
 double predicted_seconds(const json& case_json, const Throughput& t) { return particle_steps(case_json) / t.particle_steps_per_second; }
 
-StudyPlan plan_study(const StudySpec& spec, const ThroughputMeter& measure, PlanLimits limits) {
-  StudyPlan plan;
-  try {
-    api::parse_and_validate_case(spec.base_case);
-  } catch (const CaseError& e) {
-    throw CaseError(e.field, std::string("the study's case is not valid: ") + e.what());
-  }
-  const std::vector<json> variants = variant_combinations(spec);
+namespace {
+
+// A rung's case, parsed and costed once.
+struct RungCase {
+  json case_json;
+  CaseConfig config;
+  CaseCost cost;
+};
+
+RungCase typed_rung(const StudySpec& spec, const json& variant, double dx) {
+  json c = rung_case(spec, variant, dx);
+  CaseConfig config = api::parse_and_validate_case(c);
+  const CaseCost cost = estimate_cost(config);
+  return {std::move(c), std::move(config), cost};
+}
+
+double seconds_at(const CaseCost& cost, const Throughput& t) { return cost.particles * cost.min_steps / t.particle_steps_per_second; }
+
+// Each variant's throughput on this machine, measured on its case at `dx`; `speeds` says what was measured.
+std::vector<Throughput> calibrate(const StudySpec& spec, const std::vector<json>& variants, double dx, const ThroughputMeter& measure, json& speeds) {
   std::vector<Throughput> speed;
-  json speeds = json::array();
   for (const json& v : variants) {
-    json calibration_case;
     try {
-      calibration_case = rung_case(spec, v, spec.dx.empty() ? api::parse_and_validate_case(spec.base_case).resolution.dx : spec.dx.back());
-      speed.push_back(measure(calibration_case));
+      speed.push_back(measure(rung_case(spec, v, dx)));
     } catch (const CaseError& e) {
       throw CaseError(v.empty() ? e.field : "/variants", (v.empty() ? "" : "variant " + v.dump() + ": ") + e.what());
     }
     speeds.push_back({{"variant", v}, {"particle_steps_per_second", speed.back().particle_steps_per_second},
                       {"calibration_particles", speed.back().calibration_particles}, {"calibration_seconds", speed.back().calibration_seconds}});
   }
-  std::vector<double> ladder = spec.dx;
-  if (spec.budget_seconds) {
-    const int n = spec.rungs;
-    auto ladder_of = [n](double fine) {
-      std::vector<double> l;
-      for (int k = n - 1; k >= 0; --k) {
-        l.push_back(std::strtod(printf_string("%.12g", fine * std::pow(2.0, k)).c_str(), nullptr));  // no binary noise in the spacings shown
-      }
-      return l;
-    };
-    // Sequential wall time of every variant's ladder; infinite where a rung is invalid.
-    auto total = [&](double fine) -> double {
-      double sum = 0;
-      for (std::size_t v = 0; v < variants.size(); ++v)
-        for (double dx : ladder_of(fine)) {
-          try {
-            const json c = rung_case(spec, variants[v], dx);
-            if (estimate_cost(api::parse_and_validate_case(c)).particles > limits.max_particles) return INFINITY;
-            sum += predicted_seconds(c, speed[v]);
-          } catch (const CaseError&) {
-            return INFINITY;
-          }
+  return speed;
+}
+
+// The ladder of `spec.rungs` spacings halving down to `fine`, without binary noise in the spacings shown.
+std::vector<double> ladder_of(int rungs, double fine) {
+  std::vector<double> l;
+  for (int k = rungs - 1; k >= 0; --k) l.push_back(std::strtod(printf_string("%.12g", fine * std::pow(2.0, k)).c_str(), nullptr));
+  return l;
+}
+
+// The finest ladder whose rungs, every variant's one after another, fit the budget; `summary`
+// says which bound stopped the refinement: the budget, the particle limit, or the case itself.
+std::vector<double> budget_ladder(const StudySpec& spec, const std::vector<json>& variants, const std::vector<Throughput>& speed,
+                                  const CaseConfig& base, PlanLimits limits, json& summary) {
+  const int n = spec.rungs;
+  // Sequential wall time of every variant's ladder; infinite where a rung is invalid.
+  auto total = [&](double fine) -> double {
+    double sum = 0;
+    for (std::size_t v = 0; v < variants.size(); ++v)
+      for (double dx : ladder_of(n, fine)) {
+        try {
+          const RungCase rung = typed_rung(spec, variants[v], dx);
+          if (rung.cost.particles > limits.max_particles) return INFINITY;
+          sum += seconds_at(rung.cost, speed[v]);
+        } catch (const CaseError&) {
+          return INFINITY;
         }
-      return sum;
-    };
-    // The coarsest ladder worth running: at least 6 particles across the shallowest water.
-    const CaseConfig base = api::parse_and_validate_case(spec.base_case);
-    double shallowest = INFINITY;
-    for (const auto& w : base.water) shallowest = std::min(shallowest, w.depth);
-    const double coarsest_fine = shallowest / 6 / std::pow(2.0, n - 1);
-    const double cheapest = total(coarsest_fine);
-    if (!(cheapest <= *spec.budget_seconds))
-      throw CaseError("/budget_seconds", std::isfinite(cheapest)
-                                             ? "the coarsest ladder (finest dx " + seconds_text(coarsest_fine) + " m) would take about " +
-                                                   seconds_text(cheapest) + " s here; give at least that"
-                                             : "no ladder of " + std::to_string(n) + " rungs is valid for this case with at least 6 particles across its shallowest water at the coarsest" +
-                                                   (std::isfinite(limits.max_particles) ? " and at most " + seconds_text(limits.max_particles) + " particles at the finest" : ""));
-    double lo = std::log(coarsest_fine) - std::log(1000.0), hi = std::log(coarsest_fine);  // total(exp(hi)) fits
-    for (int it = 0; it < 50; ++it) {
-      const double mid = 0.5 * (lo + hi);
-      (total(std::exp(mid)) <= *spec.budget_seconds ? hi : lo) = mid;
-    }
-    double fine = round_up(std::exp(hi));
-    if (total(fine) > *spec.budget_seconds) fine = std::exp(hi);  // rounding crossed the budget: keep the exact value
-    ladder = ladder_of(fine);
-    // Say which bound stopped the refinement: the budget, or the particle limit below it.
-    const double finer = fine / 1.05;
-    double finest_particles = 0;
-    bool finer_invalid = false;
-    for (const json& v : variants) {
-      try {
-        finest_particles = std::max(finest_particles, estimate_cost(api::parse_and_validate_case(rung_case(spec, v, finer))).particles);
-      } catch (const CaseError&) {  // a finer ladder is not a valid case: that, not the budget, stopped it
-        finer_invalid = true;
       }
-    }
-    plan.summary["limited_by"] = finer_invalid ? "case" : finest_particles > limits.max_particles ? "max_particles" : "budget_seconds";
+    return sum;
+  };
+  // The coarsest ladder worth running: at least 6 particles across the shallowest water.
+  double shallowest = INFINITY;
+  for (const auto& w : base.water) shallowest = std::min(shallowest, w.depth);
+  const double coarsest_fine = shallowest / 6 / std::pow(2.0, n - 1);
+  const double cheapest = total(coarsest_fine);
+  if (!(cheapest <= *spec.budget_seconds))
+    throw CaseError("/budget_seconds", std::isfinite(cheapest)
+                                           ? "the coarsest ladder (finest dx " + seconds_text(coarsest_fine) + " m) would take about " +
+                                                 seconds_text(cheapest) + " s here; give at least that"
+                                           : "no ladder of " + std::to_string(n) + " rungs is valid for this case with at least 6 particles across its shallowest water at the coarsest" +
+                                                 (std::isfinite(limits.max_particles) ? " and at most " + seconds_text(limits.max_particles) + " particles at the finest" : ""));
+  double lo = std::log(coarsest_fine) - std::log(1000.0), hi = std::log(coarsest_fine);  // total(exp(hi)) fits
+  for (int it = 0; it < 50; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (total(std::exp(mid)) <= *spec.budget_seconds ? hi : lo) = mid;
   }
+  double fine = round_up(std::exp(hi));
+  if (total(fine) > *spec.budget_seconds) fine = std::exp(hi);  // rounding crossed the budget: keep the exact value
+  const double finer = fine / 1.05;
+  double finest_particles = 0;
+  bool finer_invalid = false;
+  for (const json& v : variants) {
+    try {
+      finest_particles = std::max(finest_particles, typed_rung(spec, v, finer).cost.particles);
+    } catch (const CaseError&) {  // a finer ladder is not a valid case: that, not the budget, stopped it
+      finer_invalid = true;
+    }
+  }
+  summary["limited_by"] = finer_invalid ? "case" : finest_particles > limits.max_particles ? "max_particles" : "budget_seconds";
+  return ladder_of(n, fine);
+}
+
+}  // namespace
+
+StudyPlan plan_study(const StudySpec& spec, const ThroughputMeter& measure, PlanLimits limits) {
+  StudyPlan plan;
+  CaseConfig base;
+  try {
+    base = api::parse_and_validate_case(spec.base_case);
+  } catch (const CaseError& e) {
+    throw CaseError(e.field, std::string("the study's case is not valid: ") + e.what());
+  }
+  const std::vector<json> variants = variant_combinations(spec);
+  json speeds = json::array();
+  const std::vector<Throughput> speed = calibrate(spec, variants, spec.dx.empty() ? base.resolution.dx : spec.dx.back(), measure, speeds);
+  const std::vector<double> ladder = spec.budget_seconds ? budget_ladder(spec, variants, speed, base, limits, plan.summary) : spec.dx;
   double predicted_total = 0;
   for (std::size_t v = 0; v < variants.size(); ++v)
     for (std::size_t k = 0; k < ladder.size(); ++k) {
-      PlannedRung r{variants[v], ladder[k], rung_case(spec, variants[v], ladder[k]), 0};
+      RungCase rung;
       try {
-        api::parse_and_validate_case(r.case_json);
+        rung = typed_rung(spec, variants[v], ladder[k]);
       } catch (const CaseError& e) {
         throw CaseError(spec.budget_seconds ? "/budget_seconds" : "/dx/" + std::to_string(k),
-                        "the rung at dx " + seconds_text(r.dx) + " m" + (variants[v].empty() ? "" : " of variant " + variants[v].dump()) +
+                        "the rung at dx " + seconds_text(ladder[k]) + " m" + (variants[v].empty() ? "" : " of variant " + variants[v].dump()) +
                             " is not a valid case: " + e.field + ": " + e.what());
       }
-      r.predicted_seconds = predicted_seconds(r.case_json, speed[v]);
+      PlannedRung r{variants[v], ladder[k], std::move(rung.case_json), seconds_at(rung.cost, speed[v])};
       predicted_total += r.predicted_seconds;
       plan.rungs.push_back(std::move(r));
     }
