@@ -99,18 +99,30 @@ bool has_csv(const std::string& part) {
 }
 
 std::string series_csv(const std::string& part, const json& s) {
-  if (part == "validation") return validation_csv(s);
+  const OutputSpec* o = output_by_route(part);
+  if (!o || !o->time_series) {
+    std::string series;
+    for (const OutputSpec& x : output_table())
+      if (x.time_series) series += (series.empty() ? "" : ", ") + std::string(x.route);
+    throw std::invalid_argument("'" + part + "' is not a time series (CSV: " + series + ")");
+  }
+  if (o->kind == OutputKind::Validation) return validation_csv(s);
   Table t(s);
   t.vector("t", "t [s]");
-  if (part == "front") t.vector("x", "front x [m]");
-  else if (part == "gauges") t.matrix("depth", "depth", "x", "m");
-  else if (part == "pressure") t.matrix("pressure", "p", "points", "Pa");
-  else if (part == "energy")
-    for (const char* k : {"kinetic", "potential", "internal", "total", "wall_work", "dissipated"}) t.vector(k, std::string(k) + " [J/m]");
-  else if (part == "splash" || part == "runup") t.vector("height", "height [m]");
-  else if (part == "wall_pressure") t.matrix("pressure", "p", "y", "Pa").matrix("filtered", "p filtered", "y", "Pa");
-  else if (part == "cavities") t.vector("area", "area [m^2]").vector("count", "count [-]").vector("largest", "largest [m^2]");
-  else throw std::invalid_argument("'" + part + "' is not a time series (CSV: front, gauges, pressure, energy, splash, runup, wall_pressure, cavities, validation)");
+  switch (o->kind) {  // each series' columns after its time
+    case OutputKind::Front: t.vector("x", "front x [m]"); break;
+    case OutputKind::Gauges: t.matrix("depth", "depth", "x", "m"); break;
+    case OutputKind::Probes: t.matrix("pressure", "p", "points", "Pa"); break;
+    case OutputKind::Energy:
+      for (const char* k : {"kinetic", "potential", "internal", "total", "wall_work", "dissipated"}) t.vector(k, std::string(k) + " [J/m]");
+      break;
+    case OutputKind::Splash:
+    case OutputKind::Runup: t.vector("height", "height [m]"); break;
+    case OutputKind::WallPressure: t.matrix("pressure", "p", "y", "Pa").matrix("filtered", "p filtered", "y", "Pa"); break;
+    case OutputKind::Cavities: t.vector("area", "area [m^2]").vector("count", "count [-]").vector("largest", "largest [m^2]"); break;
+    case OutputKind::Frames:
+    case OutputKind::Validation: break;  // not here: frames are no time series, validation's table is above
+  }
   return t.csv();
 }
 
