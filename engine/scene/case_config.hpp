@@ -90,8 +90,8 @@ struct Schemes {
   PressureKind pressure = PressureKind::Central;
   ShiftingKind shifting = ShiftingKind::None;  // particle shifting after each step (particle_shifting.hpp)
   // Single: the fluid's pair sums in float (pair_source.hpp), as DualSPHysics computes its pair terms;
-  // the protocol errors move by under 1 % against double (docs/performance.md), and the paper case runs
-  // 13-23 % faster.
+  // the protocol errors move by under 1 % against double, and the paper case runs faster
+  // (measured: docs/performance.md).
   PairPrecision pair_precision = PairPrecision::Single;
 };
 
