@@ -1,6 +1,6 @@
 #pragma once
 // Everything a dam-break case says, as plain values. Field names follow the case JSON
-// (api/case_json.cpp maps one onto the other); CaseError::field is that JSON pointer.
+// (api/json/case_json.cpp maps one onto the other); CaseError::field is that JSON pointer.
 #include <optional>
 #include <stdexcept>
 #include <string>
