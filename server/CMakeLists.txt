@@ -13,12 +13,15 @@ add_library(dambreak_service
   service/http_api_pictures.cpp
   service/http_api_studies.cpp
   service/http_request.cpp
+  service/metrics.cpp
   service/http_server.cpp
   service/client_pacer.cpp
   service/elastic_thread_pool.cpp
   service/logger.cpp
   service/bearer_tokens.cpp
   service/result_bodies.cpp)
+# /metrics names the build it serves (dambreak_build_info).
+target_compile_definitions(dambreak_service PRIVATE DAMBREAK_BUILD_TYPE="${CMAKE_BUILD_TYPE}")
 target_link_libraries(dambreak_service PUBLIC dambreak_orchestration PkgConfig::HTTPLIB spdlog::spdlog Threads::Threads)
 
 add_library(dambreak_postgres postgres/connection.cpp postgres/migrations.cpp postgres/pg_job_manager.cpp postgres/pg_study_store.cpp)

@@ -95,6 +95,9 @@ add_test(NAME serve_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/process/serve_pr
 set_tests_properties(serve_process PROPERTIES LABELS "unit" RUN_SERIAL TRUE TIMEOUT 300)
 add_test(NAME shared_store_process COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/process/shared_store_process_test.sh $<TARGET_FILE:dambreak> ${CMAKE_CURRENT_SOURCE_DIR}/support/postgres_cluster.sh)
 set_tests_properties(shared_store_process PROPERTIES LABELS "unit" RUN_SERIAL TRUE TIMEOUT 400 SKIP_RETURN_CODE 77)
+# GET /metrics read by Debian's Prometheus text parser (python3-prometheus-client).
+add_test(NAME metrics_scrape COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/metrics_scrape.py $<TARGET_FILE:dambreak>)
+set_tests_properties(metrics_scrape PROPERTIES LABELS "unit" TIMEOUT 120)
 # ParaView frames read back by meshio (python3-meshio, for /usr/bin/python3).
 add_test(NAME vtk_read_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/vtk_read_back.py $<TARGET_FILE:dambreak>)
 set_tests_properties(vtk_read_back PROPERTIES LABELS "unit" TIMEOUT 120)

@@ -1,6 +1,7 @@
 #include "api/formats/csv_series.hpp"
 
 #include "engine/observe/output_table.hpp"
+#include "engine/text/printf_string.hpp"
 
 #include <charconv>
 #include <sstream>
@@ -17,9 +18,7 @@ namespace {
 std::string number(const json& v) {
   if (!v.is_number()) return "";  // null: dry
   if (v.is_number_integer()) return std::to_string(v.get<long long>());
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v.get<double>());
-  return std::string(buf, res.ptr);
+  return shortest_text(v.get<double>());
 }
 
 std::string label(const json& position, const std::string& axis) {  // a gauge's x, a sensor's y, or a probe's (x y)

@@ -1,5 +1,6 @@
 #include "engine/text/printf_string.hpp"
 
+#include <charconv>
 #include <cstdarg>
 #include <cstdio>
 
@@ -15,6 +16,12 @@ std::string printf_string(const char* format, ...) {
   if (n > 0) std::vsnprintf(out.data(), out.size() + 1, format, again);
   va_end(again);
   return out;
+}
+
+std::string shortest_text(double v) {
+  char buf[32];  // the longest double to_chars writes is 24 characters
+  const auto end = std::to_chars(buf, buf + sizeof buf, v).ptr;
+  return std::string(buf, end);
 }
 
 }  // namespace dambreak

@@ -7,4 +7,7 @@ namespace dambreak {
 
 [[gnu::format(printf, 1, 2)]] std::string printf_string(const char* format, ...);
 
+// The shortest text that reads back as the same double (std::to_chars): CSV and metrics values.
+std::string shortest_text(double v);
+
 }  // namespace dambreak

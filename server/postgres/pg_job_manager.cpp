@@ -361,6 +361,7 @@ void PgJobManager::run(const std::shared_ptr<Job>& job, long attempt) {
     std::lock_guard lock(mutex_);
     return stopping_;
   };
+  hooks.ran = [this](const Job& j, const RunStats& stats) { tell_run_ended(j, stats); };
   try {
     run_job(*job, snapshot_interval_, hooks);
     const JobRecord r = job->record();

@@ -35,6 +35,13 @@ HttpApi::HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, 
        }},
       {"GET", "/openapi.json", "This OpenAPI 3 description",
        [this](const httplib::Request&, httplib::Response& res) { send_json(res, openapi()); }},
+      {"GET", "/metrics", "Prometheus text metrics: jobs by status, queue, workers, HTTP requests, store errors, run histograms",
+       [this](const httplib::Request&, httplib::Response& res) {
+         JobGauges gauges;
+         for (const auto& job : jobs_.list()) ++gauges.by_status[job->record().status];
+         gauges.queued = jobs_.queued(), gauges.workers = jobs_.workers();
+         res.set_content(metrics_.exposition(gauges), "text/plain; version=0.0.4; charset=utf-8");
+       }},
       {"GET", "/presets", "The built-in cases",
        [](const httplib::Request&, httplib::Response& res) {
          json list = json::array();
@@ -80,6 +87,16 @@ HttpApi::HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, 
     routes_.push_back({"GET", "/jobs/{id}/results/" + part,
                        "The " + part + " results so far" + (api::has_csv(part) ? " (CSV with ?format=csv or Accept: text/csv)" : ""),
                        [this, part](const httplib::Request& q, httplib::Response& s) { get_result_part(q, s, part); }});
+  for (const Route& r : routes_) matchers_.push_back({r.method, r.path, std::regex(to_regex(r.path))});
+  jobs_.observe_runs([this](const Job&, const RunStats& stats) { metrics_.observe_run(stats); });
+}
+
+HttpApi::~HttpApi() { jobs_.observe_runs(nullptr); }
+
+std::string HttpApi::route_of(const httplib::Request& req) const {
+  for (const RouteMatcher& m : matchers_)
+    if (m.method == req.method && std::regex_match(req.path, m.pattern)) return m.path;
+  return "";
 }
 
 void lower_thread_priority(int nice_increment) {
@@ -127,12 +144,13 @@ void HttpApi::install(httplib::Server& server) const {
     else
       send_problem(res, {res.status, "Request not served", "the request could not be served (status " + std::to_string(res.status) + ")"}, req.path);
   });
-  server.set_exception_handler([log = log_](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
+  server.set_exception_handler([this, log = log_](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
     std::string what = "unknown error";
     try {
       std::rethrow_exception(ep);
     } catch (const StoreUnavailable& e) {  // the database is down, say: not the request's fault, and not for ever
       log->warn("{} {}: {}", req.method, req.path, e.what());
+      metrics_.count_store_error();
       res.set_header("Retry-After", "5");
       send_problem(res, {503, "Store unavailable", std::string("the job store cannot be reached: ") + e.what()}, req.path);
       return;
@@ -143,8 +161,9 @@ void HttpApi::install(httplib::Server& server) const {
     log->error("{} {}: {}", req.method, req.path, what);
     send_problem(res, {500, "Internal error", what, "", ""}, req.path);
   });
-  server.set_logger([log = log_](const httplib::Request& req, const httplib::Response& res) {
+  server.set_logger([this, log = log_](const httplib::Request& req, const httplib::Response& res) {
     log->info("{} {} -> {} ({} bytes)", req.method, req.path, res.status, res.body.size());
+    metrics_.count_request(req.method, route_of(req), res.status);
   });
 }
 

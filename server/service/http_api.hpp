@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <optional>
+#include <regex>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "server/service/client_pacer.hpp"
 #include "server/service/result_bodies.hpp"
 #include "server/service/job_manager.hpp"
+#include "server/service/metrics.hpp"
 #include "server/service/problem.hpp"
 #include "server/service/study_manager.hpp"
 
@@ -50,6 +52,9 @@ class HttpApi {
   // `meter` calibrates a study's cost model (the real one runs the case for a moment).
   HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, Logger log, BearerTokens tokens = {},
           orchestration::ThroughputMeter meter = orchestration::measure_throughput);
+  ~HttpApi();  // stops the job manager telling it of runs
+  HttpApi(const HttpApi&) = delete;
+  HttpApi& operator=(const HttpApi&) = delete;
   void install(httplib::Server& server) const;  // routes, error and exception handlers, logging
   const std::vector<Route>& routes() const { return routes_; }
   const ClientPacer& pacer() const { return pacer_; }
@@ -101,7 +106,15 @@ class HttpApi {
   mutable CalibrationThread calibration_;  // runs meter() off the HTTP threads' low priority
   mutable ResultBodies result_bodies_;      // serialised result parts, once a snapshot
   mutable ClientPacer pacer_;               // each client address's request rate
+  mutable Metrics metrics_;                 // GET /metrics
   std::vector<Route> routes_;
+  struct RouteMatcher {
+    std::string method, path;
+    std::regex pattern;
+  };
+  std::vector<RouteMatcher> matchers_;  // the routes' patterns, to name the route of a request in the metrics
+  // The route template a request matched ("" for none), as the metrics label it.
+  std::string route_of(const httplib::Request& req) const;
 };
 
 nlohmann::json status_document(const Job& job);

@@ -3,12 +3,15 @@
 // LocalJobManager (one server, its queue in memory, its jobs in files) or the PgJobManager
 // (several servers sharing one queue and one store in PostgreSQL).
 #include <cstddef>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "engine/observe/run_stats.hpp"
 #include "server/service/accepted_case.hpp"
 #include "server/service/job.hpp"
 
@@ -51,6 +54,24 @@ class JobManager {
   virtual int workers() const = 0;
   virtual double memory_budget() const = 0;
   virtual std::size_t max_queue() const = 0;
+
+  // Told of each run this server ends, with its final figures, from the worker that ran it (the
+  // metrics' job histograms). One at a time; nullptr: none.
+  using RunObserver = std::function<void(const Job& job, const RunStats& stats)>;
+  void observe_runs(RunObserver observer) {
+    std::lock_guard lock(observer_mutex_);
+    observer_ = std::move(observer);
+  }
+
+ protected:
+  void tell_run_ended(const Job& job, const RunStats& stats) const {
+    std::lock_guard lock(observer_mutex_);  // held while told: observe_runs(nullptr) waits for it
+    if (observer_) observer_(job, stats);
+  }
+
+ private:
+  mutable std::mutex observer_mutex_;
+  RunObserver observer_;
 };
 
 }  // namespace dambreak::service

@@ -38,6 +38,7 @@ void run_job(Job& job, double snapshot_interval, const RunHooks& hooks) {
     };
     const RunResult result = sim.run(control);
     final_results = keep(result);
+    if (hooks.ran) hooks.ran(job, result.stats);
     const bool stopping = hooks.server_stopping();
     job.update([&](JobRecord& r) {
       if (result.status == RunStatus::Cancelled && stopping) {  // server shutdown: run again at the next start

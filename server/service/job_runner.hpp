@@ -4,6 +4,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 
+#include "engine/observe/run_stats.hpp"
 #include "server/service/job.hpp"
 
 namespace dambreak::service {
@@ -15,6 +16,7 @@ struct RunHooks {
   // last snapshot stands). Written together where the store allows.
   std::function<void(const Job&, const nlohmann::json* results)> finish;
   std::function<bool()> server_stopping;  // a cancelled run is then queued again, not dismissed
+  std::function<void(const Job&, const RunStats&)> ran;  // the simulation ended (any status), before finish
 };
 
 // Marks the job running, runs it (stopping within a step once job.cancel is set), then records

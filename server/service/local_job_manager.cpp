@@ -193,6 +193,7 @@ void LocalJobManager::run(const std::shared_ptr<Job>& job) {
     std::lock_guard lock(mutex_);
     return stopping_;
   };
+  hooks.ran = [this](const Job& j, const RunStats& stats) { tell_run_ended(j, stats); };
   try {
     run_job(*job, snapshot_interval_, hooks);
   } catch (const std::exception& e) {  // the files could not be written: the job's end is not on disk

@@ -324,5 +324,29 @@ TEST_P(Service, SeveralClientsAtOnce) {
   EXPECT_EQ(body_of(c.Get("/jobs?status=successful"))["jobs"].size(), 4u);
 }
 
+// GET /metrics on each store: the job gauges read the store, the counters and the run histogram
+// this server's (tests/process/metrics_scrape.py reads the same text with Prometheus' parser).
+TEST_P(Service, MetricsCountJobsRequestsAndRuns) {
+  TestServer server(store("metrics"));
+  auto c = server.client();
+  auto scrape = [&] {
+    auto r = c.Get("/metrics");
+    EXPECT_EQ(r->status, 200);
+    EXPECT_EQ(r->get_header_value("Content-Type").rfind("text/plain; version=0.0.4", 0), 0u);
+    return r->body;
+  };
+  const std::string before = scrape();
+  EXPECT_NE(before.find("dambreak_jobs{status=\"successful\"} 0\n"), std::string::npos) << before;
+  EXPECT_NE(before.find("dambreak_job_run_seconds_count 0\n"), std::string::npos) << before;
+  const std::string id = submit(c, {{"preset", "martin-moyce"}, {"set", {{"time.end", 0.05}}}});
+  EXPECT_EQ(wait_for_job(c, id)["status"], "successful");
+  const std::string after = scrape();
+  for (const char* line : {"dambreak_jobs{status=\"successful\"} 1\n", "dambreak_queue_length 0\n", "dambreak_job_run_seconds_count 1\n",
+                           "dambreak_job_particle_steps_per_second_count 1\n",
+                           "dambreak_http_requests_total{method=\"POST\",route=\"/jobs\",status=\"201\"} 1\n",
+                           "dambreak_http_requests_total{method=\"GET\",route=\"/metrics\",status=\"200\"} 1\n"})
+    EXPECT_NE(after.find(line), std::string::npos) << line << " not in\n" << after;
+}
+
 }  // namespace
 }  // namespace dambreak::test
