@@ -218,6 +218,27 @@ bool PgJobManager::dismiss(const std::shared_ptr<Job>& job) {
   return true;
 }
 
+bool PgJobManager::remove(const std::shared_ptr<Job>& job) {
+  // Ended here, its last write not yet committed: wait for it (a few milliseconds).
+  for (int i = 0; i < 500 && running_here(job->id); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  {
+    auto c = pool_.acquire();
+    // Its results go with it (ON DELETE CASCADE); a job another server still runs stays.
+    if (!c->exec("DELETE FROM dambreak_jobs WHERE id = $1 AND status IN ('successful', 'failed', 'dismissed') RETURNING id", {job->id}).rows())
+      return false;
+  }
+  {
+    std::lock_guard lock(cases_mutex_);
+    cases_.erase(job->id);
+  }
+  {
+    std::lock_guard lock(results_mutex_);
+    std::erase_if(results_cache_, [&](const auto& entry) { return std::get<0>(entry) == job->id; });
+  }
+  log_->info("job {} deleted", job->id);
+  return true;
+}
+
 std::shared_ptr<const nlohmann::json> PgJobManager::results(const Job& job) const {
   if (auto mine = running_here(job.id))
     if (auto live = mine->results()) return live;

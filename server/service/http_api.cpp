@@ -59,7 +59,7 @@ HttpApi::HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, 
       {"POST", "/jobs", "Submit a case (or a preset with overrides) as a job", bind(&HttpApi::post_job)},
       {"GET", "/jobs", "List jobs (filter by status; limit; next)", bind(&HttpApi::list_jobs)},
       {"GET", "/jobs/{id}", "A job's status document", bind(&HttpApi::get_job)},
-      {"DELETE", "/jobs/{id}", "Dismiss a queued job or stop a running one", bind(&HttpApi::delete_job)},
+      {"DELETE", "/jobs/{id}", "Dismiss a queued job, stop a running one, or delete an ended one and its results", bind(&HttpApi::delete_job)},
       {"GET", "/jobs/{id}/results", "Index of the results this job's case produces", bind(&HttpApi::get_results)},
       {"GET", "/jobs/{id}/results/frames", "Times of the recorded frames", bind(&HttpApi::get_frames)},
       {"GET", "/compare", "Two jobs side by side (?a=ID&b=ID): observables at 0.25, 0.7, 0.9 s and energy dissipated",
@@ -109,9 +109,11 @@ void lower_thread_priority(int nice_increment) {
 void HttpApi::install(httplib::Server& server) const {
   for (const Route& r : routes_) {
     const std::string pattern = to_regex(r.path);
-    auto handler = [h = r.handler, nice = limits_.http_nice](const httplib::Request& q, httplib::Response& s) {
+    // Counted before the answer is written, so a client that has its answer finds it counted.
+    auto handler = [this, h = r.handler, route = r.path, nice = limits_.http_nice](const httplib::Request& q, httplib::Response& s) {
       lower_thread_priority(nice);
       h(q, s);
+      metrics_.count_request(q.method, route, s.status == -1 ? 200 : s.status);  // -1: the library answers 200
     };
     if (r.method == "GET") server.Get(pattern, handler);
     else if (r.method == "POST") server.Post(pattern, handler);
@@ -121,13 +123,17 @@ void HttpApi::install(httplib::Server& server) const {
   // Before routing, so an unknown path without a token learns nothing either; paced first, so
   // that answering a client without a token costs no more CPU than answering one with it.
   server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
-    if (refuse_when_too_fast(req, res)) return httplib::Server::HandlerResponse::Handled;
+    if (refuse_when_too_fast(req, res)) {
+      metrics_.count_request(req.method, route_of(req), res.status);
+      return httplib::Server::HandlerResponse::Handled;
+    }
     if (tokens_.empty() || req.path == "/health" || tokens_.accepts(req.get_header_value("Authorization")))
       return httplib::Server::HandlerResponse::Unhandled;
     const bool given = req.has_header("Authorization");
     res.set_header("WWW-Authenticate", given ? R"(Bearer realm="dambreak", error="invalid_token")" : R"(Bearer realm="dambreak")");
     send_problem(res, {401, "Unauthorized", given ? "the bearer token is not one this server accepts"
                                                   : "this server needs a bearer token: send Authorization: Bearer TOKEN"}, req.path);
+    metrics_.count_request(req.method, route_of(req), res.status);
     return httplib::Server::HandlerResponse::Handled;
   });
   server.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {
@@ -143,6 +149,7 @@ void HttpApi::install(httplib::Server& server) const {
       send_problem(res, {404, "Not found", "no route " + req.method + " " + req.path + " (see /openapi.json)"}, req.path);
     else
       send_problem(res, {res.status, "Request not served", "the request could not be served (status " + std::to_string(res.status) + ")"}, req.path);
+    metrics_.count_request(req.method, route_of(req), res.status);
   });
   server.set_exception_handler([this, log = log_](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
     std::string what = "unknown error";
@@ -151,6 +158,7 @@ void HttpApi::install(httplib::Server& server) const {
     } catch (const StoreUnavailable& e) {  // the database is down, say: not the request's fault, and not for ever
       log->warn("{} {}: {}", req.method, req.path, e.what());
       metrics_.count_store_error();
+      metrics_.count_request(req.method, route_of(req), 503);
       res.set_header("Retry-After", "5");
       send_problem(res, {503, "Store unavailable", std::string("the job store cannot be reached: ") + e.what()}, req.path);
       return;
@@ -160,10 +168,10 @@ void HttpApi::install(httplib::Server& server) const {
     }
     log->error("{} {}: {}", req.method, req.path, what);
     send_problem(res, {500, "Internal error", what, "", ""}, req.path);
+    metrics_.count_request(req.method, route_of(req), 500);
   });
-  server.set_logger([this, log = log_](const httplib::Request& req, const httplib::Response& res) {
+  server.set_logger([log = log_](const httplib::Request& req, const httplib::Response& res) {
     log->info("{} {} -> {} ({} bytes)", req.method, req.path, res.status, res.body.size());
-    metrics_.count_request(req.method, route_of(req), res.status);
   });
 }
 

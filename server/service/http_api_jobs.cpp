@@ -89,11 +89,21 @@ void HttpApi::get_job(const httplib::Request& req, httplib::Response& res) const
 void HttpApi::delete_job(const httplib::Request& req, httplib::Response& res) const {
   auto job = job_or_404(req, res);
   if (!job) return;
-  if (!jobs_.dismiss(job)) {
-    send_problem(res, {409, "Job already ended", "job " + job->id + " is " + status_name(job->record().status) + "; its results are kept", "", "id"}, req.path);
+  if (jobs_.dismiss(job)) {  // queued or running: dismissed, its results so far kept
+    send_json(res, status_document(*job));
     return;
   }
-  send_json(res, status_document(*job));
+  // Ended: deleted with its results, unless a study still needs it.
+  if (const auto study = studies_.needing(job->id)) {
+    send_problem(res, {409, "Job needed by a study", "job " + job->id + " is a rung of study " + *study + ", whose table is not built yet; "
+                       "delete it once the study has ended, or cancel the study", "", "id"}, req.path);
+    return;
+  }
+  if (!jobs_.remove(job)) {
+    send_problem(res, {409, "Job still finishing", "job " + job->id + " is writing its last results; try again in a moment", "", "id"}, req.path);
+    return;
+  }
+  res.status = 204;
 }
 
 }  // namespace dambreak::service

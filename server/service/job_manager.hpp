@@ -46,6 +46,9 @@ class JobManager {
   // Dismisses a queued job at once, or asks a running one to stop within one time step (or, on
   // another server, within one lease renewal). Returns false for a job that had already ended.
   virtual bool dismiss(const std::shared_ptr<Job>& job) = 0;
+  // Deletes an ended job and its results from the store (gone for every server sharing it).
+  // Returns false, deleting nothing, for a job that is queued or running.
+  virtual bool remove(const std::shared_ptr<Job>& job) = 0;
   // Stops accepting, stops the running jobs and queues them again for the next start, joins the workers.
   virtual void shutdown() = 0;
   virtual std::size_t queued() const = 0;

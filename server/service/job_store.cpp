@@ -66,4 +66,10 @@ std::vector<StoredJob> JobStore::load_all() const {
   return jobs;
 }
 
+void JobStore::remove(const std::string& id) const {
+  std::error_code ec;
+  std::filesystem::remove_all(dir(id), ec);
+  if (ec) throw std::runtime_error("cannot delete job folder " + dir(id).string() + ": " + ec.message());
+}
+
 }  // namespace dambreak::service

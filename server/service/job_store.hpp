@@ -28,6 +28,7 @@ class JobStore {
   void save_results(const std::string& id, const nlohmann::json& results) const;
   std::vector<StoredJob> load_all() const;  // in id order; unreadable folders are skipped with a warning
   std::optional<nlohmann::json> load_results(const std::string& id) const;
+  void remove(const std::string& id) const;  // the job's folder and everything in it
   const std::filesystem::path& root() const { return root_; }
 
  private:

@@ -150,6 +150,23 @@ bool LocalJobManager::dismiss(const std::shared_ptr<Job>& job) {
   return true;
 }
 
+bool LocalJobManager::remove(const std::shared_ptr<Job>& job) {
+  {
+    std::unique_lock lock(mutex_);
+    if (!is_terminal(job->record().status)) return false;
+    // Its record says it ended before its worker has written the last of it: wait for that.
+    released_.wait_for(lock, std::chrono::seconds(5), [&] { return !running_.count(job->id); });
+    if (running_.count(job->id) || !jobs_.erase(job->id)) return false;
+    store_.remove(job->id);
+  }
+  {
+    std::lock_guard lock(cache_mutex_);
+    std::erase_if(cache_, [&](const auto& entry) { return entry.first == job->id; });
+  }
+  log_->info("job {} deleted", job->id);
+  return true;
+}
+
 void LocalJobManager::shutdown() {
   {
     std::lock_guard lock(mutex_);
@@ -172,8 +189,12 @@ void LocalJobManager::work() {
       if (stopping_) return;  // queued jobs stay queued on disk for the next start
       job = queue_.front();
       queue_.pop_front();
+      running_.insert(job->id);
     }
     run(job);
+    std::lock_guard lock(mutex_);
+    running_.erase(job->id);
+    released_.notify_all();
   }
 }
 

@@ -4,6 +4,7 @@
 // only submit, read snapshots and cancel.
 #include <condition_variable>
 #include <deque>
+#include <set>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -35,6 +36,7 @@ class LocalJobManager final : public JobManager {
   // Dismisses a queued job at once, or asks a running one to stop within one time step.
   // Returns false for a job that had already ended.
   bool dismiss(const std::shared_ptr<Job>& job) override;
+  bool remove(const std::shared_ptr<Job>& job) override;
   void shutdown() override;  // stops accepting, cancels running jobs (kept queued for the next start), joins workers
   std::size_t queued() const override;
   // The job's results so far: the live snapshot while it runs, else read from the store
@@ -62,6 +64,8 @@ class LocalJobManager final : public JobManager {
   std::condition_variable wake_;
   std::deque<std::shared_ptr<Job>> queue_;
   std::map<std::string, std::shared_ptr<Job>> jobs_;
+  std::set<std::string> running_;  // jobs a worker holds, until its last write
+  std::condition_variable released_;  // a worker let go of a job
   long next_number_ = 1;
   bool stopping_ = false;
   std::vector<std::thread> threads_;

@@ -160,6 +160,28 @@ std::vector<std::string> StudyManager::ids() const {
   return out;
 }
 
+std::optional<std::string> StudyManager::needing(const std::string& job_id) {
+  auto needs = [&](const Study& s) {
+    if (s.table) return false;
+    for (const Rung& r : s.rungs)
+      if (r.job_id == job_id) return true;
+    return false;
+  };
+  std::lock_guard lock(mutex_);
+  if (store_.shared()) {  // another server may have made the study
+    for (const json& j : store_.load_all()) {
+      try {
+        if (const Study s = from_json(j); needs(s)) return s.id;
+      } catch (const std::exception&) {  // unreadable: it cannot build a table anyway
+      }
+    }
+    return std::nullopt;
+  }
+  for (const auto& [id, s] : studies_)
+    if (needs(s)) return id;
+  return std::nullopt;
+}
+
 bool StudyManager::cancel(const std::string& id) {
   std::lock_guard lock(mutex_);
   Study* found = find_locked(id);

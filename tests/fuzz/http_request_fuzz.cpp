@@ -77,7 +77,7 @@ void run_one_job(const std::filesystem::path& dir) {
   api::set_by_dotted_path(c, "outputs.frames.times", {0.05, 0.1});
   api::set_by_dotted_path(c, "outputs.gauges", {{"x", {0.2, 0.4}}, {"every", 0.01}});
   api::set_by_dotted_path(c, "outputs.probes", {{"points", {{{"x", 0.1}, {"y", 0.05}}}}, {"every", 0.01}});
-  auto job = jobs.submit(c, api::parse_and_validate_case(c));
+  auto job = jobs.submit(service::accept_case(c));
   while (!service::is_terminal(job->record().status)) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   jobs.shutdown();
 }

@@ -259,7 +259,34 @@ TEST_P(Service, CancelARunningJobKeepsItsResults) {
   EXPECT_GT(doc["steps"].get<long>(), 0);
   const json front = body_of(c.Get(("/jobs/" + id + "/results/front").c_str()));
   EXPECT_FALSE(front["t"].empty());  // results so far stay readable
-  EXPECT_EQ(c.Delete(("/jobs/" + id).c_str())->status, 409);  // already ended
+  EXPECT_EQ(c.Delete(("/jobs/" + id).c_str())->status, 204);  // ended: now deleted with its results
+  EXPECT_EQ(c.Get(("/jobs/" + id).c_str())->status, 404);
+}
+
+// DELETE of an ended job removes it and its results from the store: every route of it answers
+// 404, the list leaves it out, and a server started again on the same store does not bring it back.
+TEST_P(Service, DeleteAnEndedJobRemovesItAndItsResults) {
+  const TestStore where = store("delete");
+  std::string id, kept;
+  {
+    TestServer server(where);
+    auto c = server.client();
+    id = submit(c, {{"preset", "martin-moyce"}, {"set", {{"time.end", 0.05}}}});
+    kept = submit(c, {{"preset", "martin-moyce"}, {"set", {{"time.end", 0.05}}}});
+    EXPECT_EQ(wait_for_job(c, id)["status"], "successful");
+    EXPECT_EQ(wait_for_job(c, kept)["status"], "successful");
+    EXPECT_EQ(c.Delete(("/jobs/" + id).c_str())->status, 204);
+    for (const std::string part : {"", "/results", "/results/front", "/results/validation", "/results/front.svg", "/results/stats"})
+      EXPECT_EQ(c.Get(("/jobs/" + id + part).c_str())->status, 404) << part;
+    EXPECT_EQ(c.Delete(("/jobs/" + id).c_str())->status, 404);
+    const json list = body_of(c.Get("/jobs"));
+    ASSERT_EQ(list["jobs"].size(), 1u) << list;
+    EXPECT_EQ(list["jobs"][0]["jobID"], kept);
+  }
+  TestServer again(where);
+  auto c = again.client();
+  EXPECT_EQ(c.Get(("/jobs/" + id).c_str())->status, 404);
+  EXPECT_EQ(c.Get(("/jobs/" + kept + "/results/validation").c_str())->status, 200);
 }
 
 TEST_P(Service, DismissAQueuedJobAndAFullQueue) {

@@ -126,5 +126,25 @@ TEST(FileStore, StudiesCancelAndResumeAfterARestart) {
   EXPECT_EQ(body_of(c.Get("/studies/" + cancelled))["status"], "dismissed");
 }
 
+// A rung's job cannot be deleted while its study still needs it (its table not yet built); once
+// the study has its table, the job can go and the study keeps its table.
+TEST_P(Service, ARungIsKeptUntilItsStudyHasItsTable) {
+  TestServer server(store("study-delete"), 16, 2);
+  auto c = server.client();
+  const json body{{"preset", "ritter"}, {"set", {{"time.end", 0.3}, {"validation.times", {0.3}}}}, {"dx", {0.08, 0.04}}};
+  auto r = c.Post("/studies", body.dump(), "application/json");
+  ASSERT_EQ(r->status, 201) << r->body;
+  const json accepted = body_of(r);
+  const std::string study = accepted["studyID"], rung = accepted["rungs"][0]["jobID"];
+  for (const auto& g : accepted["rungs"]) EXPECT_EQ(wait_for_job(c, g["jobID"])["status"], "successful");
+  auto refused = c.Delete(("/jobs/" + rung).c_str());
+  EXPECT_EQ(refused->status, 409);
+  EXPECT_NE(refused->body.find(study), std::string::npos) << refused->body;
+  ASSERT_EQ(wait_for_study(c, study)["status"], "successful");
+  EXPECT_EQ(c.Delete(("/jobs/" + rung).c_str())->status, 204);
+  EXPECT_EQ(c.Get(("/jobs/" + rung).c_str())->status, 404);
+  EXPECT_EQ(body_of(c.Get(("/studies/" + study).c_str()))["result"]["runs"].size(), 2u);
+}
+
 }  // namespace
 }  // namespace dambreak::test

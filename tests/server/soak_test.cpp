@@ -6,6 +6,7 @@
 #include <atomic>
 #include <fstream>
 #include <random>
+#include <set>
 
 #include "api/json/case_json.hpp"
 #include "api/presets/presets.hpp"
@@ -30,6 +31,7 @@ TEST(Soak, TwoHundredJobsEndAndMemoryLevelsOff) {
   std::vector<std::vector<std::string>> ids(kClients);
   std::vector<double> rss;
   std::mutex rss_mutex;
+  std::set<std::string> deleted;  // ended when a client deleted them
   std::string refusal;  // the first refused submission, to say why a count fell short
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(240);
   std::vector<std::thread> clients;
@@ -49,7 +51,13 @@ TEST(Soak, TwoHundredJobsEndAndMemoryLevelsOff) {
         const std::string id = body_of(r)["jobID"];
         ids[k].push_back(id);
         c.Get(("/jobs/" + id).c_str());
-        if (u(gen) < 0.25) c.Delete(("/jobs/" + id).c_str());
+        if (u(gen) < 0.25) {  // dismissed while queued or running; deleted once ended
+          auto d = c.Delete(("/jobs/" + id).c_str());
+          if (d && d->status == 204) {
+            std::lock_guard lock(rss_mutex);
+            deleted.insert(id);
+          }
+        }
         c.Get(("/jobs/" + id + "/results/front").c_str());
         if (n % 10 == 9) {
           std::lock_guard lock(rss_mutex);
@@ -63,6 +71,10 @@ TEST(Soak, TwoHundredJobsEndAndMemoryLevelsOff) {
   for (const auto& list : ids)
     for (const auto& id : list) {
       ++total;
+      if (deleted.count(id)) {  // deleted when it had ended: gone for good
+        terminal += c.Get(("/jobs/" + id).c_str())->status == 404;
+        continue;
+      }
       const std::string s = wait_for_job(c, id, 120)["status"];
       terminal += s == "successful" || s == "failed" || s == "dismissed";
     }
