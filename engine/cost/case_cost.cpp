@@ -9,7 +9,7 @@ namespace dambreak {
 CaseCost estimate_cost(const CaseConfig& c) {
   CaseCost cost;
   const double dx = c.resolution.dx, h = smoothing_length(c);
-  for (const auto& w : c.water) cost.particles += std::round((w.x_max - w.x_min) / dx) * std::round(w.depth / dx);
+  cost.particles = fluid_particle_count(c);
   const bool dynamic = layered_walls(c.schemes.boundary);
   const double layers = dynamic ? std::ceil(2 * h / dx) : 1.0;
   cost.particles += layers * (c.tank.length + 2 * layers * dx + 2 * c.tank.height) / dx;

@@ -14,12 +14,6 @@ double samples(const CaseConfig& c, const Schedule& s) {
 
 namespace {
 
-double fluid_particles(const CaseConfig& c) {
-  double fluid = 0;
-  for (const auto& w : c.water) fluid += std::round((w.x_max - w.x_min) / c.resolution.dx) * std::round(w.depth / c.resolution.dx);
-  return fluid;
-}
-
 // Each sample keeps its time beside the numbers listed.
 const std::vector<OutputSpec> kOutputs = {
     {OutputKind::Front, "front", "front", true, true,
@@ -56,7 +50,7 @@ const std::vector<OutputSpec> kOutputs = {
     {OutputKind::Frames, "frames", "frames", false, false,
      [](const CaseConfig& c) { return c.outputs.frames.has_value(); },
      [](const CaseConfig& c) {  // every field of every fluid particle
-       return samples(c, c.outputs.frames->when) * fluid_particles(c) * static_cast<double>(c.outputs.frames->fields.size());
+       return samples(c, c.outputs.frames->when) * fluid_particle_count(c) * static_cast<double>(c.outputs.frames->fields.size());
      },
      frame_recorder},
     {OutputKind::Energy, "energy", "energy", true, true,

@@ -45,6 +45,12 @@ void check_schedule(const Schedule& s, const std::string& at, const CaseConfig& 
 
 double smoothing_length(const CaseConfig& c) { return c.resolution.h_over_dx * c.resolution.dx; }
 
+double fluid_particle_count(const CaseConfig& c) {
+  double fluid = 0;
+  for (const auto& w : c.water) fluid += std::round((w.x_max - w.x_min) / c.resolution.dx) * std::round(w.depth / c.resolution.dx);
+  return fluid;
+}
+
 double acoustic_time_step(const CaseConfig& c) { return c.time.cfl * smoothing_length(c) / sound_speed(c); }
 
 double wall_sensor_x(const CaseConfig& c, WallSide wall, SensorPlacement placement) {

@@ -207,6 +207,8 @@ void validate_case(const CaseConfig& config);
 
 // Derived quantities every part agrees on.
 double smoothing_length(const CaseConfig& config);
+// Fluid particles the water blocks will hold: each block's width and depth in spacings, rounded.
+double fluid_particle_count(const CaseConfig& config);
 // The largest time step the acoustic limit allows, CFL h / c0 (Monaghan & Kos 1999): no step is
 // longer, so no sampling can be finer than this.
 double acoustic_time_step(const CaseConfig& config);
