@@ -162,7 +162,7 @@ std::vector<std::string> StudyManager::ids() const {
 
 std::optional<std::string> StudyManager::needing(const std::string& job_id) {
   auto needs = [&](const Study& s) {
-    if (s.table) return false;
+    if (s.table || s.cancelled) return false;  // built, or never to be built
     for (const Rung& r : s.rungs)
       if (r.job_id == job_id) return true;
     return false;

@@ -33,7 +33,7 @@ class StudyManager {
   std::vector<std::string> ids() const;  // oldest first
   // Dismisses the rungs still queued or running. False for an unknown id.
   bool cancel(const std::string& id);
-  // The study that still needs this job (one of its rungs, its table not yet built); none if none.
+  // The study that still needs this job (one of its rungs, not cancelled, its table not yet built); none if none.
   std::optional<std::string> needing(const std::string& job_id);
 
  private:

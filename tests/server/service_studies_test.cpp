@@ -127,23 +127,30 @@ TEST(FileStore, StudiesCancelAndResumeAfterARestart) {
 }
 
 // A rung's job cannot be deleted while its study still needs it (its table not yet built); once
-// the study has its table, the job can go and the study keeps its table.
+// the study has its table, or is cancelled, the job can go, and a built table stays.
 TEST_P(Service, ARungIsKeptUntilItsStudyHasItsTable) {
-  TestServer server(store("study-delete"), 16, 2);
+  TestServer server(store("study-delete"), 16, 1);  // one worker: the fine rung runs after the coarse one ends
   auto c = server.client();
-  const json body{{"preset", "ritter"}, {"set", {{"time.end", 0.3}, {"validation.times", {0.3}}}}, {"dx", {0.08, 0.04}}};
-  auto r = c.Post("/studies", body.dump(), "application/json");
+  // The fine rung runs for seconds (10,000 particles), long after the coarse one has ended.
+  const json slow{{"preset", "ritter"}, {"set", {{"time.end", 0.3}, {"validation.times", {0.3}}}}, {"dx", {0.08, 0.01}}};
+  auto r = c.Post("/studies", slow.dump(), "application/json");
   ASSERT_EQ(r->status, 201) << r->body;
-  const json accepted = body_of(r);
-  const std::string study = accepted["studyID"], rung = accepted["rungs"][0]["jobID"];
-  for (const auto& g : accepted["rungs"]) EXPECT_EQ(wait_for_job(c, g["jobID"])["status"], "successful");
+  const json pending = body_of(r);
+  const std::string study = pending["studyID"], rung = pending["rungs"][0]["jobID"];
+  ASSERT_EQ(wait_for_job(c, rung)["status"], "successful");
   auto refused = c.Delete(("/jobs/" + rung).c_str());
   EXPECT_EQ(refused->status, 409);
   EXPECT_NE(refused->body.find(study), std::string::npos) << refused->body;
-  ASSERT_EQ(wait_for_study(c, study)["status"], "successful");
+  ASSERT_EQ(c.Delete(("/studies/" + study).c_str())->status, 200);  // cancelled: it needs its rungs no more
   EXPECT_EQ(c.Delete(("/jobs/" + rung).c_str())->status, 204);
-  EXPECT_EQ(c.Get(("/jobs/" + rung).c_str())->status, 404);
-  EXPECT_EQ(body_of(c.Get(("/studies/" + study).c_str()))["result"]["runs"].size(), 2u);
+
+  const json quick{{"preset", "ritter"}, {"set", {{"time.end", 0.3}, {"validation.times", {0.3}}}}, {"dx", {0.08, 0.04}}};
+  const json accepted = body_of(c.Post("/studies", quick.dump(), "application/json"));
+  const std::string built = accepted["studyID"], first = accepted["rungs"][0]["jobID"];
+  ASSERT_EQ(wait_for_study(c, built)["status"], "successful");
+  EXPECT_EQ(c.Delete(("/jobs/" + first).c_str())->status, 204);
+  EXPECT_EQ(c.Get(("/jobs/" + first).c_str())->status, 404);
+  EXPECT_EQ(body_of(c.Get(("/studies/" + built).c_str()))["result"]["runs"].size(), 2u);
 }
 
 }  // namespace
