@@ -15,6 +15,9 @@ add_library(dambreak_service
   service/http_request.cpp
   service/metrics.cpp
   service/http_server.cpp
+  service/connection.cpp
+  service/connection_room.cpp
+  service/request_arrival.cpp
   service/client_pacer.cpp
   service/elastic_thread_pool.cpp
   service/logger.cpp

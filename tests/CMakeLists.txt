@@ -60,6 +60,8 @@ foreach(suite service_jobs_test service_results_test service_studies_test servic
   target_link_libraries(${suite} PRIVATE dambreak_service dambreak_postgres)
   target_compile_definitions(${suite} PRIVATE DAMBREAK_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endforeach()
+dambreak_test(server/http_connections_test)
+target_link_libraries(http_connections_test PRIVATE dambreak_service)
 dambreak_test(server/client_pacer_test)
 target_link_libraries(client_pacer_test PRIVATE dambreak_service dambreak_postgres)
 dambreak_test(server/shared_store_test)
@@ -98,6 +100,10 @@ set_tests_properties(shared_store_process PROPERTIES LABELS "unit" RUN_SERIAL TR
 # GET /metrics read by Debian's Prometheus text parser (python3-prometheus-client).
 add_test(NAME metrics_scrape COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/metrics_scrape.py $<TARGET_FILE:dambreak>)
 set_tests_properties(metrics_scrape PROPERTIES LABELS "unit" TIMEOUT 120)
+# 2,000 idle and 200 trickling connections from one address lock no other client out (label
+# soak: a load test, run alone so that its timings are its own).
+add_test(NAME connection_flood COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/connection_flood.py $<TARGET_FILE:dambreak>)
+set_tests_properties(connection_flood PROPERTIES LABELS "soak" RUN_SERIAL TRUE TIMEOUT 180 SKIP_RETURN_CODE 77)
 # ParaView frames read back by meshio (python3-meshio, for /usr/bin/python3).
 add_test(NAME vtk_read_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/vtk_read_back.py $<TARGET_FILE:dambreak>)
 set_tests_properties(vtk_read_back PROPERTIES LABELS "unit" TIMEOUT 120)

@@ -3,8 +3,10 @@
 #include <httplib.h>
 #include <spdlog/logger.h>
 
+#include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
 #include <cstdlib>
 #include <memory>
@@ -35,7 +37,9 @@ struct ServeOptions {
   std::string database;           // --store postgresql://... or $DAMBREAK_DATABASE_URL: the shared store
   pg::SharedQueue shared;         // its server name, lease and attempts
   int workers = 1;
-  int http_threads = 512;  // connections served at once: silent or slow ones each hold a thread
+  int http_threads = 512;  // requests handled at once (a connection waiting for its request holds none)
+  service::ConnectionLimits connections;
+  bool connections_asked = false;  // --max-connections given
   service::Admission admission{64, half_the_physical_memory()};
   service::ServiceLimits limits;
   std::string token_file;  // --token-file, else $DAMBREAK_TOKEN_FILE
@@ -85,6 +89,8 @@ ServeOptions parse(const Args& args) {
     else if (a == "--token-file") o.token_file = v;
     else if (a == "--workers") o.workers = static_cast<int>(number(0, 64));
     else if (a == "--http-threads") o.http_threads = static_cast<int>(number(2, 8192));
+    else if (a == "--max-connections") o.connections.total = static_cast<std::size_t>(number(16, 1e6)), o.connections_asked = true;
+    else if (a == "--max-connections-per-client") o.connections.per_client = static_cast<std::size_t>(number(1, 1e6));
     else if (a == "--max-queue") o.admission.max_queue = static_cast<std::size_t>(number(1, 1e6));
     else if (a == "--memory-budget") o.admission.memory_budget_bytes = number(1e7, 1e15);
     else if (a == "--max-particles") o.limits.max_particles = number(1, 1e9);
@@ -105,10 +111,32 @@ ServeOptions parse(const Args& args) {
     throw std::invalid_argument("--workers 0 serves HTTP only, which needs a shared store whose other servers run the jobs (--store postgresql://...)");
   return o;
 }
+// Each open connection is a file descriptor: the soft limit (often 1,024) is raised toward the hard
+// one so that --max-connections fit, with room for the store's files and database connections.
+// A default that does not fit is lowered to what does; a --max-connections that does not, refused.
+void fit_open_files(service::ConnectionLimits& connections, bool asked) {
+  constexpr rlim_t kReserve = 256;
+  rlimit files{};
+  if (getrlimit(RLIMIT_NOFILE, &files) != 0) return;
+  const rlim_t wanted = static_cast<rlim_t>(connections.total) + kReserve;
+  if (files.rlim_cur < wanted) {
+    files.rlim_cur = files.rlim_max == RLIM_INFINITY ? wanted : std::min(wanted, files.rlim_max);
+    setrlimit(RLIMIT_NOFILE, &files);
+    getrlimit(RLIMIT_NOFILE, &files);
+  }
+  if (files.rlim_cur >= wanted) return;
+  const std::size_t fit = files.rlim_cur > kReserve + 16 ? static_cast<std::size_t>(files.rlim_cur - kReserve) : 16;
+  if (asked)
+    throw std::invalid_argument("--max-connections " + std::to_string(connections.total) + " needs " + std::to_string(wanted) +
+                                " open files, and this process may open " + std::to_string(files.rlim_cur) + " (ulimit -Hn): give at most " +
+                                std::to_string(fit));
+  connections.total = fit;
+}
 }  // namespace
 
 int serve_command(const Args& args) {
-  const ServeOptions opt = parse(args);
+  ServeOptions opt = parse(args);
+  fit_open_files(opt.connections, opt.connections_asked);
   service::BearerTokens tokens = tokens_for(opt);  // refuses to start unguarded beyond loopback
   const std::size_t token_count = tokens.size();
   // Signals are taken by one thread with sigwait, so no handler runs inside library code.
@@ -135,7 +163,7 @@ int serve_command(const Args& args) {
   service::JobManager& jobs = *manager;
   service::StudyManager studies(jobs, *study_store, log);
   service::HttpApi api(jobs, studies, opt.limits, log, std::move(tokens));
-  service::HttpServer server(opt.http_threads);
+  service::HttpServer server(opt.http_threads, opt.connections);
   api.install(server);
 
   const int port = server.bind(opt.host, opt.port);

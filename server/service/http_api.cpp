@@ -40,7 +40,7 @@ HttpApi::HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, 
          JobGauges gauges;
          for (const auto& job : jobs_.list()) ++gauges.by_status[job->record().status];
          gauges.queued = jobs_.queued(), gauges.workers = jobs_.workers();
-         res.set_content(metrics_.exposition(gauges), "text/plain; version=0.0.4; charset=utf-8");
+         res.set_content(metrics_.exposition(gauges, server_ ? server_->connections() : ConnectionCounts{}), "text/plain; version=0.0.4; charset=utf-8");
        }},
       {"GET", "/presets", "The built-in cases",
        [](const httplib::Request&, httplib::Response& res) {
@@ -106,7 +106,8 @@ void lower_thread_priority(int nice_increment) {
   setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), nice_increment);  // best effort
 }
 
-void HttpApi::install(httplib::Server& server) const {
+void HttpApi::install(HttpServer& server) {
+  server_ = &server;
   for (const Route& r : routes_) {
     const std::string pattern = to_regex(r.path);
     // Counted before the answer is written, so a client that has its answer finds it counted.

@@ -15,6 +15,7 @@
 #include "server/service/bearer_tokens.hpp"
 #include "server/service/calibration_thread.hpp"
 #include "server/service/client_pacer.hpp"
+#include "server/service/http_server.hpp"
 #include "server/service/result_bodies.hpp"
 #include "server/service/job_manager.hpp"
 #include "server/service/metrics.hpp"
@@ -55,7 +56,7 @@ class HttpApi {
   ~HttpApi();  // stops the job manager telling it of runs
   HttpApi(const HttpApi&) = delete;
   HttpApi& operator=(const HttpApi&) = delete;
-  void install(httplib::Server& server) const;  // routes, error and exception handlers, logging
+  void install(HttpServer& server);  // routes, error and exception handlers, logging; its connection counts in /metrics
   const std::vector<Route>& routes() const { return routes_; }
   const ClientPacer& pacer() const { return pacer_; }
   nlohmann::json openapi() const;
@@ -107,6 +108,7 @@ class HttpApi {
   mutable ResultBodies result_bodies_;      // serialised result parts, once a snapshot
   mutable ClientPacer pacer_;               // each client address's request rate
   mutable Metrics metrics_;                 // GET /metrics
+  const HttpServer* server_ = nullptr;      // the one installed on, for its connection counts
   std::vector<Route> routes_;
   struct RouteMatcher {
     std::string method, path;

@@ -81,7 +81,7 @@ void Metrics::observe_run(const RunStats& s) {
   run_throughput_.observe(s.particle_steps_per_second);
 }
 
-std::string Metrics::exposition(const JobGauges& jobs) const {
+std::string Metrics::exposition(const JobGauges& jobs, const ConnectionCounts& connections) const {
   std::ostringstream out;
   header(out, "dambreak_build_info", "gauge", "The build serving: compiler and build type (always 1).");
   out << "dambreak_build_info{compiler=\"" << label(kCompiler) << "\",build_type=\"" << label(DAMBREAK_BUILD_TYPE) << "\"} 1\n";
@@ -94,6 +94,15 @@ std::string Metrics::exposition(const JobGauges& jobs) const {
   out << "dambreak_queue_length " << jobs.queued << "\n";
   header(out, "dambreak_workers", "gauge", "Worker threads of this server that run jobs.");
   out << "dambreak_workers " << jobs.workers << "\n";
+  header(out, "dambreak_http_connections", "gauge", "HTTP connections open, by state: waiting for a request (no thread held) or being served.");
+  out << "dambreak_http_connections{state=\"waiting\"} " << connections.waiting << "\n";
+  out << "dambreak_http_connections{state=\"served\"} " << connections.open - connections.waiting << "\n";
+  header(out, "dambreak_http_connections_refused_total", "counter", "Connections refused at the accept: past the cap per client address, or with the server full.");
+  out << "dambreak_http_connections_refused_total{reason=\"per_client\"} " << connections.refused_per_client << "\n";
+  out << "dambreak_http_connections_refused_total{reason=\"server_full\"} " << connections.refused_full << "\n";
+  header(out, "dambreak_http_connections_closed_total", "counter", "Connections the server closed unasked: a request not in by its deadline, or an idle one closed for a new one.");
+  out << "dambreak_http_connections_closed_total{reason=\"deadline\"} " << connections.timed_out << "\n";
+  out << "dambreak_http_connections_closed_total{reason=\"evicted\"} " << connections.evicted << "\n";
   std::lock_guard lock(mutex_);
   header(out, "dambreak_http_requests_total", "counter", "HTTP requests answered, by method, route template ((no route) when none matched) and status.");
   for (const auto& [key, n] : requests_) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/observe/run_stats.hpp"
+#include "server/service/connection_limits.hpp"
 #include "server/service/job.hpp"
 
 namespace dambreak::service {
@@ -44,7 +45,7 @@ class Metrics {
   void count_request(const std::string& method, const std::string& route, int status);
   void count_store_error();
   void observe_run(const RunStats& stats);  // a run this server ended
-  std::string exposition(const JobGauges& jobs) const;
+  std::string exposition(const JobGauges& jobs, const ConnectionCounts& connections) const;
 
  private:
   mutable std::mutex mutex_;

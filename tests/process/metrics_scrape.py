@@ -6,8 +6,6 @@ move as a job runs and requests are answered.
 Usage: metrics_scrape.py DAMBREAK"""
 import json
 import os
-import socket
-import subprocess
 import sys
 import tempfile
 import time
@@ -16,13 +14,9 @@ import urllib.request
 
 from prometheus_client.parser import text_string_to_metric_families
 
+from local_server import serving
+
 TOKEN = "metrics-test-token-0123456789abcdef"
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 def request(port, method, path, body=None, token=TOKEN):
@@ -61,20 +55,7 @@ def main():
         tokens = os.path.join(work, "tokens")
         with open(tokens, "w") as f:
             f.write(TOKEN + "\n")
-        port = free_port()
-        server = subprocess.Popen([dambreak, "serve", "--port", str(port), "--data-dir", os.path.join(work, "data"), "--token-file", tokens],
-                                  stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-        try:
-            for _ in range(200):
-                try:
-                    if request(port, "GET", "/health", token=None)[0] == 200:
-                        break
-                except OSError:
-                    pass
-                time.sleep(0.05)
-            else:
-                raise SystemExit("server did not come up")
-
+        with serving(dambreak, os.path.join(work, "data"), "--token-file", tokens) as (port, _):
             assert request(port, "GET", "/metrics", token=None)[0] == 401, "metrics without a token"
             families, before = scrape(port)
             assert families["dambreak_jobs"] == "gauge" and families["dambreak_http_requests"] == "counter", families
@@ -112,9 +93,6 @@ def main():
                 assert counts == sorted(counts) and buckets[-1] == (float("inf"), 1.0), (histogram, buckets)
             assert value(after, "dambreak_store_errors_total") == 0
             print(f"metrics: {len(after)} samples parsed; one job and {int(sum(v for (n, _), v in after.items() if n == 'dambreak_http_requests_total'))} requests counted")
-        finally:
-            server.terminate()
-            server.wait(timeout=30)
 
 
 if __name__ == "__main__":
