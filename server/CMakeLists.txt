@@ -21,6 +21,7 @@ add_library(dambreak_service
   service/client_pacer.cpp
   service/elastic_thread_pool.cpp
   service/logger.cpp
+  service/job_events.cpp
   service/bearer_tokens.cpp
   service/result_bodies.cpp)
 # /metrics names the build it serves (dambreak_build_info).

@@ -14,6 +14,7 @@ const char* kUsage =
     "  dambreak bench [--preset NAME] [--set key=value ...] | --scaling [PARTICLE_STEPS] [--set key=value ...]\n"
     "  dambreak serve [--host 127.0.0.1] [--port 8080] [--store files:DIR | postgresql://...] [--workers 1] [--token-file FILE] [--insecure]\n"
     "                 [--server-name NAME] [--lease-seconds 5] [--max-attempts 3]   (shared store; or DAMBREAK_DATABASE_URL)\n"
+    "                 [--log-format text|json] [--max-connections 4096] [--max-connections-per-client 256]   (the others: docs/service.md)\n"
     "  dambreak stability [--fast] [--out docs/stability.md]\n"
     "  dambreak presets [NAME]\n"
     "  dambreak render RESULT.json DIR [--color p|rho|speed|vx|vy] [--scale fixed|percentile] [--width 960] [--animate] [--fps 10]\n"

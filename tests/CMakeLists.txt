@@ -62,6 +62,8 @@ foreach(suite service_jobs_test service_results_test service_studies_test servic
 endforeach()
 dambreak_test(server/http_connections_test)
 target_link_libraries(http_connections_test PRIVATE dambreak_service)
+dambreak_test(server/logger_test)
+target_link_libraries(logger_test PRIVATE dambreak_service)
 dambreak_test(server/client_pacer_test)
 target_link_libraries(client_pacer_test PRIVATE dambreak_service dambreak_postgres)
 dambreak_test(server/shared_store_test)
@@ -104,6 +106,9 @@ set_tests_properties(metrics_scrape PROPERTIES LABELS "unit" TIMEOUT 120)
 # soak: a load test, run alone so that its timings are its own).
 add_test(NAME connection_flood COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/connection_flood.py $<TARGET_FILE:dambreak>)
 set_tests_properties(connection_flood PROPERTIES LABELS "soak" RUN_SERIAL TRUE TIMEOUT 180 SKIP_RETURN_CODE 77)
+# dambreak serve --log-format json: every line one JSON object, with the events' fields.
+add_test(NAME json_logs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/json_logs.py $<TARGET_FILE:dambreak>)
+set_tests_properties(json_logs PROPERTIES LABELS "unit" TIMEOUT 120)
 # ParaView frames read back by meshio (python3-meshio, for /usr/bin/python3).
 add_test(NAME vtk_read_back COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/vtk_read_back.py $<TARGET_FILE:dambreak>)
 set_tests_properties(vtk_read_back PROPERTIES LABELS "unit" TIMEOUT 120)

@@ -44,6 +44,7 @@ struct ServeOptions {
   service::ServiceLimits limits;
   std::string token_file;  // --token-file, else $DAMBREAK_TOKEN_FILE
   bool insecure = false;   // serve beyond loopback without tokens
+  service::LogFormat log_format = service::LogFormat::Text;  // --log-format json: a JSON object a line
 };
 
 // Tokens from --token-file, $DAMBREAK_TOKEN_FILE or $DAMBREAK_TOKEN (in that order; the
@@ -84,6 +85,7 @@ ServeOptions parse(const Args& args) {
       else throw std::invalid_argument("--store takes files:DIR or postgresql://..., not '" + v + "'");
     }
     else if (a == "--server-name") o.shared.server_name = v;
+    else if (a == "--log-format") o.log_format = service::log_format_named(v);
     else if (a == "--lease-seconds") o.shared.lease_seconds = number(0.5, 3600);
     else if (a == "--max-attempts") o.shared.max_attempts = static_cast<int>(number(1, 100));
     else if (a == "--token-file") o.token_file = v;
@@ -146,7 +148,7 @@ int serve_command(const Args& args) {
   sigaddset(&signals, SIGTERM);
   pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
-  const service::Logger log = service::console_logger();
+  const service::Logger log = service::console_logger("dambreak", opt.log_format, opt.shared.server_name);
   std::optional<service::JobStore> files;
   std::unique_ptr<service::JobManager> manager;
   std::unique_ptr<service::StudyStore> study_store;

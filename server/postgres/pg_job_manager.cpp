@@ -14,6 +14,7 @@
 #include "engine/parallel/threads.hpp"
 #include "engine/cost/case_cost.hpp"
 #include "server/postgres/migrations.hpp"
+#include "server/service/job_events.hpp"
 #include "server/service/job_runner.hpp"
 #include "engine/text/printf_string.hpp"
 
@@ -144,7 +145,7 @@ std::shared_ptr<Job> PgJobManager::submit(service::AcceptedCase accepted) {
   c->exec("INSERT INTO dambreak_results (id, body) VALUES ($1, $2)", {id, empty.dump()});
   c->exec("SELECT pg_notify('dambreak_queue', $1)", {id});
   t.commit();
-  log_->info("job {} accepted ({})", id, accepted.config.name);
+  service::log_job(log_, spdlog::level::info, id, "accepted", fmt::format("job {} accepted ({})", id, accepted.config.name), {{"case", accepted.config.name}});
   return service::new_job(id, std::move(accepted), now);
 }
 
@@ -204,7 +205,7 @@ bool PgJobManager::dismiss(const std::shared_ptr<Job>& job) {
               "WHERE id = $1 AND status = 'accepted' RETURNING id",
               {job->id, now})
           .rows()) {
-    log_->info("job {} dismissed (queued)", job->id);
+    service::log_job(log_, spdlog::level::info, job->id, "dismissed", fmt::format("job {} dismissed (queued)", job->id));
     return true;
   }
   // Ours and already ended: its record says so before the run's last write reaches the row.
@@ -214,7 +215,7 @@ bool PgJobManager::dismiss(const std::shared_ptr<Job>& job) {
   if (!r.rows()) return false;
   c->exec("SELECT pg_notify('dambreak_cancel', $1)", {job->id});  // reaches the server running it at once
   if (auto mine = running_here(job->id)) mine->cancel = true;
-  log_->info("job {}: cancellation asked of server {}", job->id, r.text(0, 0));
+  service::log_job(log_, spdlog::level::info, job->id, "cancelling", fmt::format("job {}: cancellation asked of server {}", job->id, r.text(0, 0)), {{"runner", r.text(0, 0)}});
   return true;
 }
 
@@ -235,7 +236,7 @@ bool PgJobManager::remove(const std::shared_ptr<Job>& job) {
     std::lock_guard lock(results_mutex_);
     std::erase_if(results_cache_, [&](const auto& entry) { return std::get<0>(entry) == job->id; });
   }
-  log_->info("job {} deleted", job->id);
+  service::log_job(log_, spdlog::level::info, job->id, "deleted", fmt::format("job {} deleted", job->id));
   return true;
 }
 
@@ -294,7 +295,7 @@ std::shared_ptr<Job> PgJobManager::claim() {
     const std::string id = r.text(0, 0);
     c->exec("UPDATE dambreak_jobs SET status = 'failed', message = $2, finished = $3, updated = $3, lease_until = NULL WHERE id = $1",
             {id, std::string("could not run: the stored case is no longer valid: ") + e.what(), now});
-    log_->warn("job {}: stored case no longer valid ({}); failed", id, e.what());
+    service::log_job(log_, spdlog::level::warn, id, "failed", fmt::format("job {}: stored case no longer valid ({}); failed", id, e.what()), {{"message", e.what()}});
     return nullptr;
   }
   std::lock_guard lock(mutex_);
@@ -315,7 +316,7 @@ void PgJobManager::work() {
     try {
       job = claim();
     } catch (const std::exception& e) {
-      log_->warn("cannot claim a job: {}", e.what());
+      service::LogEvent("store").with("error", e.what()).write(log_, spdlog::level::warn, fmt::format("cannot claim a job: {}", e.what()));
     }
     if (job) {
       long attempt;
@@ -348,7 +349,8 @@ bool PgJobManager::write_record(Connection& c, const JobRecord& rec, long attemp
 }
 
 void PgJobManager::run(const std::shared_ptr<Job>& job, long attempt) {
-  log_->info("job {} running (attempt {})", job->id, attempt);
+  service::log_job(log_, spdlog::level::info, job->id, "running", fmt::format("job {} running (attempt {})", job->id, attempt), {{"attempt", attempt}});
+  const auto started = std::chrono::steady_clock::now();
   bool lost = false;
   auto lose = [&] {
     if (!lost) log_->warn("job {}: this server no longer holds its lease (attempt {}); stopping this run", job->id, attempt);
@@ -387,9 +389,13 @@ void PgJobManager::run(const std::shared_ptr<Job>& job, long attempt) {
     run_job(*job, snapshot_interval_, hooks);
     const JobRecord r = job->record();
     if (lost) log_->warn("job {}: attempt {} ended after its lease was lost; what it wrote last was discarded", job->id, attempt);
-    else log_->info("job {} {}{}{}", job->id, service::status_name(r.status), r.message.empty() ? "" : ": ", r.message);
+    else
+      service::log_job(log_, spdlog::level::info, job->id, service::status_name(r.status),
+                       fmt::format("job {} {}{}{}", job->id, service::status_name(r.status), r.message.empty() ? "" : ": ", r.message),
+                       service::run_fields(r, std::chrono::steady_clock::now() - started));
   } catch (const std::exception& e) {  // the store failed mid-run: the lease lapses and a server runs the job again
-    log_->error("job {}: {}; its lease will lapse and it will run again", job->id, e.what());
+    service::LogEvent("store").with("job", job->id).with("error", e.what())
+        .write(log_, spdlog::level::err, fmt::format("job {}: {}; its lease will lapse and it will run again", job->id, e.what()));
   }
   std::lock_guard lock(mutex_);
   running_.erase(job->id);
@@ -420,7 +426,8 @@ void PgJobManager::renew_and_reap(Connection& c) {
   const Result reaped = c.exec(kReapExpired, {std::to_string(queue_.max_attempts), service::utc_now()});
   bool queued_again = false;
   for (int i = 0; i < reaped.rows(); ++i) {
-    log_->info("job {} {} ({})", reaped.text(i, 0), reaped.text(i, 1), reaped.text(i, 2));
+    service::log_job(log_, spdlog::level::info, reaped.text(i, 0), reaped.text(i, 1), fmt::format("job {} {} ({})", reaped.text(i, 0), reaped.text(i, 1), reaped.text(i, 2)),
+                     {{"message", reaped.text(i, 2)}});
     queued_again |= reaped.text(i, 1) == "accepted";
   }
   if (queued_again) wake_workers();
@@ -453,7 +460,7 @@ void PgJobManager::keep() {
         renew_and_reap(*c);
       }
     } catch (const std::exception& e) {
-      log_->warn("keeper: {}; connecting again", e.what());
+      service::LogEvent("store").with("error", e.what()).write(log_, spdlog::level::warn, fmt::format("keeper: {}; connecting again", e.what()));
       c.reset();
       std::unique_lock lock(mutex_);
       wake_.wait_for(lock, std::chrono::seconds(1), [&] { return keeper_stopping_; });

@@ -17,12 +17,21 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <optional>
 #include <thread>
 
 namespace dambreak::service {
 
 using nlohmann::json;
+
+namespace {
+// When this thread began routing the request it is answering: set before routing, read and
+// cleared by the logger, which cpp-httplib calls on the same thread once the answer is written.
+// Empty for a request that never reached routing (a head the parser refused).
+thread_local std::optional<std::chrono::steady_clock::time_point> routing_began;
+}  // namespace
 
 HttpApi::HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, Logger log, BearerTokens tokens, orchestration::ThroughputMeter meter)
     : jobs_(jobs), studies_(studies), limits_(limits), log_(std::move(log)), tokens_(std::move(tokens)), calibration_(std::move(meter)),
@@ -124,6 +133,7 @@ void HttpApi::install(HttpServer& server) {
   // Before routing, so an unknown path without a token learns nothing either; paced first, so
   // that answering a client without a token costs no more CPU than answering one with it.
   server.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
+    routing_began = std::chrono::steady_clock::now();
     if (refuse_when_too_fast(req, res)) {
       metrics_.count_request(req.method, route_of(req), res.status);
       return httplib::Server::HandlerResponse::Handled;
@@ -157,7 +167,8 @@ void HttpApi::install(HttpServer& server) {
     try {
       std::rethrow_exception(ep);
     } catch (const StoreUnavailable& e) {  // the database is down, say: not the request's fault, and not for ever
-      log->warn("{} {}: {}", req.method, req.path, e.what());
+      LogEvent("store").with("method", req.method).with("path", req.path).with("error", e.what())
+          .write(log, spdlog::level::warn, fmt::format("{} {}: {}", req.method, req.path, e.what()));
       metrics_.count_store_error();
       metrics_.count_request(req.method, route_of(req), 503);
       res.set_header("Retry-After", "5");
@@ -167,12 +178,17 @@ void HttpApi::install(HttpServer& server) {
       what = e.what();
     } catch (...) {
     }
-    log->error("{} {}: {}", req.method, req.path, what);
+    LogEvent("internal_error").with("method", req.method).with("path", req.path).with("error", what)
+        .write(log, spdlog::level::err, fmt::format("{} {}: {}", req.method, req.path, what));
     send_problem(res, {500, "Internal error", what, "", ""}, req.path);
     metrics_.count_request(req.method, route_of(req), 500);
   });
   server.set_logger([log = log_](const httplib::Request& req, const httplib::Response& res) {
-    log->info("{} {} -> {} ({} bytes)", req.method, req.path, res.status, res.body.size());
+    LogEvent event("request");
+    event.with("method", req.method).with("path", req.path).with("status", res.status).with("bytes", res.body.size()).with("client", req.remote_addr);
+    if (routing_began) event.with("ms", std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - *routing_began).count());
+    routing_began.reset();
+    event.write(log, spdlog::level::info, fmt::format("{} {} -> {} ({} bytes)", req.method, req.path, res.status, res.body.size()));
   });
 }
 

@@ -3,6 +3,7 @@
 #include <spdlog/logger.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <numeric>
@@ -12,6 +13,7 @@
 #include "engine/observe/recorders.hpp"
 #include "engine/parallel/threads.hpp"
 #include "engine/cost/case_cost.hpp"
+#include "server/service/job_events.hpp"
 #include "server/service/job_runner.hpp"
 
 namespace dambreak::service {
@@ -33,7 +35,7 @@ LocalJobManager::LocalJobManager(JobStore& store, Logger log, Admission admissio
       rec.status = JobStatus::Failed;
       rec.message = "interrupted: the server stopped while this job ran";
       rec.finished = rec.updated = utc_now();
-      log_->info("job {} {} ({})", rec.id, status_name(rec.status), rec.message);
+      log_job(log_, spdlog::level::info, rec.id, status_name(rec.status), fmt::format("job {} {} ({})", rec.id, status_name(rec.status), rec.message), {{"message", rec.message}});
     }
     job->update([&](JobRecord& r) { r = rec; });
     persist(*job);
@@ -75,7 +77,7 @@ std::shared_ptr<Job> LocalJobManager::submit(AcceptedCase accepted) {
     jobs_[id] = job;
     queue_.push_back(job);
   }
-  log_->info("job {} accepted ({})", job->id, job->config.name);
+  log_job(log_, spdlog::level::info, job->id, "accepted", fmt::format("job {} accepted ({})", job->id, job->config.name), {{"case", job->config.name}});
   wake_.notify_one();
   return job;
 }
@@ -141,7 +143,7 @@ bool LocalJobManager::dismiss(const std::shared_ptr<Job>& job) {
         r.finished = r.updated = utc_now();
       });
       persist(*job);
-      log_->info("job {} dismissed (queued)", job->id);
+      log_job(log_, spdlog::level::info, job->id, "dismissed", fmt::format("job {} dismissed (queued)", job->id));
       return true;
     }
   }
@@ -163,7 +165,7 @@ bool LocalJobManager::remove(const std::shared_ptr<Job>& job) {
     std::lock_guard lock(cache_mutex_);
     std::erase_if(cache_, [&](const auto& entry) { return entry.first == job->id; });
   }
-  log_->info("job {} deleted", job->id);
+  log_job(log_, spdlog::level::info, job->id, "deleted", fmt::format("job {} deleted", job->id));
   return true;
 }
 
@@ -202,7 +204,8 @@ void LocalJobManager::persist(const Job& job) const { store_.save_record(job.rec
 
 void LocalJobManager::run(const std::shared_ptr<Job>& job) {
   job->update([](JobRecord& r) { ++r.attempts; });
-  log_->info("job {} running", job->id);
+  log_job(log_, spdlog::level::info, job->id, "running", fmt::format("job {} running", job->id), {{"attempt", job->record().attempts}});
+  const auto started = std::chrono::steady_clock::now();
   RunHooks hooks;
   hooks.snapshot = [&](const Job& j, const nlohmann::json& results) { store_.save_results(j.id, results); };
   hooks.progress = [&](const Job& j) { persist(j); };
@@ -218,11 +221,12 @@ void LocalJobManager::run(const std::shared_ptr<Job>& job) {
   try {
     run_job(*job, snapshot_interval_, hooks);
   } catch (const std::exception& e) {  // the files could not be written: the job's end is not on disk
-    log_->error("job {}: {}", job->id, e.what());
+    LogEvent("store").with("job", job->id).with("error", e.what()).write(log_, spdlog::level::err, fmt::format("job {}: {}", job->id, e.what()));
   }
   if (is_terminal(job->record().status)) job->set_results(nullptr);  // on disk now; read back on demand
   const JobRecord r = job->record();
-  log_->info("job {} {}{}{}", job->id, status_name(r.status), r.message.empty() ? "" : ": ", r.message);
+  log_job(log_, spdlog::level::info, job->id, status_name(r.status), fmt::format("job {} {}{}{}", job->id, status_name(r.status), r.message.empty() ? "" : ": ", r.message),
+          run_fields(r, std::chrono::steady_clock::now() - started));
 }
 
 }  // namespace dambreak::service

@@ -15,11 +15,11 @@ def free_port():
 
 
 @contextlib.contextmanager
-def serving(dambreak, data_dir, *args, env=None):
-    """Yields (port, process) once GET /health answers 200."""
+def serving(dambreak, data_dir, *args, env=None, stdout=subprocess.DEVNULL):
+    """Yields (port, process) once GET /health answers 200; the server's log goes to stdout."""
     port = free_port()
     server = subprocess.Popen([dambreak, "serve", "--port", str(port), "--data-dir", data_dir, *args],
-                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, env=env)
+                              stdout=stdout, stderr=subprocess.DEVNULL, env=env)
     try:
         for _ in range(200):
             try:
