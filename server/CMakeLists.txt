@@ -22,6 +22,7 @@ add_library(dambreak_service
   service/elastic_thread_pool.cpp
   service/logger.cpp
   service/job_events.cpp
+  service/retention.cpp
   service/bearer_tokens.cpp
   service/result_bodies.cpp)
 # /metrics names the build it serves (dambreak_build_info).

@@ -55,7 +55,7 @@ dambreak_test(engine/riemann_pressure_test)
 dambreak_test(engine/observables_test LONG "Observables.BuchnerWallPressure:Observables.BuchnerLoadMatchesAFinePublishedSolutionAtEachHeight")
 dambreak_test(api/pictures_test)
 # The service in process, over real HTTP on loopback, one suite a resource.
-foreach(suite service_jobs_test service_results_test service_studies_test service_http_test)
+foreach(suite service_jobs_test service_results_test service_studies_test service_http_test service_retention_test)
   dambreak_test(server/${suite})
   target_link_libraries(${suite} PRIVATE dambreak_service dambreak_postgres)
   target_compile_definitions(${suite} PRIVATE DAMBREAK_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
@@ -106,6 +106,10 @@ set_tests_properties(metrics_scrape PROPERTIES LABELS "unit" TIMEOUT 120)
 # soak: a load test, run alone so that its timings are its own).
 add_test(NAME connection_flood COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/connection_flood.py $<TARGET_FILE:dambreak>)
 set_tests_properties(connection_flood PROPERTIES LABELS "soak" RUN_SERIAL TRUE TIMEOUT 180 SKIP_RETURN_CODE 77)
+# 1,000 jobs through a server with --retain-bytes: its folder stays within 10 % of the limit and
+# no job is deleted before it ends (its JSON log says; label soak).
+add_test(NAME retention_soak COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/retention_soak.py $<TARGET_FILE:dambreak>)
+set_tests_properties(retention_soak PROPERTIES LABELS "soak" RUN_SERIAL TRUE TIMEOUT 300)
 # dambreak serve --log-format json: every line one JSON object, with the events' fields.
 add_test(NAME json_logs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/json_logs.py $<TARGET_FILE:dambreak>)
 set_tests_properties(json_logs PROPERTIES LABELS "unit" TIMEOUT 120)

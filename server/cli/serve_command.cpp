@@ -21,6 +21,7 @@
 #include "server/service/http_api.hpp"
 #include "server/service/http_server.hpp"
 #include "server/service/local_job_manager.hpp"
+#include "server/service/retention.hpp"
 
 namespace dambreak::cli {
 
@@ -44,6 +45,7 @@ struct ServeOptions {
   service::ServiceLimits limits;
   std::string token_file;  // --token-file, else $DAMBREAK_TOKEN_FILE
   bool insecure = false;   // serve beyond loopback without tokens
+  service::RetentionPolicy retention;  // --retain-seconds, --retain-bytes
   service::LogFormat log_format = service::LogFormat::Text;  // --log-format json: a JSON object a line
 };
 
@@ -85,6 +87,8 @@ ServeOptions parse(const Args& args) {
       else throw std::invalid_argument("--store takes files:DIR or postgresql://..., not '" + v + "'");
     }
     else if (a == "--server-name") o.shared.server_name = v;
+    else if (a == "--retain-seconds") o.retention.max_age_seconds = number(1, 1e10);
+    else if (a == "--retain-bytes") o.retention.max_bytes = number(1e6, 1e16);
     else if (a == "--log-format") o.log_format = service::log_format_named(v);
     else if (a == "--lease-seconds") o.shared.lease_seconds = number(0.5, 3600);
     else if (a == "--max-attempts") o.shared.max_attempts = static_cast<int>(number(1, 100));
@@ -164,6 +168,8 @@ int serve_command(const Args& args) {
   }
   service::JobManager& jobs = *manager;
   service::StudyManager studies(jobs, *study_store, log);
+  std::optional<service::Retention> retention;
+  if (opt.retention.active()) retention.emplace(opt.retention, jobs, studies, log);
   service::HttpApi api(jobs, studies, opt.limits, log, std::move(tokens));
   service::HttpServer server(opt.http_threads, opt.connections);
   api.install(server);
@@ -182,6 +188,7 @@ int serve_command(const Args& args) {
     server.stop();
   });
   server.listen_after_bind();
+  retention.reset();  // before the jobs it deletes
   jobs.shutdown();
   if (stopper.joinable()) {
     pthread_kill(stopper.native_handle(), SIGTERM);  // wakes the stopper if the server ended by itself

@@ -240,6 +240,22 @@ bool PgJobManager::remove(const std::shared_ptr<Job>& job) {
   return true;
 }
 
+service::StoreUse PgJobManager::store_use() const {
+  // pg_column_size: the bytes a value takes as stored (after TOAST's compression), the row's and its results'.
+  auto c = pool_.acquire();
+  const Result r = c->exec(
+      "SELECT j.id, coalesce(j.finished, ''), j.status IN ('successful', 'failed', 'dismissed'), "
+      "pg_column_size(j.*)::bigint + coalesce(pg_column_size(r.body), 0)::bigint "
+      "FROM dambreak_jobs j LEFT JOIN dambreak_results r ON r.id = j.id ORDER BY j.finished NULLS LAST, j.number");
+  service::StoreUse use;
+  for (int i = 0; i < r.rows(); ++i) {
+    const double bytes = r.number(i, 3);
+    use.bytes += bytes;
+    if (r.boolean(i, 2)) use.ended.push_back({r.text(i, 0), r.text(i, 1), bytes});
+  }
+  return use;
+}
+
 std::shared_ptr<const nlohmann::json> PgJobManager::results(const Job& job) const {
   if (auto mine = running_here(job.id))
     if (auto live = mine->results()) return live;

@@ -43,6 +43,7 @@ class PgJobManager final : public service::JobManager {
   std::vector<std::shared_ptr<service::Job>> list() const override;
   bool dismiss(const std::shared_ptr<service::Job>& job) override;
   bool remove(const std::shared_ptr<service::Job>& job) override;
+  service::StoreUse store_use() const override;
   void shutdown() override;
   std::size_t queued() const override;
   std::shared_ptr<const nlohmann::json> results(const service::Job& job) const override;

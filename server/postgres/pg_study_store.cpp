@@ -25,6 +25,11 @@ void PgStudyStore::save(const std::string& id, const nlohmann::json& study) {
           {std::to_string(number), id, study.dump()});
 }
 
+void PgStudyStore::remove(const std::string& id) {
+  auto c = pool_.acquire();
+  c->exec("DELETE FROM dambreak_studies WHERE id = $1", {id});
+}
+
 std::optional<nlohmann::json> PgStudyStore::load(const std::string& id) const {
   // Only study-<digits> can name a study; other text (invalid UTF-8 from a URL, say) the
   // database would refuse as an error.

@@ -13,6 +13,7 @@ class PgStudyStore final : public service::StudyStore {
   void save(const std::string& id, const nlohmann::json& study) override;
   std::optional<nlohmann::json> load(const std::string& id) const override;
   std::vector<nlohmann::json> load_all() const override;
+  void remove(const std::string& id) override;
   bool shared() const override { return true; }
 
  private:

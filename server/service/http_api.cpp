@@ -97,10 +97,10 @@ HttpApi::HttpApi(JobManager& jobs, StudyManager& studies, ServiceLimits limits, 
                        "The " + part + " results so far" + (api::has_csv(part) ? " (CSV with ?format=csv or Accept: text/csv)" : ""),
                        [this, part](const httplib::Request& q, httplib::Response& s) { get_result_part(q, s, part); }});
   for (const Route& r : routes_) matchers_.push_back({r.method, r.path, std::regex(to_regex(r.path))});
-  jobs_.observe_runs([this](const Job&, const RunStats& stats) { metrics_.observe_run(stats); });
+  observer_ = jobs_.observe_runs([this](const Job&, const RunStats& stats) { metrics_.observe_run(stats); });
 }
 
-HttpApi::~HttpApi() { jobs_.observe_runs(nullptr); }
+HttpApi::~HttpApi() { jobs_.forget_observer(observer_); }
 
 std::string HttpApi::route_of(const httplib::Request& req) const {
   for (const RouteMatcher& m : matchers_)

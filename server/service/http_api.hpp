@@ -109,6 +109,7 @@ class HttpApi {
   mutable ClientPacer pacer_;               // each client address's request rate
   mutable Metrics metrics_;                 // GET /metrics
   const HttpServer* server_ = nullptr;      // the one installed on, for its connection counts
+  int observer_ = 0;                        // its key with the job manager, told of runs for the metrics
   std::vector<Route> routes_;
   struct RouteMatcher {
     std::string method, path;

@@ -40,6 +40,20 @@ std::string utc_now() {
   return printf_string("%s.%03dZ", buf, static_cast<int>(ms));
 }
 
+std::optional<std::chrono::system_clock::time_point> parse_utc(const std::string& text) {
+  std::tm tm{};
+  int ms = 0, used = 0;
+  if (std::sscanf(text.c_str(), "%4d-%2d-%2dT%2d:%2d:%2d%n", &tm.tm_year, &tm.tm_mon, &tm.tm_mday, &tm.tm_hour, &tm.tm_min, &tm.tm_sec, &used) != 6)
+    return std::nullopt;
+  std::string rest = text.substr(static_cast<std::size_t>(used));
+  if (rest.size() == 5 && rest[0] == '.' && rest[4] == 'Z' && std::sscanf(rest.c_str(), ".%3dZ", &ms) == 1) rest = "Z";
+  if (rest != "Z") return std::nullopt;
+  tm.tm_year -= 1900, tm.tm_mon -= 1;
+  const std::time_t t = timegm(&tm);
+  if (t == static_cast<std::time_t>(-1)) return std::nullopt;
+  return std::chrono::system_clock::from_time_t(t) + std::chrono::milliseconds(ms);
+}
+
 std::string numbered_id(const std::string& prefix, long number) {
   return prefix + printf_string("%06ld", number);
 }

@@ -1,8 +1,10 @@
 #pragma once
 // A simulation job as the service sees it (statuses of OGC API - Processes).
 #include <atomic>
+#include <chrono>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -68,6 +70,8 @@ struct Job {
 };
 
 std::string utc_now();
+// A time utc_now() wrote (or without its milliseconds); nullopt for anything else.
+std::optional<std::chrono::system_clock::time_point> parse_utc(const std::string& text);
 std::string numbered_id(const std::string& prefix, long number);  // prefix + at least 6 digits: job-000001
 std::string job_id(long number);  // job-000001: both stores number jobs so
 // True for `prefix` followed by 1 to 20 digits (job-000001, study-000001): what a store can hold.

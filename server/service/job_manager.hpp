@@ -4,6 +4,7 @@
 // (several servers sharing one queue and one store in PostgreSQL).
 #include <cstddef>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -29,6 +30,18 @@ struct StoreUnavailable : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// What the store holds, for retention (retention.hpp): its jobs' bytes in all, and the ended jobs
+// with their bytes and end times, those that ended first first.
+struct EndedJob {
+  std::string id;
+  std::string finished;  // utc_now()'s form
+  double bytes = 0;
+};
+struct StoreUse {
+  double bytes = 0;  // every job's, ended or not
+  std::vector<EndedJob> ended;
+};
+
 // What the manager admits.
 struct Admission {
   std::size_t max_queue = 64;        // jobs waiting
@@ -49,6 +62,8 @@ class JobManager {
   // Deletes an ended job and its results from the store (gone for every server sharing it).
   // Returns false, deleting nothing, for a job that is queued or running.
   virtual bool remove(const std::shared_ptr<Job>& job) = 0;
+  // What the jobs take in the store (files' sizes; PostgreSQL's stored sizes of their rows).
+  virtual StoreUse store_use() const = 0;
   // Stops accepting, stops the running jobs and queues them again for the next start, joins the workers.
   virtual void shutdown() = 0;
   virtual std::size_t queued() const = 0;
@@ -59,22 +74,29 @@ class JobManager {
   virtual std::size_t max_queue() const = 0;
 
   // Told of each run this server ends, with its final figures, from the worker that ran it (the
-  // metrics' job histograms). One at a time; nullptr: none.
+  // metrics' job histograms, retention's sweep). One call at a time. Returns the key that
+  // forget_observer takes, which waits for a call in progress.
   using RunObserver = std::function<void(const Job& job, const RunStats& stats)>;
-  void observe_runs(RunObserver observer) {
+  int observe_runs(RunObserver observer) {
     std::lock_guard lock(observer_mutex_);
-    observer_ = std::move(observer);
+    observers_.emplace(++last_observer_, std::move(observer));
+    return last_observer_;
+  }
+  void forget_observer(int key) {
+    std::lock_guard lock(observer_mutex_);
+    observers_.erase(key);
   }
 
  protected:
   void tell_run_ended(const Job& job, const RunStats& stats) const {
-    std::lock_guard lock(observer_mutex_);  // held while told: observe_runs(nullptr) waits for it
-    if (observer_) observer_(job, stats);
+    std::lock_guard lock(observer_mutex_);  // held while told: forget_observer waits for it
+    for (const auto& [_, observer] : observers_) observer(job, stats);
   }
 
  private:
   mutable std::mutex observer_mutex_;
-  RunObserver observer_;
+  std::map<int, RunObserver> observers_;
+  int last_observer_ = 0;
 };
 
 }  // namespace dambreak::service

@@ -66,6 +66,20 @@ std::vector<StoredJob> JobStore::load_all() const {
   return jobs;
 }
 
+double JobStore::bytes(const std::string& id) const {
+  double total = 0;
+  std::error_code ec;  // a file renamed or deleted meanwhile is left out, not thrown about
+  for (auto it = std::filesystem::recursive_directory_iterator(dir(id), ec); !ec && it != std::filesystem::recursive_directory_iterator();
+       it.increment(ec)) {
+    std::error_code size_ec;
+    if (it->is_regular_file(size_ec)) {
+      const auto size = it->file_size(size_ec);
+      if (!size_ec) total += static_cast<double>(size);
+    }
+  }
+  return total;
+}
+
 void JobStore::remove(const std::string& id) const {
   std::error_code ec;
   std::filesystem::remove_all(dir(id), ec);

@@ -29,6 +29,7 @@ class JobStore {
   std::vector<StoredJob> load_all() const;  // in id order; unreadable folders are skipped with a warning
   std::optional<nlohmann::json> load_results(const std::string& id) const;
   void remove(const std::string& id) const;  // the job's folder and everything in it
+  double bytes(const std::string& id) const;  // the sizes of its files (0 when it has none)
   const std::filesystem::path& root() const { return root_; }
 
  private:

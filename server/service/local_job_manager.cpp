@@ -165,8 +165,36 @@ bool LocalJobManager::remove(const std::shared_ptr<Job>& job) {
     std::lock_guard lock(cache_mutex_);
     std::erase_if(cache_, [&](const auto& entry) { return entry.first == job->id; });
   }
+  {
+    std::lock_guard lock(sizes_mutex_);
+    ended_bytes_.erase(job->id);
+  }
   log_job(log_, spdlog::level::info, job->id, "deleted", fmt::format("job {} deleted", job->id));
   return true;
+}
+
+StoreUse LocalJobManager::store_use() const {
+  std::vector<std::pair<std::shared_ptr<Job>, bool>> jobs;  // with whether it has ended, its last write done
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& [id, job] : jobs_) jobs.emplace_back(job, is_terminal(job->record().status) && !running_.count(id));
+  }
+  StoreUse use;
+  for (const auto& [job, ended] : jobs) {
+    double bytes;
+    if (ended) {
+      std::lock_guard lock(sizes_mutex_);
+      auto it = ended_bytes_.find(job->id);
+      if (it == ended_bytes_.end()) it = ended_bytes_.emplace(job->id, store_.bytes(job->id)).first;
+      bytes = it->second;
+      use.ended.push_back({job->id, job->record().finished, bytes});
+    } else {
+      bytes = store_.bytes(job->id);
+    }
+    use.bytes += bytes;
+  }
+  std::stable_sort(use.ended.begin(), use.ended.end(), [](const EndedJob& a, const EndedJob& b) { return a.finished < b.finished; });
+  return use;
 }
 
 void LocalJobManager::shutdown() {

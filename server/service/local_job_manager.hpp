@@ -37,6 +37,7 @@ class LocalJobManager final : public JobManager {
   // Returns false for a job that had already ended.
   bool dismiss(const std::shared_ptr<Job>& job) override;
   bool remove(const std::shared_ptr<Job>& job) override;
+  StoreUse store_use() const override;
   void shutdown() override;  // stops accepting, cancels running jobs (kept queued for the next start), joins workers
   std::size_t queued() const override;
   // The job's results so far: the live snapshot while it runs, else read from the store
@@ -70,6 +71,8 @@ class LocalJobManager final : public JobManager {
   bool stopping_ = false;
   std::vector<std::thread> threads_;
   static constexpr std::size_t kCachedResults = 8;
+  mutable std::mutex sizes_mutex_;
+  mutable std::map<std::string, double> ended_bytes_;  // an ended job's files no longer change
   mutable std::mutex cache_mutex_;
   mutable std::deque<std::pair<std::string, std::shared_ptr<const nlohmann::json>>> cache_;  // most recent first
 };

@@ -19,7 +19,7 @@ bool interrupted(const Job& job) {
 }  // namespace
 
 StudyManager::Study StudyManager::from_json(const json& j) {
-  Study s{j.at("id"), j.at("created"), j.at("request"), j.at("plan"), {}, j.value("cancelled", false), std::nullopt};
+  Study s{j.at("id"), j.at("created"), j.at("request"), j.at("plan"), {}, j.value("cancelled", false), std::nullopt, j.value("ended", "")};
   if (j.contains("table") && !j["table"].is_null()) s.table = j["table"];
   for (const auto& r : j.at("rungs"))
     s.rungs.push_back({r.at("variant"), r.at("dx"), r.at("predicted_seconds"), r.at("case"), r.at("job"), r.value("attempts", 1)});
@@ -50,7 +50,7 @@ void StudyManager::persist(const Study& s) const {
   for (const Rung& r : s.rungs)
     rungs.push_back({{"variant", r.variant}, {"dx", r.dx}, {"predicted_seconds", r.predicted_seconds}, {"case", r.case_json}, {"job", r.job_id}, {"attempts", r.attempts}});
   const json j{{"id", s.id}, {"created", s.created}, {"request", s.request}, {"plan", s.plan}, {"rungs", rungs},
-               {"cancelled", s.cancelled}, {"table", s.table ? *s.table : json(nullptr)}};
+               {"cancelled", s.cancelled}, {"table", s.table ? *s.table : json(nullptr)}, {"ended", s.ended}};
   store_.save(s.id, j);
 }
 
@@ -87,7 +87,7 @@ void StudyManager::resume(Study& s) {
 
 std::string StudyManager::submit(const json& request, const orchestration::StudyPlan& plan) {
   std::lock_guard lock(mutex_);
-  Study s{store_.next_id(), utc_now(), request, plan.summary, {}, false, std::nullopt};
+  Study s{store_.next_id(), utc_now(), request, plan.summary, {}, false, std::nullopt, ""};
   std::vector<std::shared_ptr<Job>> queued;
   try {
     for (const auto& r : plan.rungs) {
@@ -129,6 +129,7 @@ json StudyManager::document_locked(Study& s) {
       runs.push_back({r.variant, r.dx, results ? *results : json(nullptr), r.predicted_seconds});  // null: a row marked missing
     }
     s.table = orchestration::study_table(runs);  // kept: the results are never read again
+    if (s.ended.empty()) s.ended = utc_now();
     persist(s);
   }
   const std::string status = s.cancelled ? "dismissed" : !all_ended ? (running > 0 || ended > 0 ? "running" : "accepted")
@@ -182,6 +183,58 @@ std::optional<std::string> StudyManager::needing(const std::string& job_id) {
   return std::nullopt;
 }
 
+std::set<std::string> StudyManager::jobs_needed() {
+  std::set<std::string> needed;
+  auto add = [&](const Study& s) {
+    if (s.table || s.cancelled) return;
+    for (const Rung& r : s.rungs) needed.insert(r.job_id);
+  };
+  std::lock_guard lock(mutex_);
+  if (store_.shared()) {
+    for (const json& j : store_.load_all()) {
+      try {
+        add(from_json(j));
+      } catch (const std::exception&) {  // unreadable: it cannot build a table anyway
+      }
+    }
+  } else {
+    for (const auto& [_, s] : studies_) add(s);
+  }
+  return needed;
+}
+
+void StudyManager::settle() {
+  for (const std::string& id : ids()) document(id);  // builds the table of one whose rungs have all ended
+}
+
+std::size_t StudyManager::expire(std::chrono::system_clock::time_point cutoff) {
+  std::vector<std::string> old;
+  {
+    std::lock_guard lock(mutex_);
+    auto consider = [&](const Study& s) {
+      if (!s.table && !s.cancelled) return;
+      // Studies stored before "ended" was kept: their creation stands for it.
+      if (const auto ended = parse_utc(s.ended.empty() ? s.created : s.ended); ended && *ended < cutoff) old.push_back(s.id);
+    };
+    if (store_.shared()) {
+      for (const json& j : store_.load_all()) {
+        try {
+          consider(from_json(j));
+        } catch (const std::exception&) {
+        }
+      }
+    } else {
+      for (const auto& [_, s] : studies_) consider(s);
+    }
+    for (const std::string& id : old) {
+      store_.remove(id);
+      studies_.erase(id);
+    }
+  }
+  for (const std::string& id : old) log_->info("study {} deleted (retention)", id);
+  return old.size();
+}
+
 bool StudyManager::cancel(const std::string& id) {
   std::lock_guard lock(mutex_);
   Study* found = find_locked(id);
@@ -189,6 +242,7 @@ bool StudyManager::cancel(const std::string& id) {
   Study& s = *found;
   if (!s.table) {
     s.cancelled = true;
+    s.ended = utc_now();
     persist(s);
   }
   for (const Rung& r : s.rungs)

@@ -4,10 +4,12 @@
 // their statuses, and once every rung has ended builds its table once from their results. Kept
 // in a StudyStore (files under <data>/studies/, or the database servers share), so a restart
 // resumes it: with the file store, rungs the stop interrupted are submitted again.
+#include <chrono>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,14 @@ class StudyManager {
   // The study that still needs this job (one of its rungs, not cancelled, its table not yet built); none if none.
   std::optional<std::string> needing(const std::string& job_id);
 
+  // For retention (retention.hpp): the jobs the studies still need, all at once; the tables of the
+  // studies whose rungs have all ended, built now (a study nobody polls would hold its rungs for
+  // ever); and the studies that ended before `cutoff`, deleted (their jobs are left to the jobs'
+  // own retention). Returns how many were deleted.
+  std::set<std::string> jobs_needed();
+  void settle();
+  std::size_t expire(std::chrono::system_clock::time_point cutoff);
+
  private:
   struct Rung {
     nlohmann::json variant;
@@ -50,6 +60,7 @@ class StudyManager {
     std::vector<Rung> rungs;
     bool cancelled = false;
     std::optional<nlohmann::json> table;  // built once, when every rung has ended
+    std::string ended;                    // when its table was built or it was cancelled (utc_now); empty: not yet
   };
   static constexpr int kMaxAttempts = 3;  // submissions of one rung across restarts
 

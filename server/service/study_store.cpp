@@ -21,6 +21,12 @@ FileStudyStore::FileStudyStore(const std::filesystem::path& data_dir, Logger log
 
 std::string FileStudyStore::next_id() { return study_id(next_number_++); }
 
+void FileStudyStore::remove(const std::string& id) {
+  std::error_code ec;
+  std::filesystem::remove(dir_ / (id + ".json"), ec);
+  if (ec) throw std::runtime_error("cannot delete study " + id + ": " + ec.message());
+}
+
 void FileStudyStore::save(const std::string& id, const nlohmann::json& study) { write_atomically(dir_ / (id + ".json"), study.dump()); }
 
 std::optional<nlohmann::json> FileStudyStore::load(const std::string& id) const {

@@ -19,6 +19,7 @@ class StudyStore {
   virtual void save(const std::string& id, const nlohmann::json& study) = 0;
   virtual std::optional<nlohmann::json> load(const std::string& id) const = 0;
   virtual std::vector<nlohmann::json> load_all() const = 0;  // oldest first
+  virtual void remove(const std::string& id) = 0;              // nothing when there is none
   // Other servers write it too: a server reads a study again before each answer, and leaves
   // runs that a server's death interrupted to the job store's own attempts.
   virtual bool shared() const = 0;
@@ -31,6 +32,7 @@ class FileStudyStore final : public StudyStore {
   void save(const std::string& id, const nlohmann::json& study) override;
   std::optional<nlohmann::json> load(const std::string& id) const override;
   std::vector<nlohmann::json> load_all() const override;  // unreadable files are skipped with a warning
+  void remove(const std::string& id) override;
   bool shared() const override { return false; }
 
  private:

@@ -58,6 +58,7 @@ class TestServer {
   }
   const service::HttpApi& api() const { return api_; }
   service::JobManager& jobs() { return *jobs_; }
+  service::StudyManager& studies() { return studies_; }
 
  private:
   std::unique_ptr<service::JobManager> make_jobs(service::Admission admission, int workers) {
