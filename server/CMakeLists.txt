@@ -23,6 +23,7 @@ add_library(dambreak_service
   service/logger.cpp
   service/job_events.cpp
   service/retention.cpp
+  service/stored_results.cpp
   service/bearer_tokens.cpp
   service/result_bodies.cpp)
 # /metrics names the build it serves (dambreak_build_info).

@@ -62,6 +62,8 @@ foreach(suite service_jobs_test service_results_test service_studies_test servic
 endforeach()
 dambreak_test(server/http_connections_test)
 target_link_libraries(http_connections_test PRIVATE dambreak_service)
+dambreak_test(server/stored_results_test)
+target_link_libraries(stored_results_test PRIVATE dambreak_service)
 dambreak_test(server/logger_test)
 target_link_libraries(logger_test PRIVATE dambreak_service)
 dambreak_test(server/client_pacer_test)
@@ -110,6 +112,10 @@ set_tests_properties(connection_flood PROPERTIES LABELS "soak" RUN_SERIAL TRUE T
 # no job is deleted before it ends (its JSON log says; label soak).
 add_test(NAME retention_soak COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/retention_soak.py $<TARGET_FILE:dambreak>)
 set_tests_properties(retention_soak PROPERTIES LABELS "soak" RUN_SERIAL TRUE TIMEOUT 300)
+# A job of 301 frames: the server writes about its folder's bytes, each frame once (label soak: a
+# few seconds of work, long under the sanitizers).
+add_test(NAME frames_written_once COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/frames_written_once.py $<TARGET_FILE:dambreak>)
+set_tests_properties(frames_written_once PROPERTIES LABELS "soak" TIMEOUT 300)
 # dambreak serve --log-format json: every line one JSON object, with the events' fields.
 add_test(NAME json_logs COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/process/json_logs.py $<TARGET_FILE:dambreak>)
 set_tests_properties(json_logs PROPERTIES LABELS "unit" TIMEOUT 120)

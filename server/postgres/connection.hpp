@@ -72,7 +72,8 @@ class Connection {
 // BEGIN on construction, ROLLBACK on destruction unless commit() was called.
 class Transaction {
  public:
-  explicit Transaction(Connection& c) : c_(c) { c_.exec("BEGIN"); }
+  // isolation: e.g. "REPEATABLE READ", for reads that must see one snapshot; empty: the default.
+  explicit Transaction(Connection& c, const std::string& isolation = "") : c_(c) { c_.exec(isolation.empty() ? "BEGIN" : "BEGIN ISOLATION LEVEL " + isolation); }
   ~Transaction();
   Transaction(const Transaction&) = delete;
   Transaction& operator=(const Transaction&) = delete;

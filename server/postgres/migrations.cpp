@@ -49,6 +49,15 @@ CREATE TABLE dambreak_studies (
   id text NOT NULL UNIQUE,
   body text NOT NULL);                    -- the study document (request, plan, rungs, table), written whole
 )sql"},
+      {4, "frames kept apart from the rest of the results, each written once", R"sql(
+-- A running job inserts each frame once, when it is first recorded; dambreak_results.body keeps
+-- the rest, rewritten with each snapshot, and says how many frames are kept here.
+CREATE TABLE dambreak_frames (
+  id text NOT NULL REFERENCES dambreak_jobs (id) ON DELETE CASCADE,
+  k integer NOT NULL,                     -- the frame's index in the results' frames
+  body text NOT NULL,
+  PRIMARY KEY (id, k));
+)sql"},
   };
   return all;
 }

@@ -16,6 +16,7 @@
 #include "server/postgres/migrations.hpp"
 #include "server/service/job_events.hpp"
 #include "server/service/job_runner.hpp"
+#include "server/service/stored_results.hpp"
 #include "engine/text/printf_string.hpp"
 
 namespace dambreak::pg {
@@ -245,7 +246,8 @@ service::StoreUse PgJobManager::store_use() const {
   auto c = pool_.acquire();
   const Result r = c->exec(
       "SELECT j.id, coalesce(j.finished, ''), j.status IN ('successful', 'failed', 'dismissed'), "
-      "pg_column_size(j.*)::bigint + coalesce(pg_column_size(r.body), 0)::bigint "
+      "pg_column_size(j.*)::bigint + coalesce(pg_column_size(r.body), 0)::bigint + "
+      "coalesce((SELECT sum(pg_column_size(f.body)) FROM dambreak_frames f WHERE f.id = j.id), 0)::bigint "
       "FROM dambreak_jobs j LEFT JOIN dambreak_results r ON r.id = j.id ORDER BY j.finished NULLS LAST, j.number");
   service::StoreUse use;
   for (int i = 0; i < r.rows(); ++i) {
@@ -268,9 +270,20 @@ std::shared_ptr<const nlohmann::json> PgJobManager::results(const Job& job) cons
     for (const auto& [id, cached_version, body] : results_cache_)
       if (id == job.id && cached_version == version) return body;
   }
+  // One snapshot of the database for the rest and its frames: a run inserts a snapshot's frames
+  // before the rest that counts them.
+  Transaction t(*c, "REPEATABLE READ");
   const Result b = c->exec("SELECT body, version FROM dambreak_results WHERE id = $1", {job.id});
   if (!b.rows()) return nullptr;
-  auto body = std::make_shared<const nlohmann::json>(nlohmann::json::parse(b.text(0, 0)));
+  nlohmann::json rest = nlohmann::json::parse(b.text(0, 0));
+  std::vector<nlohmann::json> frames;
+  if (const std::size_t n = service::frames_kept_apart(rest); n > 0) {
+    const Result f = c->exec("SELECT body FROM dambreak_frames WHERE id = $1 AND k < $2 ORDER BY k", {job.id, std::to_string(n)});
+    if (static_cast<std::size_t>(f.rows()) != n) return nullptr;  // a new attempt began meanwhile
+    for (int i = 0; i < f.rows(); ++i) frames.push_back(nlohmann::json::parse(f.text(i, 0)));
+  }
+  t.commit();
+  auto body = std::make_shared<const nlohmann::json>(service::results_with_frames(std::move(rest), std::move(frames)));
   std::lock_guard lock(results_mutex_);
   std::erase_if(results_cache_, [&](const auto& e) { return std::get<0>(e) == job.id; });
   results_cache_.emplace_back(job.id, b.integer(0, 1), body);
@@ -374,11 +387,29 @@ void PgJobManager::run(const std::shared_ptr<Job>& job, long attempt) {
     job->cancel = true;
   };
   const std::string fence = "EXISTS (SELECT 1 FROM dambreak_jobs WHERE id = $1 AND server = $3 AND attempts = $4 AND status = 'running')";
+  // Each frame once, then the rest (stored_results.hpp); false once the lease is lost.
+  std::size_t frames_written = 0;
   auto write_results = [&](Connection& c, const nlohmann::json& results) {
+    const nlohmann::json& frames = service::frames_of(results);
+    for (; frames_written < frames.size(); ++frames_written)
+      if (c.exec("INSERT INTO dambreak_frames (id, k, body) SELECT $1, $5, $2 WHERE " + fence +
+                     " ON CONFLICT (id, k) DO UPDATE SET body = EXCLUDED.body RETURNING id",
+                 {job->id, frames[frames_written].dump(), queue_.server_name, std::to_string(attempt), std::to_string(frames_written)})
+              .rows() != 1)
+        return false;
     return c.exec("UPDATE dambreak_results SET body = $2, version = version + 1 WHERE id = $1 AND " + fence + " RETURNING id",
-                  {job->id, results.dump(), queue_.server_name, std::to_string(attempt)})
+                  {job->id, service::results_without_frames(results), queue_.server_name, std::to_string(attempt)})
                .rows() == 1;
   };
+  {  // an interrupted attempt's frames and results go; this one writes its own from the first
+    auto c = pool_.acquire();
+    Transaction t(*c);
+    c->exec("DELETE FROM dambreak_frames WHERE id = $1 AND EXISTS (SELECT 1 FROM dambreak_jobs WHERE id = $1 AND server = $2 AND attempts = $3 "
+            "AND status = 'running')", {job->id, queue_.server_name, std::to_string(attempt)});
+    c->exec("UPDATE dambreak_results SET body = $2, version = version + 1 WHERE id = $1 AND " + fence,
+            {job->id, service::empty_results(job->config).dump(), queue_.server_name, std::to_string(attempt)});
+    t.commit();
+  }
   service::RunHooks hooks;
   hooks.snapshot = [&](const Job&, const nlohmann::json& results) {
     auto c = pool_.acquire();

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "server/service/stored_results.hpp"
+
 namespace dambreak::service {
 
 namespace fs = std::filesystem;
@@ -30,8 +32,18 @@ void JobStore::save_case(const std::string& id, const nlohmann::json& case_json)
 
 void JobStore::save_record(const JobRecord& record) const { write_atomically(dir(record.id) / "job.json", record_json(record).dump(2)); }
 
-void JobStore::save_results(const std::string& id, const nlohmann::json& results) const {
-  write_atomically(dir(id) / "result.json", results.dump());
+void JobStore::save_results(const std::string& id, const nlohmann::json& results, std::size_t& frames_written) const {
+  const nlohmann::json& frames = frames_of(results);
+  if (frames_written < frames.size()) fs::create_directories(dir(id) / "frames");
+  for (; frames_written < frames.size(); ++frames_written)  // before the rest that counts them
+    write_atomically(dir(id) / "frames" / (std::to_string(frames_written) + ".json"), frames[frames_written].dump());
+  write_atomically(dir(id) / "result.json", results_without_frames(results));
+}
+
+void JobStore::begin_run(const std::string& id, const nlohmann::json& empty) const {
+  std::error_code ec;
+  fs::remove_all(dir(id) / "frames", ec);
+  write_atomically(dir(id) / "result.json", results_without_frames(empty));
 }
 
 std::optional<nlohmann::json> read_json(const fs::path& file) {
@@ -42,7 +54,17 @@ std::optional<nlohmann::json> read_json(const fs::path& file) {
   return j;
 }
 
-std::optional<nlohmann::json> JobStore::load_results(const std::string& id) const { return read_json(dir(id) / "result.json"); }
+std::optional<nlohmann::json> JobStore::load_results(const std::string& id) const {
+  auto rest = read_json(dir(id) / "result.json");
+  if (!rest) return std::nullopt;
+  std::vector<nlohmann::json> frames;
+  for (std::size_t k = 0, n = frames_kept_apart(*rest); k < n; ++k) {
+    auto frame = read_json(dir(id) / "frames" / (std::to_string(k) + ".json"));
+    if (!frame) return std::nullopt;  // as an unreadable result.json is
+    frames.push_back(std::move(*frame));
+  }
+  return results_with_frames(std::move(*rest), std::move(frames));
+}
 
 std::vector<StoredJob> JobStore::load_all() const {
   std::vector<StoredJob> jobs;

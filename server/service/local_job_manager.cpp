@@ -71,7 +71,8 @@ std::shared_ptr<Job> LocalJobManager::submit(AcceptedCase accepted) {
     store_.save_case(id, job->case_json);
     // The results index is answerable from the start: each part the case asks for, still empty.
     auto empty = std::make_shared<const nlohmann::json>(empty_results(job->config));
-    store_.save_results(id, *empty);
+    std::size_t no_frames = 0;
+    store_.save_results(id, *empty, no_frames);
     job->set_results(std::move(empty));
     persist(*job);
     jobs_[id] = job;
@@ -234,11 +235,13 @@ void LocalJobManager::run(const std::shared_ptr<Job>& job) {
   job->update([](JobRecord& r) { ++r.attempts; });
   log_job(log_, spdlog::level::info, job->id, "running", fmt::format("job {} running", job->id), {{"attempt", job->record().attempts}});
   const auto started = std::chrono::steady_clock::now();
+  store_.begin_run(job->id, empty_results(job->config));  // an interrupted run's results go; this one writes its own from the first
+  std::size_t frames_written = 0;
   RunHooks hooks;
-  hooks.snapshot = [&](const Job& j, const nlohmann::json& results) { store_.save_results(j.id, results); };
+  hooks.snapshot = [&](const Job& j, const nlohmann::json& results) { store_.save_results(j.id, results, frames_written); };
   hooks.progress = [&](const Job& j) { persist(j); };
   hooks.finish = [&](const Job& j, const nlohmann::json* results) {
-    if (results) store_.save_results(j.id, *results);
+    if (results) store_.save_results(j.id, *results, frames_written);
     persist(j);
   };
   hooks.server_stopping = [&] {

@@ -70,6 +70,45 @@ TEST_P(Service, TimeSeriesAsCsvCarryTheJsonNumbers) {
   EXPECT_EQ(c.Get("/jobs/" + id + "/results/front?format=xml")->status, 400);
 }
 
+// Frames are stored apart, each once (a file or a row), the rest without them; every route serves
+// them as before, from the store once the job has ended, and a server started later reads them back.
+TEST_P(Service, FramesAreStoredApartAndServedWhole) {
+  const TestStore where = store("frames-apart");
+  json body = small_paper_case();
+  body["set"]["outputs.frames"] = {{"every", 0.01}, {"fields", {"x", "y", "p"}}};
+  std::string id;
+  json frame29;
+  {
+    TestServer server(where);
+    auto c = server.client();
+    id = submit(c, body);
+    ASSERT_EQ(wait_for_job(c, id)["status"], "successful");
+    const json times = body_of(c.Get("/jobs/" + id + "/results/frames"));
+    ASSERT_EQ(times["times"].size(), 31u) << times.dump().substr(0, 300);  // t = 0, 0.01, ..., 0.3
+    for (std::size_t k = 0; k < 31; ++k) {
+      const json f = body_of(c.Get("/jobs/" + id + "/results/frames/" + std::to_string(k)));
+      EXPECT_NEAR(f["t"].get<double>(), 0.01 * static_cast<double>(k), 1e-9) << k;
+      EXPECT_GT(f["particles"].get<int>(), 100) << k;
+    }
+    frame29 = body_of(c.Get("/jobs/" + id + "/results/frames/29?fields=x,y,p"));
+  }
+  if (where.database.empty()) {
+    const auto folder = where.dir / "jobs" / id;
+    const json rest = json::parse(std::ifstream(folder / "result.json"));
+    EXPECT_FALSE(rest.contains("frames"));
+    EXPECT_EQ(rest["frames_kept_apart"], 31);
+    EXPECT_EQ(std::distance(std::filesystem::directory_iterator(folder / "frames"), std::filesystem::directory_iterator()), 31);
+  } else {
+    pg::Connection db(where.database);
+    EXPECT_EQ(db.exec("SELECT count(*) FROM dambreak_frames WHERE id = $1", {id}).integer(0, 0), 31);
+    EXPECT_EQ(db.exec("SELECT body::jsonb ? 'frames' FROM dambreak_results WHERE id = $1", {id}).text(0, 0), "f");
+  }
+  TestServer later(where);  // reads them from the store
+  auto c = later.client();
+  EXPECT_EQ(body_of(c.Get("/jobs/" + id + "/results/frames/29?fields=x,y,p")), frame29);
+  EXPECT_FALSE(body_of(c.Get("/jobs/" + id + "/results")).dump().find("frames_kept_apart") != std::string::npos);
+}
+
 // Pictures over HTTP: a frame as PNG and every frame as a GIF, both decoded; bad parameters name
 // themselves; a job without frames has no animation.
 TEST_P(Service, FramePicturesAndAnimation) {

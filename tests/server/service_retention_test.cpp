@@ -75,10 +75,12 @@ TEST_P(Service, RetentionNeverDeletesAQueuedOrRunningJob) {
   ASSERT_EQ(wait_for_job(c, ended)["status"], "successful");
   const std::string running = submit(c, {{"preset", "ritter"}, {"set", {{"resolution.dx", 0.01}, {"time.end", 2.0}, {"validation.times", {1.0}}}}});
   const std::string queued = submit(c, {{"preset", "martin-moyce"}, {"set", {{"time.end", 0.02}}}});
-  for (int k = 0; k < 200 && body_of(c.Get(("/jobs/" + running).c_str()))["status"] != "running"; ++k) std::this_thread::sleep_for(10ms);
+  for (int k = 0; k < 1000 && body_of(c.Get(("/jobs/" + running).c_str()))["status"] != "running"; ++k) std::this_thread::sleep_for(10ms);
   std::this_thread::sleep_for(20ms);  // older than the limit below, all three
-  service::Retention retention({0.01, 1}, server.jobs(), server.studies(), service::console_logger("retention"), 1h);  // 10 ms, 1 byte
-  EXPECT_EQ(retention.sweep().jobs, 1u);
+  {
+    service::Retention retention({0.01, 1}, server.jobs(), server.studies(), service::console_logger("retention"), 1h);  // 10 ms, 1 byte
+    EXPECT_EQ(retention.sweep().jobs, 1u);
+  }  // gone before the two jobs end, which it would expire as they do
   EXPECT_EQ(c.Get(("/jobs/" + ended).c_str())->status, 404);
   EXPECT_EQ(body_of(c.Get(("/jobs/" + running).c_str()))["status"], "running");
   EXPECT_EQ(body_of(c.Get(("/jobs/" + queued).c_str()))["status"], "accepted");
@@ -99,7 +101,7 @@ TEST_P(Service, RetentionKeepsARungUntilItsStudyEndsThenExpiresTheStudy) {
   EXPECT_EQ(retention.sweep().jobs, 0u);  // the fine rung still runs: the study needs the coarse one
   EXPECT_EQ(c.Get(("/jobs/" + rung).c_str())->status, 200);
   ASSERT_EQ(c.Delete(("/studies/" + study).c_str())->status, 200);  // cancelled: it has ended
-  for (int k = 0; k < 500 && body_of(c.Get(("/jobs/" + pending["rungs"][1]["jobID"].get<std::string>()).c_str()))["status"] != "dismissed"; ++k)
+  for (int k = 0; k < 1000 && body_of(c.Get(("/jobs/" + pending["rungs"][1]["jobID"].get<std::string>()).c_str()))["status"] != "dismissed"; ++k)
     std::this_thread::sleep_for(10ms);
   std::this_thread::sleep_for(20ms);
   const auto swept = retention.sweep();

@@ -53,16 +53,16 @@ TEST_F(SharedStore, MigrationsRunOnceInOrderAndANewerSchemaIsRefused) {
   {
     TestServer upgraded(where);  // upgrades it on start
     pg::Connection c(where.database);
-    EXPECT_EQ(c.exec("SELECT string_agg(version::text, ',' ORDER BY version) FROM dambreak_schema").text(0, 0), "1,2,3");
+    EXPECT_EQ(c.exec("SELECT string_agg(version::text, ',' ORDER BY version) FROM dambreak_schema").text(0, 0), "1,2,3,4");
     EXPECT_EQ(c.exec("SELECT count(*) FROM pg_indexes WHERE indexname = 'dambreak_jobs_queued'").integer(0, 0), 1);
-    EXPECT_EQ(pg::migrate(c), 3);  // again: nothing to do
+    EXPECT_EQ(pg::migrate(c), 4);  // again: nothing to do
     c.exec("INSERT INTO dambreak_schema (version, description) VALUES (99, 'from a newer server')");
   }
   try {
     TestServer old(where);
     FAIL() << "a server started on a newer schema";
   } catch (const service::StoreUnavailable& e) {
-    EXPECT_NE(std::string(e.what()).find("newer than this server's 3"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("newer than this server's 4"), std::string::npos) << e.what();
   }
 }
 
