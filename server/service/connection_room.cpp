@@ -186,7 +186,7 @@ void ConnectionRoom::run() {
       if (stopping_) return;
     }
     for (int k = 0; k < n; ++k)
-      if (events[k].data.fd != wake_) on_readable(events[k].data.fd);
+      if (events[k].data.fd != wake_) on_readable(events[k].data.fd, (events[k].events & (EPOLLRDHUP | EPOLLHUP)) != 0);
     if (const auto now = Clock::now(); now - scanned >= kScanEvery) {
       expire(now);
       scanned = now;
@@ -194,7 +194,7 @@ void ConnectionRoom::run() {
   }
 }
 
-void ConnectionRoom::on_readable(int fd) {
+void ConnectionRoom::on_readable(int fd, bool client_done) {
   std::unique_lock lock(mutex_);
   const auto it = waiting_.find(fd);
   if (it == waiting_.end()) return;
@@ -209,7 +209,9 @@ void ConnectionRoom::on_readable(int fd) {
   const std::size_t have = kept + static_cast<std::size_t>(std::max<ssize_t>(got, 0));
   if (have == 0) return;
   if (!w.started) w.started = true, w.deadline = Clock::now() + limits_.request;
-  if (arrival(std::string_view(scratch_.data(), have), limits_.head_limit, limits_.body_limit) == Arrival::Partial) return;
+  // A client that has shut its side sends no more: what it sent goes to the parser now (a 400 for
+  // a part of a request), not to wait for the deadline.
+  if (!client_done && arrival(std::string_view(scratch_.data(), have), limits_.head_limit, limits_.body_limit) == Arrival::Partial) return;
   ::epoll_ctl(epoll_, EPOLL_CTL_DEL, fd, nullptr);
   Connection c = std::move(w.c);
   waiting_.erase(it);

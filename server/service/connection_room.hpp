@@ -45,7 +45,7 @@ class ConnectionRoom {
   };
 
   void run();
-  void on_readable(int fd);
+  void on_readable(int fd, bool client_done);  // client_done: it shut its side, sending no more
   void expire(Clock::time_point now);
   void add_locked(Connection&& c, bool started, Clock::time_point now);
   void drop_locked(int fd, int status);  // closes a waiting one, answering status first when not 0

@@ -198,6 +198,24 @@ TEST_F(Front, SilentAndTricklingConnectionsAreClosedAtTheirDeadlines) {
   EXPECT_EQ(server_->connections().timed_out, 2u);  // the silent and the trickling one; a keep-alive ending is no fault
 }
 
+// A client that sends part of a request and shuts its side is answered at once, not at the
+// deadline: it will send nothing more.
+TEST_F(Front, APartRequestFromAClientThatIsDoneIsAnsweredAtOnce) {
+  start({});
+  const int fd = connect_to(port_);
+  send_all(fd, "GET /ping HTTP/1.1\r\nHost: t\r\n");  // no blank line
+  ::shutdown(fd, SHUT_WR);
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_TRUE(closed_by_server(fd, 3000ms));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, 1000ms);  // the request deadline is 5 s
+  ::close(fd);
+  const int whole = connect_to(port_);  // a whole one, then shut: answered
+  send_all(whole, kPing);
+  ::shutdown(whole, SHUT_WR);
+  EXPECT_EQ(count(read_until_quiet(whole), "pong"), 1u);
+  ::close(whole);
+}
+
 TEST_F(Front, AFullServerClosesTheLongestIdleConnectionForANewOne) {
   service::ConnectionLimits limits;
   limits.total = 3;
