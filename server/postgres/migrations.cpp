@@ -49,7 +49,7 @@ CREATE TABLE dambreak_studies (
   id text NOT NULL UNIQUE,
   body text NOT NULL);                    -- the study document (request, plan, rungs, table), written whole
 )sql"},
-      {4, "frames kept apart from the rest of the results, each written once", R"sql(
+      {4, "frames kept apart from the rest of the results, each written once; an ended job's stored bytes", R"sql(
 -- A running job inserts each frame once, when it is first recorded; dambreak_results.body keeps
 -- the rest, rewritten with each snapshot, and says how many frames are kept here.
 CREATE TABLE dambreak_frames (
@@ -57,6 +57,9 @@ CREATE TABLE dambreak_frames (
   k integer NOT NULL,                     -- the frame's index in the results' frames
   body text NOT NULL,
   PRIMARY KEY (id, k));
+-- Set when a run ends: what the job's row, results and frames take, which retention reads every
+-- second and would otherwise sum over every frame of every job.
+ALTER TABLE dambreak_jobs ADD COLUMN stored_bytes bigint;
 )sql"},
   };
   return all;

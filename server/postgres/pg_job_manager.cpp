@@ -241,14 +241,18 @@ bool PgJobManager::remove(const std::shared_ptr<Job>& job) {
   return true;
 }
 
+namespace {
+// What job j takes as stored: pg_column_size is the bytes a value takes after TOAST's compression.
+constexpr const char* kStoredBytes =
+    "(pg_column_size(j.*)::bigint + coalesce((SELECT pg_column_size(r.body) FROM dambreak_results r WHERE r.id = j.id), 0)::bigint + "
+    "coalesce((SELECT sum(pg_column_size(f.body)) FROM dambreak_frames f WHERE f.id = j.id), 0)::bigint)";
+}  // namespace
+
 service::StoreUse PgJobManager::store_use() const {
-  // pg_column_size: the bytes a value takes as stored (after TOAST's compression), the row's and its results'.
+  // An ended run's bytes were kept when it ended (COALESCE stops at them); the rest are summed now.
   auto c = pool_.acquire();
-  const Result r = c->exec(
-      "SELECT j.id, coalesce(j.finished, ''), j.status IN ('successful', 'failed', 'dismissed'), "
-      "pg_column_size(j.*)::bigint + coalesce(pg_column_size(r.body), 0)::bigint + "
-      "coalesce((SELECT sum(pg_column_size(f.body)) FROM dambreak_frames f WHERE f.id = j.id), 0)::bigint "
-      "FROM dambreak_jobs j LEFT JOIN dambreak_results r ON r.id = j.id ORDER BY j.finished NULLS LAST, j.number");
+  const Result r = c->exec(std::string("SELECT j.id, coalesce(j.finished, ''), j.status IN ('successful', 'failed', 'dismissed'), "
+                                       "coalesce(j.stored_bytes, ") + kStoredBytes + ") FROM dambreak_jobs j ORDER BY j.finished NULLS LAST, j.number");
   service::StoreUse use;
   for (int i = 0; i < r.rows(); ++i) {
     const double bytes = r.number(i, 3);
@@ -425,6 +429,7 @@ void PgJobManager::run(const std::shared_ptr<Job>& job, long attempt) {
     if (results && !write_results(*c, *results)) return lose();
     if (!write_record(*c, j.record(), attempt)) return lose();  // rolled back: the job is another run's now
     if (j.record().status == JobStatus::Accepted) c->exec("SELECT pg_notify('dambreak_queue', $1)", {j.id});
+    else c->exec(std::string("UPDATE dambreak_jobs j SET stored_bytes = ") + kStoredBytes + " WHERE j.id = $1", {j.id});
     t.commit();
   };
   hooks.server_stopping = [&] {

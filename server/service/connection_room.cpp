@@ -107,6 +107,7 @@ void ConnectionRoom::admit(int fd) {
     for (auto it = waiting_.begin(); it != waiting_.end(); ++it)
       if (!it->second.started && (oldest == waiting_.end() || it->second.since < oldest->second.since)) oldest = it;
     if (oldest == waiting_.end()) {
+      if (from_peer == 0) per_peer_.erase(c.peer);  // counted nothing
       ++counts_.refused_full;
       answer(fd, 503, "Server full", "the server has " + std::to_string(counts_.open) + " connections open, the most it takes");
       close_socket(fd);

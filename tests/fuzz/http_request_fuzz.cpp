@@ -160,8 +160,8 @@ std::string exchange(int port, const std::uint8_t* data, std::size_t size) {
   return answer;
 }
 
-// Walks the answers on the connection (keep-alive may carry several): each must be a status line
-// and headers, none a 500.
+// Walks the answers on the connection (keep-alive and pipelining may carry several): each must be
+// a status line and headers, none a 500.
 void check_statuses(const std::string& answer) {
   std::size_t at = 0;
   while (at < answer.size()) {
@@ -174,6 +174,10 @@ void check_statuses(const std::string& answer) {
     const std::size_t length_at = head.find("\r\ncontent-length: ");
     const std::size_t length = length_at == std::string::npos ? 0 : std::strtoul(head.c_str() + length_at + 18, nullptr, 10);
     at = head_end + 4 + length;
+    // An answer to HEAD gives the length of the body it leaves out: when an answer starts right
+    // after its head and none where its body would end, it had no body.
+    if (length > 0 && answer.compare(head_end + 4, 9, "HTTP/1.1 ") == 0 && (at >= answer.size() || answer.compare(at, 9, "HTTP/1.1 ") != 0))
+      at = head_end + 4;
   }
 }
 
