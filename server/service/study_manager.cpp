@@ -161,71 +161,62 @@ std::vector<std::string> StudyManager::ids() const {
   return out;
 }
 
-std::optional<std::string> StudyManager::needing(const std::string& job_id) {
-  auto needs = [&](const Study& s) {
-    if (s.table || s.cancelled) return false;  // built, or never to be built
-    for (const Rung& r : s.rungs)
-      if (r.job_id == job_id) return true;
-    return false;
-  };
-  std::lock_guard lock(mutex_);
-  if (store_.shared()) {  // another server may have made the study
-    for (const json& j : store_.load_all()) {
-      try {
-        if (const Study s = from_json(j); needs(s)) return s.id;
-      } catch (const std::exception&) {  // unreadable: it cannot build a table anyway
-      }
-    }
-    return std::nullopt;
+void StudyManager::each_study_locked(const std::function<void(const Study&)>& visit) const {
+  if (!store_.shared()) {
+    for (const auto& [_, s] : studies_) visit(s);
+    return;
   }
-  for (const auto& [id, s] : studies_)
-    if (needs(s)) return id;
-  return std::nullopt;
+  for (const json& j : store_.load_all()) {  // another server may have made or changed it
+    try {
+      visit(from_json(j));
+    } catch (const std::exception&) {  // unreadable: it cannot build a table anyway
+    }
+  }
+}
+
+bool StudyManager::open(const Study& s) { return !s.table && !s.cancelled; }  // its table is still to be built
+
+std::optional<std::string> StudyManager::needing(const std::string& job_id) {
+  std::optional<std::string> found;
+  std::lock_guard lock(mutex_);
+  each_study_locked([&](const Study& s) {
+    if (found || !open(s)) return;
+    for (const Rung& r : s.rungs)
+      if (r.job_id == job_id) found = s.id;
+  });
+  return found;
 }
 
 std::set<std::string> StudyManager::jobs_needed() {
   std::set<std::string> needed;
-  auto add = [&](const Study& s) {
-    if (s.table || s.cancelled) return;
-    for (const Rung& r : s.rungs) needed.insert(r.job_id);
-  };
   std::lock_guard lock(mutex_);
-  if (store_.shared()) {
-    for (const json& j : store_.load_all()) {
-      try {
-        add(from_json(j));
-      } catch (const std::exception&) {  // unreadable: it cannot build a table anyway
-      }
-    }
-  } else {
-    for (const auto& [_, s] : studies_) add(s);
-  }
+  each_study_locked([&](const Study& s) {
+    if (open(s))
+      for (const Rung& r : s.rungs) needed.insert(r.job_id);
+  });
   return needed;
 }
 
 void StudyManager::settle() {
-  for (const std::string& id : ids()) document(id);  // builds the table of one whose rungs have all ended
+  std::vector<std::string> still_open;  // a study with its table needs no look
+  {
+    std::lock_guard lock(mutex_);
+    each_study_locked([&](const Study& s) {
+      if (open(s)) still_open.push_back(s.id);
+    });
+  }
+  for (const std::string& id : still_open) document(id);  // builds the table once its rungs have all ended
 }
 
 std::size_t StudyManager::expire(std::chrono::system_clock::time_point cutoff) {
   std::vector<std::string> old;
   {
     std::lock_guard lock(mutex_);
-    auto consider = [&](const Study& s) {
-      if (!s.table && !s.cancelled) return;
+    each_study_locked([&](const Study& s) {
+      if (open(s)) return;
       // Studies stored before "ended" was kept: their creation stands for it.
       if (const auto ended = parse_utc(s.ended.empty() ? s.created : s.ended); ended && *ended < cutoff) old.push_back(s.id);
-    };
-    if (store_.shared()) {
-      for (const json& j : store_.load_all()) {
-        try {
-          consider(from_json(j));
-        } catch (const std::exception&) {
-        }
-      }
-    } else {
-      for (const auto& [_, s] : studies_) consider(s);
-    }
+    });
     for (const std::string& id : old) {
       store_.remove(id);
       studies_.erase(id);

@@ -5,6 +5,7 @@
 // in a StudyStore (files under <data>/studies/, or the database servers share), so a restart
 // resumes it: with the file store, rungs the stop interrupted are submitted again.
 #include <chrono>
+#include <functional>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -66,6 +67,9 @@ class StudyManager {
 
   static Study from_json(const nlohmann::json& j);  // throws for a document missing a field
   void persist(const Study& s) const;
+  // Every study, read again from a shared store (unreadable ones left out); with mutex_ held.
+  void each_study_locked(const std::function<void(const Study&)>& visit) const;
+  static bool open(const Study& s);
   Study* find_locked(const std::string& id);  // read again from a shared store; null when unknown (mutex_ held)
   void resume(Study& s);  // resubmits interrupted rungs (mutex_ held)
   nlohmann::json document_locked(Study& s);
