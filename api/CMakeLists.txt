@@ -11,7 +11,7 @@ foreach(file ${preset_files})
 endforeach()
 configure_file(presets/embedded_cases.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/embedded_cases.cpp @ONLY)
 
-add_library(dambreak_api json/case_json.cpp json/json_input.cpp json/result_json.cpp presets/presets.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_cases.cpp formats/csv_series.cpp formats/vtk_frames.cpp
+add_library(dambreak_api json/case_json.cpp json/outline_json.cpp json/json_input.cpp json/result_json.cpp presets/presets.cpp ${CMAKE_CURRENT_BINARY_DIR}/embedded_cases.cpp formats/csv_series.cpp formats/vtk_frames.cpp
   render/png_image.cpp render/pictures.cpp render/bitmap_font.cpp render/colour_scale.cpp render/frame_picture.cpp
   render/gif_animation.cpp)
 # libpng (Debian's libpng-dev) encodes the particle snapshots.

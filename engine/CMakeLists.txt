@@ -3,6 +3,9 @@ add_library(dambreak_engine
   neighbours/cell_list.cpp
   scene/case_config.cpp
   scene/scene_builder.cpp
+  scene/scene_geometry.cpp
+  geometry/polygon.cpp
+  geometry/bed_profile.cpp
   cost/case_cost.cpp
   physics/tait_eos.cpp
   physics/sph_rates.cpp

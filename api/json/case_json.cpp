@@ -1,6 +1,7 @@
 #include "api/json/case_json.hpp"
 
 #include "engine/observe/output_table.hpp"
+#include "api/json/outline_json.hpp"
 
 #include <set>
 
@@ -109,6 +110,7 @@ Tank read_tank(ObjectReader& root) {
   ObjectReader r(*t, "/tank");
   tank.length = r.required_number("length");
   tank.height = r.required_number("height");
+  if (const json* bed = r.find("bed")) tank.bed = read_outline(*bed, r.at("bed"), OutlineKind::Open);
   r.finish();
   return tank;
 }
@@ -118,7 +120,11 @@ std::vector<WaterBlock> read_water(ObjectReader& root) {
   const json& water = root.array("water", kEmptyArray);
   for (std::size_t i = 0; i < water.size(); ++i) {
     ObjectReader r(water[i], "/water/" + std::to_string(i));
-    WaterBlock w{r.required_number("x_min"), r.required_number("x_max"), r.required_number("depth")};
+    // `depth` on a flat floor, or `level` filling what lies above the bed below it: one number,
+    // the height of the surface above y = 0.
+    const bool level = r.find("level") != nullptr;
+    if (level && r.find("depth")) throw CaseError(r.at("level"), "give either depth or level, not both");
+    WaterBlock w{r.required_number("x_min"), r.required_number("x_max"), level ? r.required_number("level") : r.required_number("depth")};
     const json& v = r.array("velocity", kEmptyArray);
     if (!v.empty()) {
       if (v.size() != 2) throw CaseError(r.at("velocity"), "must be [vx, vy] in m/s");
@@ -137,7 +143,16 @@ std::vector<Obstacle> read_obstacles(ObjectReader& root) {
   for (std::size_t i = 0; i < obstacles.size(); ++i) {
     const std::string at = "/obstacles/" + std::to_string(i);
     ObjectReader r(obstacles[i], at);
-    Obstacle o{r.required_number("x_min"), r.required_number("width"), r.required_number("height"), {}};
+    if (const json* outline = r.find("polygon")) {
+      for (const char* rect : {"x_min", "width", "height", "slots"})
+        if (r.find(rect)) throw CaseError(r.at(rect), "a polygon obstacle takes no rectangle fields");
+      Obstacle o;
+      o.outline = read_outline(*outline, r.at("polygon"), OutlineKind::Closed);
+      r.finish();
+      list.push_back(std::move(o));
+      continue;
+    }
+    Obstacle o{r.required_number("x_min"), r.required_number("width"), r.required_number("height"), {}, {}};
     const json& slots = r.array("slots", kEmptyArray);
     for (std::size_t k = 0; k < slots.size(); ++k) {
       ObjectReader s(slots[k], at + "/slots/" + std::to_string(k));
@@ -378,14 +393,24 @@ json case_to_json(const CaseConfig& c) {
   json j;
   j["name"] = c.name;
   j["tank"] = {{"length", c.tank.length}, {"height", c.tank.height}};
+  auto points_json = [](const std::vector<Point>& pts) {
+    json a = json::array();
+    for (const Point& p : pts) a.push_back({p.x, p.y});
+    return a;
+  };
+  if (!c.tank.bed.empty()) j["tank"]["bed"] = points_json(c.tank.bed);
   j["water"] = json::array();
   for (const auto& w : c.water) {
-    json wj{{"x_min", w.x_min}, {"x_max", w.x_max}, {"depth", w.depth}};
+    json wj{{"x_min", w.x_min}, {"x_max", w.x_max}, {c.tank.bed.empty() ? "depth" : "level", w.depth}};
     if (w.vx != 0 || w.vy != 0) wj["velocity"] = {w.vx, w.vy};
     j["water"].push_back(wj);
   }
   if (!c.obstacles.empty()) {
     for (const auto& o : c.obstacles) {
+      if (o.polygon()) {
+        j["obstacles"].push_back({{"polygon", points_json(o.outline)}});
+        continue;
+      }
       json oj{{"x_min", o.x_min}, {"width", o.width}, {"height", o.height}};
       for (const auto& s : o.slots) oj["slots"].push_back({{"y_min", s.y_min}, {"y_max", s.y_max}});
       j["obstacles"].push_back(oj);

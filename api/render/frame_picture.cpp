@@ -1,5 +1,8 @@
 #include "api/render/frame_picture.hpp"
 
+#include "engine/geometry/bed_profile.hpp"
+#include "engine/geometry/polygon.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -103,12 +106,33 @@ void draw_colour_bar(Image& img, const FrameLayout& l, const ColourScale& scale)
   }
 }
 
+// The bed (grey below its profile) and the polygon obstacles (grey inside, by the even-odd rule
+// at each pixel's centre).
+void draw_shapes(Image& img, const FrameLayout& l, const TankView& view) {
+  if (view.bed.empty() && view.outlines.empty()) return;
+  const BedProfile bed(view.bed);
+  const double m = 1.0 / l.pixels_per_metre;
+  for (int row = 0; row < l.plot_height; ++row) {
+    const double y = (l.plot_height - 1 - row + 0.5) * m;
+    for (int col = 0; col < l.plot_width; ++col) {
+      const double x = (col + 0.5) * m;
+      const bool solid = y < bed.height(x) ||
+                         std::any_of(view.outlines.begin(), view.outlines.end(), [&](const std::vector<Point>& o) { return contains(o, {x, y}); });
+      if (solid) img.set(l.left + col, l.top + row, kGrey);
+    }
+  }
+}
+
 }  // namespace
 
 TankView view_of_case(const json& c) {
   const CaseConfig cfg = parse_case(c);
-  TankView v{cfg.tank.length, cfg.tank.height, cfg.resolution.dx, {}, {}};
+  TankView v{cfg.tank.length, cfg.tank.height, cfg.resolution.dx, {}, {}, {}, cfg.tank.bed};
   for (const auto& o : cfg.obstacles) {
+    if (o.polygon()) {
+      v.outlines.push_back(o.outline);
+      continue;
+    }
     double y = 0;
     for (const auto& slot : o.slots) {
       v.solids.push_back({o.x_min, y, o.x_min + o.width, slot.y_min});
@@ -170,6 +194,7 @@ Image frame_image(const json& result, std::size_t k, const FrameStyle& style, co
       for (int x = x0; x < x1; ++x)
         if (in_tank(x, y)) img.set(x, y, kGrey);
   }
+  draw_shapes(img, l, view);
   for (int x = l.left - 1; x <= l.left + l.plot_width; ++x) img.set(x, l.top + l.plot_height, kBlack);  // the floor
   for (int y = l.top; y <= l.top + l.plot_height; ++y) img.set(l.left - 1, y, kBlack), img.set(l.left + l.plot_width, y, kBlack);  // the walls
   draw_axes(img, l, view);

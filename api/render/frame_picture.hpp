@@ -12,6 +12,7 @@
 
 #include "api/render/colour_scale.hpp"
 #include "api/render/png_image.hpp"
+#include "engine/geometry/point.hpp"
 
 namespace dambreak::api {
 
@@ -19,8 +20,10 @@ struct TankView {
   double length, height, dx;  // the tank drawn, and the particle spacing (dot size)
   std::vector<std::array<double, 4>> solids;  // obstacle parts (x_min, y_min, x_max, y_max), drawn grey
   PhysicalScales scales;                      // the fixed colour scales
+  std::vector<std::vector<Point>> outlines;   // polygon obstacles, drawn grey
+  std::vector<Point> bed;                     // the floor's profile (empty: flat), grey below it
 };
-// The view of a case JSON's tank and obstacles (slots cut out). Throws CaseError for an invalid case.
+// The view of a case JSON's tank, bed and obstacles (slots cut out). Throws CaseError for an invalid case.
 TankView view_of_case(const nlohmann::json& case_json);
 
 struct FrameStyle {

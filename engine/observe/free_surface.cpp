@@ -17,14 +17,14 @@ double FreeSurface::depth(double x) const {
   for (; it != by_x_.end() && it->first < x + dx_; ++it) column_.push_back(it->second);
   if (column_.empty()) return 0.0;
   std::sort(column_.begin(), column_.end());
-  const double link = 2.0 * h_;
-  if (column_.front() > link) return 0.0;  // nothing on the bed here: only spray
+  const double link = 2.0 * h_, bed = bed_.height(x);
+  if (column_.front() - bed > link) return 0.0;  // nothing on the bed here: only spray
   double top = column_.front();
   for (double y : column_) {
     if (y - top > link) break;
     top = std::max(top, y);
   }
-  return top + 0.5 * dx_;
+  return top + 0.5 * dx_ - bed;
 }
 
 double FreeSurface::top(double x) const {

@@ -1,20 +1,22 @@
 #pragma once
 // Free-surface height and wave-front position from the fluid particles.
 //  depth(x): the column of particles within dx of x, walked up from the bed while successive
-//    particles are closer than the kernel support 2h, plus dx/2 (each particle is one cell);
-//    splash above a gap does not count. No particle near the bed: 0 (a dry bed is a depth).
+//    particles are closer than the kernel support 2h, plus dx/2 (each particle is one cell), less
+//    the bed's height there; splash above a gap does not count. No particle near the bed: 0 (a
+//    dry bed is a depth).
 //  front(x_from): the leading edge of the water body connected to x_from, walking right along
 //    the particles sorted by x while the gap stays below 2h, plus dx/2; a droplet ahead of a
 //    gap wider than the kernel support is not the front.
 #include <vector>
 
+#include "engine/geometry/bed_profile.hpp"
 #include "engine/particles/particle_store.hpp"
 
 namespace dambreak {
 
 class FreeSurface {
  public:
-  FreeSurface(double dx, double h) : dx_(dx), h_(h) {}
+  FreeSurface(double dx, double h, BedProfile bed = {}) : dx_(dx), h_(h), bed_(std::move(bed)) {}
   void index(const ParticleStore& fluid);  // must precede depth() and front()
   double depth(double x) const;
   double front(double x_from) const;
@@ -26,6 +28,7 @@ class FreeSurface {
 
  private:
   double dx_, h_;
+  BedProfile bed_;
   std::vector<std::pair<double, double>> by_x_;  // (x, y) sorted by x
   mutable std::vector<double> column_;
 };

@@ -14,7 +14,7 @@ double ScheduleCursor::next() const {
 }
 
 Recorders::Recorders(const CaseConfig& cfg, const std::vector<Box>& obstacle_solids)
-    : surface_(cfg.resolution.dx, smoothing_length(cfg)) {
+    : surface_(cfg.resolution.dx, smoothing_length(cfg), BedProfile(cfg.tank.bed)) {
   const RecorderSetup setup{cfg, obstacle_solids, reservoir(cfg).x_max};
   for (const OutputSpec& o : output_table())
     if (o.requested(cfg)) recorders_.push_back(o.recorder(setup));

@@ -1,4 +1,6 @@
 #include "engine/scene/case_config.hpp"
+#include "engine/geometry/bed_profile.hpp"
+#include "engine/geometry/polygon.hpp"
 #include "engine/text/printf_string.hpp"
 
 #include <algorithm>
@@ -46,9 +48,27 @@ void check_schedule(const Schedule& s, const std::string& at, const CaseConfig& 
 double smoothing_length(const CaseConfig& c) { return c.resolution.h_over_dx * c.resolution.dx; }
 
 double fluid_particle_count(const CaseConfig& c) {
+  const double dx = c.resolution.dx;
   double fluid = 0;
-  for (const auto& w : c.water) fluid += std::round((w.x_max - w.x_min) / c.resolution.dx) * std::round(w.depth / c.resolution.dx);
+  double columns = 0;
+  for (const auto& w : c.water) columns += std::round((w.x_max - w.x_min) / dx);
+  // Column by column over a bed; on a flat floor, or past 10 million columns (the cost limit
+  // refuses such a case anyway), the blocks' rectangles, an upper bound.
+  if (c.tank.bed.empty() || !(columns <= 1e7)) {
+    for (const auto& w : c.water) fluid += std::round((w.x_max - w.x_min) / dx) * std::round(w.depth / dx);
+    return fluid;
+  }
+  const BedProfile bed(c.tank.bed);  // each column from the bed up (obstacles not subtracted: an upper bound)
+  for (const auto& w : c.water) {
+    const long columns = std::lround((w.x_max - w.x_min) / dx);
+    for (long i = 0; i < columns; ++i)
+      fluid += std::max(0.0, std::round((w.depth - bed.height(w.x_min + (static_cast<double>(i) + 0.5) * dx)) / dx));
+  }
   return fluid;
+}
+
+bool shaped_geometry(const CaseConfig& c) {
+  return !c.tank.bed.empty() || std::any_of(c.obstacles.begin(), c.obstacles.end(), [](const Obstacle& o) { return o.polygon(); });
 }
 
 double acoustic_time_step(const CaseConfig& c) { return c.time.cfl * smoothing_length(c) / sound_speed(c); }
@@ -84,8 +104,11 @@ void check_counts(const CaseConfig& c) {
   using L = CountLimits;
   require_count(c.water.size(), L::max_water_blocks, "/water", "max_water_blocks");
   require_count(c.obstacles.size(), L::max_obstacles, "/obstacles", "max_obstacles");
-  for (std::size_t i = 0; i < c.obstacles.size(); ++i)
+  for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
     require_count(c.obstacles[i].slots.size(), L::max_slots, idx("obstacles", i) + "/slots", "max_slots");
+    require_count(c.obstacles[i].outline.size(), L::max_outline_points, idx("obstacles", i) + "/polygon", "max_outline_points");
+  }
+  require_count(c.tank.bed.size(), L::max_outline_points, "/tank/bed", "max_outline_points");
   const auto& o = c.outputs;
   if (o.gauges) require_count(o.gauges->x.size(), L::max_gauges, "/outputs/gauges/x", "max_gauges");
   if (o.probes) require_count(o.probes->points.size(), L::max_probe_points, "/outputs/probes/points", "max_probe_points");
@@ -133,6 +156,7 @@ void validate_obstacles(const CaseConfig& c) {
   for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
     const auto& o = c.obstacles[i];
     const auto at = idx("obstacles", i);
+    if (o.polygon()) continue;  // validate_shapes
     require(std::isfinite(o.width) && o.width >= dx, at + "/width", "obstacle must be at least one spacing wide");
     require(std::isfinite(o.height) && o.height >= dx, at + "/height", "obstacle must be at least one spacing high");
     require(o.height <= c.tank.height, at + "/height", "obstacle must not stand above the tank walls");
@@ -157,9 +181,72 @@ void validate_obstacles(const CaseConfig& c) {
   }
 }
 
+// The bed: a function of x across the tank, inside it.
+void validate_bed(const CaseConfig& c) {
+  const auto& bed = c.tank.bed;
+  if (bed.empty()) return;
+  const double dx = c.resolution.dx, L = c.tank.length;
+  require(bed.size() >= 2, "/tank/bed", "a bed needs at least two points, at x = 0 and x = tank.length");
+  for (std::size_t i = 0; i < bed.size(); ++i) {
+    const auto at = "/tank/bed/" + std::to_string(i);
+    require(std::isfinite(bed[i].x) && std::isfinite(bed[i].y), at, "must be two finite numbers [x, y]");
+    require(bed[i].y >= 0 && bed[i].y <= c.tank.height - 2 * dx, at, "the bed must lie in [0, tank.height - 2 dx]");
+    if (i > 0)
+      require(bed[i].x > bed[i - 1].x, at,
+              "the bed must be a function of x: x must increase along it (point " + std::to_string(i - 1) + " is at x = " +
+                  printf_string("%g", bed[i - 1].x) + ")");
+  }
+  require(std::abs(bed.front().x) <= 1e-9, "/tank/bed/0", "the bed must start at x = 0");
+  require(std::abs(bed.back().x - L) <= 1e-9 * std::max(1.0, L), "/tank/bed/" + std::to_string(bed.size() - 1),
+          "the bed must end at x = tank.length");
+}
+
+// A polygon obstacle: simple, inside the tank, and at least a spacing thick everywhere, so that
+// its walls hold particles through it (a thinner part would let water through).
+void validate_polygons(const CaseConfig& c) {
+  const double dx = c.resolution.dx, L = c.tank.length;
+  for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
+    const auto& o = c.obstacles[i];
+    if (!o.polygon()) continue;
+    const auto at = idx("obstacles", i) + "/polygon";
+    const auto& p = o.outline;
+    require(p.size() >= 3, at, "a polygon needs at least three vertices");
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      require(std::isfinite(p[k].x) && std::isfinite(p[k].y), at + "/" + std::to_string(k), "must be two finite numbers [x, y]");
+      require(p[k].x >= 2 * dx && p[k].x <= L - 2 * dx && p[k].y >= 0 && p[k].y <= c.tank.height, at + "/" + std::to_string(k),
+              "the obstacle must stand inside the tank, clear of the walls by two spacings");
+      require(norm(p[(k + 1) % p.size()] - p[k]) > 1e-9 * std::max(1.0, L), at + "/" + std::to_string(k), "repeats the next vertex");
+    }
+    if (const auto crossing = first_crossing(p, true))
+      throw CaseError(at + "/" + std::to_string(crossing->first),
+                      "the polygon intersects itself: its edge from vertex " + std::to_string(crossing->first) + " meets the edge from vertex " +
+                          std::to_string(crossing->second));
+    // Moved half a spacing inwards, every edge must keep its direction and the outline stay
+    // simple: else some part is under a spacing thick.
+    Path clockwise(p.begin(), p.end());
+    if (signed_area(clockwise) > 0) std::reverse(clockwise.begin(), clockwise.end());
+    const Path inner = offset_to_right(clockwise, true, 0.5 * dx);
+    const auto inner_crossing = first_crossing(inner, true);
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const std::size_t n = (k + 1) % p.size();
+      const bool folds = inner_crossing && inner_crossing->first == k;
+      if (folds || dot(inner[n] - inner[k], clockwise[n] - clockwise[k]) <= 0) {
+        const std::size_t original = signed_area(p) > 0 ? p.size() - 1 - k : k;
+        throw CaseError(at + "/" + std::to_string(original),
+                        "the polygon is thinner than one spacing (dx = " + printf_string("%g", dx) +
+                            " m) near this vertex: its wall cannot hold a particle there (make it thicker or dx finer)");
+      }
+    }
+  }
+}
+
 // The gate and the physical constants.
 void validate_gate_and_physics(const CaseConfig& c) {
   if (c.gate) require(std::isfinite(c.gate->lift_speed) && c.gate->lift_speed > 0, "/gate/lift_speed", "must be > 0 (omit the gate to remove it at t = 0)");
+  // The shaped builder points mDBC's and Adami's wall particles at the scene's faces, which do not
+  // include the moving gate's.
+  if (c.gate) require(!shaped_geometry(c) || !walls_from_fluid(c.schemes.boundary), "/gate",
+                      "a lifted gate in a scene with a bed or polygons needs dynamic or repulsive walls");
   const auto& ph = c.physics;
   require(std::isfinite(ph.rho0) && ph.rho0 > 0, "/physics/rho0", "must be > 0");
   require(std::isfinite(ph.gravity) && ph.gravity > 0, "/physics/gravity", "must be > 0");
@@ -240,13 +327,17 @@ void validate_outputs(const CaseConfig& c) {
       require(o.wall_pressure->y[i] >= 0 && o.wall_pressure->y[i] <= c.tank.height, "/outputs/wall_pressure/y/" + std::to_string(i),
               "must lie on the wall, in [0, tank.height]");
   }
-  if (o.cavities) check_schedule(o.cavities->when, "/outputs/cavities", c);
+  if (o.cavities) {
+    check_schedule(o.cavities->when, "/outputs/cavities", c);
+    require(!shaped_geometry(c), "/outputs/cavities", "enclosed air is measured in scenes of rectangles on a flat floor only");
+  }
 }
 
 // The reference compared with, and the stability guard.
 void validate_validation_and_guard(const CaseConfig& c) {
   if (c.validation) {
     const auto& v = *c.validation;
+    require(!shaped_geometry(c), "/validation/reference", "this reference is for a flat floor and rectangular obstacles, without a bed or polygons");
     if (v.reference == ReferenceKind::Buchner) {
       require(c.water.size() == 1 && c.obstacles.empty() && c.water[0].x_min <= 1e-12 && 0.16 < c.tank.height, "/validation/reference",
               "Buchner's P1 is a single column against the left wall, sensor on the right wall at y = 0.16 m");
@@ -281,6 +372,8 @@ void validate_case(const CaseConfig& c) {
   validate_tank_and_resolution(c);
   validate_water(c);
   validate_obstacles(c);
+  validate_bed(c);
+  validate_polygons(c);
   validate_gate_and_physics(c);
   validate_schemes_and_time(c);
   validate_outputs(c);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "engine/geometry/point.hpp"
 #include "engine/kernels/kernel_kind.hpp"
 
 namespace dambreak {
@@ -44,10 +45,15 @@ enum class ReferenceKind { Ritter, Stoker, MartinMoyce, Buchner };
 struct Tank {
   double length = 1.0;  // inner length [m]; walls at x = 0 and x = length, floor at y = 0
   double height = 1.0;  // wall height [m]
+  // The floor as a polyline from x = 0 to x = length, x increasing (empty: flat at y = 0).
+  std::vector<Point> bed;
 };
 
-struct WaterBlock {  // a rectangle of water on the floor, at rest unless given a velocity
-  double x_min = 0, x_max = 0, depth = 0;
+// Water at rest below a level: the cells of [x_min, x_max] x [0, depth] that lie above the bed
+// and outside the obstacles (on a flat floor, the whole rectangle), at rest unless given a velocity.
+struct WaterBlock {
+  double x_min = 0, x_max = 0;
+  double depth = 0;  // height of its surface above y = 0 [m] (the JSON's depth, or level over a bed)
   double vx = 0, vy = 0;  // initial velocity [m/s] (a jet); hydrostatic density either way
 };
 
@@ -55,9 +61,13 @@ struct Slot {  // a horizontal hole through an obstacle, from face to face
   double y_min = 0, y_max = 0;
 };
 
-struct Obstacle {  // a rectangle standing on the floor
+// A solid: a rectangle standing on y = 0 (with slots through it), or a closed polygon of any
+// shape (its vertices in either order; the last joins the first).
+struct Obstacle {
   double x_min = 0, width = 0, height = 0;
-  std::vector<Slot> slots;  // empty: solid
+  std::vector<Slot> slots;     // empty: solid
+  std::vector<Point> outline;  // non-empty: a polygon, and the rectangle's fields are unused
+  bool polygon() const { return !outline.empty(); }
 };
 
 struct Gate {  // lifted at constant speed from the reservoir's downstream edge (absent: removed at t = 0)
@@ -193,6 +203,7 @@ struct CountLimits {
   static constexpr std::size_t max_water_blocks = 16;
   static constexpr std::size_t max_obstacles = 16;
   static constexpr std::size_t max_slots = 32;                   // per obstacle
+  static constexpr std::size_t max_outline_points = 1000;        // per polygon, and in the bed
   static constexpr std::size_t max_gauges = 256;
   static constexpr std::size_t max_probe_points = 256;
   static constexpr std::size_t max_wall_pressure_heights = 64;
@@ -213,6 +224,9 @@ double fluid_particle_count(const CaseConfig& config);
 // longer, so no sampling can be finer than this.
 double acoustic_time_step(const CaseConfig& config);
 double highest_water_level(const CaseConfig& config);
+// Whether the scene needs the builder of any geometry (a bed, or a polygon obstacle); a scene of
+// rectangles on a flat floor keeps the lattice builder and its particles to the last bit.
+bool shaped_geometry(const CaseConfig& config);
 double sound_speed(const CaseConfig& config);
 // The reservoir: the deepest block (the first of equal depths). Throws if there is no water.
 const WaterBlock& reservoir(const CaseConfig& config);

@@ -6,6 +6,8 @@
 
 #include "engine/neighbours/cell_grid.hpp"
 #include "engine/particles/particle_store.hpp"
+#include "engine/geometry/bed_profile.hpp"
+#include "engine/geometry/polygon.hpp"
 #include "engine/scene/case_config.hpp"
 
 namespace dambreak {
@@ -18,7 +20,11 @@ struct Box {  // axis-aligned solid rectangle
 struct Scene {
   ParticleStore fluid, walls;
   CellGrid grid;                  // shared by fluid and wall cell lists
-  std::vector<Box> obstacle_solids;  // solid parts of obstacles (slots cut out), for the leak guard
+  std::vector<Box> obstacle_solids;  // solid parts of rectangular obstacles (slots cut out), for the leak guard
+  // A shaped scene (shaped_geometry): the bed, and every obstacle's solid parts as clockwise
+  // polygons (its rectangles too, and then obstacle_solids is empty).
+  BedProfile bed;
+  std::vector<Path> obstacle_outlines;
   bool walls_move = false;        // true only with a lifted gate
   double wall_spacing = 0;        // spacing of wall particles along a face [m]
 };

@@ -1,8 +1,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 #include "engine/scene/scene.hpp"
+#include "engine/scene/scene_geometry.hpp"
 
 namespace dambreak {
 
@@ -18,11 +20,13 @@ struct Builder {
   const CaseConfig& cfg;
   double dx, rho0, g, tait_b, gamma, water_top;
   std::vector<Box> solids;  // every solid box: tank walls, floor, obstacle parts, gate
+  const SceneGeometry* shape = nullptr;  // a shaped scene: its solids, in place of the boxes (but the gate's)
 
   double density_at(double y, double surface) const {
     return hydrostatic_density(std::max(0.0, surface - y), rho0, g, tait_b, gamma);
   }
   bool inside_solid(double x, double y) const {
+    if (shape && !shape->in_water_region({x, y})) return true;
     return std::any_of(solids.begin(), solids.end(), [&](const Box& b) { return b.contains(x, y); });
   }
 
@@ -61,10 +65,51 @@ struct Builder {
     const double px = x - 0.5 * dx * nx, py = y - 0.5 * dx * ny, len = std::hypot(nx, ny);
     walls.push_back({px, py, density_at(py, surface_near(px)), rho0 * dx * dx, 0, 0, nx / len, ny / len});
   }
+  // Walls of any shape: `layers` rows behind every wet face, row k the solids' paths moved
+  // (k + 1/2) dx into the solid and sampled every dx (on a rectangle, the lattice of fill_box).
+  // A point is kept in the solid within the rows' depth of a wet face and at least 0.6 dx from
+  // every point kept before it: rows moved past a concave corner, or into another solid, overlap.
+  // One row (repulsive walls) carries the unit normal towards its face.
+  void shape_walls(std::vector<NewParticle>& walls, int layers) const {
+    const double depth = layers * dx, apart2 = 0.36 * dx * dx;
+    std::unordered_map<long long, std::vector<Point>> kept;  // by cell of side dx
+    auto key = [&](long i, long j) { return i * 4000003LL + j; };
+    auto crowded = [&](Point p) {
+      const long ci = std::lround(std::floor(p.x / dx)), cj = std::lround(std::floor(p.y / dx));
+      for (long i = ci - 1; i <= ci + 1; ++i)
+        for (long j = cj - 1; j <= cj + 1; ++j) {
+          const auto it = kept.find(key(i, j));
+          if (it == kept.end()) continue;
+          for (const Point& q : it->second)
+            if (dot(q - p, q - p) < apart2) return true;
+        }
+      return false;
+    };
+    std::vector<std::pair<Path, bool>> paths{{shape->tank_outline(), false}};
+    for (const Path& o : shape->obstacles()) paths.push_back({o, true});
+    for (int k = 0; k < layers; ++k)
+      for (const auto& [path, closed] : paths)
+        for (const Point& p : sample_path(offset_to_right(path, closed, (k + 0.5) * dx), closed, dx)) {
+          if (shape->in_water_region(p)) continue;
+          const Point face = shape->nearest_wet_point(p), to_face = face - p;
+          const double d = norm(to_face);
+          if (d < 0.25 * dx || d > depth || crowded(p)) continue;
+          kept[key(std::lround(std::floor(p.x / dx)), std::lround(std::floor(p.y / dx)))].push_back(p);
+          const double nx = layers == 1 ? to_face.x / d : 0, ny = layers == 1 ? to_face.y / d : 0;
+          walls.push_back({p.x, p.y, density_at(p.y, surface_near(p.x)), rho0 * dx * dx, 0, 0, nx, ny});
+        }
+  }
   // Modified dynamic walls (English et al. 2022): each wall particle points at the nearest point
   // of a face that water can touch (inside the tank, outside every solid); its ghost node lies
   // twice as far along that vector, mirrored across the face. Corner particles point at the corner.
   void point_at_faces(std::vector<NewParticle>& walls) const {
+    if (shape) {  // the nearest point of a wet face, a corner where that is nearest
+      for (NewParticle& w : walls) {
+        const Point q = shape->nearest_wet_point({w.x, w.y});
+        w.nx = q.x - w.x, w.ny = q.y - w.y;
+      }
+      return;
+    }
     const double eps = 1e-6 * dx;
     auto wet = [&](double x, double y) { return x > 0 && x < cfg.tank.length && y > 0 && !inside_solid(x, y); };
     for (NewParticle& w : walls) {
@@ -106,38 +151,52 @@ Scene build_scene(const CaseConfig& cfg) {
   const double t = dynamic ? std::ceil(2.0 * h / dx - 1e-9) * dx : dx;
 
   const std::vector<std::pair<Box, bool>> tank = {{{-t, -t, L + t, 0}, false}, {{-t, 0, 0, H}, true}, {{L, 0, L + t, H}, true}};
-  for (const auto& o : cfg.obstacles) {
-    double y = 0;
-    auto piece = [&](double y0, double y1) {
-      if (y1 - y0 > 1e-12) {
-        const Box box{o.x_min, y0, o.x_min + o.width, y1};
-        b.solids.push_back(box);
-        scene.obstacle_solids.push_back(box);
-      }
-    };
-    for (const auto& s : o.slots) piece(y, s.y_min), y = s.y_max;
-    piece(y, o.height);
+  std::optional<SceneGeometry> shape;
+  if (shaped_geometry(cfg)) {  // any shape: the geometry's paths, in place of the boxes
+    shape.emplace(cfg);
+    b.shape = &*shape;
+    scene.bed = shape->bed();
+    scene.obstacle_outlines = shape->obstacles();
+  } else {
+    for (const auto& o : cfg.obstacles) {
+      double y = 0;
+      auto piece = [&](double y0, double y1) {
+        if (y1 - y0 > 1e-12) {
+          const Box box{o.x_min, y0, o.x_min + o.width, y1};
+          b.solids.push_back(box);
+          scene.obstacle_solids.push_back(box);
+        }
+      };
+      for (const auto& s : o.slots) piece(y, s.y_min), y = s.y_max;
+      piece(y, o.height);
+    }
+    for (const auto& [box, _] : tank) b.solids.push_back(box);
   }
-  for (const auto& [box, _] : tank) b.solids.push_back(box);
   std::optional<Box> gate;
   if (cfg.gate) {
     const auto& res = reservoir(cfg);
-    gate = Box{res.x_max, 0, res.x_max + t, res.depth + 2 * h};
+    gate = Box{res.x_max, scene.bed.height(res.x_max), res.x_max + t, res.depth + 2 * h};
     b.solids.push_back(*gate);
     scene.walls_move = true;
   }
 
   std::vector<NewParticle> fluid, walls;
-  // Fluid: square lattice, hydrostatic density, mass = rho dx^2 so each particle is one cell.
-  for (const auto& w : cfg.water) {
+  // Fluid: square lattice, hydrostatic density, mass = rho dx^2 so each particle is one cell. In
+  // a shaped scene a cell is water only half a spacing clear of every face, as on a flat floor.
+  for (std::size_t k = 0; k < cfg.water.size(); ++k) {
+    const auto& w = cfg.water[k];
     const int ni = cells_along(w.x_max - w.x_min, dx), nj = cells_along(w.depth, dx);
+    const std::size_t before = fluid.size();
     for (int i = 0; i < ni; ++i)
       for (int j = 0; j < nj; ++j) {
         const double x = w.x_min + (i + 0.5) * dx, y = (j + 0.5) * dx;
         if (b.inside_solid(x, y)) continue;
+        if (shape && shape->distance_to_wet_face({x, y}) < 0.5 * dx * (1 - 1e-9)) continue;
         const double rho = b.density_at(y, w.depth);
         fluid.push_back({x, y, rho, rho * dx * dx, w.vx, w.vy});
       }
+    if (fluid.size() == before)
+      throw CaseError("/water/" + std::to_string(k), "holds no water: the block lies under the bed or inside an obstacle");
   }
 
   // Walls: the obstacles, the tank, and the gate only if it is lifted.
@@ -145,15 +204,19 @@ Scene build_scene(const CaseConfig& cfg) {
     if (dynamic) b.fill_box(walls, box);
     else b.outline_box(walls, box, on_floor);
   };
-  for (const Box& box : scene.obstacle_solids) emit_solid(box, box.y_min <= 1e-12);
-  if (dynamic) {
-    for (const auto& [box, _] : tank) b.fill_box(walls, box);
-  } else {  // tank inner outline: floor y = 0 and walls x = 0, x = L, normals into the water
-    const int ni = cells_along(L, dx), nj = cells_along(H, dx);
-    for (int i = 0; i <= ni; ++i) b.add_oriented(walls, L * i / ni, 0, i == 0 ? 1 : (i == ni ? -1 : 0), 1);
-    for (int j = 1; j <= nj; ++j) {
-      b.add_oriented(walls, 0, H * j / nj, 1, 0);
-      b.add_oriented(walls, L, H * j / nj, -1, 0);
+  if (shape) {
+    b.shape_walls(walls, dynamic ? static_cast<int>(std::lround(t / dx)) : 1);
+  } else {
+    for (const Box& box : scene.obstacle_solids) emit_solid(box, box.y_min <= 1e-12);
+    if (dynamic) {
+      for (const auto& [box, _] : tank) b.fill_box(walls, box);
+    } else {  // tank inner outline: floor y = 0 and walls x = 0, x = L, normals into the water
+      const int ni = cells_along(L, dx), nj = cells_along(H, dx);
+      for (int i = 0; i <= ni; ++i) b.add_oriented(walls, L * i / ni, 0, i == 0 ? 1 : (i == ni ? -1 : 0), 1);
+      for (int j = 1; j <= nj; ++j) {
+        b.add_oriented(walls, 0, H * j / nj, 1, 0);
+        b.add_oriented(walls, L, H * j / nj, -1, 0);
+      }
     }
   }
   if (gate) {  // the gate moves up at constant speed; the integrator carries it (zero acceleration)

@@ -24,6 +24,57 @@ StabilityGuard::StabilityGuard(const CaseConfig& cfg, const Scene& scene, double
   for (const Box& b : scene.obstacle_solids)
     if (b.x_max - b.x_min > 2 * half && b.y_max - b.y_min > 2 * half)
       obstacles_.push_back({b.x_min + half, b.y_min + half, b.x_max - half, b.y_max - half});
+  const auto& bed = scene.bed.points();
+  for (std::size_t i = 0; i + 1 < bed.size(); ++i) {
+    const double x1 = i + 2 == bed.size() ? x_hi_ : bed[i + 1].x, x0 = i == 0 ? x_lo_ : bed[i].x;
+    const double slope = (bed[i + 1].y - bed[i].y) / (bed[i + 1].x - bed[i].x);
+    bed_.push_back({x0, x1, bed[i].y - half + slope * (x0 - bed[i].x), slope});
+  }
+  for (const Path& o : scene.obstacle_outlines) {  // clockwise: inwards is to the right
+    Inset in{offset_to_right(o, true, half), {1e300, 1e300, -1e300, -1e300}};
+    for (const Point& p : in.outline)
+      in.bounds = {std::min(in.bounds.x_min, p.x), std::min(in.bounds.y_min, p.y), std::max(in.bounds.x_max, p.x), std::max(in.bounds.y_max, p.y)};
+    insets_.push_back(std::move(in));
+  }
+}
+
+bool StabilityGuard::in_solid(double x, double y) const {
+  if (std::any_of(obstacles_.begin(), obstacles_.end(), [&](const Box& b) { return b.contains(x, y); })) return true;
+  if (std::any_of(bed_.begin(), bed_.end(), [&](const BedPiece& b) { return x >= b.x0 && x < b.x1 && y < b.y0 + b.slope * (x - b.x0); }))
+    return true;
+  return std::any_of(insets_.begin(), insets_.end(), [&](const Inset& in) { return contains(in.outline, {x, y}); });
+}
+
+// The even-odd rule, vectorised: particles in blocks, each edge toggling a block's flags where it
+// crosses the horizontal ray to their right; a block wholly outside the outline's box is skipped.
+DAMBREAK_VECTOR_CLONES long StabilityGuard::count_in_insets(const double* x, const double* y, std::int64_t begin, std::int64_t end) const {
+  constexpr std::int64_t kBlock = 256;
+  unsigned char odd[kBlock];
+  long inside = 0;
+  for (const Inset& in : insets_) {
+    const Box& b = in.bounds;
+    const Path& p = in.outline;
+    for (std::int64_t c = begin; c < end; c += kBlock) {
+      const std::int64_t m = std::min(kBlock, end - c);
+      long near = 0;
+#pragma omp simd reduction(+ : near)
+      for (std::int64_t i = 0; i < m; ++i) near += b.contains(x[c + i], y[c + i]);
+      if (near == 0) continue;
+      std::fill(odd, odd + m, static_cast<unsigned char>(0));
+      for (std::size_t e = 0, f = p.size() - 1; e < p.size(); f = e++) {
+        const Point a = p[f], q = p[e];
+        if (a.y == q.y) continue;  // a level edge crosses no horizontal ray
+        const double run = (q.x - a.x) / (q.y - a.y);
+#pragma omp simd
+        for (std::int64_t i = 0; i < m; ++i) {
+          const double px = x[c + i], py = y[c + i];
+          odd[i] ^= static_cast<unsigned char>(((a.y > py) != (q.y > py)) & (px < a.x + (py - a.y) * run));
+        }
+      }
+      for (std::int64_t i = 0; i < m; ++i) inside += odd[i];
+    }
+  }
+  return inside;
 }
 
 std::string StabilityGuard::describe(const ParticleStore& f, Eigen::Index i, double t, long step) const {
@@ -66,6 +117,14 @@ DAMBREAK_VECTOR_CLONES StabilityGuard::Scan StabilityGuard::scan(const ParticleS
 #pragma omp simd reduction(+ : in_obstacle)
     for (std::int64_t i = begin; i < end; ++i) in_obstacle += b.contains(x[i], y[i]);
   }
+  for (const BedPiece& b : bed_) {
+#pragma omp simd reduction(+ : in_obstacle)
+    for (std::int64_t i = begin; i < end; ++i) {
+      const double px = x[i], py = y[i];
+      in_obstacle += px >= b.x0 && px < b.x1 && py < b.y0 + b.slope * (px - b.x0);
+    }
+  }
+  if (!insets_.empty()) in_obstacle += count_in_insets(x, y, begin, end);
   return {lo, hi, x_min, x_max, y_min, !std::isnan(poison), in_obstacle};
 }
 
@@ -101,10 +160,10 @@ std::optional<std::string> StabilityGuard::check(const ParticleStore& f, double 
   }
   for (Eigen::Index i = 0; i < n; ++i) {
     const bool out = f.x[i] < x_lo_ || f.x[i] > x_hi_ || f.y[i] < y_lo_;
-    const bool inside = std::any_of(obstacles_.begin(), obstacles_.end(), [&](const Box& b) { return b.contains(f.x[i], f.y[i]); });
+    const bool inside = in_solid(f.x[i], f.y[i]);
     if (out || inside) {
       lost_ = static_cast<std::size_t>((f.x < x_lo_ || f.x > x_hi_ || f.y < y_lo_).count());
-      why << (out ? "fluid left the tank through a wall: " : "fluid entered an obstacle: ") << describe(f, i, t, step);
+      why << (out ? "fluid left the tank through a wall: " : "fluid entered an obstacle or the bed: ") << describe(f, i, t, step);
       return why.str();
     }
   }

@@ -36,6 +36,14 @@ class StabilityGuard {
   double rho0_, rho_lo_, rho_hi_, band_lo_, band_hi_, dt_floor_, energy_growth_;
   double x_lo_, x_hi_, y_lo_;   // containment: half a spacing beyond the wall faces
   std::vector<Box> obstacles_;  // obstacle solids shrunk by half a spacing
+  // A shaped scene's solids shrunk by half a spacing: the bed's pieces, each the line under which
+  // lies solid, and the obstacles' outlines moved inwards, with their bounding boxes.
+  struct BedPiece { double x0, x1, y0, slope; };
+  struct Inset { Path outline; Box bounds; };
+  std::vector<BedPiece> bed_;
+  std::vector<Inset> insets_;
+  long count_in_insets(const double* x, const double* y, std::int64_t begin, std::int64_t end) const;
+  bool in_solid(double x, double y) const;  // in an obstacle or under the bed, past the half spacing
   double max_deviation_ = 0;
   std::size_t lost_ = 0;
   ThreadTeam* team_;

@@ -1,0 +1,93 @@
+#include "engine/scene/scene_geometry.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace dambreak {
+
+std::vector<Path> obstacle_outlines(const Obstacle& o) {
+  if (o.polygon()) {
+    Path p = o.outline;
+    if (signed_area(p) > 0) std::reverse(p.begin(), p.end());
+    return {p};
+  }
+  std::vector<Path> parts;
+  const double x0 = o.x_min, x1 = o.x_min + o.width;
+  auto piece = [&](double y0, double y1) {
+    if (y1 - y0 > 1e-12) parts.push_back({{x0, y0}, {x0, y1}, {x1, y1}, {x1, y0}});  // clockwise
+  };
+  double y = 0;
+  for (const auto& s : o.slots) piece(y, s.y_min), y = s.y_max;
+  piece(y, o.height);
+  return parts;
+}
+
+SceneGeometry::SceneGeometry(const CaseConfig& c) : length_(c.tank.length), bed_(c.tank.bed) {
+  const double L = c.tank.length, H = c.tank.height;
+  tank_.push_back({0, H});
+  if (bed_.flat()) {
+    tank_.push_back({0, 0});
+    tank_.push_back({L, 0});
+  } else {
+    for (const Point& p : bed_.points()) tank_.push_back(p);
+  }
+  tank_.push_back({L, H});
+  for (const auto& o : c.obstacles)
+    for (Path& part : obstacle_outlines(o)) obstacles_.push_back(std::move(part));
+  find_wet_faces();
+}
+
+bool SceneGeometry::in_water_region(Point p) const {
+  if (!(p.x > 0 && p.x < length_ && p.y > bed_.height(p.x))) return false;
+  return std::none_of(obstacles_.begin(), obstacles_.end(), [&](const Path& o) { return contains(o, p); });
+}
+
+namespace {
+// Where other edges cut segment ab, as fractions along it in (0, 1).
+void cuts_of(Point a, Point b, Point c, Point d, std::vector<double>& out) {
+  const Point ab = b - a, cd = d - c;
+  const double den = cross(ab, cd), scale = dot(ab, ab);
+  if (std::abs(den) > 1e-14 * scale) {
+    const double t = cross(c - a, cd) / den, u = cross(c - a, ab) / den;
+    if (t > 0 && t < 1 && u >= -1e-12 && u <= 1 + 1e-12) out.push_back(t);
+  } else if (std::abs(cross(c - a, ab)) <= 1e-12 * scale) {  // collinear: the overlap's ends
+    for (Point q : {c, d}) {
+      const double t = dot(q - a, ab) / scale;
+      if (t > 0 && t < 1) out.push_back(t);
+    }
+  }
+}
+}  // namespace
+
+void SceneGeometry::find_wet_faces() {
+  struct Edge { Point a, b; };
+  std::vector<Edge> edges;
+  for (std::size_t i = 0; i + 1 < tank_.size(); ++i) edges.push_back({tank_[i], tank_[i + 1]});
+  for (const Path& o : obstacles_)
+    for (std::size_t i = 0; i < o.size(); ++i) edges.push_back({o[i], o[(i + 1) % o.size()]});
+  for (const Edge& e : edges) {
+    std::vector<double> cuts{0.0, 1.0};
+    for (const Edge& other : edges)
+      if (&other != &e) cuts_of(e.a, e.b, other.a, other.b, cuts);
+    std::sort(cuts.begin(), cuts.end());
+    const Point along = e.b - e.a, left = right_of(along) * (-1e-7 / std::max(norm(along), 1e-300));
+    for (std::size_t k = 0; k + 1 < cuts.size(); ++k) {
+      if (cuts[k + 1] - cuts[k] < 1e-12) continue;
+      const Point a = e.a + along * cuts[k], b = e.a + along * cuts[k + 1];
+      const Point mid = (a + b) * 0.5;
+      if (in_water_region(mid + left * std::max(1.0, norm(mid)))) faces_.push_back({a, b});
+    }
+  }
+}
+
+Point SceneGeometry::nearest_wet_point(Point p) const {
+  Point best = p;
+  double d2 = std::numeric_limits<double>::infinity();
+  for (const Face& f : faces_) {
+    const Point q = nearest_on_segment(f.a, f.b, p), d = q - p;
+    if (dot(d, d) < d2) d2 = dot(d, d), best = q;
+  }
+  return best;
+}
+
+}  // namespace dambreak

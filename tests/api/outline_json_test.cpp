@@ -1,0 +1,96 @@
+// Beds and obstacle outlines in the case JSON: points, CSV text and GeoJSON give the same
+// geometry; each malformed form is refused at its own pointer.
+#include <gtest/gtest.h>
+
+#include "api/json/case_json.hpp"
+#include "api/json/outline_json.hpp"
+
+namespace dambreak::api {
+namespace {
+
+using nlohmann::json;
+
+json sill_case(json bed, json polygon) {
+  return {{"tank", {{"length", 4.0}, {"height", 1.0}, {"bed", bed}}},
+          {"water", {{{"x_min", 0.0}, {"x_max", 1.5}, {"depth", 0.4}}, {{"x_min", 2.5}, {"x_max", 4.0}, {"level", 0.2}}}},
+          {"obstacles", {{{"polygon", polygon}}}},
+          {"resolution", {{"dx", 0.02}}},
+          {"time", {{"end", 0.1}}}};
+}
+
+const json kBed = json::array({{0, 0}, {1.5, 0}, {2.0, 0.3}, {2.5, 0}, {4.0, 0.1}});
+const json kWedge = json::array({{3.0, 0.02}, {3.4, 0.02}, {3.2, 0.45}});
+
+std::string field_of_error(const json& body) {
+  try {
+    parse_and_validate_case(body);
+  } catch (const CaseError& e) {
+    return e.field;
+  }
+  return "(accepted)";
+}
+
+TEST(OutlineJson, PointsCsvAndGeoJsonGiveOneGeometry) {
+  const CaseConfig points = parse_and_validate_case(sill_case(kBed, kWedge));
+  const json csv_bed{{"csv", "x,y  # metres\n0,0\n1.5;0\n2.0\t0.3\n\n2.5 0\n4.0,0.1\n"}};
+  const json csv_wedge{{"csv", "3.0,0.02\n3.4,0.02\n3.2,0.45\n3.0,0.02\n"}};  // closed: the last point dropped
+  const CaseConfig csv = parse_and_validate_case(sill_case(csv_bed, csv_wedge));
+  const json geo_bed{{"geojson", {{"type", "LineString"}, {"coordinates", kBed}}}};
+  const json geo_wedge{{"geojson",
+                        {{"type", "Feature"},
+                         {"properties", json::object()},
+                         {"geometry", {{"type", "Polygon"}, {"coordinates", {{{3.0, 0.02}, {3.4, 0.02}, {3.2, 0.45}, {3.0, 0.02}}}}}}}}};
+  const CaseConfig geo = parse_and_validate_case(sill_case(geo_bed, geo_wedge));
+  for (const CaseConfig* c : {&csv, &geo}) {
+    EXPECT_EQ(c->tank.bed, points.tank.bed);
+    EXPECT_EQ(c->obstacles[0].outline, points.obstacles[0].outline);
+  }
+  EXPECT_EQ(points.obstacles[0].outline.size(), 3u);
+  EXPECT_DOUBLE_EQ(points.water[1].depth, 0.2);  // `level`
+  // The JSON written back reads to the same case.
+  EXPECT_EQ(case_to_json(parse_and_validate_case(case_to_json(points))), case_to_json(points));
+}
+
+TEST(OutlineJson, RefusesEachMalformedFormAtItsPointer) {
+  EXPECT_EQ(field_of_error(sill_case(json::array({{0, 0}, {1.5}, {4, 0}}), kWedge)), "/tank/bed/1");
+  EXPECT_EQ(field_of_error(sill_case(json::array({{0, 0}, {2.0, 0.1}, {1.5, 0}, {4, 0}}), kWedge)), "/tank/bed/2");  // not a function of x
+  EXPECT_EQ(field_of_error(sill_case(json::array({{0, 0}, {3.0, 0}}), kWedge)), "/tank/bed/1");  // short of the right wall
+  EXPECT_EQ(field_of_error(sill_case(json::array({{0, 0}, {4.0, 0.99}}), kWedge)), "/tank/bed/1");  // at the top of the walls
+  EXPECT_EQ(field_of_error(sill_case({{"csv", "0,0\n1,x\n"}}, kWedge)), "/tank/bed/csv");
+  EXPECT_EQ(field_of_error(sill_case({{"csv", ""}}, kWedge)), "/tank/bed/csv");
+  EXPECT_EQ(field_of_error(sill_case({{"geojson", {{"type", "Polygon"}, {"coordinates", json::array()}}}}, kWedge)), "/tank/bed/geojson/type");
+  EXPECT_EQ(field_of_error(sill_case({{"svg", "M 0 0"}}, kWedge)), "/tank/bed");
+  EXPECT_EQ(field_of_error(sill_case(kBed, json::array({{3.0, 0.1}, {3.4, 0.4}, {3.4, 0.1}, {3.0, 0.4}}))), "/obstacles/0/polygon/0");  // bow tie
+  EXPECT_EQ(field_of_error(sill_case(kBed, json::array({{3.0, 0.1}, {3.4, 0.1}}))), "/obstacles/0/polygon");
+  EXPECT_EQ(field_of_error(sill_case(kBed, json::array({{0.01, 0.1}, {3.4, 0.1}, {3.2, 0.4}}))), "/obstacles/0/polygon/0");  // in the wall
+  const json holed{{"geojson", {{"type", "Polygon"}, {"coordinates", {{{3, 0.1}, {3.4, 0.1}, {3.2, 0.4}, {3, 0.1}}, {{3.1, 0.15}, {3.2, 0.15}, {3.15, 0.2}, {3.1, 0.15}}}}}}};
+  EXPECT_EQ(field_of_error(sill_case(kBed, holed)), "/obstacles/0/polygon/geojson/coordinates/1");
+  const json open_ring{{"geojson", {{"type", "Polygon"}, {"coordinates", {{{3, 0.1}, {3.4, 0.1}, {3.2, 0.4}, {3.1, 0.3}}}}}}};
+  EXPECT_EQ(field_of_error(sill_case(kBed, open_ring)), "/obstacles/0/polygon/geojson/coordinates/0");
+  const json z{{"geojson", {{"type", "LineString"}, {"coordinates", {{0, 0, 1}, {4, 0, 1}}}}}};
+  EXPECT_EQ(field_of_error(sill_case(z, kWedge)), "/tank/bed/geojson/coordinates/0");
+  json both = sill_case(kBed, kWedge);
+  both["obstacles"][0]["width"] = 0.1;
+  EXPECT_EQ(field_of_error(both), "/obstacles/0/width");
+  json level_and_depth = sill_case(kBed, kWedge);
+  level_and_depth["water"][1]["depth"] = 0.2;
+  EXPECT_EQ(field_of_error(level_and_depth), "/water/1/level");
+  // A sliver thinner than a spacing, at the vertex where it thins.
+  EXPECT_EQ(field_of_error(sill_case(kBed, json::array({{3.0, 0.3}, {3.6, 0.3}, {3.6, 0.31}}))).rfind("/obstacles/0/polygon/", 0), 0u);
+  // References made for flat floors refuse a bed.
+  json ritter = sill_case(kBed, kWedge);
+  ritter["validation"] = {{"reference", "ritter"}, {"times", {0.1}}, {"x_range", {0.5, 3.5}}};
+  EXPECT_EQ(field_of_error(ritter), "/validation/reference");
+}
+
+TEST(OutlineJson, CsvAllowsOneHeaderAndCommentsOnly) {
+  EXPECT_EQ(points_from_csv("x,y\n1,2\n", "/p").size(), 1u);
+  EXPECT_THROW(points_from_csv("x,y\nu,v\n1,2\n", "/p"), CaseError);  // a second line of words
+  EXPECT_THROW(points_from_csv("1,2\nx,y\n", "/p"), CaseError);       // words after a point
+  EXPECT_THROW(points_from_csv("1,2,3\n", "/p"), CaseError);
+  EXPECT_THROW(points_from_csv("1,inf\n", "/p"), CaseError);
+  EXPECT_EQ(points_from_csv("# outline\n1e-1 , 2.5E0\r\n", "/p")[0], (Point{0.1, 2.5}));
+}
+
+}  // namespace
+}  // namespace dambreak::api

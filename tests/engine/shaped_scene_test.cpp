@@ -1,0 +1,177 @@
+// Scenes of any shape (engine/scene/scene_geometry, the shaped builder): the wall particles cover
+// every wet face to the depth the walls need, with no gap and no double; the water stands clear of
+// every face; a rectangle given as a polygon is the lattice of the rectangle; bad shapes are refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "engine/scene/scene.hpp"
+#include "engine/scene/scene_geometry.hpp"
+
+namespace dambreak {
+namespace {
+
+CaseConfig sill_basin(BoundaryKind walls = BoundaryKind::Dynamic) {
+  CaseConfig c;
+  c.tank = {4.0, 1.0, {{0, 0}, {1.5, 0}, {2.0, 0.3}, {2.5, 0}, {4.0, 0.1}}};
+  c.water = {{0.0, 1.5, 0.4}, {2.0, 4.0, 0.2}};
+  Obstacle wedge;
+  wedge.outline = {{3.0, 0.02}, {3.4, 0.02}, {3.2, 0.45}};  // a triangle standing in the pool, buried at its foot
+  c.obstacles = {wedge};
+  c.resolution.dx = 0.02;
+  c.schemes.boundary = walls;
+  return c;
+}
+
+double nearest(const ParticleStore& p, Point q, Eigen::Index* which = nullptr) {
+  double best = 1e300;
+  for (Eigen::Index i = 0; i < p.x.size(); ++i) {
+    const double d = std::hypot(p.x[i] - q.x, p.y[i] - q.y);
+    if (d < best) best = d, which ? *which = i : 0;
+  }
+  return best;
+}
+
+// Where the segment from a to b first leaves the water (bisection on the bed).
+Point meets_bed(const BedProfile& bed, Point a, Point b) {
+  double lo = 0, hi = 1;
+  for (int k = 0; k < 80; ++k) {
+    const double m = 0.5 * (lo + hi);
+    const Point p = a + (b - a) * m;
+    (p.y > bed.height(p.x) ? lo : hi) = m;
+  }
+  return a + (b - a) * lo;
+}
+
+TEST(ShapedScene, WetFacesAreTheOutlineThatTouchesWater) {
+  const CaseConfig c = sill_basin();
+  const SceneGeometry g(c);
+  double length = 0;
+  for (const Face& f : g.wet_faces()) length += norm(f.b - f.a);
+  // The walls above the bed, the bed but where the wedge stands on it, and the wedge's two
+  // slopes down to the bed (its foot line y = 0.02 is buried: the bed is 0.033-0.06 m there).
+  const BedProfile bed(c.tank.bed);
+  double bed_length = 0;
+  for (std::size_t i = 0; i + 1 < c.tank.bed.size(); ++i) bed_length += norm(c.tank.bed[i + 1] - c.tank.bed[i]);
+  const Point apex{3.2, 0.45}, left = meets_bed(bed, apex, {3.0, 0.02}), right = meets_bed(bed, apex, {3.4, 0.02});
+  const double expected = 1.0 + 0.9 + bed_length - norm(right - left) + norm(left - apex) + norm(right - apex);
+  EXPECT_NEAR(length, expected, 1e-9);
+}
+
+TEST(ShapedScene, WallsCoverEveryFaceToTheirDepthWithoutDoubles) {
+  for (BoundaryKind walls : {BoundaryKind::Dynamic, BoundaryKind::Repulsive}) {
+    SCOPED_TRACE(static_cast<int>(walls));
+    const CaseConfig c = sill_basin(walls);
+    const Scene s = build_scene(c);
+    const SceneGeometry g(c);
+    const double dx = c.resolution.dx;
+    const int layers = walls == BoundaryKind::Dynamic ? 3 : 1;  // ceil(2h / dx) at h = 1.4 dx
+    // No two wall particles closer than 0.6 dx, each inside the solid within the layers' depth.
+    for (Eigen::Index i = 0; i < s.walls.x.size(); ++i) {
+      const Point p{s.walls.x[i], s.walls.y[i]};
+      ASSERT_FALSE(g.in_water_region(p)) << p.x << ", " << p.y;
+      const double d = g.distance_to_wet_face(p);
+      ASSERT_GE(d, 0.25 * dx);
+      ASSERT_LE(d, layers * dx + 1e-12);
+    }
+    double closest = 1e300;
+    for (Eigen::Index i = 0; i < s.walls.x.size(); ++i)
+      for (Eigen::Index j = i + 1; j < s.walls.x.size(); ++j)
+        closest = std::min(closest, std::hypot(s.walls.x[i] - s.walls.x[j], s.walls.y[i] - s.walls.y[j]));
+    EXPECT_GE(closest, 0.6 * dx);
+    // No gap: behind every point of every wet face, at the depth of each layer, a particle lies
+    // within a spacing (0.71 dx on a lattice; more where a slope meets another face).
+    double worst = 0;
+    for (const Face& f : g.wet_faces()) {
+      const Point along = f.b - f.a, inward = right_of(along * (1.0 / norm(along)));
+      const int n = static_cast<int>(std::ceil(norm(along) / (0.25 * dx)));
+      for (int k = 0; k <= n; ++k)
+        for (int layer = 0; layer < layers; ++layer) {
+          const Point q = f.a + along * (static_cast<double>(k) / n) + inward * ((layer + 0.5) * dx);
+          if (g.in_water_region(q) || g.distance_to_wet_face(q) < (layer + 0.5) * dx - 1e-9) continue;  // past a corner
+          worst = std::max(worst, nearest(s.walls, q));
+        }
+    }
+    EXPECT_LT(worst, 1.0 * dx);
+    // Repulsive walls carry the unit normal of their face.
+    if (walls == BoundaryKind::Repulsive)
+      for (Eigen::Index i = 0; i < s.walls.x.size(); ++i) ASSERT_NEAR(std::hypot(s.walls.nx[i], s.walls.ny[i]), 1.0, 1e-12);
+  }
+}
+
+TEST(ShapedScene, WaterStandsClearOfEveryFace) {
+  const CaseConfig c = sill_basin();
+  const Scene s = build_scene(c);
+  const SceneGeometry g(c);
+  const double dx = c.resolution.dx;
+  ASSERT_GT(s.fluid.size(), 0u);
+  std::size_t pool = 0;
+  for (Eigen::Index i = 0; i < s.fluid.x.size(); ++i) {
+    const Point p{s.fluid.x[i], s.fluid.y[i]};
+    ASSERT_TRUE(g.in_water_region(p));
+    ASSERT_GE(g.distance_to_wet_face(p), 0.5 * dx - 1e-9);
+    EXPECT_LT(p.y, p.x < 1.5 ? 0.4 : 0.2);
+    pool += p.x > 2.0;
+  }
+  // The pool fills the basin below 0.2 m beyond the sill, round the wedge: about its area over dx^2.
+  double area = 0;
+  for (double x = 2.0 + 0.0005; x < 4.0; x += 0.001)
+    for (double y = 0.0005; y < 0.2; y += 0.001) area += g.in_water_region({x, y}) ? 1e-6 : 0.0;
+  EXPECT_NEAR(static_cast<double>(pool) * dx * dx / area, 1.0, 0.1);
+}
+
+// The rectangles of today, given as a polygon over an explicit flat bed, take the shaped
+// builder: each of the obstacle's particles is a point of the rectangle's lattice (fill_box).
+TEST(ShapedScene, ARectangleAsAPolygonIsItsLattice) {
+  CaseConfig c;
+  c.tank = {1.0, 0.6, {{0, 0}, {1.0, 0}}};
+  c.water = {{0.0, 0.3, 0.3}};
+  Obstacle box;
+  box.outline = {{0.5, 0}, {0.6, 0}, {0.6, 0.2}, {0.5, 0.2}};
+  c.obstacles = {box};
+  c.resolution.dx = 0.02;
+  const Scene s = build_scene(c);
+  int inside = 0;
+  for (Eigen::Index i = 0; i < s.walls.x.size(); ++i) {
+    const double x = s.walls.x[i], y = s.walls.y[i];
+    if (x < 0.5 || x > 0.6 || y < 0) continue;
+    ++inside;
+    const double i_x = (x - 0.5) / 0.02 - 0.5, j_y = y / 0.02 - 0.5;
+    EXPECT_NEAR(i_x, std::round(i_x), 1e-9) << x;
+    EXPECT_NEAR(j_y, std::round(j_y), 1e-9) << y;
+  }
+  EXPECT_EQ(inside, 5 * 10);  // 5 x 10 cells, all within the three layers of a face
+}
+
+TEST(ShapedScene, RefusesShapesItCannotBuild) {
+  auto refused = [](CaseConfig c, const std::string& field) {
+    try {
+      build_scene(c);
+      ADD_FAILURE() << "accepted; expected a refusal at " << field;
+    } catch (const CaseError& e) {
+      EXPECT_EQ(e.field, field) << e.what();
+    }
+  };
+  CaseConfig c = sill_basin();
+  c.tank.bed[2].x = 1.4;  // back before the point before it
+  refused(c, "/tank/bed/2");
+  c = sill_basin();
+  c.tank.bed.back().x = 3.9;
+  refused(c, "/tank/bed/4");
+  c = sill_basin();
+  c.obstacles[0].outline = {{3.0, 0.1}, {3.4, 0.4}, {3.4, 0.1}, {3.0, 0.4}};  // a bow tie
+  refused(c, "/obstacles/0/polygon/0");
+  c = sill_basin();
+  c.obstacles[0].outline = {{3.0, 0.1}, {3.4, 0.1}, {3.4, 0.11}, {3.0, 0.11}};  // 0.01 m thick at dx 0.02
+  EXPECT_THROW(build_scene(c), CaseError);
+  c = sill_basin();
+  c.water[1] = {3.1, 3.3, 0.3};  // inside the wedge only
+  c.obstacles[0].outline = {{3.0, 0.02}, {3.4, 0.02}, {3.4, 0.5}, {3.0, 0.5}};
+  refused(c, "/water/1");
+  c = sill_basin();
+  c.water[1] = {1.9, 2.1, 0.25};  // under the sill's crest (0.24-0.3 m there)
+  refused(c, "/water/1");
+}
+
+}  // namespace
+}  // namespace dambreak
