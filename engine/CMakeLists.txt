@@ -22,6 +22,7 @@ add_library(dambreak_engine
   reference/shallow_water.cpp
   reference/martin_moyce.cpp
   reference/buchner.cpp
+  reference/hiver_sill.cpp
   reference/decourcy_series.cpp
   observe/free_surface.cpp
   observe/cavities.cpp

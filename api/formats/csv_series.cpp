@@ -118,6 +118,7 @@ std::string series_csv(const std::string& part, const json& s) {
     case OutputKind::Splash:
     case OutputKind::Runup: t.vector("height", "height [m]"); break;
     case OutputKind::WallPressure: t.matrix("pressure", "p", "y", "Pa").matrix("filtered", "p filtered", "y", "Pa"); break;
+    case OutputKind::FacePressure: t.matrix("pressure", "p", "points", "Pa"); break;
     case OutputKind::Cavities: t.vector("area", "area [m^2]").vector("count", "count [-]").vector("largest", "largest [m^2]"); break;
     case OutputKind::Frames:
     case OutputKind::Validation: break;  // not here: frames are no time series, validation's table is above

@@ -249,6 +249,33 @@ void read_output(OutputKind kind, ObjectReader& q, Outputs& o) {
       o.wall_pressure = out;
       return;
     }
+    case OutputKind::FacePressure: {
+      FacePressureOutput out;
+      const json& sensors = q.array("sensors", kEmptyArray);
+      for (std::size_t i = 0; i < sensors.size(); ++i) {
+        ObjectReader s(sensors[i], q.at("sensors") + "/" + std::to_string(i));
+        FaceSensorSpot spot;
+        if (const json* p = s.find("point")) {
+          if (s.find("edge") || s.find("obstacle") || s.find("distance"))
+            throw CaseError(s.at("point"), "give either a point or an edge and a distance, not both");
+          if (!p->is_array() || p->size() != 2) throw CaseError(s.at("point"), "must be [x, y] in metres");
+          const auto xy = numbers(*p, s.at("point"));
+          spot.point = Point{xy[0], xy[1]};
+        } else {
+          spot.obstacle = s.integer("obstacle", -1);
+          if (!s.find("edge")) throw CaseError(s.at("edge"), "required: the edge's first vertex (or give a point)");
+          spot.edge = s.integer("edge", -1);
+          spot.distance = s.required_number("distance");
+        }
+        s.finish();
+        out.sensors.push_back(spot);
+      }
+      out.when = schedule(q);
+      out.diameter = q.number("diameter", 0.0);
+      if (q.find("placement")) out.placement = q.choice("placement", kSensorPlacementNames, SensorPlacement::Face);
+      o.face_pressure = out;
+      return;
+    }
     case OutputKind::Cavities: o.cavities = CavityOutput{schedule(q)}; return;
     case OutputKind::Validation: return;  // a section of the case, not under outputs
   }
@@ -272,7 +299,7 @@ Outputs read_outputs(const json& section) {
 
 Validation read_validation(ObjectReader& r) {
   Validation v;
-  if (!r.find("reference")) throw CaseError(r.at("reference"), "required: ritter, stoker, martin-moyce or buchner");
+  if (!r.find("reference")) throw CaseError(r.at("reference"), "required: ritter, stoker, martin-moyce, buchner or hiver-sill");
   v.reference = r.choice("reference", kReferenceNames, v.reference);
   v.times = numbers(r.array("times", kEmptyArray), r.at("times"));
   const json& range = r.array("x_range", kEmptyArray);
@@ -380,6 +407,23 @@ json output_json(OutputKind kind, const CaseConfig& c) {
       if (w.diameter > 0) o["diameter"] = w.diameter;
       if (w.cutoff_hz > 0) o["cutoff_hz"] = w.cutoff_hz;
       o["placement"] = to_name(kSensorPlacementNames, w.placement.value_or(default_sensor_placement(c.schemes.boundary)));
+      return o;
+    }
+    case OutputKind::FacePressure: {
+      const FacePressureOutput& f = *out.face_pressure;
+      o = schedule_json(f.when);
+      o["sensors"] = json::array();
+      for (const FaceSensorSpot& s : f.sensors) {
+        if (s.point) {
+          o["sensors"].push_back({{"point", {s.point->x, s.point->y}}});
+          continue;
+        }
+        json sj{{"edge", s.edge}, {"distance", s.distance}};
+        if (s.obstacle >= 0) sj["obstacle"] = s.obstacle;
+        o["sensors"].push_back(sj);
+      }
+      if (f.diameter > 0) o["diameter"] = f.diameter;
+      o["placement"] = to_name(kSensorPlacementNames, f.placement.value_or(default_sensor_placement(c.schemes.boundary)));
       return o;
     }
     case OutputKind::Cavities: return schedule_json(out.cavities->when);

@@ -45,6 +45,21 @@ json optional_rows(const std::vector<std::vector<std::optional<double>>>& rows) 
 }
 }  // namespace
 
+json face_pressure_json(const FacePressureSeries& f) {
+  json points = json::array(), sensors = json::array();
+  for (std::size_t k = 0; k < f.at.size(); ++k) {
+    points.push_back({{"x", f.at[k].x}, {"y", f.at[k].y}});
+    sensors.push_back({{"x", f.at[k].x}, {"y", f.at[k].y}, {"normal", {f.normal[k].x, f.normal[k].y}}, {"read_at", {f.read_at[k].x, f.read_at[k].y}}});
+  }
+  const bool face = f.placement == SensorPlacement::Face;
+  return {{"placement", to_name(kSensorPlacementNames, f.placement)},
+          {"reading", face ? "on the face: the fluid's pressure extrapolated to it with the hydrostatic head (Adami et al. 2012, eq. 27), "
+                             "the load normal to the face"
+                           : "2h into the water along the face's normal: the Shepard mean of the fluid's pressure there"},
+          {"points", points}, {"sensors", sensors}, {"diameter", f.diameter}, {"t", f.t}, {"pressure", optional_rows(f.pressure)},
+          {"units", {{"x", "m"}, {"y", "m"}, {"t", "s"}, {"pressure", "Pa"}}}};
+}
+
 json wall_pressure_json(const WallPressureSeries& w) {
   json sensors = json::array();
   const double ref = w.reference_pressure > 0 ? w.reference_pressure : 1.0;
@@ -164,6 +179,24 @@ json validation_json(const ValidationResult& v, const RunStats& s) {
                         {"sensors", impact}};
     return j;
   }
+  if (v.reference == ReferenceKind::HiverSill) {
+    auto number_or_null = [](double x) { return std::isfinite(x) ? json(x) : json(); };
+    json gauges = json::array();
+    const auto reference = hiver_sill_gauges();
+    for (std::size_t k = 0; k < reference.size() && k < v.sill_fits.size(); ++k) {
+      const SillGaugeFit& f = v.sill_fits[k];
+      gauges.push_back({{"name", reference[k].name}, {"x", reference[k].x}, {"rms_depth", number_or_null(f.rms_depth)}, {"points", f.points},
+                        {"arrival_sim", number_or_null(f.arrival_sim)}, {"arrival_exp", number_or_null(f.arrival_exp)},
+                        {"arrival_error", number_or_null(f.arrival_sim - f.arrival_exp)}, {"t_depth", points_json(v.gauge_series[k])}});
+    }
+    j["reservoir_depth"] = v.h0;
+    j["gauges"] = gauges;
+    j["data"] = "Hiver (2000), CADAM, dam break over a triangular sill; digitised curves (../shared/reference/hiver2000_triangular_sill_G*.csv)";
+    j["units"] = {{"rms_depth", "RMS of depth_sim - depth_exp [m] at the digitised points the run covers, up to t = 40 s"},
+                  {"depth", "water above the local bed at the gauge [m]: the particle column within dx of x, as the gauges output"},
+                  {"arrival", "t [s] at which the depth first stands 0.02 m above its depth at t = 0 (the same rule on the data)"}};
+    return j;
+  }
   if (v.reference == ReferenceKind::MartinMoyce) {
     j["column_width"] = v.h0;
     j["front_T_Z"] = points_json(v.front);
@@ -211,6 +244,7 @@ json part_json(OutputKind kind, const RunResult& r) {
     case OutputKind::Splash: return r.splash ? height_json(*r.splash) : json();
     case OutputKind::Runup: return r.runup ? height_json(*r.runup) : json();
     case OutputKind::WallPressure: return r.wall_pressure ? wall_pressure_json(*r.wall_pressure) : json();
+    case OutputKind::FacePressure: return r.face_pressure ? face_pressure_json(*r.face_pressure) : json();
     case OutputKind::Cavities: return r.cavities ? cavities_json(*r.cavities) : json();
     case OutputKind::Energy: return r.energy ? energy_json(*r.energy) : json();
     case OutputKind::Validation: return r.validation ? validation_json(*r.validation, r.stats) : json();

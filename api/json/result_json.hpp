@@ -13,6 +13,7 @@ nlohmann::json probes_json(const ProbeSeries& probes);
 nlohmann::json energy_json(const EnergySeries& energy);
 nlohmann::json height_json(const HeightSeries& heights);
 nlohmann::json wall_pressure_json(const WallPressureSeries& series);
+nlohmann::json face_pressure_json(const FacePressureSeries& series);
 nlohmann::json cavities_json(const CavitySeries& series);
 nlohmann::json frame_json(const Frame& frame, const std::vector<std::string>& fields = {});
 // Errors against the reference beside what the run cost (wall time, particles, steps, the dx it ran at).

@@ -45,13 +45,16 @@ std::optional<double> sensor_pressure(KernelKind kernel, double h, double gravit
   double load = 0;
   bool wet = false;
   for (int k = 0; k < points; ++k) {
-    const double yk = diameter > 0 ? site.y - 0.5 * diameter + diameter * (k + 0.5) / points : site.y;
+    // Along (0, 1) these are the side wall's points to the last bit: x - 0 + 0 is x.
+    const double s0 = 0.5 * diameter, sk = diameter * (k + 0.5) / points;
+    const double xk = diameter > 0 ? site.x - s0 * site.along_x + sk * site.along_x : site.x;
+    const double yk = diameter > 0 ? site.y - s0 * site.along_y + sk * site.along_y : site.y;
     std::optional<double> p;
     if (site.placement == SensorPlacement::Face) {
-      const ExtrapolatedPressure e = extrapolated_pressure(kernel, h, gravity, fluid, cells, site.x, yk);
+      const ExtrapolatedPressure e = extrapolated_pressure(kernel, h, gravity, fluid, cells, xk, yk);
       if (e.coverage >= kFaceCoverageShare * min_coverage) p = e.p;
     } else {
-      p = probe_pressure(kernel, h, fluid, cells, site.x, yk, min_coverage);
+      p = probe_pressure(kernel, h, fluid, cells, xk, yk, min_coverage);
     }
     if (!p) continue;  // this part of the sensor is dry: no load
     load += *p;

@@ -18,7 +18,7 @@ namespace dambreak {
 std::optional<double> probe_pressure(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells,
                                      double x, double y, double min_coverage = 0.2);
 
-// Pressure on a wall sensor of finite diameter, centred at (x, y) and lying along y: the mean of
+// Pressure on a wall sensor of finite diameter, centred at (x, y) and lying along its face: the mean of
 // point readings spread evenly over it (one point for diameter 0), where a dry point loads the
 // sensor with zero. On the face (x on the wall) a point reads the fluid's pressure extrapolated
 // to it (extrapolated_boundary.hpp), whatever the walls; inside the water, the Shepard mean
@@ -26,6 +26,7 @@ std::optional<double> probe_pressure(KernelKind kernel, double h, const Particle
 struct SensorSite {
   SensorPlacement placement = SensorPlacement::Face;
   double x = 0, y = 0, diameter = 0;
+  double along_x = 0, along_y = 1;  // the unit direction the sensor's face lies along (a side wall's: up)
 };
 std::optional<double> sensor_pressure(KernelKind kernel, double h, double gravity, const ParticleStore& fluid, const CellList& cells,
                                       const SensorSite& site, double min_coverage = 0.2);

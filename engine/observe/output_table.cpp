@@ -43,6 +43,12 @@ const std::vector<OutputSpec> kOutputs = {
        return samples(c, w.when) * (1 + static_cast<double>(w.y.size()) * (w.cutoff_hz > 0 ? 2 : 1));
      },
      wall_pressure_recorder},
+    {OutputKind::FacePressure, "face_pressure", "face_pressure", true, true,
+     [](const CaseConfig& c) { return c.outputs.face_pressure.has_value(); },
+     [](const CaseConfig& c) {
+       return samples(c, c.outputs.face_pressure->when) * (1 + static_cast<double>(c.outputs.face_pressure->sensors.size()));
+     },
+     face_pressure_recorder},
     {OutputKind::Cavities, "cavities", "cavities", true, true,
      [](const CaseConfig& c) { return c.outputs.cavities.has_value(); },
      [](const CaseConfig& c) { return 8 * samples(c, c.outputs.cavities->when); },  // area, count, largest and their spread

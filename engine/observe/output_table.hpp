@@ -11,7 +11,7 @@
 
 namespace dambreak {
 
-enum class OutputKind { Front, Gauges, Probes, Splash, Runup, WallPressure, Cavities, Frames, Energy, Validation };
+enum class OutputKind { Front, Gauges, Probes, Splash, Runup, WallPressure, FacePressure, Cavities, Frames, Energy, Validation };
 
 struct OutputSpec {
   OutputKind kind;

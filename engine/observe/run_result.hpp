@@ -9,6 +9,7 @@
 #include "engine/observe/run_stats.hpp"
 #include "engine/observe/sensor_signal.hpp"
 #include "engine/reference/buchner.hpp"
+#include "engine/reference/hiver_sill.hpp"
 #include "engine/reference/martin_moyce.hpp"
 #include "engine/scene/case_config.hpp"
 
@@ -39,6 +40,14 @@ struct WallPressureSeries {
   std::vector<std::vector<std::optional<double>>> filtered;  // [sample][height]
   std::vector<SensorFigures> summary;  // [height], of the raw series: impact at 0.1 rho0 g H (H: highest water), Pa
   double reference_pressure = 0;                             // rho0 g H [Pa], for normalising
+};
+struct FacePressureSeries {  // sensors on any face (FacePressureOutput)
+  SensorPlacement placement = SensorPlacement::Face;
+  std::vector<Point> at, normal;  // each sensor's point on the face and the face's normal into the water
+  std::vector<Point> read_at;     // where it reads: on the face, or 2h along the normal
+  double diameter = 0;
+  std::vector<double> t;
+  std::vector<std::vector<std::optional<double>>> pressure;  // [sample][sensor]; nullopt: dry
 };
 struct CavitySeries {
   std::vector<CavitySample> samples;
@@ -82,6 +91,9 @@ struct ValidationResult {
   std::vector<std::vector<FrontPoint>> wall_load_series;
   std::vector<WallLoadComparison> wall_load;
   std::vector<ImpactLoadFit> impact_load;  // the same series on the impact's measures
+  // The triangular sill: depth (t, h) at each of hiver_sill_gauges(), and the comparison.
+  std::vector<std::vector<FrontPoint>> gauge_series;
+  std::vector<SillGaugeFit> sill_fits;
 };
 
 struct RunResult {
@@ -96,6 +108,7 @@ struct RunResult {
   std::optional<HeightSeries> splash, runup;
   std::optional<WallPressureSeries> wall_pressure;
   std::optional<CavitySeries> cavities;
+  std::optional<FacePressureSeries> face_pressure;
   std::optional<ValidationResult> validation;
 };
 

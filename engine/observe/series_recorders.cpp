@@ -4,6 +4,7 @@
 
 #include "engine/observe/field_samplers.hpp"
 #include "engine/observe/sensor_signal.hpp"
+#include "engine/scene/scene_geometry.hpp"
 
 namespace dambreak {
 
@@ -121,6 +122,39 @@ class WallPressureRecorder final : public Recorder {
   WallPressureSeries series_;
 };
 
+class FacePressureRecorder final : public Recorder {
+ public:
+  explicit FacePressureRecorder(const RecorderSetup& s) : Recorder(s.config.outputs.face_pressure->when), gravity_(s.config.physics.gravity) {
+    const CaseConfig& cfg = s.config;
+    const FacePressureOutput& o = *cfg.outputs.face_pressure;
+    const SceneGeometry geometry(cfg);
+    series_.placement = o.placement.value_or(default_sensor_placement(cfg.schemes.boundary));
+    series_.diameter = o.diameter;
+    const double inset = series_.placement == SensorPlacement::Face ? 0.0 : 2 * smoothing_length(cfg);
+    for (std::size_t k = 0; k < o.sensors.size(); ++k) {
+      const FaceSite f = locate_face_sensor(cfg, geometry, o.sensors[k], "/outputs/face_pressure/sensors/" + std::to_string(k));
+      series_.at.push_back(f.at), series_.normal.push_back(f.normal), series_.read_at.push_back(f.at + f.normal * inset);
+      along_.push_back(f.along);
+    }
+  }
+  void fill(RunResult& out) const override { out.face_pressure = series_; }
+
+ private:
+  void sample(const StateView& v, const FreeSurface&) override {
+    v.cells.rebuild(v.fluid, {}, v.team);
+    series_.t.push_back(v.t);
+    auto& row = series_.pressure.emplace_back();
+    for (std::size_t k = 0; k < series_.read_at.size(); ++k) {
+      const Point p = series_.read_at[k];
+      const SensorSite site{series_.placement, p.x, p.y, series_.diameter, along_[k].x, along_[k].y};
+      row.push_back(sensor_pressure(v.rates.kernel(), v.rates.h(), gravity_, v.fluid, v.cells, site));
+    }
+  }
+  double gravity_;
+  std::vector<Point> along_;
+  FacePressureSeries series_;
+};
+
 class CavityRecorder final : public Recorder {
  public:
   explicit CavityRecorder(const RecorderSetup& s)
@@ -180,6 +214,7 @@ std::unique_ptr<Recorder> runup_recorder(const RecorderSetup& s) {
 }
 
 std::unique_ptr<Recorder> wall_pressure_recorder(const RecorderSetup& s) { return std::make_unique<WallPressureRecorder>(s); }
+std::unique_ptr<Recorder> face_pressure_recorder(const RecorderSetup& s) { return std::make_unique<FacePressureRecorder>(s); }
 std::unique_ptr<Recorder> cavity_recorder(const RecorderSetup& s) { return std::make_unique<CavityRecorder>(s); }
 std::unique_ptr<Recorder> frame_recorder(const RecorderSetup& s) { return std::make_unique<FrameRecorder>(s); }
 std::unique_ptr<Recorder> energy_recorder(const RecorderSetup& s) { return std::make_unique<EnergyRecorder>(s); }

@@ -12,6 +12,7 @@ std::unique_ptr<Recorder> probe_recorder(const RecorderSetup& setup);          /
 std::unique_ptr<Recorder> splash_recorder(const RecorderSetup& setup);         // highest water in an x window
 std::unique_ptr<Recorder> runup_recorder(const RecorderSetup& setup);          // highest water near a wall
 std::unique_ptr<Recorder> wall_pressure_recorder(const RecorderSetup& setup);  // sensors up a wall
+std::unique_ptr<Recorder> face_pressure_recorder(const RecorderSetup& setup);  // sensors on any face
 std::unique_ptr<Recorder> cavity_recorder(const RecorderSetup& setup);         // enclosed air
 std::unique_ptr<Recorder> frame_recorder(const RecorderSetup& setup);          // particle snapshots
 std::unique_ptr<Recorder> energy_recorder(const RecorderSetup& setup);         // the fluid's energy budget

@@ -14,6 +14,7 @@ namespace {
 Schedule validation_schedule(const CaseConfig& cfg, const Validation& v, const WaterBlock& res) {
   if (v.reference == ReferenceKind::MartinMoyce) return Schedule{0.02 / std::sqrt(2 * cfg.physics.gravity / (res.x_max - res.x_min)), {}};  // dT = 0.02
   if (v.reference == ReferenceKind::Buchner) return Schedule{0.01 / std::sqrt(cfg.physics.gravity / res.depth), {}};  // dT = 0.01
+  if (v.reference == ReferenceKind::HiverSill) return Schedule{0.05, {}};  // finer than the digitised curves' points
   return Schedule{0, v.times};
 }
 
@@ -27,6 +28,9 @@ class ValidationRecorder final : public Recorder {
     validation_.reference = v.reference;
     if (v.reference == ReferenceKind::MartinMoyce) {
       validation_.h0 = res.x_max - res.x_min;
+    } else if (v.reference == ReferenceKind::HiverSill) {
+      validation_.h0 = res.depth;
+      validation_.gauge_series.resize(hiver_sill_gauges().size());
     } else if (v.reference == ReferenceKind::Buchner) {
       validation_.h0 = res.depth;
       validation_.sensor_y = v.sensor_y;
@@ -103,7 +107,10 @@ class ValidationRecorder final : public Recorder {
 };
 
 void ValidationRecorder::sample(const StateView& v, const FreeSurface& surface) {
-  if (validation_.reference == ReferenceKind::Buchner) {
+  if (validation_.reference == ReferenceKind::HiverSill) {
+    const auto gauges = hiver_sill_gauges();
+    for (std::size_t k = 0; k < gauges.size(); ++k) validation_.gauge_series[k].push_back({v.t, surface.depth(gauges[k].x)});
+  } else if (validation_.reference == ReferenceKind::Buchner) {
     buchner_loads(v);
   } else if (validation_.reference == ReferenceKind::MartinMoyce) {
     const double a = validation_.h0;
@@ -134,6 +141,13 @@ void ValidationRecorder::fill(RunResult& out) const {
   out.validation = validation_;
   ValidationResult& v = *out.validation;
   if (v.reference == ReferenceKind::MartinMoyce && v.front.size() >= 2) v.clock_fit = fit_clock_shift(v.front);
+  if (v.reference == ReferenceKind::HiverSill) {
+    const auto gauges = hiver_sill_gauges();
+    for (std::size_t k = 0; k < gauges.size(); ++k) {
+      const auto& s = v.gauge_series[k];
+      v.sill_fits.push_back(compare_sill_gauge(gauges[k], s, s.empty() ? 0.0 : s.front().z_star));
+    }
+  }
   if (v.reference == ReferenceKind::Buchner && v.pressure.size() >= 2) {
     v.pressure_fit = compare_pressure(buchner_sensor_p1(), v.pressure);
     if (v.pressure_p2.size() >= 2) v.p2_fit = compare_pressure(buchner_sensor_p2(), v.pressure_p2);

@@ -1,6 +1,7 @@
 #include "engine/scene/case_config.hpp"
 #include "engine/geometry/bed_profile.hpp"
 #include "engine/geometry/polygon.hpp"
+#include "engine/scene/scene_geometry.hpp"
 #include "engine/text/printf_string.hpp"
 
 #include <algorithm>
@@ -113,6 +114,7 @@ void check_counts(const CaseConfig& c) {
   if (o.gauges) require_count(o.gauges->x.size(), L::max_gauges, "/outputs/gauges/x", "max_gauges");
   if (o.probes) require_count(o.probes->points.size(), L::max_probe_points, "/outputs/probes/points", "max_probe_points");
   if (o.wall_pressure) require_count(o.wall_pressure->y.size(), L::max_wall_pressure_heights, "/outputs/wall_pressure/y", "max_wall_pressure_heights");
+  if (o.face_pressure) require_count(o.face_pressure->sensors.size(), L::max_face_sensors, "/outputs/face_pressure/sensors", "max_face_sensors");
   if (o.frames) require_count(o.frames->fields.size(), L::max_frame_fields, "/outputs/frames/fields", "max_frame_fields");
   if (c.validation) require_count(c.validation->times.size(), L::max_validation_times, "/validation/times", "max_validation_times");
 }
@@ -243,10 +245,11 @@ void validate_polygons(const CaseConfig& c) {
 // The gate and the physical constants.
 void validate_gate_and_physics(const CaseConfig& c) {
   if (c.gate) require(std::isfinite(c.gate->lift_speed) && c.gate->lift_speed > 0, "/gate/lift_speed", "must be > 0 (omit the gate to remove it at t = 0)");
-  // The shaped builder points mDBC's and Adami's wall particles at the scene's faces, which do not
-  // include the moving gate's.
-  if (c.gate) require(!shaped_geometry(c) || !walls_from_fluid(c.schemes.boundary), "/gate",
-                      "a lifted gate in a scene with a bed or polygons needs dynamic or repulsive walls");
+  // Walls taken from the fluid are not yet right on faces across the lattice: at rest on a 1-in-2
+  // slope at dx 0.01 m, mDBC and Adami's read +19 % over hydrostatic on the face (dynamic walls
+  // +6 %), and Adami's let water into a triangle standing in the basin (docs/geometry.md).
+  require(!shaped_geometry(c) || !walls_from_fluid(c.schemes.boundary), "/schemes/boundary",
+          "a scene with a bed or polygons needs dynamic or repulsive walls (mdbc and adami walls are not yet right on sloped faces)");
   const auto& ph = c.physics;
   require(std::isfinite(ph.rho0) && ph.rho0 > 0, "/physics/rho0", "must be > 0");
   require(std::isfinite(ph.gravity) && ph.gravity > 0, "/physics/gravity", "must be > 0");
@@ -327,6 +330,16 @@ void validate_outputs(const CaseConfig& c) {
       require(o.wall_pressure->y[i] >= 0 && o.wall_pressure->y[i] <= c.tank.height, "/outputs/wall_pressure/y/" + std::to_string(i),
               "must lie on the wall, in [0, tank.height]");
   }
+  if (o.face_pressure) {
+    const auto& f = *o.face_pressure;
+    check_schedule(f.when, "/outputs/face_pressure", c);
+    require(!f.sensors.empty(), "/outputs/face_pressure/sensors", "give at least one sensor");
+    require(std::isfinite(f.diameter) && f.diameter >= 0 && f.diameter <= c.tank.height, "/outputs/face_pressure/diameter",
+            "sensor diameter must lie in [0, tank.height] m");
+    const SceneGeometry geometry(c);
+    for (std::size_t k = 0; k < f.sensors.size(); ++k)
+      locate_face_sensor(c, geometry, f.sensors[k], "/outputs/face_pressure/sensors/" + std::to_string(k));
+  }
   if (o.cavities) {
     check_schedule(o.cavities->when, "/outputs/cavities", c);
     require(!shaped_geometry(c), "/outputs/cavities", "enclosed air is measured in scenes of rectangles on a flat floor only");
@@ -337,8 +350,22 @@ void validate_outputs(const CaseConfig& c) {
 void validate_validation_and_guard(const CaseConfig& c) {
   if (c.validation) {
     const auto& v = *c.validation;
-    require(!shaped_geometry(c), "/validation/reference", "this reference is for a flat floor and rectangular obstacles, without a bed or polygons");
-    if (v.reference == ReferenceKind::Buchner) {
+    if (v.reference == ReferenceKind::HiverSill) {
+      // The gauges' depths hold for that flume's water: a reservoir 0.75 m deep behind 15.5 m, a
+      // sill from 25.5 to 31.5 m; a case that moves them compares with nothing.
+      const auto& res = reservoir(c);
+      const BedProfile bed(c.tank.bed);
+      require(!c.tank.bed.empty() && std::abs(bed.highest() - 0.4) < 1e-9 && std::abs(bed.height(28.5) - 0.4) < 1e-9 &&
+                  bed.height(25.5) < 1e-9 && bed.height(31.5) < 1e-9 && c.tank.length >= 35.5 + 2 * c.resolution.dx,
+              "/validation/reference", "hiver-sill compares with the CADAM flume: a bed with the 0.4 m sill from x = 25.5 to 31.5 m (crest at 28.5 m), the tank past 35.5 m");
+      require(res.x_min <= 1e-12 && std::abs(res.x_max - 15.5) < 1e-9 && std::abs(res.depth - 0.75) < 1e-9, "/validation/reference",
+              "hiver-sill compares with the CADAM flume: its reservoir is 0.75 m deep from x = 0 to the gate at 15.5 m");
+    } else {
+      require(!shaped_geometry(c), "/validation/reference", "this reference is for a flat floor and rectangular obstacles, without a bed or polygons");
+    }
+    if (v.reference == ReferenceKind::HiverSill) {
+      // checked above
+    } else if (v.reference == ReferenceKind::Buchner) {
       require(c.water.size() == 1 && c.obstacles.empty() && c.water[0].x_min <= 1e-12 && 0.16 < c.tank.height, "/validation/reference",
               "Buchner's P1 is a single column against the left wall, sensor on the right wall at y = 0.16 m");
       require(v.sensor_y > 0 && v.sensor_y < c.tank.height, "/validation/sensor_y", "must lie on the right wall, in (0, tank.height)");

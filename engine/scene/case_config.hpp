@@ -40,7 +40,7 @@ enum class PairPrecision { Double, Single };  // of the fluid's pair arithmetic 
 // Newtonian fluid in the form of Lo & Shao (2002) with kinematic viscosity nu, or laminar plus
 // the sub-particle-scale turbulence of Dalrymple & Rogers (2006).
 enum class ViscosityKind { Artificial, Laminar, LaminarSps };
-enum class ReferenceKind { Ritter, Stoker, MartinMoyce, Buchner };
+enum class ReferenceKind { Ritter, Stoker, MartinMoyce, Buchner, HiverSill };
 
 struct Tank {
   double length = 1.0;  // inner length [m]; walls at x = 0 and x = length, floor at y = 0
@@ -141,12 +141,30 @@ struct WallPressureOutput {  // pressure sensors up a wall
   std::optional<SensorPlacement> placement;  // absent: default_sensor_placement of the case's walls
 };
 struct CavityOutput { Schedule when; };                                  // enclosed air
+// A pressure sensor on any face water touches: at a point on it (the nearest point of a face is
+// taken, which must lie within half a spacing), or a distance along an edge of the bed (edge k
+// runs from bed point k to k + 1; edge 0 of a flat floor is the floor) or of an obstacle's polygon
+// (from vertex k to k + 1, in the order given). It reads the load normal to the face: the fluid's
+// pressure, on the face or 2h into the water along its normal, as wall_pressure's placements.
+struct FaceSensorSpot {
+  std::optional<Point> point;
+  int obstacle = -1;  // with edge: -1 the bed, else the obstacle's index
+  int edge = -1;
+  double distance = 0;  // [m] along the edge from its first vertex
+};
+struct FacePressureOutput {
+  std::vector<FaceSensorSpot> sensors;
+  Schedule when;
+  double diameter = 0;  // sensor face along the face [m]; 0: a point
+  std::optional<SensorPlacement> placement;
+};
 
 struct Outputs {
   std::optional<SplashOutput> splash;
   std::optional<RunupOutput> runup;
   std::optional<WallPressureOutput> wall_pressure;
   std::optional<CavityOutput> cavities;
+  std::optional<FacePressureOutput> face_pressure;
   std::optional<FrontOutput> front;
   std::optional<GaugeOutput> gauges;
   std::optional<ProbeOutput> probes;
@@ -207,6 +225,7 @@ struct CountLimits {
   static constexpr std::size_t max_gauges = 256;
   static constexpr std::size_t max_probe_points = 256;
   static constexpr std::size_t max_wall_pressure_heights = 64;
+  static constexpr std::size_t max_face_sensors = 64;
   static constexpr std::size_t max_sample_times = 10000;         // per listed schedule
   static constexpr std::size_t max_validation_times = 64;
   static constexpr std::size_t max_frame_fields = 6;             // each field once

@@ -1,6 +1,7 @@
 #include "engine/scene/scene_geometry.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace dambreak {
@@ -78,6 +79,51 @@ void SceneGeometry::find_wet_faces() {
       if (in_water_region(mid + left * std::max(1.0, norm(mid)))) faces_.push_back({a, b});
     }
   }
+}
+
+FaceSite locate_face_sensor(const CaseConfig& c, const SceneGeometry& g, const FaceSensorSpot& spot, const std::string& at) {
+  const double dx = c.resolution.dx;
+  Point a, b;
+  if (spot.point) {
+    const Point p = *spot.point;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw CaseError(at + "/point", "must be two finite numbers [x, y]");
+    const Face* best = nullptr;
+    double d2 = std::numeric_limits<double>::infinity();
+    for (const Face& f : g.wet_faces()) {
+      const Point q = nearest_on_segment(f.a, f.b, p) - p;
+      if (dot(q, q) < d2) d2 = dot(q, q), best = &f;
+    }
+    if (!best || std::sqrt(d2) > 0.5 * dx)
+      throw CaseError(at + "/point", "lies on no face that water touches (the nearest is " + std::to_string(std::sqrt(d2)) + " m away; at most dx / 2)");
+    a = best->a, b = best->b;
+    const Point along = (b - a) * (1.0 / norm(b - a));
+    return {nearest_on_segment(a, b, p), along, right_of(along) * -1.0};  // faces have water on their left
+  }
+  if (spot.obstacle < 0) {
+    const auto& bed = c.tank.bed;
+    const std::size_t edges = bed.empty() ? 1 : bed.size() - 1;
+    if (spot.edge < 0 || static_cast<std::size_t>(spot.edge) >= edges)
+      throw CaseError(at + "/edge", "the bed has edges 0 to " + std::to_string(edges - 1));
+    a = bed.empty() ? Point{0, 0} : bed[static_cast<std::size_t>(spot.edge)];
+    b = bed.empty() ? Point{c.tank.length, 0} : bed[static_cast<std::size_t>(spot.edge) + 1];
+  } else {
+    if (static_cast<std::size_t>(spot.obstacle) >= c.obstacles.size() || !c.obstacles[static_cast<std::size_t>(spot.obstacle)].polygon())
+      throw CaseError(at + "/obstacle", "must be the index of a polygon obstacle");
+    const auto& outline = c.obstacles[static_cast<std::size_t>(spot.obstacle)].outline;
+    if (spot.edge < 0 || static_cast<std::size_t>(spot.edge) >= outline.size())
+      throw CaseError(at + "/edge", "the polygon has edges 0 to " + std::to_string(outline.size() - 1));
+    a = outline[static_cast<std::size_t>(spot.edge)], b = outline[(static_cast<std::size_t>(spot.edge) + 1) % outline.size()];
+  }
+  const double length = norm(b - a);
+  if (!(spot.distance >= 0 && spot.distance <= length))
+    throw CaseError(at + "/distance", "must lie along the edge, in [0, " + std::to_string(length) + "] m");
+  const Point along = (b - a) * (1.0 / length), on = a + along * spot.distance;
+  // The normal into the water: the side of the face where the water region lies.
+  const Point left = right_of(along) * -1.0, probe = left * (1e-6 * std::max(1.0, norm(on)));
+  const bool water_left = g.in_water_region(on + probe), water_right = g.in_water_region(on - probe);
+  if (water_left == water_right || g.distance_to_wet_face(on) > 1e-9 * std::max(1.0, norm(on)))
+    throw CaseError(at, "lies where no water touches the edge (buried in another solid, or outside the tank)");
+  return {on, along, water_left ? left : left * -1.0};
 }
 
 Point SceneGeometry::nearest_wet_point(Point p) const {

@@ -3,6 +3,7 @@
 // the left wall, along the bed, up the right wall) and each obstacle's outline, clockwise. The
 // faces that water can touch are the pieces of those edges with water beside them: a face buried
 // in another solid is no face.
+#include <string>
 #include <vector>
 
 #include "engine/geometry/bed_profile.hpp"
@@ -35,6 +36,13 @@ class SceneGeometry {
   std::vector<Path> obstacles_;
   std::vector<Face> faces_;
 };
+
+// A face sensor's place: the point on the face, the face's unit tangent and its unit normal into
+// the water. Throws CaseError at `at` for a spot on no face that water touches.
+struct FaceSite {
+  Point at, along, normal;
+};
+FaceSite locate_face_sensor(const CaseConfig& config, const SceneGeometry& geometry, const FaceSensorSpot& spot, const std::string& at);
 
 // An obstacle's solid parts as clockwise polygons: a polygon as given, a rectangle as its
 // corners, cut by its slots into one rectangle each.
