@@ -115,22 +115,39 @@ Tank read_tank(ObjectReader& root) {
   return tank;
 }
 
+void read_velocity(ObjectReader& r, WaterBlock& w) {
+  const json& v = r.array("velocity", kEmptyArray);
+  if (v.empty()) return;
+  if (v.size() != 2) throw CaseError(r.at("velocity"), "must be [vx, vy] in m/s");
+  const auto vs = numbers(v, r.at("velocity"));
+  w.vx = vs[0], w.vy = vs[1];
+}
+
 std::vector<WaterBlock> read_water(ObjectReader& root) {
   std::vector<WaterBlock> blocks;
   const json& water = root.array("water", kEmptyArray);
   for (std::size_t i = 0; i < water.size(); ++i) {
     ObjectReader r(water[i], "/water/" + std::to_string(i));
+    if (const json* outline = r.find("polygon")) {
+      for (const char* box : {"x_min", "x_max", "depth", "level"})
+        if (r.find(box)) throw CaseError(r.at(box), "a polygon of water takes no block fields");
+      WaterBlock w;
+      w.outline = read_outline(*outline, r.at("polygon"), OutlineKind::Closed);
+      if (!w.outline.empty()) {
+        w.x_min = w.x_max = w.outline[0].x;
+        for (const Point& p : w.outline) w.x_min = std::min(w.x_min, p.x), w.x_max = std::max(w.x_max, p.x), w.depth = std::max(w.depth, p.y);
+      }
+      read_velocity(r, w);
+      r.finish();
+      blocks.push_back(w);
+      continue;
+    }
     // `depth` on a flat floor, or `level` filling what lies above the bed below it: one number,
     // the height of the surface above y = 0.
     const bool level = r.find("level") != nullptr;
     if (level && r.find("depth")) throw CaseError(r.at("level"), "give either depth or level, not both");
     WaterBlock w{r.required_number("x_min"), r.required_number("x_max"), level ? r.required_number("level") : r.required_number("depth")};
-    const json& v = r.array("velocity", kEmptyArray);
-    if (!v.empty()) {
-      if (v.size() != 2) throw CaseError(r.at("velocity"), "must be [vx, vy] in m/s");
-      const auto vs = numbers(v, r.at("velocity"));
-      w.vx = vs[0], w.vy = vs[1];
-    }
+    read_velocity(r, w);
     r.finish();
     blocks.push_back(w);
   }
@@ -445,7 +462,9 @@ json case_to_json(const CaseConfig& c) {
   if (!c.tank.bed.empty()) j["tank"]["bed"] = points_json(c.tank.bed);
   j["water"] = json::array();
   for (const auto& w : c.water) {
-    json wj{{"x_min", w.x_min}, {"x_max", w.x_max}, {c.tank.bed.empty() ? "depth" : "level", w.depth}};
+    json wj;
+    if (!w.outline.empty()) wj["polygon"] = points_json(w.outline);
+    else wj = {{"x_min", w.x_min}, {"x_max", w.x_max}, {c.tank.bed.empty() ? "depth" : "level", w.depth}};
     if (w.vx != 0 || w.vy != 0) wj["velocity"] = {w.vx, w.vy};
     j["water"].push_back(wj);
   }

@@ -39,4 +39,18 @@ double DamBreakSolution::depth(double x, double t) const {
 
 double DamBreakSolution::front(double t) const { return x_dam_ + s_ * t; }
 
+InclinedDamBreak::InclinedDamBreak(double h0, double theta, double s_dam, double gravity)
+    : h0_(h0), s_dam_(s_dam), g_cos_(gravity * std::cos(theta)), m_(gravity * std::sin(theta)), c0_(std::sqrt(g_cos_ * h0)) {
+  if (!(h0 > 0) || !(std::abs(theta) < 0.5 * M_PI)) throw std::invalid_argument("an inclined dam break needs h0 > 0 and |theta| < 90 degrees");
+}
+
+double InclinedDamBreak::depth_normal(double s, double t) const {
+  if (t <= 0) return s <= s_dam_ ? h0_ : 0.0;
+  const double xi = (s - s_dam_ - 0.5 * m_ * t * t) / t;
+  if (xi <= -c0_) return h0_;
+  return xi < 2 * c0_ ? (2 * c0_ - xi) * (2 * c0_ - xi) / (9 * g_cos_) : 0.0;
+}
+
+double InclinedDamBreak::front(double t) const { return s_dam_ + 2 * c0_ * t + 0.5 * m_ * t * t; }
+
 }  // namespace dambreak

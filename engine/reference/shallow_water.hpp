@@ -19,4 +19,20 @@ class DamBreakSolution {
   double h0_, h1_, x_dam_, g_, c0_, hm_ = 0, um_ = 0, cm_ = 0, s_ = 0;
 };
 
+// Mangeney, Heinrich & Roche (2000), Pure Appl. Geophys. 157:1081, frictionless: a layer of
+// uniform depth h0 (normal to the bed) released at rest on a plane inclined at theta, the dam at
+// s_dam, s along the plane downhill. Ritter's solution with g cos(theta) for g, carried down the
+// plane at the acceleration m = g sin(theta): xi = (s - s_dam - m t^2 / 2) / t, c0 = sqrt(g cos(theta) h0),
+// h = (2 c0 - xi)^2 / (9 g cos(theta)) for -c0 < xi < 2 c0. Holds until a wave from the layer's
+// upstream end reaches the part compared.
+class InclinedDamBreak {
+ public:
+  InclinedDamBreak(double h0_normal, double theta, double s_dam, double gravity);
+  double depth_normal(double s, double t) const;
+  double front(double t) const;  // s of the leading edge
+
+ private:
+  double h0_, s_dam_, g_cos_, m_, c0_;
+};
+
 }  // namespace dambreak

@@ -55,8 +55,10 @@ double fluid_particle_count(const CaseConfig& c) {
   for (const auto& w : c.water) columns += std::round((w.x_max - w.x_min) / dx);
   // Column by column over a bed; on a flat floor, or past 10 million columns (the cost limit
   // refuses such a case anyway), the blocks' rectangles, an upper bound.
-  if (c.tank.bed.empty() || !(columns <= 1e7)) {
-    for (const auto& w : c.water) fluid += std::round((w.x_max - w.x_min) / dx) * std::round(w.depth / dx);
+  const bool any_polygon = std::any_of(c.water.begin(), c.water.end(), [](const WaterBlock& w) { return !w.outline.empty(); });
+  if (c.tank.bed.empty() || !(columns <= 1e7) || any_polygon) {
+    for (const auto& w : c.water)
+      fluid += w.outline.empty() ? std::round((w.x_max - w.x_min) / dx) * std::round(w.depth / dx) : std::abs(signed_area(w.outline)) / (dx * dx);
     return fluid;
   }
   const BedProfile bed(c.tank.bed);  // each column from the bed up (obstacles not subtracted: an upper bound)
@@ -140,6 +142,17 @@ void validate_water(const CaseConfig& c) {
   for (std::size_t i = 0; i < c.water.size(); ++i) {
     const auto& w = c.water[i];
     const auto at = idx("water", i);
+    if (!w.outline.empty()) {  // a polygon: simple, inside the tank; its box is checked below
+      const auto& p = w.outline;
+      require(p.size() >= 3 && p.size() <= CountLimits::max_outline_points, at + "/polygon", "a polygon needs 3 to max_outline_points vertices");
+      for (std::size_t k = 0; k < p.size(); ++k)
+        require(std::isfinite(p[k].x) && std::isfinite(p[k].y) && p[k].x >= 0 && p[k].x <= c.tank.length && p[k].y >= 0 &&
+                    p[k].y <= c.tank.height,
+                at + "/polygon/" + std::to_string(k), "water must lie inside the tank");
+      if (const auto crossing = first_crossing(p, true))
+        throw CaseError(at + "/polygon/" + std::to_string(crossing->first), "the polygon intersects itself");
+      require(std::abs(signed_area(p)) >= dx * dx, at + "/polygon", "the polygon must hold at least one cell of dx^2");
+    }
     require(std::isfinite(w.x_min) && w.x_min >= 0, at + "/x_min", "water must lie inside the tank (x_min >= 0)");
     require(std::isfinite(w.x_max) && w.x_max <= c.tank.length, at + "/x_max", "water must lie inside the tank (x_max <= tank.length)");
     require(w.x_max - w.x_min >= dx, at + "/x_max", "block must be at least one spacing wide");

@@ -55,6 +55,9 @@ struct WaterBlock {
   double x_min = 0, x_max = 0;
   double depth = 0;  // height of its surface above y = 0 [m] (the JSON's depth, or level over a bed)
   double vx = 0, vy = 0;  // initial velocity [m/s] (a jet); hydrostatic density either way
+  // Non-empty: the water is this polygon (a layer along a slope), hydrostatic below its upper
+  // edge; x_min, x_max and depth are then its bounding box's.
+  std::vector<Point> outline;
 };
 
 struct Slot {  // a horizontal hole through an obstacle, from face to face

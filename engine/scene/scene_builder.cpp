@@ -16,6 +16,19 @@ namespace {
 
 int cells_along(double length, double dx) { return std::max(1, static_cast<int>(std::lround(length / dx))); }
 
+// The water's surface over (x, y) inside a polygon of water: the lowest of its edges above the point.
+double surface_above(const Path& outline, double x, double y) {
+  double top = y;
+  bool found = false;
+  for (std::size_t i = 0, j = outline.size() - 1; i < outline.size(); j = i++) {
+    const Point a = outline[j], b = outline[i];
+    if ((a.x > x) == (b.x > x)) continue;
+    const double yc = a.y + (b.y - a.y) * (x - a.x) / (b.x - a.x);
+    if (yc >= y && (!found || yc < top)) top = yc, found = true;
+  }
+  return top;
+}
+
 struct Builder {
   const CaseConfig& cfg;
   double dx, rho0, g, tait_b, gamma, water_top;
@@ -190,9 +203,9 @@ Scene build_scene(const CaseConfig& cfg) {
     for (int i = 0; i < ni; ++i)
       for (int j = 0; j < nj; ++j) {
         const double x = w.x_min + (i + 0.5) * dx, y = (j + 0.5) * dx;
-        if (b.inside_solid(x, y)) continue;
+        if (b.inside_solid(x, y) || (!w.outline.empty() && !contains(w.outline, {x, y}))) continue;
         if (shape && shape->distance_to_wet_face({x, y}) < 0.5 * dx * (1 - 1e-9)) continue;
-        const double rho = b.density_at(y, w.depth);
+        const double rho = b.density_at(y, w.outline.empty() ? w.depth : surface_above(w.outline, x, y));
         fluid.push_back({x, y, rho, rho * dx * dx, w.vx, w.vy});
       }
     if (fluid.size() == before)

@@ -83,6 +83,25 @@ TEST(OutlineJson, RefusesEachMalformedFormAtItsPointer) {
   EXPECT_EQ(field_of_error(ritter), "/validation/reference");
 }
 
+// Water as a polygon (a layer along a slope): its box is the block's, and it round-trips.
+TEST(OutlineJson, WaterMayBeAPolygon) {
+  json c = sill_case(kBed, kWedge);
+  c["water"][0] = {{"polygon", {{"csv", "0,0\n1.5,0\n1.5,0.3\n0,0.4\n"}}}, {"velocity", {0.5, 0}}};
+  const CaseConfig parsed = parse_and_validate_case(c);
+  const WaterBlock& w = parsed.water[0];
+  EXPECT_EQ(w.outline.size(), 4u);
+  EXPECT_DOUBLE_EQ(w.x_min, 0.0);
+  EXPECT_DOUBLE_EQ(w.x_max, 1.5);
+  EXPECT_DOUBLE_EQ(w.depth, 0.4);
+  EXPECT_DOUBLE_EQ(w.vx, 0.5);
+  EXPECT_EQ(case_to_json(parse_and_validate_case(case_to_json(parsed))), case_to_json(parsed));
+  c["water"][0]["depth"] = 0.2;
+  EXPECT_EQ(field_of_error(c), "/water/0/depth");
+  c["water"][0].erase("depth");
+  c["water"][0]["polygon"] = json::array({{0, 0}, {1.5, 0.3}, {1.5, 0}, {0, 0.3}});
+  EXPECT_EQ(field_of_error(c), "/water/0/polygon/0");  // crosses itself
+}
+
 TEST(OutlineJson, CsvAllowsOneHeaderAndCommentsOnly) {
   EXPECT_EQ(points_from_csv("x,y\n1,2\n", "/p").size(), 1u);
   EXPECT_THROW(points_from_csv("x,y\nu,v\n1,2\n", "/p"), CaseError);  // a second line of words

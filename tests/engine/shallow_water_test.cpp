@@ -47,5 +47,26 @@ TEST(Stoker, ConservesWaterVolume) {
   EXPECT_NEAR(volume(s, t, 0, 6), h0 * x_dam + h1 * 4.0, 1e-5);
 }
 
+// Flat, Mangeney's solution is Ritter's; on an incline it is Ritter's (with g cos theta) moved
+// downhill by g sin(theta) t^2 / 2, and the layer's volume is kept.
+TEST(InclinedDamBreak, IsRitterCarriedDownThePlane) {
+  const double g = 9.81, h0 = 0.2, theta = std::atan(0.1);
+  const InclinedDamBreak flat(h0, 0.0, 1.5, g);
+  const DamBreakSolution ritter(h0, 0.0, 1.5, g);
+  const InclinedDamBreak slope(h0, theta, 1.5, g);
+  const DamBreakSolution ritter_cos(h0, 0.0, 1.5, g * std::cos(theta));
+  for (double t : {0.1, 0.3, 0.5})
+    for (double s = 0.5; s < 4.0; s += 0.05) {
+      EXPECT_NEAR(flat.depth_normal(s, t), ritter.depth(s, t), 1e-12);
+      EXPECT_NEAR(slope.depth_normal(s + 0.5 * g * std::sin(theta) * t * t, t), ritter_cos.depth(s, t), 1e-12);
+    }
+  EXPECT_NEAR(slope.front(0.4) - flat.front(0.4), 0.5 * g * std::sin(theta) * 0.16 - 2 * 0.4 * (std::sqrt(g * h0) - std::sqrt(g * std::cos(theta) * h0)), 1e-12);
+  double volume = 0;
+  for (double s = 0.0; s < 6.0; s += 1e-4) volume += 1e-4 * slope.depth_normal(s + 0.5e-4, 0.5);
+  // The solution's layer runs on upstream without end, moved downhill with the rest: from s = 0
+  // it holds the layer to the dam and the stretch it has moved.
+  EXPECT_NEAR(volume, h0 * (1.5 + 0.5 * g * std::sin(theta) * 0.25), 1e-4);
+}
+
 }  // namespace
 }  // namespace dambreak
