@@ -54,33 +54,31 @@ std::string xml_name(const std::string& s) {  // field names are ours, but never
   return out;
 }
 
-}  // namespace
-
-std::string vtu_points(const PointSet& ps) {
-  const std::size_t n = ps.x.size();
-  if (ps.y.size() != n) throw std::invalid_argument("x and y differ in length");
+// Points (z = 0) with their fields, and cells of one VTK type, each `per_cell` points in order.
+std::string unstructured_grid(const std::vector<double>& x, const std::vector<double>& y, const std::vector<std::pair<std::string, std::vector<double>>>& fields,
+                              const std::vector<std::int64_t>& connectivity, std::size_t per_cell, std::uint8_t cell_type) {
+  const std::size_t n = x.size(), cells = connectivity.size() / per_cell;
+  if (y.size() != n) throw std::invalid_argument("x and y differ in length");
   Arrays arrays;
-  for (const auto& [name, values] : ps.fields) {
+  for (const auto& [name, values] : fields) {
     if (values.size() != n) throw std::invalid_argument("field '" + name + "' has " + std::to_string(values.size()) + " values for " + std::to_string(n) + " points");
     arrays.add("type=\"Float64\" Name=\"" + xml_name(name) + "\"", values);
   }
   std::vector<double> xyz(3 * n, 0.0);
-  std::vector<std::int64_t> connectivity(n), offsets(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    xyz[3 * i] = ps.x[i], xyz[3 * i + 1] = ps.y[i];
-    connectivity[i] = static_cast<std::int64_t>(i), offsets[i] = static_cast<std::int64_t>(i + 1);
-  }
+  for (std::size_t i = 0; i < n; ++i) xyz[3 * i] = x[i], xyz[3 * i + 1] = y[i];
+  std::vector<std::int64_t> offsets(cells);
+  for (std::size_t c = 0; c < cells; ++c) offsets[c] = static_cast<std::int64_t>((c + 1) * per_cell);
   arrays.add("type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"", xyz);
   arrays.add("type=\"Int64\" Name=\"connectivity\"", connectivity);
   arrays.add("type=\"Int64\" Name=\"offsets\"", offsets);
-  arrays.add("type=\"UInt8\" Name=\"types\"", std::vector<std::uint8_t>(n, 1));  // VTK_VERTEX
+  arrays.add("type=\"UInt8\" Name=\"types\"", std::vector<std::uint8_t>(cells, cell_type));
   arrays.layout();
-  const std::size_t f = ps.fields.size();
+  const std::size_t f = fields.size();
   std::ostringstream xml;
   xml << "<?xml version=\"1.0\"?>\n"
       << "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n"
       << "  <UnstructuredGrid>\n"
-      << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << n << "\">\n"
+      << "    <Piece NumberOfPoints=\"" << n << "\" NumberOfCells=\"" << cells << "\">\n"
       << "      <PointData>\n";
   for (std::size_t k = 0; k < f; ++k) xml << arrays.tag(k, "        ");
   xml << "      </PointData>\n      <Points>\n" << arrays.tag(f, "        ") << "      </Points>\n      <Cells>\n"
@@ -90,6 +88,28 @@ std::string vtu_points(const PointSet& ps) {
       << "  <AppendedData encoding=\"raw\">\n_" << arrays.appended() << "\n  </AppendedData>\n"
       << "</VTKFile>\n";
   return xml.str();
+}
+
+}  // namespace
+
+std::string vtu_points(const PointSet& ps) {
+  std::vector<std::int64_t> connectivity(ps.x.size());
+  for (std::size_t i = 0; i < connectivity.size(); ++i) connectivity[i] = static_cast<std::int64_t>(i);
+  return unstructured_grid(ps.x, ps.y, ps.fields, connectivity, 1, 1);  // VTK_VERTEX
+}
+
+std::string vtu_outlines(const std::vector<Outline>& outlines) {
+  std::vector<double> x, y, part;
+  std::vector<std::int64_t> connectivity;
+  for (std::size_t k = 0; k < outlines.size(); ++k) {
+    const auto& [points, closed] = outlines[k];
+    const std::size_t first = x.size();
+    for (const Point& p : points) x.push_back(p.x), y.push_back(p.y), part.push_back(static_cast<double>(k));
+    const std::size_t n = points.size(), segments = n < 2 ? 0 : (closed ? n : n - 1);
+    for (std::size_t i = 0; i < segments; ++i)
+      connectivity.push_back(static_cast<std::int64_t>(first + i)), connectivity.push_back(static_cast<std::int64_t>(first + (i + 1) % n));
+  }
+  return unstructured_grid(x, y, {{"outline", part}}, connectivity, 2, 3);  // VTK_LINE
 }
 
 std::string frame_vtu(const nlohmann::json& result, std::size_t k) {

@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include "engine/geometry/point.hpp"
+
 namespace dambreak::api {
 
 struct PointSet {
@@ -18,6 +20,13 @@ struct PointSet {
 };
 
 std::string vtu_points(const PointSet& points);
+// A scene's outlines as line segments (VTK_LINE cells), with the point field `outline` giving
+// each point's outline index: the tank's path (open) and each obstacle's (closed).
+struct Outline {
+  std::vector<Point> points;
+  bool closed = false;
+};
+std::string vtu_outlines(const std::vector<Outline>& outlines);
 // Frame k of a result JSON (its fields must hold x and y); throws std::invalid_argument otherwise.
 std::string frame_vtu(const nlohmann::json& result, std::size_t k);
 // A ParaView collection of (time, file name) pairs.

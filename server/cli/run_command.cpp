@@ -6,6 +6,7 @@
 #include "api/json/case_json.hpp"
 #include "api/formats/vtk_frames.hpp"
 #include "api/json/result_json.hpp"
+#include "engine/scene/scene_geometry.hpp"
 #include "server/cli/case_source.hpp"
 #include "server/cli/commands.hpp"
 #include "server/cli/progress_bar.hpp"
@@ -15,7 +16,8 @@ namespace dambreak::cli {
 
 namespace {
 // --vtk DIR: frame_NNNN.vtu for each frame, walls.vtu (wall and obstacle particles, with their
-// density and pressure at the end), and frames.pvd giving ParaView each frame's time.
+// density and pressure at the end), geometry.vtu (the tank's and obstacles' outlines as lines),
+// and frames.pvd giving ParaView each frame's time.
 void write_vtk(const std::filesystem::path& dir, const nlohmann::json& result, const Simulation& sim) {
   std::filesystem::create_directories(dir);
   auto write = [&](const std::string& name, const std::string& content) {
@@ -32,6 +34,10 @@ void write_vtk(const std::filesystem::path& dir, const nlohmann::json& result, c
   const ParticleStore& w = sim.walls();
   auto vec = [](const Field& f) { return std::vector<double>(f.data(), f.data() + f.size()); };
   write("walls.vtu", api::vtu_points({vec(w.x), vec(w.y), {{"rho", vec(w.rho)}, {"p", vec(w.p)}}}));
+  const SceneGeometry geometry(sim.config());
+  std::vector<api::Outline> outlines{{geometry.tank_outline(), false}};
+  for (const Path& o : geometry.obstacles()) outlines.push_back({o, true});
+  write("geometry.vtu", api::vtu_outlines(outlines));
   write("frames.pvd", api::pvd_collection(files));
 }
 }  // namespace

@@ -36,5 +36,21 @@ with tempfile.TemporaryDirectory() as work:
         values += n * 6
     walls = meshio.read(os.path.join(vtk, "walls.vtu"))
     assert walls.points.shape[0] == result["stats"]["wall_particles"], walls.points.shape
+    # The scene's outlines: a bed with a sill and a triangle standing in the pool, as line segments.
+    shaped_out, shaped_vtk = os.path.join(work, "shaped.json"), os.path.join(work, "shaped")
+    wedge = [[33.0, 0.0], [34.0, 0.0], [33.5, 0.3]]
+    subprocess.run([dambreak, "run", "--preset", "triangular-sill", "--set", "resolution.dx=0.1", "--set", "time.end=0.02",
+                    "--set", "validation=null", "--set", "outputs=null", "--set", 'obstacles=[{"polygon": %s}]' % json.dumps(wedge),
+                    "--out", shaped_out, "--vtk", shaped_vtk, "--quiet"], check=True)
+    geometry = meshio.read(os.path.join(shaped_vtk, "geometry.vtu"))
+    bed = [[0, 0], [25.5, 0], [28.5, 0.4], [31.5, 0], [38, 0]]
+    tank = [[0, 1.2]] + bed + [[38, 1.2]]
+    assert geometry.cells[0].type == "line", geometry.cells[0].type
+    segments = geometry.cells[0].data
+    assert len(segments) == len(tank) - 1 + len(wedge), len(segments)
+    ends = {tuple(np.round(geometry.points[i, :2], 12)) for seg in segments for i in seg}
+    assert ends == {tuple(map(float, p)) for p in tank + wedge}, ends
+    part = geometry.point_data["outline"]
+    assert sorted(set(part.tolist())) == [0.0, 1.0], set(part.tolist())
     print(f"meshio {meshio.__version__} read {len(sets)} frames ({values} values, all equal to the JSON) and "
-          f"{walls.points.shape[0]} wall particles")
+          f"{walls.points.shape[0]} wall particles, and a shaped scene's {len(segments)} outline segments")
