@@ -29,6 +29,30 @@ double surface_above(const Path& outline, double x, double y) {
   return top;
 }
 
+// Points kept at least `apart` from each other, found by cells of side `cell`.
+class SpacedPoints {
+ public:
+  SpacedPoints(double apart, double cell) : apart2_(apart * apart), cell_(cell) {}
+  bool crowded(Point p) const {
+    const long ci = cell_of(p.x), cj = cell_of(p.y);
+    for (long i = ci - 1; i <= ci + 1; ++i)
+      for (long j = cj - 1; j <= cj + 1; ++j) {
+        const auto it = kept_.find(key(i, j));
+        if (it == kept_.end()) continue;
+        for (const Point& q : it->second)
+          if (dot(q - p, q - p) < apart2_) return true;
+      }
+    return false;
+  }
+  void keep(Point p) { kept_[key(cell_of(p.x), cell_of(p.y))].push_back(p); }
+
+ private:
+  long cell_of(double v) const { return std::lround(std::floor(v / cell_)); }
+  static long long key(long i, long j) { return i * 4000003LL + j; }
+  double apart2_, cell_;
+  std::unordered_map<long long, std::vector<Point>> kept_;
+};
+
 struct Builder {
   const CaseConfig& cfg;
   double dx, rho0, g, tait_b, gamma, water_top;
@@ -83,31 +107,23 @@ struct Builder {
   // A point is kept in the solid within the rows' depth of a wet face and at least 0.6 dx from
   // every point kept before it: rows moved past a concave corner, or into another solid, overlap.
   // One row (repulsive walls) carries the unit normal towards its face.
-  void shape_walls(std::vector<NewParticle>& walls, int layers) const {
-    const double depth = layers * dx, apart2 = 0.36 * dx * dx;
-    std::unordered_map<long long, std::vector<Point>> kept;  // by cell of side dx
-    auto key = [&](long i, long j) { return i * 4000003LL + j; };
-    auto crowded = [&](Point p) {
-      const long ci = std::lround(std::floor(p.x / dx)), cj = std::lround(std::floor(p.y / dx));
-      for (long i = ci - 1; i <= ci + 1; ++i)
-        for (long j = cj - 1; j <= cj + 1; ++j) {
-          const auto it = kept.find(key(i, j));
-          if (it == kept.end()) continue;
-          for (const Point& q : it->second)
-            if (dot(q - p, q - p) < apart2) return true;
-        }
-      return false;
-    };
+  std::vector<std::pair<Path, bool>> solid_paths() const {
     std::vector<std::pair<Path, bool>> paths{{shape->tank_outline(), false}};
     for (const Path& o : shape->obstacles()) paths.push_back({o, true});
+    return paths;
+  }
+  void shape_walls(std::vector<NewParticle>& walls, int layers) const {
+    const double depth = layers * dx;
+    SpacedPoints kept(0.6 * dx, dx);
+    const auto paths = solid_paths();
     for (int k = 0; k < layers; ++k)
       for (const auto& [path, closed] : paths)
         for (const Point& p : sample_path(offset_to_right(path, closed, (k + 0.5) * dx), closed, dx)) {
           if (shape->in_water_region(p)) continue;
           const Point face = shape->nearest_wet_point(p), to_face = face - p;
           const double d = norm(to_face);
-          if (d < 0.25 * dx || d > depth || crowded(p)) continue;
-          kept[key(std::lround(std::floor(p.x / dx)), std::lround(std::floor(p.y / dx)))].push_back(p);
+          if (d < 0.25 * dx || d > depth || kept.crowded(p)) continue;
+          kept.keep(p);
           const double nx = layers == 1 ? to_face.x / d : 0, ny = layers == 1 ? to_face.y / d : 0;
           walls.push_back({p.x, p.y, density_at(p.y, surface_near(p.x)), rho0 * dx * dx, 0, 0, nx, ny});
         }
@@ -200,14 +216,18 @@ Scene build_scene(const CaseConfig& cfg) {
     const auto& w = cfg.water[k];
     const int ni = cells_along(w.x_max - w.x_min, dx), nj = cells_along(w.depth, dx);
     const std::size_t before = fluid.size();
+    std::vector<Point> cells;
     for (int i = 0; i < ni; ++i)
       for (int j = 0; j < nj; ++j) {
         const double x = w.x_min + (i + 0.5) * dx, y = (j + 0.5) * dx;
         if (b.inside_solid(x, y) || (!w.outline.empty() && !contains(w.outline, {x, y}))) continue;
         if (shape && shape->distance_to_wet_face({x, y}) < 0.5 * dx * (1 - 1e-9)) continue;
-        const double rho = b.density_at(y, w.outline.empty() ? w.depth : surface_above(w.outline, x, y));
-        fluid.push_back({x, y, rho, rho * dx * dx, w.vx, w.vy});
+        cells.push_back({x, y});
       }
+    for (const Point& p : cells) {
+      const double rho = b.density_at(p.y, w.outline.empty() ? w.depth : surface_above(w.outline, p.x, p.y));
+      fluid.push_back({p.x, p.y, rho, rho * dx * dx, w.vx, w.vy});
+    }
     if (fluid.size() == before)
       throw CaseError("/water/" + std::to_string(k), "holds no water: the block lies under the bed or inside an obstacle");
   }
