@@ -165,11 +165,12 @@ std::vector<Obstacle> read_obstacles(ObjectReader& root) {
         if (r.find(rect)) throw CaseError(r.at(rect), "a polygon obstacle takes no rectangle fields");
       Obstacle o;
       o.outline = read_outline(*outline, r.at("polygon"), OutlineKind::Closed);
+      o.name = r.string("name", "");
       r.finish();
       list.push_back(std::move(o));
       continue;
     }
-    Obstacle o{r.required_number("x_min"), r.required_number("width"), r.required_number("height"), {}, {}};
+    Obstacle o{r.required_number("x_min"), r.required_number("width"), r.required_number("height"), {}, {}, r.string("name", "")};
     const json& slots = r.array("slots", kEmptyArray);
     for (std::size_t k = 0; k < slots.size(); ++k) {
       ObjectReader s(slots[k], at + "/slots/" + std::to_string(k));
@@ -279,7 +280,8 @@ void read_output(OutputKind kind, ObjectReader& q, Outputs& o) {
           const auto xy = numbers(*p, s.at("point"));
           spot.point = Point{xy[0], xy[1]};
         } else {
-          spot.obstacle = s.integer("obstacle", -1);
+          if (const json* o = s.find("obstacle"); o && o->is_string()) spot.obstacle_name = o->get<std::string>();
+          else spot.obstacle = s.integer("obstacle", -1);
           if (!s.find("edge")) throw CaseError(s.at("edge"), "required: the edge's first vertex (or give a point)");
           spot.edge = s.integer("edge", -1);
           spot.distance = s.required_number("distance");
@@ -436,7 +438,8 @@ json output_json(OutputKind kind, const CaseConfig& c) {
           continue;
         }
         json sj{{"edge", s.edge}, {"distance", s.distance}};
-        if (s.obstacle >= 0) sj["obstacle"] = s.obstacle;
+        if (!s.obstacle_name.empty()) sj["obstacle"] = s.obstacle_name;
+        else if (s.obstacle >= 0) sj["obstacle"] = s.obstacle;
         o["sensors"].push_back(sj);
       }
       if (f.diameter > 0) o["diameter"] = f.diameter;
@@ -471,10 +474,13 @@ json case_to_json(const CaseConfig& c) {
   if (!c.obstacles.empty()) {
     for (const auto& o : c.obstacles) {
       if (o.polygon()) {
-        j["obstacles"].push_back({{"polygon", points_json(o.outline)}});
+        json pj{{"polygon", points_json(o.outline)}};
+        if (!o.name.empty()) pj["name"] = o.name;
+        j["obstacles"].push_back(pj);
         continue;
       }
       json oj{{"x_min", o.x_min}, {"width", o.width}, {"height", o.height}};
+      if (!o.name.empty()) oj["name"] = o.name;
       for (const auto& s : o.slots) oj["slots"].push_back({{"y_min", s.y_min}, {"y_max", s.y_max}});
       j["obstacles"].push_back(oj);
     }

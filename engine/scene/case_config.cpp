@@ -171,7 +171,10 @@ void validate_obstacles(const CaseConfig& c) {
   for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
     const auto& o = c.obstacles[i];
     const auto at = idx("obstacles", i);
-    if (o.polygon()) continue;  // validate_shapes
+    require(o.name.size() <= 64, at + "/name", "at most 64 characters");
+    for (std::size_t j = 0; j < i && !o.name.empty(); ++j)
+      require(c.obstacles[j].name != o.name, at + "/name", "obstacle " + std::to_string(j) + " has this name already");
+    if (o.polygon()) continue;  // validate_polygons
     require(std::isfinite(o.width) && o.width >= dx, at + "/width", "obstacle must be at least one spacing wide");
     require(std::isfinite(o.height) && o.height >= dx, at + "/height", "obstacle must be at least one spacing high");
     require(o.height <= c.tank.height, at + "/height", "obstacle must not stand above the tank walls");

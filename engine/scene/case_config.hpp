@@ -70,6 +70,7 @@ struct Obstacle {
   double x_min = 0, width = 0, height = 0;
   std::vector<Slot> slots;     // empty: solid
   std::vector<Point> outline;  // non-empty: a polygon, and the rectangle's fields are unused
+  std::string name;            // optional; face sensors may name it
   bool polygon() const { return !outline.empty(); }
 };
 
@@ -154,6 +155,7 @@ struct FaceSensorSpot {
   int obstacle = -1;  // with edge: -1 the bed, else the obstacle's index
   int edge = -1;
   double distance = 0;  // [m] along the edge from its first vertex
+  std::string obstacle_name;  // or the obstacle by its name
 };
 struct FacePressureOutput {
   std::vector<FaceSensorSpot> sensors;

@@ -99,7 +99,13 @@ FaceSite locate_face_sensor(const CaseConfig& c, const SceneGeometry& g, const F
     const Point along = (b - a) * (1.0 / norm(b - a));
     return {nearest_on_segment(a, b, p), along, right_of(along) * -1.0};  // faces have water on their left
   }
-  if (spot.obstacle < 0) {
+  int obstacle = spot.obstacle;
+  if (!spot.obstacle_name.empty()) {
+    const auto named = std::find_if(c.obstacles.begin(), c.obstacles.end(), [&](const Obstacle& o) { return o.name == spot.obstacle_name; });
+    if (named == c.obstacles.end()) throw CaseError(at + "/obstacle", "no obstacle is named '" + spot.obstacle_name + "'");
+    obstacle = static_cast<int>(named - c.obstacles.begin());
+  }
+  if (obstacle < 0) {
     const auto& bed = c.tank.bed;
     const std::size_t edges = bed.empty() ? 1 : bed.size() - 1;
     if (spot.edge < 0 || static_cast<std::size_t>(spot.edge) >= edges)
@@ -107,9 +113,9 @@ FaceSite locate_face_sensor(const CaseConfig& c, const SceneGeometry& g, const F
     a = bed.empty() ? Point{0, 0} : bed[static_cast<std::size_t>(spot.edge)];
     b = bed.empty() ? Point{c.tank.length, 0} : bed[static_cast<std::size_t>(spot.edge) + 1];
   } else {
-    if (static_cast<std::size_t>(spot.obstacle) >= c.obstacles.size() || !c.obstacles[static_cast<std::size_t>(spot.obstacle)].polygon())
-      throw CaseError(at + "/obstacle", "must be the index of a polygon obstacle");
-    const auto& outline = c.obstacles[static_cast<std::size_t>(spot.obstacle)].outline;
+    if (static_cast<std::size_t>(obstacle) >= c.obstacles.size() || !c.obstacles[static_cast<std::size_t>(obstacle)].polygon())
+      throw CaseError(at + "/obstacle", "must name a polygon obstacle (by its index or its name)");
+    const auto& outline = c.obstacles[static_cast<std::size_t>(obstacle)].outline;
     if (spot.edge < 0 || static_cast<std::size_t>(spot.edge) >= outline.size())
       throw CaseError(at + "/edge", "the polygon has edges 0 to " + std::to_string(outline.size() - 1));
     a = outline[static_cast<std::size_t>(spot.edge)], b = outline[(static_cast<std::size_t>(spot.edge) + 1) % outline.size()];

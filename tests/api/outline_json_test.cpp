@@ -83,6 +83,32 @@ TEST(OutlineJson, RefusesEachMalformedFormAtItsPointer) {
   EXPECT_EQ(field_of_error(ritter), "/validation/reference");
 }
 
+// A face sensor names its obstacle by index or by name, and sits on the face there.
+TEST(OutlineJson, FaceSensorsFindTheirEdgeByIndexOrName) {
+  json c = sill_case(kBed, kWedge);
+  c["obstacles"][0]["name"] = "wedge";
+  c["outputs"] = {{"face_pressure", {{"every", 0.01},
+                                     {"sensors", {{{"obstacle", "wedge"}, {"edge", 1}, {"distance", 0.1}},
+                                                  {{"obstacle", 0}, {"edge", 1}, {"distance", 0.1}},
+                                                  {{"edge", 0}, {"distance", 0.75}},
+                                                  {{"point", {1.75, 0.15}}}}}}}};
+  const CaseConfig parsed = parse_and_validate_case(c);
+  EXPECT_EQ(case_to_json(parse_and_validate_case(case_to_json(parsed))), case_to_json(parsed));
+  c["outputs"]["face_pressure"]["sensors"][0]["obstacle"] = "sill";
+  EXPECT_EQ(field_of_error(c), "/outputs/face_pressure/sensors/0/obstacle");
+  c["outputs"]["face_pressure"]["sensors"][0] = {{"edge", 4}, {"distance", 0.1}};  // the bed has edges 0 to 3
+  EXPECT_EQ(field_of_error(c), "/outputs/face_pressure/sensors/0/edge");
+  c["outputs"]["face_pressure"]["sensors"][0] = {{"edge", 0}, {"distance", 2.0}};  // past the edge's 1.5 m
+  EXPECT_EQ(field_of_error(c), "/outputs/face_pressure/sensors/0/distance");
+  c["outputs"]["face_pressure"]["sensors"][0] = {{"point", {1.0, 0.3}}};  // in the water, off every face
+  EXPECT_EQ(field_of_error(c), "/outputs/face_pressure/sensors/0/point");
+  c["outputs"]["face_pressure"]["sensors"][0] = {{"obstacle", 0}, {"edge", 0}, {"distance", 0.2}};  // the wedge's buried foot
+  EXPECT_EQ(field_of_error(c), "/outputs/face_pressure/sensors/0");
+  json twice = sill_case(kBed, kWedge);
+  twice["obstacles"] = {{{"polygon", kWedge}, {"name", "a"}}, {{"x_min", 0.6}, {"width", 0.1}, {"height", 0.1}, {"name", "a"}}};
+  EXPECT_EQ(field_of_error(twice), "/obstacles/1/name");
+}
+
 // Water as a polygon (a layer along a slope): its box is the block's, and it round-trips.
 TEST(OutlineJson, WaterMayBeAPolygon) {
   json c = sill_case(kBed, kWedge);
