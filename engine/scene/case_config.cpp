@@ -112,6 +112,10 @@ void check_counts(const CaseConfig& c) {
     require_count(c.obstacles[i].outline.size(), L::max_outline_points, idx("obstacles", i) + "/polygon", "max_outline_points");
   }
   require_count(c.tank.bed.size(), L::max_outline_points, "/tank/bed", "max_outline_points");
+  std::size_t scene_points = c.tank.bed.size();
+  for (const auto& o : c.obstacles) scene_points += o.outline.size();
+  for (const auto& w : c.water) scene_points += w.outline.size();
+  require_count(scene_points, L::max_scene_points, "/obstacles", "max_scene_points: the bed's and the polygons' points together");
   const auto& o = c.outputs;
   if (o.gauges) require_count(o.gauges->x.size(), L::max_gauges, "/outputs/gauges/x", "max_gauges");
   if (o.probes) require_count(o.probes->points.size(), L::max_probe_points, "/outputs/probes/points", "max_probe_points");

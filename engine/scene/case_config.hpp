@@ -227,6 +227,8 @@ struct CountLimits {
   static constexpr std::size_t max_obstacles = 16;
   static constexpr std::size_t max_slots = 32;                   // per obstacle
   static constexpr std::size_t max_outline_points = 1000;        // per polygon, and in the bed
+  // In the bed and every polygon together: finding the wet faces cuts each edge by every other.
+  static constexpr std::size_t max_scene_points = 2000;
   static constexpr std::size_t max_gauges = 256;
   static constexpr std::size_t max_probe_points = 256;
   static constexpr std::size_t max_wall_pressure_heights = 64;
