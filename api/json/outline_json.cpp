@@ -1,5 +1,6 @@
 #include "api/json/outline_json.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -83,7 +84,9 @@ std::vector<Point> points_from_csv(const std::string& text, const std::string& a
     if (f.empty()) continue;
     double x = 0, y = 0;
     const bool numeric = f.size() == 2 && parse_number(f[0], x) && parse_number(f[1], y);
-    if (!numeric && header_allowed && out.empty()) {  // a header such as "x,y"
+    double ignored = 0;
+    const bool has_word = std::any_of(f.begin(), f.end(), [&](const std::string& w) { return !parse_number(w, ignored); });
+    if (!numeric && has_word && header_allowed && out.empty()) {  // a header such as "x,y", never a row of numbers
       header_allowed = false;
       continue;
     }

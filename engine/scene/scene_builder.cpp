@@ -216,18 +216,14 @@ Scene build_scene(const CaseConfig& cfg) {
     const auto& w = cfg.water[k];
     const int ni = cells_along(w.x_max - w.x_min, dx), nj = cells_along(w.depth, dx);
     const std::size_t before = fluid.size();
-    std::vector<Point> cells;
     for (int i = 0; i < ni; ++i)
       for (int j = 0; j < nj; ++j) {
         const double x = w.x_min + (i + 0.5) * dx, y = (j + 0.5) * dx;
         if (b.inside_solid(x, y) || (!w.outline.empty() && !contains(w.outline, {x, y}))) continue;
         if (shape && shape->distance_to_wet_face({x, y}) < 0.5 * dx * (1 - 1e-9)) continue;
-        cells.push_back({x, y});
+        const double rho = b.density_at(y, w.outline.empty() ? w.depth : surface_above(w.outline, x, y));
+        fluid.push_back({x, y, rho, rho * dx * dx, w.vx, w.vy});
       }
-    for (const Point& p : cells) {
-      const double rho = b.density_at(p.y, w.outline.empty() ? w.depth : surface_above(w.outline, p.x, p.y));
-      fluid.push_back({p.x, p.y, rho, rho * dx * dx, w.vx, w.vy});
-    }
     if (fluid.size() == before)
       throw CaseError("/water/" + std::to_string(k), "holds no water: the block lies under the bed or inside an obstacle");
   }

@@ -87,14 +87,10 @@ FaceSite locate_face_sensor(const CaseConfig& c, const SceneGeometry& g, const F
   if (spot.point) {
     const Point p = *spot.point;
     if (!std::isfinite(p.x) || !std::isfinite(p.y)) throw CaseError(at + "/point", "must be two finite numbers [x, y]");
-    const Face* best = nullptr;
-    double d2 = std::numeric_limits<double>::infinity();
-    for (const Face& f : g.wet_faces()) {
-      const Point q = nearest_on_segment(f.a, f.b, p) - p;
-      if (dot(q, q) < d2) d2 = dot(q, q), best = &f;
-    }
-    if (!best || std::sqrt(d2) > 0.5 * dx)
-      throw CaseError(at + "/point", "lies on no face that water touches (the nearest is " + std::to_string(std::sqrt(d2)) + " m away; at most dx / 2)");
+    const Face* best = g.nearest_wet_face(p);
+    const double away = best ? norm(nearest_on_segment(best->a, best->b, p) - p) : INFINITY;
+    if (!(away <= 0.5 * dx))
+      throw CaseError(at + "/point", "lies on no face that water touches (the nearest is " + std::to_string(away) + " m away; at most dx / 2)");
     a = best->a, b = best->b;
     const Point along = (b - a) * (1.0 / norm(b - a));
     return {nearest_on_segment(a, b, p), along, right_of(along) * -1.0};  // faces have water on their left
@@ -132,14 +128,19 @@ FaceSite locate_face_sensor(const CaseConfig& c, const SceneGeometry& g, const F
   return {on, along, water_left ? left : left * -1.0};
 }
 
-Point SceneGeometry::nearest_wet_point(Point p) const {
-  Point best = p;
+const Face* SceneGeometry::nearest_wet_face(Point p) const {
+  const Face* best = nullptr;
   double d2 = std::numeric_limits<double>::infinity();
   for (const Face& f : faces_) {
-    const Point q = nearest_on_segment(f.a, f.b, p), d = q - p;
-    if (dot(d, d) < d2) d2 = dot(d, d), best = q;
+    const Point d = nearest_on_segment(f.a, f.b, p) - p;
+    if (dot(d, d) < d2) d2 = dot(d, d), best = &f;
   }
   return best;
+}
+
+Point SceneGeometry::nearest_wet_point(Point p) const {
+  const Face* f = nearest_wet_face(p);
+  return f ? nearest_on_segment(f->a, f->b, p) : p;
 }
 
 }  // namespace dambreak

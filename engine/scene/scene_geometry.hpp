@@ -25,6 +25,7 @@ class SceneGeometry {
   // Inside the tank, above the bed and outside every obstacle.
   bool in_water_region(Point p) const;
   const std::vector<Face>& wet_faces() const { return faces_; }
+  const Face* nearest_wet_face(Point p) const;  // nullptr in a scene with no wet face
   Point nearest_wet_point(Point p) const;
   double distance_to_wet_face(Point p) const { return norm(nearest_wet_point(p) - p); }
 

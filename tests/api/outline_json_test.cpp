@@ -133,6 +133,7 @@ TEST(OutlineJson, CsvAllowsOneHeaderAndCommentsOnly) {
   EXPECT_THROW(points_from_csv("x,y\nu,v\n1,2\n", "/p"), CaseError);  // a second line of words
   EXPECT_THROW(points_from_csv("1,2\nx,y\n", "/p"), CaseError);       // words after a point
   EXPECT_THROW(points_from_csv("1,2,3\n", "/p"), CaseError);
+  EXPECT_THROW(points_from_csv("1,2,3\n4,5\n", "/p"), CaseError);  // a row of numbers is no header to skip
   EXPECT_THROW(points_from_csv("1,inf\n", "/p"), CaseError);
   EXPECT_EQ(points_from_csv("# outline\n1e-1 , 2.5E0\r\n", "/p")[0], (Point{0.1, 2.5}));
 }

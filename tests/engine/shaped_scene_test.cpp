@@ -23,12 +23,9 @@ CaseConfig sill_basin(BoundaryKind walls = BoundaryKind::Dynamic) {
   return c;
 }
 
-double nearest(const ParticleStore& p, Point q, Eigen::Index* which = nullptr) {
+double nearest(const ParticleStore& p, Point q) {
   double best = 1e300;
-  for (Eigen::Index i = 0; i < p.x.size(); ++i) {
-    const double d = std::hypot(p.x[i] - q.x, p.y[i] - q.y);
-    if (d < best) best = d, which ? *which = i : 0;
-  }
+  for (Eigen::Index i = 0; i < p.x.size(); ++i) best = std::min(best, std::hypot(p.x[i] - q.x, p.y[i] - q.y));
   return best;
 }
 
