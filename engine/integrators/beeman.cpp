@@ -15,16 +15,19 @@ namespace dambreak {
 
 namespace {
 
-enum Saved { kVx, kVy, kRho, kAx0, kAy0, kDrho0, kAx1, kAy1, kDrho1, kCount };
+// The fields of the third axis follow the others, in 3D stores only.
+enum Saved { kVx, kVy, kRho, kAx0, kAy0, kDrho0, kAx1, kAy1, kDrho1, kCount2D, kVz = kCount2D, kAz0, kAz1, kCount3D };
+int saved_fields(Stores stores) { return stores.empty() || !stores[0]->three_d() ? kCount2D : kCount3D; }
 
 class Beeman final : public Integrator {
  public:
   explicit Beeman(ThreadTeam* team) : team_(team) {}
   void start(Stores stores, const RatesFn& rates) override {
-    first_ = add_integrator_fields(stores, kCount);
+    first_ = add_integrator_fields(stores, saved_fields(stores));
     rates();
     for (ParticleStore* s : stores) {  // a(t - dp) = a(t) for the first step
       f(*s, kAx0) = s->ax, f(*s, kAy0) = s->ay, f(*s, kDrho0) = s->drho;
+      if (s->three_d()) f(*s, kAz0) = s->az;
     }
   }
 
@@ -35,6 +38,7 @@ class Beeman final : public Integrator {
     for (ParticleStore* s : stores) {
       correct(*s, dt, dp);
       f(*s, kAx0).swap(f(*s, kAx1)), f(*s, kAy0).swap(f(*s, kAy1)), f(*s, kDrho0).swap(f(*s, kDrho1));
+      if (s->three_d()) f(*s, kAz0).swap(f(*s, kAz1));
     }
     previous_dt_ = dt;
   }
@@ -53,8 +57,10 @@ class Beeman final : public Integrator {
     double* const saved[] = {f(s, kVx).data(), f(s, kVy).data(), f(s, kRho).data()};
     for_each_stretch(team_, static_cast<std::int64_t>(s.size()), [&](std::int64_t lo, std::int64_t hi) {
       predict_stretch(lo, hi, dt, dp, state, rates, saved);
+      if (s.three_d()) predict_axis_stretch(lo, hi, dt, dp, s.z.data(), s.vz.data(), s.az.data(), f(s, kAz0).data(), f(s, kVz).data());
     });
     s.ax.swap(f(s, kAx1)), s.ay.swap(f(s, kAy1)), s.drho.swap(f(s, kDrho1));
+    if (s.three_d()) s.az.swap(f(s, kAz1));
   }
   DAMBREAK_VECTOR_CLONES static void predict_stretch(std::int64_t lo, std::int64_t hi, double dt, double dp, double* const (&state)[5],
                               const double* const (&rates)[6], double* const (&saved)[3]) {
@@ -83,17 +89,30 @@ class Beeman final : public Integrator {
       rho[i] += dt * (dr[i] + kv * (dr[i] - dr0[i]));
     }
   }
+  // The same for the third axis' position and velocity.
+  DAMBREAK_VECTOR_CLONES static void predict_axis_stretch(std::int64_t lo, std::int64_t hi, double dt, double dp, double* __restrict z,
+                                                          double* __restrict vz, const double* __restrict az, const double* __restrict az0,
+                                                          double* __restrict vz0) {
+    const double kx = dt / (6 * dp), kv = dt / (2 * dp);
+#pragma omp simd
+    for (std::int64_t i = lo; i < hi; ++i) {
+      vz0[i] = vz[i];
+      z[i] += dt * vz[i] + dt * dt * (0.5 * az[i] + kx * (az[i] - az0[i]));
+      vz[i] += dt * (az[i] + kv * (az[i] - az0[i]));
+    }
+  }
   // v(t+dt) = v + dt (a1 + a2)/2 - c dt^3/6, with c the parabola's curvature; the same for rho.
   // Multiplied out, c dt^3/6 = k2 (a2 - a1) + k0 (a0 - a1), k2 = dt^2 / (6 (dt + dp)) and
   // k0 = dt^3 / (6 dp (dt + dp)): two products where c took three divisions an element (measured,
   // most of this pass's time).
   void correct(ParticleStore& s, double dt, double dp) {
     const auto n = static_cast<std::int64_t>(s.size());
-    const std::pair<Field*, int> fields[] = {{&s.vx, kVx}, {&s.vy, kVy}, {&s.rho, kRho}};
-    const Field* rates[] = {&s.ax, &s.ay, &s.drho};
-    const int first_rates[] = {kAx0, kAy0, kDrho0}, second_rates[] = {kAx1, kAy1, kDrho1};
+    const std::pair<Field*, int> fields[] = {{&s.vx, kVx}, {&s.vy, kVy}, {&s.rho, kRho}, {&s.vz, kVz}};
+    const Field* rates[] = {&s.ax, &s.ay, &s.drho, &s.az};
+    const int first_rates[] = {kAx0, kAy0, kDrho0, kAz0}, second_rates[] = {kAx1, kAy1, kDrho1, kAz1};
+    const int corrected = s.three_d() ? 4 : 3;
     for_each_stretch(team_, n, [&](std::int64_t lo, std::int64_t hi) {
-      for (int k = 0; k < 3; ++k)
+      for (int k = 0; k < corrected; ++k)
         correct_stretch(lo, hi, dt, dp, fields[k].first->data(), f(s, fields[k].second).data(), f(s, first_rates[k]).data(),
                         f(s, second_rates[k]).data(), rates[k]->data());
     });

@@ -1,6 +1,6 @@
 #pragma once
 // Time integrators advance positions, velocities and densities of every particle store from
-// the rates (ax, ay, drho) that a rates function fills in. Wall particles are advanced too:
+// the rates (ax, ay, drho; az in 3D) that a rates function fills in. Wall particles are advanced too:
 // their acceleration is zero, so fixed walls stay put and a lifted gate moves at its speed.
 #include <functional>
 #include <memory>

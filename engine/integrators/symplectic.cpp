@@ -9,12 +9,12 @@ namespace dambreak {
 
 namespace {
 
-enum Saved { kVx, kVy, kRho, kCount };
+enum Saved { kVx, kVy, kRho, kCount2D, kVz = kCount2D, kCount3D };  // vz in 3D stores only
 
 class Symplectic final : public Integrator {
  public:
   void start(Stores stores, const RatesFn& rates) override {
-    first_ = add_integrator_fields(stores, kCount);
+    first_ = add_integrator_fields(stores, stores.empty() || !stores[0]->three_d() ? kCount2D : kCount3D);
     rates();
   }
 
@@ -27,6 +27,7 @@ class Symplectic final : public Integrator {
       s->vx += (0.5 * dt) * s->ax;
       s->vy += (0.5 * dt) * s->ay;
       s->rho += (0.5 * dt) * s->drho;
+      if (s->three_d()) f(*s, kVz) = s->vz, s->z += (0.5 * dt) * s->vz, s->vz += (0.5 * dt) * s->az;
     }
     rates();  // at the half step
     for (ParticleStore* s : stores) {
@@ -34,6 +35,7 @@ class Symplectic final : public Integrator {
       s->vy = f(*s, kVy) + dt * s->ay;
       s->x += (0.5 * dt) * s->vx;
       s->y += (0.5 * dt) * s->vy;
+      if (s->three_d()) s->vz = f(*s, kVz) + dt * s->az, s->z += (0.5 * dt) * s->vz;
       // (2 - e) / (2 + e) with e = -dt drho / rho, element-wise without a temporary
       s->rho = f(*s, kRho) * (2.0 + dt * s->drho / s->rho) / (2.0 - dt * s->drho / s->rho);
     }

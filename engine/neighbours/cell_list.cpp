@@ -18,17 +18,23 @@ constexpr std::size_t kParticlesPerMover = 48;
 // key[i] = the cell of (x[i], y[i]) for i in [lo, hi), their range into [key_min, key_max]; returns
 // how many differ from old[i] (none without old keys). The grid by value and the arrays restrict:
 // a vectorised loop that does not reload the grid after each store.
+// In 3D (z not null) the cells of (x[i], y[i], z[i]).
+template <int D>
 DAMBREAK_VECTOR_CLONES int cell_keys(const CellGrid grid, const double* __restrict x, const double* __restrict y,
-                                     const std::int32_t* __restrict old, std::int32_t* __restrict key, std::int64_t lo,
-                                     std::int64_t hi, int& key_min, int& key_max) {
+                                     const double* __restrict z, const std::int32_t* __restrict old, std::int32_t* __restrict key,
+                                     std::int64_t lo, std::int64_t hi, int& key_min, int& key_max) {
+  auto cell = [&](std::int64_t i) __attribute__((always_inline)) {
+    if constexpr (D == 3) return grid.cell(x[i], y[i], z[i]);
+    else return grid.cell(x[i], y[i]);
+  };
   int changed = 0, k_min = key_min, k_max = key_max;
   if (old == nullptr) {
 #pragma omp simd reduction(min : k_min) reduction(max : k_max)
-    for (std::int64_t i = lo; i < hi; ++i) key[i] = grid.cell(x[i], y[i]), k_min = std::min(k_min, key[i]), k_max = std::max(k_max, key[i]);
+    for (std::int64_t i = lo; i < hi; ++i) key[i] = cell(i), k_min = std::min(k_min, key[i]), k_max = std::max(k_max, key[i]);
   } else {
 #pragma omp simd reduction(+ : changed) reduction(min : k_min) reduction(max : k_max)
     for (std::int64_t i = lo; i < hi; ++i) {
-      const int k = grid.cell(x[i], y[i]);
+      const int k = cell(i);
       key[i] = k, k_min = std::min(k_min, k), k_max = std::max(k_max, k), changed += k != old[i];
     }
   }
@@ -57,7 +63,10 @@ void CellList::rebuild(ParticleStore& store, std::span<Field* const> stale, Thre
     KeyRange keys{grid_.cell_count(), -1};
     for (std::int64_t lo = own.begin; lo < own.end; lo += kKeyChunk) {
       const std::int64_t hi = std::min(lo + kKeyChunk, own.end);
-      if (cell_keys(grid_, store.x.data(), store.y.data(), old_key, next_key_.data(), lo, hi, keys.min, keys.max) == 0) continue;
+      const int changed = store.three_d()
+                              ? cell_keys<3>(grid_, store.x.data(), store.y.data(), store.z.data(), old_key, next_key_.data(), lo, hi, keys.min, keys.max)
+                              : cell_keys<2>(grid_, store.x.data(), store.y.data(), nullptr, old_key, next_key_.data(), lo, hi, keys.min, keys.max);
+      if (changed == 0) continue;
       for (std::int64_t i = lo; i < hi; ++i)
         if (next_key_[i] != old_key[i]) movers.push_back(static_cast<std::int32_t>(i));
     }
@@ -188,15 +197,19 @@ void CellList::mark_reachable() {
   // From column c, a search reaches columns column(x -+ radius): c -+ kColumnsPerRadius, one more
   // for the rounding of x -+ radius; and rows one up and down. Marked from each particle's cell
   // outwards: a few dozen bytes a particle, where walking the grid's cells (49k in the paper's
-  // tank) would cost every rebuild of a moving wall (a lifted gate) more than it saves.
+  // tank) would cost every rebuild of a moving wall (a lifted gate) more than it saves. In 3D the
+  // rows one up and down in the layers one before and after too.
   constexpr int kReach = CellGrid::kColumnsPerRadius + 1;
-  const int nx = grid_.nx, ny = grid_.ny;
+  const int nx = grid_.nx, ny = grid_.ny, nz = grid_.nz;
   reachable_.assign(static_cast<std::size_t>(grid_.cell_count()), 0);
   for (const std::int32_t key : key_) {
-    const int r = key / nx, c = key % nx;
+    const int r = key / nx, c = key % nx, ry = r % ny, rz = r / ny;
     const int c_lo = std::max(c - kReach, 0), c_hi = std::min(c + kReach, nx - 1);
-    for (int rr = std::max(r - 1, 0); rr <= std::min(r + 1, ny - 1); ++rr)
-      std::fill(reachable_.begin() + rr * nx + c_lo, reachable_.begin() + rr * nx + c_hi + 1, std::uint8_t{1});
+    for (int lz = std::max(rz - 1, 0); lz <= std::min(rz + 1, nz - 1); ++lz)
+      for (int ly = std::max(ry - 1, 0); ly <= std::min(ry + 1, ny - 1); ++ly) {
+        const int rr = lz * ny + ly;
+        std::fill(reachable_.begin() + rr * nx + c_lo, reachable_.begin() + rr * nx + c_hi + 1, std::uint8_t{1});
+      }
   }
 }
 

@@ -47,6 +47,9 @@ class CellList {
   // False only where no particle of this list is within the search radius of (x, y): a sparse
   // list's unmarked cells (after rebuild()). A dense list may reach anywhere.
   bool may_reach(double x, double y) const { return may_reach_cell(grid_.cell(x, y)); }
+  bool may_reach(double x, double y, double z) const { return may_reach_cell(grid_.cell(x, y, z)); }
+  // Rows from a particle's to the farthest row its neighbours may lie in: 1 in 2D, a layer and a row in 3D.
+  int neighbour_row_span() const { return grid_.nz > 1 ? grid_.ny + 1 : 1; }
   bool may_reach_cell(int cell) const { return !sparse_ || reachable_[static_cast<std::size_t>(cell)]; }  // a cell of grid()
 
   // Calls f(IndexRange) for each of the (up to) three rows of cells around (x, y): in each, the
@@ -67,6 +70,15 @@ class CellList {
     }
   }
 
+  // In 3D: the (up to) nine rows of the layers around (x, y, z), in each the columns the sphere reaches.
+  template <class F>
+  [[gnu::always_inline]] void for_each_neighbour_range(double x, double y, double z, F&& f) const {
+    if (!may_reach(x, y, z)) return;
+    const int cy = grid_.row(y), cz = grid_.layer(z);
+    for (int lz = std::max(cz - 1, 0); lz <= std::min(cz + 1, grid_.nz - 1); ++lz)
+      for (int ly = std::max(cy - 1, 0); ly <= std::min(cy + 1, grid_.ny - 1); ++ly) visit_row(lz * grid_.ny + ly, x, x, y, z, f);
+  }
+
   // Half stencil for pair-once loops: calls f(IndexRange) over the particles j > i near particle
   // i of this list, at (x, y): the rest of i's row as far as the radius reaches, then the row
   // above. Every pair closer than the radius is then visited exactly once: of two particles in
@@ -77,6 +89,18 @@ class CellList {
     if (r.row.begin < r.row.end) f(r.row);
     if (r.above.begin < r.above.end) f(r.above);
   }
+  // In 3D: the rest of i's row, then the four rows after it among the nine around: the next row of
+  // its layer and the three rows of the next layer that neighbour it.
+  template <class F>
+  [[gnu::always_inline]] void for_each_forward_range(std::int32_t i, double x, double y, double z, F&& f) const {
+    const int row = key_[static_cast<std::size_t>(i)] / grid_.nx, cy = row % grid_.ny, cz = row / grid_.ny;
+    const IndexRange own{i + 1, at(row, grid_.column(x + grid_.size) + 1)};
+    if (own.begin < own.end) f(own);
+    if (cy + 1 < grid_.ny) visit_row(row + 1, x, x, y, z, f);
+    if (cz + 1 < grid_.nz)
+      for (int ly = std::max(cy - 1, 0); ly <= std::min(cy + 1, grid_.ny - 1); ++ly) visit_row((cz + 1) * grid_.ny + ly, x, x, y, z, f);
+  }
+
   // The two ranges of that stencil (either may be empty: begin >= end).
   struct ForwardRanges {
     IndexRange row, above;
@@ -96,6 +120,15 @@ class CellList {
   }
 
  private:
+  // f(range) over the columns of row r (3D numbering) that the sphere around (x, y, z) reaches from [x_min, x_max].
+  template <class F>
+  [[gnu::always_inline]] void visit_row(int r, double x_min, double x_max, double y, double z, F&& f) const {
+    if (r < row_lo_ || r > row_hi_) return;
+    const double reach = grid_.reach(r, y, z);
+    if (reach < 0) return;
+    const IndexRange range{at(r, grid_.column(x_min - reach)), at(r, grid_.column(x_max + reach) + 1)};
+    if (range.begin < range.end) f(range);
+  }
   void counting_sort(ParticleStore& store, std::span<Field* const> stale, int key_min, int key_max, ThreadTeam* team);
   void resort_movers(ParticleStore& store, std::span<Field* const> stale, int key_min, int key_max, ThreadTeam* team);
   void index_cells_after_moves(std::int32_t n, int key_min, int key_max);
@@ -108,7 +141,7 @@ class CellList {
 
   CellGrid grid_;
   bool sparse_ = false;
-  std::vector<std::uint8_t> reachable_;  // sparse lists: some particle in the 3 rows and the columns in reach of cell c
+  std::vector<std::uint8_t> reachable_;  // sparse lists: some particle in the 3 (3D: 3 x 3) rows and the columns in reach of cell c
   int row_lo_ = 0, row_hi_ = -1;         // the rows indexed: the lowest and highest particles' (none yet)
   std::vector<std::int32_t> start_{0};   // start_[c] = first particle of cell row_lo_ nx + c; start_.back() = n
   // key_[i]: particle i's cell at the last rebuild, sorted; next_key_: the cells now, in the old order.

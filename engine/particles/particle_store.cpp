@@ -1,6 +1,8 @@
 #include "engine/particles/particle_store.hpp"
 
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "engine/parallel/threads.hpp"
@@ -13,6 +15,8 @@ void for_each_field(ParticleStore& s, F&& f) {
   for (Field* a : {&s.x, &s.y, &s.vx, &s.vy, &s.rho, &s.p, &s.c, &s.p_rho2, &s.volume, &s.mass, &s.ax, &s.ay, &s.drho,
                    &s.nx, &s.ny})
     f(*a);
+  if (s.three_d())
+    for (Field* a : {&s.z, &s.vz, &s.az, &s.nz}) f(*a);
   for (Field& a : s.extra) f(a);
 }
 
@@ -21,6 +25,10 @@ void for_each_field(ParticleStore& s, F&& f) {
 // about 40 runs); else it gathers every particle.
 constexpr std::size_t kParticlesPerRun = 32;
 }  // namespace
+
+ParticleStore::ParticleStore(int dimension) : dimension_(dimension) {
+  if (dimension != 2 && dimension != 3) throw std::invalid_argument("a particle store has 2 or 3 dimensions, not " + std::to_string(dimension));
+}
 
 void ParticleStore::resize(std::size_t n) {
   for_each_field(*this, [n](Field& a) { a.conservativeResize(static_cast<Eigen::Index>(n)); });
@@ -33,6 +41,7 @@ std::size_t ParticleStore::add(double px, double py, double density, double part
   const auto i = static_cast<Eigen::Index>(k);
   x[i] = px, y[i] = py, vx[i] = 0, vy[i] = 0, rho[i] = density, p[i] = 0, c[i] = 0, p_rho2[i] = 0, volume[i] = particle_mass / density;
   mass[i] = particle_mass, ax[i] = 0, ay[i] = 0, drho[i] = 0, nx[i] = 0, ny[i] = 0;
+  if (three_d()) z[i] = 0, vz[i] = 0, az[i] = 0, nz[i] = 0;
   for (Field& a : extra) a[i] = 0;
   id[k] = static_cast<std::int32_t>(k);
   return k;
@@ -46,6 +55,7 @@ void ParticleStore::assign(const std::vector<NewParticle>& ps) {
     const NewParticle& q = ps[k];
     x[i] = q.x, y[i] = q.y, vx[i] = q.vx, vy[i] = q.vy, rho[i] = q.rho, p[i] = 0, c[i] = 0, p_rho2[i] = 0;
     volume[i] = q.mass / q.rho, mass[i] = q.mass, ax[i] = 0, ay[i] = 0, drho[i] = 0, nx[i] = q.nx, ny[i] = q.ny;
+    if (three_d()) z[i] = q.z, vz[i] = q.vz, az[i] = 0, nz[i] = q.nz;
     for (Field& a : extra) a[i] = 0;
     id[k] = static_cast<std::int32_t>(k);
   }

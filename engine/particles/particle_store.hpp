@@ -1,5 +1,7 @@
 #pragma once
-// One set of 2D particles, one array per field (structure of arrays).
+// One set of particles in two or three dimensions, one array per field (structure of arrays).
+// y is vertical in both (gravity along -y); a 3D store adds z, the tank's width, whose fields
+// (z, vz, az, nz) hold no elements in a 2D store, which therefore costs and moves what it did.
 // A simulation holds two: the fluid and the walls. Integrators may add fields of their own
 // (saved states, previous rates) with add_field(); permute() keeps every field in step
 // when the neighbour search re-sorts particles into cell order.
@@ -19,6 +21,7 @@ using Field = Eigen::ArrayXd;
 struct NewParticle {  // a particle to create, at rest unless given a velocity
   double x, y, rho, mass;
   double vx = 0, vy = 0, nx = 0, ny = 0;
+  double z = 0, vz = 0, nz = 0;  // read only into a 3D store
 };
 
 struct ParticleStore {
@@ -29,14 +32,18 @@ struct ParticleStore {
   Field c;           // local sound speed [m/s]
   Field p_rho2;      // p / rho^2 and
   Field volume;      // m / rho, derived with p (per-particle factors of the pair sums)
-  Field mass;        // [kg] (per unit width: 2D)
+  Field mass;        // [kg] (per metre of width in 2D)
   Field ax, ay;      // acceleration [m/s^2]
   Field drho;        // density rate [kg/m^3/s]
   Field nx, ny;      // walls: repulsive, the unit outward normal; modified dynamic, the vector to
                      // the nearest point of the wall face (the ghost node lies twice as far); else zero
+  Field z, vz, az, nz;  // the third axis: sized in a 3D store only
   std::vector<std::int32_t> id;  // index at creation: stable across re-sorting
   std::vector<Field> extra;      // integrator-owned fields
 
+  explicit ParticleStore(int dimension = 2);
+  int dimension() const { return dimension_; }
+  bool three_d() const { return dimension_ == 3; }
   std::size_t size() const { return id.size(); }
   void resize(std::size_t n);
   // Appends one particle at rest; returns its index. Grows every array by one: for a few
@@ -59,9 +66,10 @@ struct ParticleStore {
   // The fields a re-sort of the fluid before a rate evaluation need not move: those the evaluation
   // writes before it reads them (the equation of state's p, c, p/rho^2, volume and the rates a,
   // drho) and the wall normals (nx, ny), zero in a fluid store and read only from the walls'.
-  std::array<Field*, 9> fluid_resort_stale() { return {&p, &c, &p_rho2, &volume, &ax, &ay, &drho, &nx, &ny}; }
+  std::array<Field*, 11> fluid_resort_stale() { return {&p, &c, &p_rho2, &volume, &ax, &ay, &drho, &nx, &ny, &az, &nz}; }
 
  private:
+  int dimension_;
   const std::vector<Field*>& moved_fields(std::span<Field* const> stale);  // every field not in `stale`
   std::vector<Field> scratch_;          // one per thread (permute)
   std::vector<Field*> permuted_fields_;  // permute's list of the fields

@@ -394,5 +394,74 @@ TEST(LaneChunks, LaneSumsAddUpInLaneOrder) {
   EXPECT_EQ(s.max_mu(), 7.0);
 }
 
+
+// 3D: points in a box (some beyond the grid, in its clamped border cells), every pair within the
+// radius found once by the forward stencil and every probe's neighbours by the full one, against
+// brute force; a sparse list too, which must still find every neighbour of any probe.
+ParticleStore random_points_3d(int n, unsigned seed) {
+  ParticleStore s(3);
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> ux(-0.05, 1.05), uy(-0.05, 0.55), uz(-0.05, 0.35);
+  std::vector<NewParticle> ps;
+  for (int i = 0; i < n; ++i) {
+    NewParticle q{ux(gen), uy(gen), 1000, 1};
+    q.z = uz(gen);
+    ps.push_back(q);
+  }
+  s.assign(ps);
+  return s;
+}
+
+double distance_3d(const ParticleStore& s, std::int32_t i, double px, double py, double pz) {
+  return std::sqrt((s.x[i] - px) * (s.x[i] - px) + (s.y[i] - py) * (s.y[i] - py) + (s.z[i] - pz) * (s.z[i] - pz));
+}
+
+TEST(CellList, ThreeDimensionalStencilsAgainstBruteForce) {
+  const double radius = 0.06;
+  ParticleStore s = random_points_3d(4000, 21);
+  CellList cells(CellGrid::covering(0, 0, 0, 1, 0.5, 0.3, radius));
+  cells.rebuild(s);
+  ASSERT_GT(cells.grid().nz, 3);
+  for (std::int32_t i = 1; i < static_cast<std::int32_t>(s.size()); ++i) ASSERT_LE(cells.cell_of(i - 1), cells.cell_of(i));
+  Pairs expected, found;
+  std::size_t visits = 0;
+  const auto n = static_cast<std::int32_t>(s.size());
+  for (std::int32_t i = 0; i < n; ++i)
+    for (std::int32_t j = i + 1; j < n; ++j)
+      if (distance_3d(s, i, s.x[j], s.y[j], s.z[j]) < radius) expected.insert(std::minmax(s.id[i], s.id[j]));
+  for (std::int32_t i = 0; i < n; ++i)
+    cells.for_each_forward_range(i, s.x[i], s.y[i], s.z[i], [&](IndexRange r) {
+      for (std::int32_t j = r.begin; j < r.end; ++j)
+        if (distance_3d(s, i, s.x[j], s.y[j], s.z[j]) < radius) found.insert(std::minmax(s.id[i], s.id[j])), ++visits;
+    });
+  EXPECT_EQ(found, expected);
+  EXPECT_EQ(visits, expected.size());  // no pair twice
+  EXPECT_GT(expected.size(), 1000u);
+
+  CellList sparse(CellGrid::covering(0, 0, 0, 1, 0.5, 0.3, radius), CellList::Density::Sparse);
+  ParticleStore few = random_points_3d(60, 22);
+  sparse.rebuild(few);
+  std::mt19937 gen(5);
+  std::uniform_real_distribution<double> ux(-0.1, 1.1), uy(-0.1, 0.6), uz(-0.1, 0.4);
+  for (int probe = 0; probe < 1500; ++probe) {
+    const double px = ux(gen), py = uy(gen), pz = uz(gen);
+    for (auto [list, store] : {std::pair{&cells, &s}, std::pair{&sparse, &few}}) {
+      std::set<int> want, got;
+      for (std::int32_t j = 0; j < static_cast<std::int32_t>(store->size()); ++j)
+        if (distance_3d(*store, j, px, py, pz) < radius) want.insert(store->id[j]);
+      list->for_each_neighbour_range(px, py, pz, [&](IndexRange r) {
+        for (std::int32_t j = r.begin; j < r.end; ++j)
+          if (distance_3d(*store, j, px, py, pz) < radius) got.insert(store->id[j]);
+      });
+      EXPECT_EQ(got, want) << "probe (" << px << ", " << py << ", " << pz << ")";
+    }
+  }
+  // After the points move a little, the merge of the movers keeps the order and the pairs.
+  for (std::int32_t i = 0; i < n; ++i) s.z[i] += 0.004 * std::sin(37.0 * i), s.x[i] += 0.003 * std::cos(11.0 * i);
+  cells.rebuild(s);
+  for (std::int32_t i = 1; i < n; ++i) ASSERT_LE(cells.cell_of(i - 1), cells.cell_of(i));
+  for (std::int32_t i = 0; i < n; ++i) ASSERT_EQ(cells.cell_of(i), cells.grid().cell(s.x[i], s.y[i], s.z[i])) << i;
+}
+
 }  // namespace
 }  // namespace dambreak
