@@ -3,6 +3,7 @@ add_library(dambreak_engine
   neighbours/cell_list.cpp
   scene/case_config.cpp
   scene/scene_builder.cpp
+  scene/box_scene_builder.cpp
   scene/scene_geometry.cpp
   geometry/polygon.cpp
   geometry/bed_profile.cpp

@@ -54,18 +54,19 @@ std::string xml_name(const std::string& s) {  // field names are ours, but never
   return out;
 }
 
-// Points (z = 0) with their fields, and cells of one VTK type, each `per_cell` points in order.
-std::string unstructured_grid(const std::vector<double>& x, const std::vector<double>& y, const std::vector<std::pair<std::string, std::vector<double>>>& fields,
-                              const std::vector<std::int64_t>& connectivity, std::size_t per_cell, std::uint8_t cell_type) {
+// Points (at z = 0 where z is empty) with their fields, and cells of one VTK type, each `per_cell` points in order.
+std::string unstructured_grid(const std::vector<double>& x, const std::vector<double>& y, const std::vector<double>& z,
+                              const std::vector<std::pair<std::string, std::vector<double>>>& fields, const std::vector<std::int64_t>& connectivity,
+                              std::size_t per_cell, std::uint8_t cell_type) {
   const std::size_t n = x.size(), cells = connectivity.size() / per_cell;
-  if (y.size() != n) throw std::invalid_argument("x and y differ in length");
+  if (y.size() != n || (!z.empty() && z.size() != n)) throw std::invalid_argument("x, y and z differ in length");
   Arrays arrays;
   for (const auto& [name, values] : fields) {
     if (values.size() != n) throw std::invalid_argument("field '" + name + "' has " + std::to_string(values.size()) + " values for " + std::to_string(n) + " points");
     arrays.add("type=\"Float64\" Name=\"" + xml_name(name) + "\"", values);
   }
   std::vector<double> xyz(3 * n, 0.0);
-  for (std::size_t i = 0; i < n; ++i) xyz[3 * i] = x[i], xyz[3 * i + 1] = y[i];
+  for (std::size_t i = 0; i < n; ++i) xyz[3 * i] = x[i], xyz[3 * i + 1] = y[i], xyz[3 * i + 2] = z.empty() ? 0.0 : z[i];
   std::vector<std::int64_t> offsets(cells);
   for (std::size_t c = 0; c < cells; ++c) offsets[c] = static_cast<std::int64_t>((c + 1) * per_cell);
   arrays.add("type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"", xyz);
@@ -95,7 +96,7 @@ std::string unstructured_grid(const std::vector<double>& x, const std::vector<do
 std::string vtu_points(const PointSet& ps) {
   std::vector<std::int64_t> connectivity(ps.x.size());
   for (std::size_t i = 0; i < connectivity.size(); ++i) connectivity[i] = static_cast<std::int64_t>(i);
-  return unstructured_grid(ps.x, ps.y, ps.fields, connectivity, 1, 1);  // VTK_VERTEX
+  return unstructured_grid(ps.x, ps.y, ps.z, ps.fields, connectivity, 1, 1);  // VTK_VERTEX
 }
 
 std::string vtu_outlines(const std::vector<Outline>& outlines) {
@@ -109,7 +110,7 @@ std::string vtu_outlines(const std::vector<Outline>& outlines) {
     for (std::size_t i = 0; i < segments; ++i)
       connectivity.push_back(static_cast<std::int64_t>(first + i)), connectivity.push_back(static_cast<std::int64_t>(first + (i + 1) % n));
   }
-  return unstructured_grid(x, y, {{"outline", part}}, connectivity, 2, 3);  // VTK_LINE
+  return unstructured_grid(x, y, {}, {{"outline", part}}, connectivity, 2, 3);  // VTK_LINE
 }
 
 std::string frame_vtu(const nlohmann::json& result, std::size_t k) {
@@ -119,8 +120,9 @@ std::string frame_vtu(const nlohmann::json& result, std::size_t k) {
   PointSet ps;
   ps.x = fields["x"].get<std::vector<double>>();
   ps.y = fields["y"].get<std::vector<double>>();
+  if (fields.contains("z")) ps.z = fields["z"].get<std::vector<double>>();  // a 3D frame
   for (const auto& [name, values] : fields.items())
-    if (name != "x" && name != "y") ps.fields.emplace_back(name, values.get<std::vector<double>>());
+    if (name != "x" && name != "y" && name != "z") ps.fields.emplace_back(name, values.get<std::vector<double>>());
   return vtu_points(ps);
 }
 

@@ -17,6 +17,7 @@ namespace dambreak::api {
 struct PointSet {
   std::vector<double> x, y;
   std::vector<std::pair<std::string, std::vector<double>>> fields;  // per point
+  std::vector<double> z = {};  // 3D; empty: every point at z = 0
 };
 
 std::string vtu_points(const PointSet& points);

@@ -111,8 +111,19 @@ Tank read_tank(ObjectReader& root) {
   tank.length = r.required_number("length");
   tank.height = r.required_number("height");
   if (const json* bed = r.find("bed")) tank.bed = read_outline(*bed, r.at("bed"), OutlineKind::Open);
+  tank.width = r.number("width", 0.0);
   r.finish();
   return tank;
+}
+
+// "z_range": [z_min, z_max] across a 3D tank (absent: its whole width).
+void read_z_range(ObjectReader& r, double& z_min, double& z_max) {
+  const json* v = r.find("z_range");
+  if (!v) return;
+  if (!v->is_array() || v->size() != 2) throw CaseError(r.at("z_range"), "must be [z_min, z_max] in m");
+  const auto zs = numbers(*v, r.at("z_range"));
+  if (!(zs[0] < zs[1])) throw CaseError(r.at("z_range"), "must be [z_min, z_max] with z_min < z_max");
+  z_min = zs[0], z_max = zs[1];
 }
 
 void read_velocity(ObjectReader& r, WaterBlock& w) {
@@ -148,6 +159,7 @@ std::vector<WaterBlock> read_water(ObjectReader& root) {
     if (level && r.find("depth")) throw CaseError(r.at("level"), "give either depth or level, not both");
     WaterBlock w{r.required_number("x_min"), r.required_number("x_max"), level ? r.required_number("level") : r.required_number("depth")};
     read_velocity(r, w);
+    read_z_range(r, w.z_min, w.z_max);
     r.finish();
     blocks.push_back(w);
   }
@@ -177,6 +189,7 @@ std::vector<Obstacle> read_obstacles(ObjectReader& root) {
       o.slots.push_back({s.required_number("y_min"), s.required_number("y_max")});
       s.finish();
     }
+    read_z_range(r, o.z_min, o.z_max);
     r.finish();
     list.push_back(std::move(o));
   }
@@ -352,6 +365,7 @@ CaseConfig parse_case(const json& body) {
   CaseConfig c;
   ObjectReader root(body, "");
   c.name = root.string("name", "case");
+  c.dimension = root.integer("dimension", 2);
   c.tank = read_tank(root);
   c.water = read_water(root);
   c.obstacles = read_obstacles(root);
@@ -458,6 +472,7 @@ json case_to_json(const CaseConfig& c) {
   json j;
   j["name"] = c.name;
   j["tank"] = {{"length", c.tank.length}, {"height", c.tank.height}};
+  if (c.dimension == 3) j["dimension"] = 3, j["tank"]["width"] = c.tank.width;  // echoed in 3D only: 2D echoes unchanged
   auto points_json = [](const std::vector<Point>& pts) {
     json a = json::array();
     for (const Point& p : pts) a.push_back({p.x, p.y});
@@ -470,6 +485,7 @@ json case_to_json(const CaseConfig& c) {
     if (!w.outline.empty()) wj["polygon"] = points_json(w.outline);
     else wj = {{"x_min", w.x_min}, {"x_max", w.x_max}, {c.tank.bed.empty() ? "depth" : "level", w.depth}};
     if (w.vx != 0 || w.vy != 0) wj["velocity"] = {w.vx, w.vy};
+    if (w.z_min != 0 || w.z_max != 0) wj["z_range"] = {w.z_min, w.z_max};
     j["water"].push_back(wj);
   }
   if (!c.obstacles.empty()) {
@@ -483,6 +499,7 @@ json case_to_json(const CaseConfig& c) {
       json oj{{"x_min", o.x_min}, {"width", o.width}, {"height", o.height}};
       if (!o.name.empty()) oj["name"] = o.name;
       for (const auto& s : o.slots) oj["slots"].push_back({{"y_min", s.y_min}, {"y_max", s.y_max}});
+      if (o.z_min != 0 || o.z_max != 0) oj["z_range"] = {o.z_min, o.z_max};
       j["obstacles"].push_back(oj);
     }
   }

@@ -12,9 +12,18 @@ CaseCost estimate_cost(const CaseConfig& c) {
   cost.particles = fluid_particle_count(c);
   const bool dynamic = layered_walls(c.schemes.boundary);
   const double layers = dynamic ? std::ceil(2 * h / dx) : 1.0;
-  cost.particles += layers * (c.tank.length + 2 * layers * dx + 2 * c.tank.height) / dx;
-  for (const auto& o : c.obstacles)
-    cost.particles += dynamic ? o.width * o.height / (dx * dx) : 2 * (o.width + o.height) / dx;
+  if (c.dimension == 3) {  // the box's five faces, each `layers` thick, and the obstacles' volumes
+    const double t = layers * dx, L = c.tank.length + 2 * t, W = c.tank.width + 2 * t, H = c.tank.height;
+    cost.particles += layers * (L * W + 2 * (L + W) * H) / (dx * dx);
+    for (const auto& o : c.obstacles) {
+      const double width = o.z_min == 0 && o.z_max == 0 ? c.tank.width : o.z_max - o.z_min;
+      cost.particles += o.width * o.height * width / (dx * dx * dx);
+    }
+  } else {
+    cost.particles += layers * (c.tank.length + 2 * layers * dx + 2 * c.tank.height) / dx;
+    for (const auto& o : c.obstacles)
+      cost.particles += dynamic ? o.width * o.height / (dx * dx) : 2 * (o.width + o.height) / dx;
+  }
   cost.min_steps = std::ceil(c.time.end / acoustic_time_step(c));
   double numbers = 0;  // the numbers the result keeps, by the output table
   for (const OutputSpec& o : output_table())

@@ -25,4 +25,15 @@ decltype(auto) with_kernel(KernelKind kind, double h, F&& f) {
   throw std::logic_error("unknown kernel kind");
 }
 
+// The same for kernels normalised in `dimension` (2 or 3) dimensions.
+template <class F>
+decltype(auto) with_kernel(KernelKind kind, int dimension, double h, F&& f) {
+  if (dimension != 3) return with_kernel(kind, h, f);
+  switch (kind) {
+    case KernelKind::WendlandC2: return f(WendlandC2Kernel<3>{h});
+    case KernelKind::CubicSpline: return f(CubicSplineKernel<3>{h});
+  }
+  throw std::logic_error("unknown kernel kind");
+}
+
 }  // namespace dambreak

@@ -29,17 +29,24 @@ template <class... Lanes>
 
 // Per-lane partial sums of what particle i collects; added up once, in lane order, at the end of i.
 // Real: the precision of the pair arithmetic (engine/physics/pair_source.hpp).
-template <class Real>
+// D: the dimension; az is summed (and zeroed) in 3D only.
+template <class Real, int D = 2>
 struct LaneSumsOf {
   Real ax[kLanes], ay[kLanes], drho[kLanes], mu_max[kLanes];
-  LaneSumsOf() { zero_lanes(ax, ay, drho, mu_max); }
+  Real az[D == 3 ? kLanes : 1];
+  LaneSumsOf() {
+    zero_lanes(ax, ay, drho, mu_max);
+    if constexpr (D == 3) zero_lanes(az);
+  }
   double total_ax() const { return total(ax); }
   double total_ay() const { return total(ay); }
+  double total_az() const { return D == 3 ? total(az) : 0.0; }
   double total_drho() const { return total(drho); }
   double max_mu() const { return *std::max_element(mu_max, mu_max + kLanes); }
 
  private:
-  static double total(const Real (&a)[kLanes]) {
+  template <std::size_t N>
+  static double total(const Real (&a)[N]) {
     Real s = 0;
     for (Real v : a) s += v;
     return s;
@@ -146,6 +153,29 @@ template <class Real, class Lane>
   const Real skip_beyond2 = radius2 * (Real(1) + (sizeof(Real) == sizeof(double) ? Real(1e-12) : Real(1e-6)));
   auto near = [&](std::int32_t first) __attribute__((always_inline)) { return any_within(x + first, y + first, xi, yi, skip_beyond2); };
   // The live lanes' compares as wide as the lanes' values.
+  using LaneIndex = std::conditional_t<sizeof(Real) == sizeof(double), std::int64_t, std::int32_t>;
+  for_each_kept_chunk<LaneIndex>(r, n, near, lane);
+}
+
+// 3D: a chunk is skipped when none of its points (x, y, z)[l] lies within sqrt(radius2) of
+// (xi, yi, zi). The generic test (the nearest lane's r^2 as a min reduction) in every build.
+template <class Real>
+[[gnu::always_inline]] inline bool any_within(const Real* __restrict x, const Real* __restrict y, const Real* __restrict z, Real xi, Real yi,
+                                              Real zi, Real radius2) {
+  Real nearest2 = HUGE_VAL;
+#pragma omp simd reduction(min : nearest2)
+  for (int l = 0; l < kLanes; ++l) {
+    const Real dx = xi - x[l], dy = yi - y[l], dz = zi - z[l];
+    nearest2 = std::min(nearest2, dx * dx + dy * dy + dz * dz);
+  }
+  return nearest2 < radius2;
+}
+
+template <class Real, class Lane>
+[[gnu::always_inline]] inline void for_each_lane_within(IndexRange r, std::int32_t n, const Real* __restrict x, const Real* __restrict y,
+                                                        const Real* __restrict z, Real xi, Real yi, Real zi, Real radius2, Lane&& lane) {
+  const Real skip_beyond2 = radius2 * (Real(1) + (sizeof(Real) == sizeof(double) ? Real(1e-12) : Real(1e-6)));  // as in 2D
+  auto near = [&](std::int32_t first) __attribute__((always_inline)) { return any_within(x + first, y + first, z + first, xi, yi, zi, skip_beyond2); };
   using LaneIndex = std::conditional_t<sizeof(Real) == sizeof(double), std::int64_t, std::int32_t>;
   for_each_kept_chunk<LaneIndex>(r, n, near, lane);
 }

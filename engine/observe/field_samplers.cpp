@@ -69,6 +69,7 @@ EnergySample fluid_energy(const ParticleStore& f, const TaitEos& eos, double gra
   e.t = t;
   for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(f.size()); ++i) {
     e.kinetic += 0.5 * f.mass[i] * (f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i]);
+    if (f.three_d()) e.kinetic += 0.5 * f.mass[i] * f.vz[i] * f.vz[i];
     e.potential += f.mass[i] * gravity * f.y[i];
     e.internal += f.mass[i] * eos.internal_energy(f.rho[i]);
   }
@@ -78,7 +79,14 @@ EnergySample fluid_energy(const ParticleStore& f, const TaitEos& eos, double gra
 Frame capture_frame(const ParticleStore& f, const std::vector<std::string>& fields, double t) {
   Frame frame{t, fields, {}};
   for (const std::string& name : fields) {
-    const Field& src = name == "x" ? f.x : name == "y" ? f.y : name == "vx" ? f.vx : name == "vy" ? f.vy : name == "p" ? f.p : f.rho;
+    const Field& src = name == "x"    ? f.x
+                       : name == "y"  ? f.y
+                       : name == "z"  ? f.z
+                       : name == "vx" ? f.vx
+                       : name == "vy" ? f.vy
+                       : name == "vz" ? f.vz
+                       : name == "p"  ? f.p
+                                      : f.rho;
     std::vector<double> column(f.size());
     for (std::size_t i = 0; i < f.size(); ++i) column[static_cast<std::size_t>(f.id[i])] = src[static_cast<Eigen::Index>(i)];
     frame.values.push_back(std::move(column));

@@ -38,9 +38,10 @@ using PairConstants = PairConstantsOf<double>;
 template <class Real>
 struct ParticleOf {  // the particle i of the pairs
   Real x, y, vx, vy, rho, p_over_rho2, c, mass, volume;
+  Real z = 0, vz = 0;  // 3D
   template <class To>
   ParticleOf<To> as() const {
-    return {To(x), To(y), To(vx), To(vy), To(rho), To(p_over_rho2), To(c), To(mass), To(volume)};
+    return {To(x), To(y), To(vx), To(vy), To(rho), To(p_over_rho2), To(c), To(mass), To(volume), To(z), To(vz)};
   }
 };
 using ParticleI = ParticleOf<double>;
@@ -50,6 +51,7 @@ struct RateAccumulatorsOf {  // what the particles j collect (one set per block)
   Real* __restrict ax;
   Real* __restrict ay;
   Real* __restrict drho;
+  Real* __restrict az = nullptr;  // 3D
 };
 using RateAccumulators = RateAccumulatorsOf<double>;
 
@@ -77,14 +79,19 @@ enum class Diffusion { Off, Plain, Hydrostatic, Riemann };
 //    diffusion: whole, it diffuses the hydrostatic gradient itself (a tank at rest, dx 0.02 m:
 //    the column rose 5.5 mm in 1 s and its floor pressure fell 5-6 %).
 // With kJMomentum false (dynamic wall particles j) only drho_j is collected for j.
+// The same terms in 2D and 3D (the kernel's dimension): in 3D every vector has its z component.
 template <Diffusion kDiffusion, bool kJMomentum, bool kLaminar, bool kRiemann = false, class Kernel, class Real>
 [[gnu::always_inline]] inline void add_pair_terms(const Kernel k, const PairConstantsOf<Real> pc, const ParticleOf<Real> pi,
-                                                  const PairSource<Real> s, IndexRange r, LaneSumsOf<Real>& out,
+                                                  const PairSource<Real> s, IndexRange r, LaneSumsOf<Real, Kernel::kDimension>& out,
                                                   const RateAccumulatorsOf<Real>& acc) {
+  constexpr bool k3D = Kernel::kDimension == 3;
   // Everything the loop reads is a local value or a restrict pointer: no alias versioning.
   Real* __restrict acc_ax = acc.ax;
   Real* __restrict acc_ay = acc.ay;
   Real* __restrict acc_drho = acc.drho;
+  [[maybe_unused]] Real* __restrict acc_az = acc.az;
+  [[maybe_unused]] const Real* __restrict z = s.z;
+  [[maybe_unused]] const Real* __restrict vz = s.vz;
   const Real* __restrict x = s.x;
   const Real* __restrict y = s.y;
   const Real* __restrict vx = s.vx;
@@ -95,11 +102,16 @@ template <Diffusion kDiffusion, bool kJMomentum, bool kLaminar, bool kRiemann = 
   const Real* __restrict c = s.c;
   const Real* __restrict m = s.mass;
   [[maybe_unused]] constexpr Real kZero = 0, kOne = 1, kHalf = 0.5, kTwo = 2;  // (not every variant uses each)
-  for_each_lane_within(r, s.n, x, y, pi.x, pi.y, pc.support2, [&](int l, std::int32_t j, bool live) __attribute__((always_inline)) {
-    const Real dx = pi.x - x[j], dy = pi.y - y[j], r2 = dx * dx + dy * dy;
+  auto lane = [&](int l, std::int32_t j, bool live) __attribute__((always_inline)) {
+    const Real dx = pi.x - x[j], dy = pi.y - y[j];
+    [[maybe_unused]] Real dz = kZero, dvz = kZero;
+    Real r2 = dx * dx + dy * dy;
+    if constexpr (k3D) dz = pi.z - z[j], dvz = pi.vz - vz[j], r2 += dz * dz;
     const Real inside = live && r2 < pc.support2 ? kOne : kZero;
     const Real f = inside * k.grad_factor(std::min(r2, pc.support2));  // grad_i W_ij = f (x_i - x_j)
-    const Real dvx = pi.vx - vx[j], dvy = pi.vy - vy[j], vr = dvx * dx + dvy * dy;
+    const Real dvx = pi.vx - vx[j], dvy = pi.vy - vy[j];
+    Real vr = dvx * dx + dvy * dy;
+    if constexpr (k3D) vr += dvz * dz;
     // One division for both 1 / (r^2 + eta^2) and 1 / (rho_i + rho_j).
     const Real r2e = r2 + pc.eta2, rho_sum = pi.rho + rho[j], inv = kOne / (r2e * rho_sum);
     const Real inv_r2e = inv * rho_sum;
@@ -121,6 +133,10 @@ template <Diffusion kDiffusion, bool kJMomentum, bool kLaminar, bool kRiemann = 
     out.ax[l] -= m[j] * force * dx;
     out.ay[l] -= m[j] * force * dy;
     if constexpr (kLaminar) out.ax[l] += m[j] * lam * dvx, out.ay[l] += m[j] * lam * dvy;
+    if constexpr (k3D) {
+      out.az[l] -= m[j] * force * dz;
+      if constexpr (kLaminar) out.az[l] += m[j] * lam * dvz;
+    }
     const Real fvr = f * vr;
     out.drho[l] += pi.rho * vol[j] * fvr;
     Real drho_j = rho[j] * pi.volume * fvr;
@@ -141,9 +157,15 @@ template <Diffusion kDiffusion, bool kJMomentum, bool kLaminar, bool kRiemann = 
       acc_ax[j] += pi.mass * force * dx;
       acc_ay[j] += pi.mass * force * dy;
       if constexpr (kLaminar) acc_ax[j] -= pi.mass * lam * dvx, acc_ay[j] -= pi.mass * lam * dvy;
+      if constexpr (k3D) {
+        acc_az[j] += pi.mass * force * dz;
+        if constexpr (kLaminar) acc_az[j] -= pi.mass * lam * dvz;
+      }
     }
     acc_drho[j] += drho_j;
-  });
+  };
+  if constexpr (k3D) for_each_lane_within(r, s.n, x, y, z, pi.x, pi.y, pi.z, pc.support2, lane);
+  else for_each_lane_within(r, s.n, x, y, pi.x, pi.y, pc.support2, lane);
 }
 
 // The SPS stress term (sps_stress.hpp) over the fluid pairs (i, j), j in r, each pair once:

@@ -13,6 +13,7 @@ namespace dambreak {
 
 SphRates::SphRates(const CaseConfig& cfg, double wall_spacing, FluidLanes lanes, ThreadTeam* team)
     : kernel_(cfg.schemes.kernel),
+      dimension_(cfg.dimension),
       boundary_(cfg.schemes.boundary),
       diffusion_(cfg.schemes.delta > 0 ? cfg.schemes.diffusion : DiffusionKind::None),
       laminar_(cfg.physics.viscosity != ViscosityKind::Artificial),
@@ -49,8 +50,10 @@ constexpr std::int32_t kBlockParticles = 128, kMaxBlocks = 16;
 // stay in a core's 1 MB L2 cache between the two loops.
 constexpr std::int64_t kEosChunk = 1024;
 
+template <int D = 2>
 ParticleI particle_i(const ParticleStore& f, std::int32_t i) {
-  return {f.x[i], f.y[i], f.vx[i], f.vy[i], f.rho[i], f.p_rho2[i], f.c[i], f.mass[i], f.volume[i]};
+  if constexpr (D == 3) return {f.x[i], f.y[i], f.vx[i], f.vy[i], f.rho[i], f.p_rho2[i], f.c[i], f.mass[i], f.volume[i], f.z[i], f.vz[i]};
+  else return {f.x[i], f.y[i], f.vx[i], f.vy[i], f.rho[i], f.p_rho2[i], f.c[i], f.mass[i], f.volume[i]};
 }
 }  // namespace
 
@@ -72,22 +75,26 @@ void SphRates::plan_blocks(std::int32_t nf, const CellList& fluid_cells, std::in
     // Forward pairs reach no further than the end of the row above a block's last particle, wall
     // pairs no further than the rows next to its first and last; dead SIMD lanes up to a chunk
     // beyond either end.
-    const int first_row = fluid_cells.row_of(lo), last_row = fluid_cells.row_of(hi - 1);
-    fluid_windows[u] = {std::max(0, lo - kLanes), std::min(nf, fluid_cells.rows(last_row + 1, last_row + 1).end + kLanes)};
-    const IndexRange near = wall_cells.rows(first_row - 1, last_row + 1);
+    // (In 3D "the row above" is the farthest of the forward rows, a layer and a row on.)
+    const int first_row = fluid_cells.row_of(lo), last_row = fluid_cells.row_of(hi - 1), span = fluid_cells.neighbour_row_span();
+    fluid_windows[u] = {std::max(0, lo - kLanes), std::min(nf, fluid_cells.rows(last_row + span, last_row + span).end + kLanes)};
+    const IndexRange near = wall_cells.rows(first_row - span, last_row + span);
     wall_windows[u] = {std::max(0, near.begin - kLanes), std::min(nw, near.end + kLanes)};
   }
-  if (precision_ == PairPrecision::Single) fluid_partials_single_.plan(fluid_windows, 3);
-  else fluid_partials_.plan(fluid_windows, 3);
+  const int rates = dimension_ == 3 ? 4 : 3;  // ax, ay, drho (and az)
+  if (precision_ == PairPrecision::Single) fluid_partials_single_.plan(fluid_windows, rates);
+  else fluid_partials_.plan(fluid_windows, rates);
   wall_partials_.plan(wall_windows, 1);
   block_wall_power_.assign(blocks_.size(), 0.0);
   for (Field* f : {&wall_ax_, &wall_ay_, &wall_drho_})
     if (f->size() != nf) f->resize(nf);
+  if (dimension_ == 3 && wall_az_.size() != nf) wall_az_.resize(nf);
 }
 
 template <class Kernel, bool kRepulsive, bool kLaminar, bool kRiemann>
 DAMBREAK_VECTOR_CLONES double SphRates::sum_wall_pairs(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells,
                                                        const ParticleStore& walls, const CellList& wall_cells, std::size_t u) const {
+  constexpr int D = Kernel::kDimension;
   const RateAccumulators wa{nullptr, nullptr, wall_partials_.field(u, 0)};
   const PairSource<double> wall_source = pair_source(walls);
   const bool push_only_walls = walls_from_fluid(boundary_);
@@ -95,34 +102,46 @@ DAMBREAK_VECTOR_CLONES double SphRates::sum_wall_pairs(const Kernel& k, const Pa
   // On one grid (a simulation's lists share it) a fluid particle's cell is its key already.
   const bool one_grid = fluid_cells.grid() == wall_cells.grid();
   for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
-    const bool near = one_grid ? wall_cells.may_reach_cell(fluid_cells.cell_of(i)) : wall_cells.may_reach(fluid.x[i], fluid.y[i]);
+    bool near = true;
+    if (one_grid) near = wall_cells.may_reach_cell(fluid_cells.cell_of(i));
+    else if constexpr (D == 3) near = wall_cells.may_reach(fluid.x[i], fluid.y[i], fluid.z[i]);
+    else near = wall_cells.may_reach(fluid.x[i], fluid.y[i]);
     if (!near) {  // most particles: no wall near
       wall_ax_[i] = wall_ay_[i] = wall_drho_[i] = 0;
+      if constexpr (D == 3) wall_az_[i] = 0;
       continue;
     }
-    const ParticleI pi = particle_i(fluid, i);
-    LaneSums by_walls;  // kept apart to account for the work the walls do on the fluid
+    const ParticleI pi = particle_i<D>(fluid, i);
+    LaneSumsOf<double, D> by_walls;  // kept apart to account for the work the walls do on the fluid
     // Walls that take their state from the fluid push and never pull: a fluid particle in tension (p < 0, the stretched
     // tongue of a dam break) is not drawn into the wall, whose own pressure is >= 0.
     ParticleI pw = pi;
     if (push_only_walls) pw.p_over_rho2 = std::max(0.0, pi.p_over_rho2);
     ContactLanes contact;
     bool near_walls = false;  // most particles are not: their walls' sums are zero and not added up
-    wall_cells.for_each_neighbour_range(pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
+    auto add_wall_range = [&](IndexRange r) __attribute__((always_inline)) {
       near_walls = true;
       // Repulsive walls are slip walls: no viscous term of either kind.
       add_pair_terms<Diffusion::Off, false, kLaminar && !kRepulsive, kRiemann>(k, kRepulsive ? slip_pair_ : pair_, pw, wall_source, r, by_walls, wa);
-      if constexpr (kRepulsive) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
-      else if (push_only_walls) find_contact(contact_, pi, walls, r, contact);
-    });
-    double wall_ax = 0, wall_ay = 0, wall_drho = 0;
+      if constexpr (D == 2) {  // (3D: layered walls only, validate_case)
+        if constexpr (kRepulsive) add_repulsive_force(repulsive_, pi, walls, r, by_walls);
+        else if (push_only_walls) find_contact(contact_, pi, walls, r, contact);
+      }
+    };
+    if constexpr (D == 3) wall_cells.for_each_neighbour_range(pi.x, pi.y, pi.z, add_wall_range);
+    else wall_cells.for_each_neighbour_range(pi.x, pi.y, add_wall_range);
+    double wall_ax = 0, wall_ay = 0, wall_drho = 0, wall_az = 0;
     if (near_walls) {
-      if (push_only_walls) contact.add_force(contact_, by_walls);
+      if constexpr (D == 2)
+        if (push_only_walls) contact.add_force(contact_, by_walls);
       wall_ax = by_walls.total_ax(), wall_ay = by_walls.total_ay(), wall_drho = by_walls.total_drho();
+      if constexpr (D == 3) wall_az = by_walls.total_az();
       wall_power += pi.mass * (wall_ax * pi.vx + wall_ay * pi.vy);
+      if constexpr (D == 3) wall_power += pi.mass * wall_az * pi.vz;
       max_mu = std::max(max_mu, by_walls.max_mu());
     }
     wall_ax_[i] = wall_ax, wall_ay_[i] = wall_ay, wall_drho_[i] = wall_drho;
+    if constexpr (D == 3) wall_az_[i] = wall_az;
   }
   block_wall_power_[u] = wall_power;
   return max_mu;
@@ -131,9 +150,10 @@ DAMBREAK_VECTOR_CLONES double SphRates::sum_wall_pairs(const Kernel& k, const Pa
 template <class Real, class Kernel, Diffusion kDiffusion, bool kLaminar>
 DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_fluid_pairs(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells,
                                                                        std::size_t u) const {
+  constexpr int D = Kernel::kDimension;
   BlockMaxima maxima;
   BasicBlockPartials<Real>& partials = fluid_partials<Real>();
-  const RateAccumulatorsOf<Real> fa{partials.field(u, 0), partials.field(u, 1), partials.field(u, 2)};
+  const RateAccumulatorsOf<Real> fa{partials.field(u, 0), partials.field(u, 1), partials.field(u, 2), D == 3 ? partials.field(u, 3) : nullptr};
   const PairSource<Real> fluid_source = [&] {
     if constexpr (std::is_same_v<Real, float>) return fluid_mirror_.source();
     else return pair_source(fluid);
@@ -149,17 +169,21 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_fluid_pairs(const Ker
   }
 #endif
   for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi && !twins; ++i) {
-    const ParticleI pi = particle_i(fluid, i);
+    const ParticleI pi = particle_i<D>(fluid, i);
     const ParticleOf<Real> pi_real = pi.as<Real>();
-    LaneSumsOf<Real> sums;
-    fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
+    LaneSumsOf<Real, D> sums;
+    auto add_range = [&](IndexRange r) __attribute__((always_inline)) {
       add_pair_terms<kDiffusion, true, kLaminar, kDiffusion == Diffusion::Riemann>(k, fluid_pair, pi_real, fluid_source, r, sums, fa);
-    });
+    };
+    if constexpr (D == 3) fluid_cells.for_each_forward_range(i, pi.x, pi.y, pi.z, add_range);
+    else fluid_cells.for_each_forward_range(i, pi.x, pi.y, add_range);
     add_particle_totals(fa, fluid, i, sums.total_ax(), sums.total_ay(), sums.total_drho(), sums.max_mu(), maxima);
+    if constexpr (D == 3) add_particle_total_az(fa, i, sums.total_az());
   }
   // Laminar + SPS: the SPS stress over the same pairs, a pass of its own (not one more variant
-  // of the pass above: that would compile every combination once more).
-  if (turbulent_) {
+  // of the pass above: that would compile every combination once more). 2D only (validate_case).
+  if constexpr (D == 3) return maxima;
+  else if (turbulent_) {
     for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
       const ParticleI pi = particle_i(fluid, i);
       const StressI ti{sps_.txx[i], sps_.txy[i], sps_.tyy[i]};
@@ -227,7 +251,8 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
   // own buffers (BlockPartials), which are added in block order, and so is the walls' power.
   // Maxima are exact in any order.
   constexpr bool kMirrored = std::is_same_v<Real, float>;
-  if constexpr (kMirrored) fluid_mirror_.resize(fluid.size());
+  constexpr int D = Kernel::kDimension;
+  if constexpr (kMirrored) fluid_mirror_.resize(fluid);
   thread_maxima_.reset(team_, Maxima{});
   parallel_region(team_, true, [&](const TeamMember& member) {
     Maxima& maxima = thread_maxima_[member];
@@ -246,12 +271,17 @@ RateSummary SphRates::compute_with(const Kernel& k, ParticleStore& fluid, const 
       maxima.mu = std::max(maxima.mu, m.mu), maxima.c = std::max(maxima.c, m.c);
     });
     member.barrier();  // every block's buffers are complete
-    const std::array<double*, 3> fluid_rates{fluid.ax.data(), fluid.ay.data(), fluid.drho.data()};
-    fluid_partials<Real>().reduce(member, nf, fluid_rates, std::array{0.0, -gravity_, 0.0});
+    const std::array<double*, 4> fluid_rates{fluid.ax.data(), fluid.ay.data(), fluid.drho.data(), fluid.az.data()};
+    const std::array start{0.0, -gravity_, 0.0, 0.0};
+    fluid_partials<Real>().reduce(member, nf, std::span(fluid_rates).first(D + 1), std::span(start).first(D + 1));
     // The largest acceleration over the stretch this thread has just summed, while it is in
     // cache and with no barrier before it.
     double accel2 = 0;
-    for (std::int64_t i = own.begin; i < own.end; ++i) accel2 = std::max(accel2, fluid.ax[i] * fluid.ax[i] + fluid.ay[i] * fluid.ay[i]);
+    if constexpr (D == 3)
+      for (std::int64_t i = own.begin; i < own.end; ++i)
+        accel2 = std::max(accel2, fluid.ax[i] * fluid.ax[i] + fluid.ay[i] * fluid.ay[i] + fluid.az[i] * fluid.az[i]);
+    else
+      for (std::int64_t i = own.begin; i < own.end; ++i) accel2 = std::max(accel2, fluid.ax[i] * fluid.ax[i] + fluid.ay[i] * fluid.ay[i]);
     maxima.accel2 = accel2;
     const std::array<double*, 1> wall_rates{walls.drho.data()};
     wall_partials_.reduce(member, nw, wall_rates, std::array{0.0});
@@ -284,7 +314,7 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
   }
   eos_.update(walls, team_);
   if (turbulent_) sps_.update(kernel_, pair_.h, fluid, fluid_cells, walls, wall_cells, team_);
-  const RateSummary summary = with_kernel(kernel_, pair_.h, [&](const auto& k) {
+  const RateSummary summary = with_kernel(kernel_, dimension_, pair_.h, [&](const auto& k) {
     using K = std::decay_t<decltype(k)>;
     auto by_precision = [&]<Diffusion kD, bool kRepulsive, bool kLaminar>() {
       return precision_ == PairPrecision::Single
@@ -295,7 +325,8 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
       return laminar_ ? by_precision.template operator()<kD, kRepulsive, true>() : by_precision.template operator()<kD, kRepulsive, false>();
     };
     auto by_boundary = [&]<Diffusion kD>() {
-      if constexpr (kD == Diffusion::Riemann) return by_viscosity.template operator()<kD, false>();  // layered walls only (validate_case)
+      // The Riemann term and 3D: layered walls only (validate_case).
+      if constexpr (kD == Diffusion::Riemann || K::kDimension == 3) return by_viscosity.template operator()<kD, false>();
       else
         return boundary_ == BoundaryKind::Repulsive ? by_viscosity.template operator()<kD, true>()
                                                     : by_viscosity.template operator()<kD, false>();
@@ -315,6 +346,7 @@ RateSummary SphRates::compute(ParticleStore& fluid, CellList& fluid_cells, Parti
   // Walls feel no force: they rest or move at their prescribed constant velocity. Written here
   // like every other rate, so that an integrator may reuse the arrays it saved (Beeman swaps them).
   walls.ax.setZero(), walls.ay.setZero();
+  if (walls.three_d()) walls.az.setZero();
   return summary;
 }
 
@@ -325,20 +357,26 @@ DAMBREAK_VECTOR_CLONES void SphRates::shepard_stretch(const Kernel& k, const Par
   const double* __restrict y = fluid.y.data();
   const double* __restrict m = fluid.mass.data();
   const double* __restrict vol = shepard_volume_.data();
+  constexpr bool k3D = Kernel::kDimension == 3;
+  const double* __restrict z = k3D ? fluid.z.data() : nullptr;
   for (std::int64_t i = begin; i < end; ++i) {
-    const double xi = x[i], yi = y[i];
+    const double xi = x[i], yi = y[i], zi = k3D ? z[i] : 0.0;
     double num = 0, den = 0;
-    fluid_cells.for_each_neighbour_range(xi, yi, [&](IndexRange r) __attribute__((always_inline)) {
+    auto add_range = [&](IndexRange r) __attribute__((always_inline)) {
       double n = 0, d = 0;
 #pragma omp simd reduction(+ : n, d)
       for (std::int32_t j = r.begin; j < r.end; ++j) {
         const double dx = xi - x[j], dy = yi - y[j];
-        const double w = k.w(std::sqrt(dx * dx + dy * dy));
+        double r2 = dx * dx + dy * dy;
+        if constexpr (k3D) r2 += (zi - z[j]) * (zi - z[j]);
+        const double w = k.w(std::sqrt(r2));
         n += m[j] * w;
         d += vol[j] * w;
       }
       num += n, den += d;
-    });
+    };
+    if constexpr (k3D) fluid_cells.for_each_neighbour_range(xi, yi, zi, add_range);
+    else fluid_cells.for_each_neighbour_range(xi, yi, add_range);
     out[i] = num / den;  // den > 0: the self term W(0) V_i is always in the sum
   }
 }
@@ -348,7 +386,7 @@ void SphRates::shepard(ParticleStore& fluid, CellList& fluid_cells, Field& scrat
   const auto n = static_cast<std::int64_t>(fluid.size());
   if (scratch.size() != fluid.rho.size()) scratch.resize(fluid.rho.size());
   if (shepard_volume_.size() != fluid.rho.size()) shepard_volume_.resize(fluid.rho.size());
-  with_kernel(kernel_, pair_.h, [&](const auto& k) {
+  with_kernel(kernel_, dimension_, pair_.h, [&](const auto& k) {
     // Every particle's neighbour sums: worth a team at any size (unlike the O(N) passes).
     parallel_region(team_, true, [&](const TeamMember& member) {
       const Stretch own = own_stretch(n, member);

@@ -52,6 +52,7 @@ class SphRates {
 
   const TaitEos& eos() const { return eos_; }
   double h() const { return pair_.h; }
+  int dimension() const { return dimension_; }
   KernelKind kernel() const { return kernel_; }
   bool twin_lanes() const { return twin_lanes_; }  // single-precision fluid pairs two particles a register
 
@@ -89,6 +90,10 @@ class SphRates {
     fa.drho[i] += static_cast<Real>(drho + wall_drho_[i]);
     maxima.mu = std::max(maxima.mu, mu), maxima.c = std::max(maxima.c, fluid.c[i]);
   }
+  template <class Real>  // and the third axis' (3D)
+  void add_particle_total_az(const RateAccumulatorsOf<Real>& fa, std::int32_t i, double az) const {
+    fa.az[i] += static_cast<Real>(az + wall_az_[i]);
+  }
 #if DAMBREAK_TWIN_LANES
   // The same in single precision, two particles of a row at a time (twin_pair_terms.hpp), built
   // for AVX-512 and run where the CPU has it (twin_lanes_).
@@ -98,6 +103,7 @@ class SphRates {
 #endif
 
   KernelKind kernel_;
+  int dimension_;  // 2 or 3: the kernels' normalisation and the vectors' components
   BoundaryKind boundary_;
   DiffusionKind diffusion_;
   bool laminar_, turbulent_;
@@ -131,7 +137,7 @@ class SphRates {
     else return fluid_partials_;
   }
   mutable std::vector<double> block_wall_power_;
-  mutable Field wall_ax_, wall_ay_, wall_drho_;  // per fluid particle: what the walls give it (sum_wall_pairs)
+  mutable Field wall_ax_, wall_ay_, wall_drho_, wall_az_;  // per fluid particle: what the walls give it (sum_wall_pairs; az in 3D)
   mutable Field shepard_volume_;  // m / rho of every fluid particle, for the Shepard filter's sums
   mutable Field motion_vx_, motion_vy_;  // modified walls: their own velocity while the pair terms see the fluid's
 };

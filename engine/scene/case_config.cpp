@@ -5,6 +5,7 @@
 #include "engine/text/printf_string.hpp"
 
 #include <algorithm>
+#include <span>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -55,6 +56,13 @@ double fluid_particle_count(const CaseConfig& c) {
   for (const auto& w : c.water) columns += std::round((w.x_max - w.x_min) / dx);
   // Column by column over a bed; on a flat floor, or past 10 million columns (the cost limit
   // refuses such a case anyway), the blocks' rectangles, an upper bound.
+  if (c.dimension == 3) {  // boxes across the width (obstacles not subtracted: an upper bound)
+    for (const auto& w : c.water) {
+      const double width = w.z_min == 0 && w.z_max == 0 ? c.tank.width : w.z_max - w.z_min;
+      fluid += std::round((w.x_max - w.x_min) / dx) * std::round(w.depth / dx) * std::max(1.0, std::round(width / dx));
+    }
+    return fluid;
+  }
   const bool any_polygon = std::any_of(c.water.begin(), c.water.end(), [](const WaterBlock& w) { return !w.outline.empty(); });
   if (c.tank.bed.empty() || !(columns <= 1e7) || any_polygon) {
     for (const auto& w : c.water)
@@ -262,6 +270,49 @@ void validate_polygons(const CaseConfig& c) {
   }
 }
 
+// The third axis: what a 2D case must not give, what a 3D case needs, and the parts of the engine
+// that are 2D only so far, refused before the run rather than run wrong.
+void validate_dimension(const CaseConfig& c) {
+  require(c.dimension == 2 || c.dimension == 3, "/dimension", "must be 2 or 3");
+  const double dx = c.resolution.dx, W = c.tank.width;
+  auto across_ok = [&](double lo, double hi) { return (lo == 0 && hi == 0) || (std::isfinite(lo) && std::isfinite(hi) && lo >= 0 && hi <= W && hi - lo >= dx); };
+  if (c.dimension == 2) {
+    require(c.tank.width == 0, "/tank/width", "only a 3D case (dimension 3) has a width");
+    for (std::size_t i = 0; i < c.water.size(); ++i)
+      require(c.water[i].z_min == 0 && c.water[i].z_max == 0, idx("water", i) + "/z_range", "only a 3D case (dimension 3) has a z range");
+    for (std::size_t i = 0; i < c.obstacles.size(); ++i)
+      require(c.obstacles[i].z_min == 0 && c.obstacles[i].z_max == 0, idx("obstacles", i) + "/z_range", "only a 3D case (dimension 3) has a z range");
+    return;
+  }
+  require(std::isfinite(W) && W >= 4 * dx, "/tank/width", "a 3D tank needs a width of at least 4 dx");
+  require(c.tank.bed.empty(), "/tank/bed", "a 3D tank has a flat floor (beds are 2D only so far)");
+  require(!c.gate, "/gate", "a 3D case has no gate yet (the water is released at t = 0)");
+  for (std::size_t i = 0; i < c.water.size(); ++i) {
+    require(c.water[i].outline.empty(), idx("water", i) + "/polygon", "3D water is a box (polygons are 2D only)");
+    require(across_ok(c.water[i].z_min, c.water[i].z_max), idx("water", i) + "/z_range",
+            "must lie across the tank, in [0, tank.width], at least one spacing wide");
+  }
+  for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
+    const Obstacle& o = c.obstacles[i];
+    require(!o.polygon(), idx("obstacles", i) + "/polygon", "a 3D obstacle is a box (polygons are 2D only)");
+    require(o.slots.empty(), idx("obstacles", i) + "/slots", "a 3D obstacle has no slots yet");
+    require(across_ok(o.z_min, o.z_max), idx("obstacles", i) + "/z_range", "must lie across the tank, in [0, tank.width], at least one spacing wide");
+  }
+  require(c.schemes.boundary == BoundaryKind::Dynamic, "/schemes/boundary", "3D walls are dynamic so far (mdbc, adami and repulsive walls are 2D only)");
+  require(c.physics.viscosity != ViscosityKind::LaminarSps, "/physics/viscosity", "the SPS stress is 2D only so far: use artificial or laminar");
+  require(c.schemes.shifting == ShiftingKind::None, "/schemes/shifting", "particle shifting is 2D only so far: use none");
+  require(c.physics.manning_n == 0, "/physics/manning_n", "bed friction is a 2D (depth-averaged) term");
+  require(!c.validation, "/validation", "no 3D reference is built in yet");
+  const auto& o = c.outputs;
+  const std::pair<bool, const char*> two_d_only[] = {{o.gauges.has_value(), "/outputs/gauges"},   {o.probes.has_value(), "/outputs/probes"},
+                                                     {o.splash.has_value(), "/outputs/splash"},   {o.runup.has_value(), "/outputs/runup"},
+                                                     {o.wall_pressure.has_value(), "/outputs/wall_pressure"},
+                                                     {o.face_pressure.has_value(), "/outputs/face_pressure"},
+                                                     {o.cavities.has_value(), "/outputs/cavities"}};
+  for (const auto& [asked, at] : two_d_only)
+    require(!asked, at, "this output samples a 2D slice and is not yet measured in 3D (3D: front, energy, frames)");
+}
+
 // The gate and the physical constants.
 void validate_gate_and_physics(const CaseConfig& c) {
   if (c.gate) require(std::isfinite(c.gate->lift_speed) && c.gate->lift_speed > 0, "/gate/lift_speed", "must be > 0 (omit the gate to remove it at t = 0)");
@@ -293,8 +344,13 @@ void validate_schemes_and_time(const CaseConfig& c) {
   // default: on the paper's obstacle at dx 0.01 m with Beeman, CFL 0.22 drove the density out of
   // the guard's band by t = 0.1 s and 0.25-0.4 grew the energy by 2.3-50 %, on Adami and dynamic
   // walls alike; 0.2 ran every case of the report.
-  require(c.schemes.pressure != PressureKind::Riemann || c.schemes.integrator != IntegratorKind::Beeman || c.time.cfl <= 0.2 + 1e-12,
-          "/time/cfl", "with the riemann pressure term and the beeman integrator the step must keep CFL <= 0.2 (measured unstable at 0.22)");
+  // In 3D, with about three times the neighbours, the limit is lower: a box tank at rest (dx 0.02 m)
+  // ran at 0.17 and left the density band at 0.18.
+  const double riemann_cfl = c.dimension == 3 ? 0.15 : 0.2;
+  require(c.schemes.pressure != PressureKind::Riemann || c.schemes.integrator != IntegratorKind::Beeman || c.time.cfl <= riemann_cfl + 1e-12,
+          "/time/cfl",
+          c.dimension == 3 ? "in 3D, with the riemann pressure term and the beeman integrator the step must keep CFL <= 0.15 (measured unstable at 0.18)"
+                           : "with the riemann pressure term and the beeman integrator the step must keep CFL <= 0.2 (measured unstable at 0.22)");
   require(c.schemes.pressure != PressureKind::Riemann || c.schemes.boundary != BoundaryKind::Repulsive, "/schemes/boundary",
           "the riemann pressure term needs layered walls (dynamic, mdbc-* or adami-*), not the repulsive line");
   require(std::isfinite(c.time.end) && c.time.end > 0, "/time/end", "must be > 0");
@@ -322,10 +378,12 @@ void validate_outputs(const CaseConfig& c) {
   }
   if (o.frames) {
     check_schedule(o.frames->when, "/outputs/frames", c);
-    static const char* known[] = {"x", "y", "vx", "vy", "p", "rho"};
+    static const char* known[] = {"x", "y", "vx", "vy", "p", "rho", "z", "vz"};
+    const auto known_here = std::span(known).first(c.dimension == 3 ? 8 : 6);  // z and vz in 3D only
     for (std::size_t i = 0; i < o.frames->fields.size(); ++i)
-      require(std::find_if(std::begin(known), std::end(known), [&](const char* k) { return o.frames->fields[i] == k; }) != std::end(known),
-              "/outputs/frames/fields/" + std::to_string(i), "unknown field '" + o.frames->fields[i] + "' (x, y, vx, vy, p, rho)");
+      require(std::find_if(known_here.begin(), known_here.end(), [&](const char* k) { return o.frames->fields[i] == k; }) != known_here.end(),
+              "/outputs/frames/fields/" + std::to_string(i),
+              "unknown field '" + o.frames->fields[i] + (c.dimension == 3 ? "' (x, y, z, vx, vy, vz, p, rho)" : "' (x, y, vx, vy, p, rho; z and vz in 3D)"));
     for (std::size_t i = 0; i < o.frames->fields.size(); ++i)
       require(std::count(o.frames->fields.begin(), o.frames->fields.begin() + static_cast<long>(i), o.frames->fields[i]) == 0,
               "/outputs/frames/fields/" + std::to_string(i), "field '" + o.frames->fields[i] + "' is listed twice");
@@ -419,6 +477,7 @@ void validate_validation_and_guard(const CaseConfig& c) {
 
 void validate_case(const CaseConfig& c) {
   check_counts(c);
+  validate_dimension(c);
   validate_tank_and_resolution(c);
   validate_water(c);
   validate_obstacles(c);

@@ -47,6 +47,7 @@ struct Tank {
   double height = 1.0;  // wall height [m]
   // The floor as a polyline from x = 0 to x = length, x increasing (empty: flat at y = 0).
   std::vector<Point> bed;
+  double width = 0;  // 3D: inner width [m], side walls at z = 0 and z = width
 };
 
 // Water at rest below a level: the cells of [x_min, x_max] x [0, depth] that lie above the bed
@@ -55,6 +56,7 @@ struct WaterBlock {
   double x_min = 0, x_max = 0;
   double depth = 0;  // height of its surface above y = 0 [m] (the JSON's depth, or level over a bed)
   double vx = 0, vy = 0;  // initial velocity [m/s] (a jet); hydrostatic density either way
+  double z_min = 0, z_max = 0;  // 3D: its extent across the tank (both 0: the tank's whole width)
   // Non-empty: the water is this polygon (a layer along a slope), hydrostatic below its upper
   // edge; x_min, x_max and depth are then its bounding box's.
   std::vector<Point> outline;
@@ -71,6 +73,7 @@ struct Obstacle {
   std::vector<Slot> slots;     // empty: solid
   std::vector<Point> outline;  // non-empty: a polygon, and the rectangle's fields are unused
   std::string name;            // optional; face sensors may name it
+  double z_min = 0, z_max = 0; // 3D: a box across [z_min, z_max] (both 0: the tank's whole width)
   bool polygon() const { return !outline.empty(); }
 };
 
@@ -193,6 +196,7 @@ struct Guard {
 
 struct CaseConfig {
   std::string name = "case";
+  int dimension = 2;  // 2: a vertical slice (per metre of width); 3: a box tank of tank.width
   Tank tank;
   std::vector<WaterBlock> water;
   std::vector<Obstacle> obstacles;
@@ -236,7 +240,7 @@ struct CountLimits {
   static constexpr std::size_t max_face_sensors = 64;
   static constexpr std::size_t max_sample_times = 10000;         // per listed schedule
   static constexpr std::size_t max_validation_times = 64;
-  static constexpr std::size_t max_frame_fields = 6;             // each field once
+  static constexpr std::size_t max_frame_fields = 8;             // each field once (8 in 3D, with z and vz)
 };
 
 // Throws CaseError naming the first field that makes the case impossible, or that asks for

@@ -18,10 +18,18 @@ struct Box {  // axis-aligned solid rectangle
   bool contains(double x, double y) const { return x > x_min && x < x_max && y > y_min && y < y_max; }
 };
 
+struct Box3 {  // axis-aligned solid box (3D scenes)
+  double x_min, y_min, z_min, x_max, y_max, z_max;
+  bool contains(double x, double y, double z) const {
+    return x > x_min && x < x_max && y > y_min && y < y_max && z > z_min && z < z_max;
+  }
+};
+
 struct Scene {
   ParticleStore fluid, walls;
   CellGrid grid;                  // shared by fluid and wall cell lists
   std::vector<Box> obstacle_solids;  // solid parts of rectangular obstacles (slots cut out), for the leak guard
+  std::vector<Box3> obstacle_boxes;  // 3D scenes: the obstacles, likewise (obstacle_solids is then empty)
   // A shaped scene (shaped_geometry): the bed, and every obstacle's solid parts as clockwise
   // polygons (its rectangles too, and then obstacle_solids is empty).
   BedProfile bed;
@@ -32,6 +40,8 @@ struct Scene {
 };
 
 Scene build_scene(const CaseConfig& config);
+// A 3D case's scene (dimension 3): a box tank with box obstacles (box_scene_builder.cpp).
+Scene build_box_scene(const CaseConfig& config);
 
 // Hydrostatic density at depth d below a free surface, inverting the Tait equation (paper eqs. 11-12).
 double hydrostatic_density(double depth, double rho0, double gravity, double tait_b, double gamma);

@@ -194,6 +194,7 @@ std::vector<ScenePart> wall_parts(const CaseConfig& cfg, std::size_t tank, const
 }  // namespace
 
 Scene build_scene(const CaseConfig& cfg) {
+  if (cfg.dimension == 3) return build_box_scene(cfg);
   validate_case(cfg);
   const double dx = cfg.resolution.dx, h = smoothing_length(cfg), c0 = sound_speed(cfg);
   const double rho0 = cfg.physics.rho0, gamma = cfg.physics.gamma;

@@ -21,6 +21,9 @@ StabilityGuard::StabilityGuard(const CaseConfig& cfg, const Scene& scene, double
       team_(team) {
   const double half = 0.5 * cfg.resolution.dx;
   x_lo_ = -half, x_hi_ = cfg.tank.length + half, y_lo_ = -half;
+  z_lo_ = -half, z_hi_ = cfg.tank.width + half;
+  for (const Box3& b : scene.obstacle_boxes)
+    boxes_.push_back({b.x_min + half, b.y_min + half, b.z_min + half, b.x_max - half, b.y_max - half, b.z_max - half});
   for (const Box& b : scene.obstacle_solids)
     if (b.x_max - b.x_min > 2 * half && b.y_max - b.y_min > 2 * half)
       obstacles_.push_back({b.x_min + half, b.y_min + half, b.x_max - half, b.y_max - half});
@@ -79,8 +82,9 @@ DAMBREAK_VECTOR_CLONES long StabilityGuard::count_in_insets(const double* x, con
 
 std::string StabilityGuard::describe(const ParticleStore& f, Eigen::Index i, double t, long step) const {
   std::ostringstream s;
-  s << "particle " << f.id[static_cast<std::size_t>(i)] << " at (" << f.x[i] << ", " << f.y[i] << ") m, t = " << t
-    << " s (step " << step << ")";
+  s << "particle " << f.id[static_cast<std::size_t>(i)] << " at (" << f.x[i] << ", " << f.y[i];
+  if (f.three_d()) s << ", " << f.z[i];
+  s << ") m, t = " << t << " s (step " << step << ")";
   return s.str();
 }
 
@@ -125,12 +129,38 @@ DAMBREAK_VECTOR_CLONES StabilityGuard::Scan StabilityGuard::scan(const ParticleS
     }
   }
   if (!insets_.empty()) in_obstacle += count_in_insets(x, y, begin, end);
-  return {lo, hi, x_min, x_max, y_min, !std::isnan(poison), in_obstacle};
+  Scan s{lo, hi, x_min, x_max, y_min, none.z_min, none.z_max, !std::isnan(poison), in_obstacle};
+  if (f.three_d()) scan_third_axis(f, begin, end, s);
+  return s;
+}
+
+DAMBREAK_VECTOR_CLONES void StabilityGuard::scan_third_axis(const ParticleStore& f, std::int64_t begin, std::int64_t end, Scan& s) const {
+  const double *x = f.x.data(), *y = f.y.data(), *z = f.z.data(), *vz = f.vz.data();
+  double z_min = s.z_min, z_max = s.z_max, poison = 0;
+  long in_box = 0;
+#pragma omp simd reduction(min : z_min) reduction(max : z_max) reduction(+ : poison)
+  for (std::int64_t i = begin; i < end; ++i) {
+    const double pz = z[i];
+    z_min = std::min(z_min, pz), z_max = std::max(z_max, pz), poison += pz * 0.0 + vz[i] * 0.0;
+  }
+  for (const Box3& b : boxes_) {
+#pragma omp simd reduction(+ : in_box)
+    for (std::int64_t i = begin; i < end; ++i) in_box += b.contains(x[i], y[i], z[i]);
+  }
+  s.z_min = z_min, s.z_max = z_max, s.finite = s.finite && !std::isnan(poison), s.in_obstacle += in_box;
+}
+
+bool StabilityGuard::out_or_inside(const ParticleStore& f, Eigen::Index i, bool& out) const {
+  out = f.x[i] < x_lo_ || f.x[i] > x_hi_ || f.y[i] < y_lo_;
+  if (!f.three_d()) return out || in_solid(f.x[i], f.y[i]);
+  out = out || f.z[i] < z_lo_ || f.z[i] > z_hi_;
+  return out || std::any_of(boxes_.begin(), boxes_.end(), [&](const Box3& b) { return b.contains(f.x[i], f.y[i], f.z[i]); });
 }
 
 void StabilityGuard::Scan::merge(const Scan& o) {
   rho_min = std::min(rho_min, o.rho_min), rho_max = std::max(rho_max, o.rho_max);
   x_min = std::min(x_min, o.x_min), x_max = std::max(x_max, o.x_max), y_min = std::min(y_min, o.y_min);
+  z_min = std::min(z_min, o.z_min), z_max = std::max(z_max, o.z_max);
   finite = finite && o.finite, in_obstacle += o.in_obstacle;
 }
 
@@ -143,9 +173,9 @@ std::optional<std::string> StabilityGuard::check(const ParticleStore& f, double 
     scans_[member] = scan(f, own.begin, own.end);
   });
   const Scan all = scans_.fold(Scan{}, [](Scan sum, const Scan& part) { return sum.merge(part), sum; });
-  const auto [lo, hi, x_min, x_max, y_min, finite, in_obstacle] = all;
+  const auto [lo, hi, x_min, x_max, y_min, z_min, z_max, finite, in_obstacle] = all;
   if (finite) max_deviation_ = std::max(max_deviation_, std::max(hi / rho0_ - 1.0, 1.0 - lo / rho0_));
-  const bool contained = x_min >= x_lo_ && x_max <= x_hi_ && y_min >= y_lo_;
+  const bool contained = x_min >= x_lo_ && x_max <= x_hi_ && y_min >= y_lo_ && (!f.three_d() || (z_min >= z_lo_ && z_max <= z_hi_));
   const bool clear_of_obstacles = in_obstacle == 0;
   const bool in_band = lo >= rho_lo_ && hi <= rho_hi_;
   if (finite && contained && clear_of_obstacles && in_band && dt >= dt_floor_) return std::nullopt;
@@ -153,16 +183,22 @@ std::optional<std::string> StabilityGuard::check(const ParticleStore& f, double 
   // Something failed: find the first culprit and say what it is.
   std::ostringstream why;
   for (Eigen::Index i = 0; i < n; ++i) {
-    if (!std::isfinite(f.x[i]) || !std::isfinite(f.y[i]) || !std::isfinite(f.vx[i]) || !std::isfinite(f.vy[i]) || !std::isfinite(f.rho[i])) {
+    const bool z_finite = !f.three_d() || (std::isfinite(f.z[i]) && std::isfinite(f.vz[i]));
+    if (!std::isfinite(f.x[i]) || !std::isfinite(f.y[i]) || !std::isfinite(f.vx[i]) || !std::isfinite(f.vy[i]) || !std::isfinite(f.rho[i]) ||
+        !z_finite) {
       why << "non-finite state of " << describe(f, i, t, step);
       return why.str();
     }
   }
   for (Eigen::Index i = 0; i < n; ++i) {
-    const bool out = f.x[i] < x_lo_ || f.x[i] > x_hi_ || f.y[i] < y_lo_;
-    const bool inside = in_solid(f.x[i], f.y[i]);
-    if (out || inside) {
-      lost_ = static_cast<std::size_t>((f.x < x_lo_ || f.x > x_hi_ || f.y < y_lo_).count());
+    bool out = false;
+    if (out_or_inside(f, i, out)) {
+      lost_ = 0;
+      for (Eigen::Index j = 0; j < n; ++j) {
+        bool out_j = false;
+        out_or_inside(f, j, out_j);
+        lost_ += out_j;
+      }
       why << (out ? "fluid left the tank through a wall: " : "fluid entered an obstacle or the bed: ") << describe(f, i, t, step);
       return why.str();
     }

@@ -27,15 +27,19 @@ class StabilityGuard {
   struct Scan {  // what the particles [begin, end) hold; as constructed, what no particles hold
     static constexpr double kInf = std::numeric_limits<double>::infinity();
     double rho_min = kInf, rho_max = -kInf, x_min = kInf, x_max = -kInf, y_min = kInf;
-    bool finite = true;  // every x, y, vx, vy and rho
+    double z_min = kInf, z_max = -kInf;  // 3D
+    bool finite = true;  // every x, y, vx, vy and rho (and z, vz)
     long in_obstacle = 0;
     void merge(const Scan& o);
   };
   Scan scan(const ParticleStore& fluid, std::int64_t begin, std::int64_t end) const;
+  void scan_third_axis(const ParticleStore& fluid, std::int64_t begin, std::int64_t end, Scan& scan) const;  // 3D stores
   std::string describe(const ParticleStore& fluid, Eigen::Index i, double t, long step) const;
   double rho0_, rho_lo_, rho_hi_, band_lo_, band_hi_, dt_floor_, energy_growth_;
   double x_lo_, x_hi_, y_lo_;   // containment: half a spacing beyond the wall faces
+  double z_lo_ = 0, z_hi_ = 0;  // and across the width (3D)
   std::vector<Box> obstacles_;  // obstacle solids shrunk by half a spacing
+  std::vector<Box3> boxes_;     // 3D: likewise
   // A shaped scene's solids shrunk by half a spacing: the bed's pieces, each the line under which
   // lies solid, and the obstacles' outlines moved inwards, with their bounding boxes.
   struct BedPiece { double x0, x1, y0, slope; };
@@ -44,6 +48,7 @@ class StabilityGuard {
   std::vector<Inset> insets_;
   long count_in_insets(const double* x, const double* y, std::int64_t begin, std::int64_t end) const;
   bool in_solid(double x, double y) const;  // in an obstacle or under the bed, past the half spacing
+  bool out_or_inside(const ParticleStore& fluid, Eigen::Index i, bool& out) const;  // out of the tank, or in a solid
   double max_deviation_ = 0;
   std::size_t lost_ = 0;
   ThreadTeam* team_;

@@ -33,7 +33,11 @@ void write_vtk(const std::filesystem::path& dir, const nlohmann::json& result, c
   }
   const ParticleStore& w = sim.walls();
   auto vec = [](const Field& f) { return std::vector<double>(f.data(), f.data() + f.size()); };
-  write("walls.vtu", api::vtu_points({vec(w.x), vec(w.y), {{"rho", vec(w.rho)}, {"p", vec(w.p)}}}));
+  write("walls.vtu", api::vtu_points({vec(w.x), vec(w.y), {{"rho", vec(w.rho)}, {"p", vec(w.p)}}, w.three_d() ? vec(w.z) : std::vector<double>{}}));
+  if (sim.config().dimension == 3) {  // the box's outlines are its wall particles; no 2D outlines to draw
+    write("frames.pvd", api::pvd_collection(files));
+    return;
+  }
   const SceneGeometry geometry(sim.config());
   std::vector<api::Outline> outlines{{geometry.tank_outline(), false}};
   for (const Path& o : geometry.obstacles()) outlines.push_back({o, true});

@@ -128,6 +128,50 @@ TEST(CaseJson, BadInputNamesTheField) {
   EXPECT_EQ(field_of_error(o), "/outputs/frames/fields/1");
 }
 
+// A 3D case: the third axis is read, echoed and bounded; what 3D cannot run yet is refused at its field.
+TEST(CaseJson, ThreeDimensionalCasesNameTheirFields) {
+  const json box = json::parse(R"({"dimension": 3, "tank": {"length": 1.0, "height": 0.5, "width": 0.3},
+    "water": [{"x_min": 0, "x_max": 0.4, "depth": 0.2, "z_range": [0.05, 0.25]}],
+    "obstacles": [{"x_min": 0.6, "width": 0.1, "height": 0.1, "z_range": [0.1, 0.2]}],
+    "resolution": {"dx": 0.02}, "time": {"end": 0.5}, "outputs": {"frames": {"times": [0.5], "fields": ["x", "y", "z", "vz"]}}})");
+  ASSERT_EQ(field_of_error(box), "(accepted)");
+  const CaseConfig c = parse_and_validate_case(box);
+  EXPECT_EQ(c.dimension, 3);
+  EXPECT_EQ(c.tank.width, 0.3);
+  EXPECT_EQ(c.water[0].z_min, 0.05);
+  EXPECT_EQ(c.obstacles[0].z_max, 0.2);
+  const json echo = case_to_json(c);
+  EXPECT_EQ(echo["dimension"], 3);
+  EXPECT_EQ(echo["tank"]["width"], 0.3);
+  EXPECT_EQ(parse_and_validate_case(echo).water[0].z_max, 0.25);  // the echo runs the same case
+  EXPECT_FALSE(case_to_json(parse_and_validate_case(preset("ritter"))).contains("dimension"));  // 2D echoes unchanged
+  auto with = [&](const char* pointer, json value) {
+    json b = box;
+    b[json::json_pointer(pointer)] = std::move(value);
+    return field_of_error(b);
+  };
+  EXPECT_EQ(with("/dimension", 4), "/dimension");
+  EXPECT_EQ(with("/dimension", 2.5), "/dimension");
+  EXPECT_EQ(with("/tank/width", 0.05), "/tank/width");      // under 4 dx
+  EXPECT_EQ(with("/water/0/z_range", json{0.2, 0.4}), "/water/0/z_range");  // beyond the width
+  EXPECT_EQ(with("/water/0/z_range", json{0.2, 0.1}), "/water/0/z_range");
+  EXPECT_EQ(with("/obstacles/0/z_range", json{0.1}), "/obstacles/0/z_range");
+  EXPECT_EQ(with("/schemes", json{{"boundary", "mdbc-slip"}}), "/schemes/boundary");
+  EXPECT_EQ(with("/schemes", json{{"shifting", "fickian"}}), "/schemes/shifting");
+  EXPECT_EQ(with("/physics", json{{"viscosity", "laminar-sps"}}), "/physics/viscosity");
+  EXPECT_EQ(with("/schemes", json{{"pressure", "riemann"}, {"diffusion", "none"}}), "/time/cfl");  // CFL 0.2 > its 3D limit
+  EXPECT_EQ(with("/gate", json{{"lift_speed", 1.0}}), "/gate");
+  EXPECT_EQ(with("/outputs/gauges", json{{"every", 0.1}, {"x", {0.5}}}), "/outputs/gauges");
+  EXPECT_EQ(with("/outputs/frames/fields", json{"x", "w"}), "/outputs/frames/fields/1");
+  json flat = preset("ritter");
+  flat["tank"]["width"] = 0.2;
+  EXPECT_EQ(field_of_error(flat), "/tank/width");  // a 2D case has no width
+  flat = preset("ritter"), flat["water"][0]["z_range"] = {0.0, 0.1};
+  EXPECT_EQ(field_of_error(flat), "/water/0/z_range");
+  flat = preset("ritter"), flat["outputs"]["frames"] = {{"times", {0.1}}, {"fields", {"x", "z"}}};
+  EXPECT_EQ(field_of_error(flat), "/outputs/frames/fields/1");
+}
+
 TEST(CaseJson, OverridesUseDottedPaths) {
   json b = preset("stoker");
   apply_override(b, "resolution.dx", "0.04");

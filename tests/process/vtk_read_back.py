@@ -52,5 +52,23 @@ with tempfile.TemporaryDirectory() as work:
     assert ends == {tuple(map(float, p)) for p in tank + wedge}, ends
     part = geometry.point_data["outline"]
     assert sorted(set(part.tolist())) == [0.0, 1.0], set(part.tolist())
+    # A 3D run: its frames' and walls' points carry z, the frame's other fields stay point data.
+    box_case = {"dimension": 3, "tank": {"length": 0.4, "height": 0.3, "width": 0.12},
+                "water": [{"x_min": 0.0, "x_max": 0.12, "depth": 0.12}], "resolution": {"dx": 0.02}, "time": {"end": 0.02},
+                "outputs": {"frames": {"times": [0.02], "fields": ["x", "y", "z", "vz", "p"]}}}
+    box_file, box_out, box_vtk = os.path.join(work, "box.json"), os.path.join(work, "box_result.json"), os.path.join(work, "box")
+    json.dump(box_case, open(box_file, "w"))
+    subprocess.run([dambreak, "run", box_file, "--out", box_out, "--vtk", box_vtk, "--quiet"], check=True)
+    box = json.load(open(box_out))
+    fields = box["frames"][0]["fields"]
+    mesh = meshio.read(os.path.join(box_vtk, "frame_0000.vtu"))
+    assert len(fields["x"]) == 6 * 6 * 6, len(fields["x"])
+    for axis, name in enumerate(("x", "y", "z")):
+        assert np.array_equal(mesh.points[:, axis], np.array(fields[name])), name
+    assert sorted(mesh.point_data) == ["p", "vz"], sorted(mesh.point_data)
+    box_walls = meshio.read(os.path.join(box_vtk, "walls.vtu"))
+    assert box_walls.points.shape[0] == box["stats"]["wall_particles"], box_walls.points.shape
+    assert box_walls.points[:, 2].min() < 0 < 0.12 < box_walls.points[:, 2].max(), "the side walls lie beyond z = 0 and z = width"
     print(f"meshio {meshio.__version__} read {len(sets)} frames ({values} values, all equal to the JSON) and "
-          f"{walls.points.shape[0]} wall particles, and a shaped scene's {len(segments)} outline segments")
+          f"{walls.points.shape[0]} wall particles, and a shaped scene's {len(segments)} outline segments, "
+          f"and a 3D frame of {len(fields['x'])} points with its {box_walls.points.shape[0]} wall particles")
