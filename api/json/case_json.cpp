@@ -234,7 +234,9 @@ WallSide read_wall(ObjectReader& q) {
 void read_output(OutputKind kind, ObjectReader& q, Outputs& o) {
   switch (kind) {
     case OutputKind::Front: o.front = FrontOutput{schedule(q)}; return;
-    case OutputKind::Gauges: o.gauges = GaugeOutput{numbers(q.array("x", kEmptyArray), q.at("x")), schedule(q)}; return;
+    case OutputKind::Gauges:
+      o.gauges = GaugeOutput{numbers(q.array("x", kEmptyArray), q.at("x")), schedule(q), numbers(q.array("z", kEmptyArray), q.at("z"))};
+      return;
     case OutputKind::Probes: {
       ProbeOutput p;
       const json& pts = q.array("points", kEmptyArray);
@@ -416,6 +418,7 @@ json output_json(OutputKind kind, const CaseConfig& c) {
     case OutputKind::Gauges:
       o = schedule_json(out.gauges->when);
       o["x"] = out.gauges->x;
+      if (!out.gauges->z.empty()) o["z"] = out.gauges->z;
       return o;
     case OutputKind::Probes:
       o = schedule_json(out.probes->when);

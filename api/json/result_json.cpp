@@ -41,7 +41,11 @@ json stats_json(const RunStats& s) {
 
 json front_json(const FrontSeries& f) { return {{"t", f.t}, {"x", f.x}}; }
 
-json gauges_json(const GaugeSeries& g) { return {{"x", g.x}, {"t", g.t}, {"depth", g.depth}}; }
+json gauges_json(const GaugeSeries& g) {
+  json j{{"x", g.x}, {"t", g.t}, {"depth", g.depth}};
+  if (!g.z.empty()) j["z"] = g.z;  // 3D
+  return j;
+}
 
 
 json height_json(const HeightSeries& h) { return {{"t", h.t}, {"height", h.height}}; }

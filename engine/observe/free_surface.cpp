@@ -1,6 +1,7 @@
 #include "engine/observe/free_surface.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace dambreak {
 
@@ -8,13 +9,37 @@ void FreeSurface::index(const ParticleStore& fluid) {
   by_x_.resize(fluid.size());
   for (std::size_t i = 0; i < fluid.size(); ++i)
     by_x_[i] = {fluid.x[static_cast<Eigen::Index>(i)], fluid.y[static_cast<Eigen::Index>(i)]};
-  std::sort(by_x_.begin(), by_x_.end());
+  if (!fluid.three_d()) {
+    std::sort(by_x_.begin(), by_x_.end());
+    z_by_x_.clear();
+    return;
+  }
+  // 3D: sorted by (x, y) along with each particle's z.
+  std::vector<std::size_t> order(fluid.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return by_x_[a] < by_x_[b]; });
+  std::vector<std::pair<double, double>> sorted(order.size());
+  z_by_x_.resize(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = by_x_[order[k]], z_by_x_[k] = fluid.z[static_cast<Eigen::Index>(order[k])];
+  by_x_.swap(sorted);
 }
 
 double FreeSurface::depth(double x) const {
   column_.clear();
   auto it = std::lower_bound(by_x_.begin(), by_x_.end(), std::pair{x - dx_, -1e300});
   for (; it != by_x_.end() && it->first < x + dx_; ++it) column_.push_back(it->second);
+  return column_depth(x);
+}
+
+double FreeSurface::depth(double x, double z) const {
+  column_.clear();
+  auto it = std::lower_bound(by_x_.begin(), by_x_.end(), std::pair{x - dx_, -1e300});
+  for (; it != by_x_.end() && it->first < x + dx_; ++it)
+    if (std::abs(z_by_x_[static_cast<std::size_t>(it - by_x_.begin())] - z) < dx_) column_.push_back(it->second);
+  return column_depth(x);
+}
+
+double FreeSurface::column_depth(double x) const {
   if (column_.empty()) return 0.0;
   std::sort(column_.begin(), column_.end());
   const double link = 2.0 * h_, bed = bed_.height(x);

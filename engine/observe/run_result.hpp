@@ -21,6 +21,7 @@ struct FrontSeries { std::vector<double> t, x; };
 struct GaugeSeries {
   std::vector<double> x, t;
   std::vector<std::vector<double>> depth;  // depth[sample][gauge]
+  std::vector<double> z = {};              // 3D: each gauge's z
 };
 struct ProbeSeries {
   std::vector<ProbePoint> points;

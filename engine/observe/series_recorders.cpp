@@ -28,7 +28,8 @@ class FrontRecorder final : public Recorder {
 
 class GaugeRecorder final : public Recorder {
  public:
-  explicit GaugeRecorder(const RecorderSetup& s) : Recorder(s.config.outputs.gauges->when), series_{s.config.outputs.gauges->x, {}, {}} {}
+  explicit GaugeRecorder(const RecorderSetup& s)
+      : Recorder(s.config.outputs.gauges->when), series_{s.config.outputs.gauges->x, {}, {}, s.config.outputs.gauges->z} {}
   bool reads_surface() const override { return true; }
   void fill(RunResult& out) const override { out.gauges = series_; }
 
@@ -36,7 +37,8 @@ class GaugeRecorder final : public Recorder {
   void sample(const StateView& v, const FreeSurface& surface) override {
     series_.t.push_back(v.t);
     auto& row = series_.depth.emplace_back();
-    for (double x : series_.x) row.push_back(surface.depth(x));
+    const std::vector<double>& z = series_.z;  // 3D
+    for (std::size_t k = 0; k < series_.x.size(); ++k) row.push_back(z.empty() ? surface.depth(series_.x[k]) : surface.depth(series_.x[k], z[k]));
   }
   GaugeSeries series_;
 };

@@ -304,13 +304,13 @@ void validate_dimension(const CaseConfig& c) {
   require(c.physics.manning_n == 0, "/physics/manning_n", "bed friction is a 2D (depth-averaged) term");
   require(!c.validation, "/validation", "no 3D reference is built in yet");
   const auto& o = c.outputs;
-  const std::pair<bool, const char*> two_d_only[] = {{o.gauges.has_value(), "/outputs/gauges"},   {o.probes.has_value(), "/outputs/probes"},
+  const std::pair<bool, const char*> two_d_only[] = {{o.probes.has_value(), "/outputs/probes"},
                                                      {o.splash.has_value(), "/outputs/splash"},   {o.runup.has_value(), "/outputs/runup"},
                                                      {o.wall_pressure.has_value(), "/outputs/wall_pressure"},
                                                      {o.face_pressure.has_value(), "/outputs/face_pressure"},
                                                      {o.cavities.has_value(), "/outputs/cavities"}};
   for (const auto& [asked, at] : two_d_only)
-    require(!asked, at, "this output samples a 2D slice and is not yet measured in 3D (3D: front, energy, frames)");
+    require(!asked, at, "this output samples a 2D slice and is not yet measured in 3D (3D: front, gauges, energy, frames)");
 }
 
 // The gate and the physical constants.
@@ -366,6 +366,11 @@ void validate_outputs(const CaseConfig& c) {
     require(!o.gauges->x.empty(), "/outputs/gauges/x", "give at least one gauge position");
     for (std::size_t i = 0; i < o.gauges->x.size(); ++i)
       require(o.gauges->x[i] >= 0 && o.gauges->x[i] <= c.tank.length, "/outputs/gauges/x/" + std::to_string(i), "gauge must lie inside the tank");
+    const auto& z = o.gauges->z;
+    if (c.dimension == 2) require(z.empty(), "/outputs/gauges/z", "only a 3D case (dimension 3) places gauges across the width");
+    else require(z.size() == o.gauges->x.size(), "/outputs/gauges/z", "a 3D gauge stands at (x, z): give one z for each x");
+    for (std::size_t i = 0; i < z.size(); ++i)
+      require(z[i] >= 0 && z[i] <= c.tank.width, "/outputs/gauges/z/" + std::to_string(i), "gauge must lie inside the tank, in [0, tank.width]");
   }
   if (o.probes) {
     check_schedule(o.probes->when, "/outputs/probes", c);

@@ -124,7 +124,11 @@ struct Schedule {  // when an observable is sampled: every `every` seconds, or a
 };
 
 struct FrontOutput { Schedule when; };
-struct GaugeOutput { std::vector<double> x; Schedule when; };
+struct GaugeOutput {  // water depth on vertical lines: at each x (3D: at each (x, z))
+  std::vector<double> x;
+  Schedule when;
+  std::vector<double> z = {};  // 3D: one a gauge
+};
 struct ProbePoint { double x = 0, y = 0; };
 struct ProbeOutput { std::vector<ProbePoint> points; Schedule when; };
 struct FrameOutput { Schedule when; std::vector<std::string> fields; };

@@ -161,13 +161,18 @@ TEST(CaseJson, ThreeDimensionalCasesNameTheirFields) {
   EXPECT_EQ(with("/physics", json{{"viscosity", "laminar-sps"}}), "/physics/viscosity");
   EXPECT_EQ(with("/schemes", json{{"pressure", "riemann"}, {"diffusion", "none"}}), "/time/cfl");  // CFL 0.2 > its 3D limit
   EXPECT_EQ(with("/gate", json{{"lift_speed", 1.0}}), "/gate");
-  EXPECT_EQ(with("/outputs/gauges", json{{"every", 0.1}, {"x", {0.5}}}), "/outputs/gauges");
+  EXPECT_EQ(with("/outputs/gauges", json{{"every", 0.1}, {"x", {0.5}}}), "/outputs/gauges/z");  // (x, z) in 3D
+  EXPECT_EQ(with("/outputs/gauges", json{{"every", 0.1}, {"x", {0.5}}, {"z", {0.4}}}), "/outputs/gauges/z/0");
+  EXPECT_EQ(with("/outputs/gauges", json{{"every", 0.1}, {"x", {0.5}}, {"z", {0.15}}}), "(accepted)");
+  EXPECT_EQ(with("/outputs/probes", json{{"every", 0.1}, {"points", {{{"x", 0.5}, {"y", 0.1}}}}}), "/outputs/probes");
   EXPECT_EQ(with("/outputs/frames/fields", json{"x", "w"}), "/outputs/frames/fields/1");
   json flat = preset("ritter");
   flat["tank"]["width"] = 0.2;
   EXPECT_EQ(field_of_error(flat), "/tank/width");  // a 2D case has no width
   flat = preset("ritter"), flat["water"][0]["z_range"] = {0.0, 0.1};
   EXPECT_EQ(field_of_error(flat), "/water/0/z_range");
+  flat = preset("ritter"), flat["outputs"]["gauges"] = {{"every", 0.1}, {"x", {0.5}}, {"z", {0.1}}};
+  EXPECT_EQ(field_of_error(flat), "/outputs/gauges/z");
   flat = preset("ritter"), flat["outputs"]["frames"] = {{"times", {0.1}}, {"fields", {"x", "z"}}};
   EXPECT_EQ(field_of_error(flat), "/outputs/frames/fields/1");
 }

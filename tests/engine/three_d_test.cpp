@@ -73,6 +73,38 @@ TEST(ThreeD, BoxTankStaysAtRestWithSinglePrecisionAndTheRiemannTerm) {
   expect_at_rest(c);
 }
 
+// A dam break across the whole width of a narrow 3D tank against the 2D run of its slice, at
+// the same dx and times. The side walls are dynamic (viscous), and the 3D front is the farthest
+// of ten particles across where 2D has one: measured, the 3D front ran at most 1.3 dx ahead
+// (0.026 m; dx 0.02 m, 0.3 m column, to 0.35 s), the depths at two gauges within 0.4 dx (0.0085 m).
+TEST(ThreeD, DamBreakAcrossTheWidthFollowsThe2DSlice) {
+  CaseConfig flat;
+  flat.tank = {1.0, 0.4};
+  flat.water = {{0.0, 0.3, 0.3}};
+  flat.resolution.dx = 0.02;
+  flat.time.end = 0.35;
+  flat.outputs.front = FrontOutput{Schedule{0.05, {}}};
+  flat.outputs.gauges = GaugeOutput{{0.15, 0.45}, Schedule{0.05, {}}};
+  CaseConfig box = flat;
+  box.dimension = 3;
+  box.tank.width = 0.2;
+  box.outputs.gauges->z = {0.1, 0.1};
+  const RunResult r2 = Simulation(flat).run(), r3 = Simulation(box).run();
+  ASSERT_EQ(r2.status, RunStatus::Completed) << r2.message;
+  ASSERT_EQ(r3.status, RunStatus::Completed) << r3.message;
+  EXPECT_EQ(r3.stats.fluid_particles, 10 * r2.stats.fluid_particles);
+  ASSERT_EQ(r2.front->x.size(), r3.front->x.size());
+  double front_gap = 0, depth_gap = 0;
+  for (std::size_t k = 0; k < r2.front->x.size(); ++k) {
+    front_gap = std::max(front_gap, std::abs(r3.front->x[k] - r2.front->x[k]));
+    for (std::size_t g = 0; g < 2; ++g) depth_gap = std::max(depth_gap, std::abs(r3.gauges->depth[k][g] - r2.gauges->depth[k][g]));
+  }
+  EXPECT_LT(front_gap, 0.03) << "front";
+  EXPECT_LT(depth_gap, 0.02) << "depth";
+  EXPECT_GT(r3.front->x.back(), 0.85);  // it did run out
+  EXPECT_EQ(r3.stats.particles_lost, 0u);
+}
+
 // The scene holds what the case asks for: the fluid lattice and five wall faces as thick as the
 // kernel support, with an obstacle box across part of the width.
 TEST(ThreeD, SceneIsTheBoxAndItsObstacle) {
