@@ -25,6 +25,8 @@ add_library(dambreak_engine
   reference/martin_moyce.cpp
   reference/buchner.cpp
   reference/hiver_sill.cpp
+  reference/gauge_fit.cpp
+  reference/spheric_test2.cpp
   reference/decourcy_series.cpp
   observe/free_surface.cpp
   observe/cavities.cpp

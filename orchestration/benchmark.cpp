@@ -1,5 +1,8 @@
 #include "orchestration/benchmark.hpp"
 
+#include <fstream>
+#include <optional>
+#include <string>
 #include <thread>
 
 #include "api/json/result_json.hpp"
@@ -10,6 +13,14 @@ namespace dambreak::orchestration {
 
 namespace {
 nlohmann::json json_or_null(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
+// The process's peak resident memory (VmHWM in /proc/self/status, Linux), none where unreadable.
+std::optional<double> peak_rss_bytes() {
+  std::ifstream status("/proc/self/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("VmHWM:", 0) == 0) return 1024.0 * std::stod(line.substr(6));  // in kB
+  return std::nullopt;
+}
 }  // namespace
 
 // The cache-line round trip between two threads of this process (core_round_trip.hpp), none on a
@@ -40,6 +51,7 @@ nlohmann::json bench_row(const CaseConfig& config, const TimedRun& t) {
   out["fluid_particle_steps_per_second"] = s.wall_seconds > 0 ? static_cast<double>(s.fluid_particles) * s.steps / s.wall_seconds : 0.0;
   out["ns_per_particle_step"] = s.steps > 0 ? 1e9 * s.wall_seconds / (particles * s.steps) : 0.0;
   out["core_round_trip_ns"] = {{"before", json_or_null(t.trip_before)}, {"after", json_or_null(t.trip_after)}};
+  out["peak_rss_bytes"] = json_or_null(peak_rss_bytes());  // of the process so far: a ladder's rungs grow, so each its own
   return out;
 }
 

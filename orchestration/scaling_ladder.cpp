@@ -16,6 +16,7 @@ namespace dambreak::orchestration {
 
 namespace {
 constexpr const char* kPaperCase = "paper-obstacle-solid";
+constexpr const char* kThreeDCase = "spheric-test2";
 
 ScalingRung rung(std::string label, nlohmann::json body, double particle_steps) {
   body.erase("outputs");
@@ -37,13 +38,20 @@ std::vector<ScalingRung> scaling_ladder(double particle_steps, const std::vector
     return body;
   };
   std::vector<ScalingRung> ladder;
-  for (const std::string& name : api::preset_names()) ladder.push_back(rung(name, preset(name), particle_steps));
+  for (const std::string& name : api::preset_names())
+    if (name != kThreeDCase) ladder.push_back(rung(name, preset(name), particle_steps));  // (3D: its own ladder below)
   const nlohmann::json paper = preset(kPaperCase);
   const double dx = paper["resolution"]["dx"].get<double>();
   for (const int refine : {2, 4, 8}) {  // 4x, 16x and 64x the particles
     nlohmann::json body = paper;
     body["resolution"]["dx"] = dx / refine;
     ladder.push_back(rung(std::string(kPaperCase) + " dx/" + std::to_string(refine), std::move(body), particle_steps));
+  }
+  // 3D: SPHERIC test 2 from about 40 thousand to a million particles.
+  for (const char* dx : {"0.04", "0.02", "0.015", "0.01"}) {
+    nlohmann::json body = preset(kThreeDCase);
+    body["resolution"]["dx"] = std::stod(dx);
+    ladder.push_back(rung(std::string(kThreeDCase) + " dx " + dx, std::move(body), particle_steps));
   }
   return ladder;
 }

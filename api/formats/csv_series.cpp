@@ -82,7 +82,14 @@ std::string pairs_csv(const json& pairs, const std::string& first, const std::st
 std::string validation_csv(const json& v) {
   if (v.contains("pressure_T_P")) return pairs_csv(v["pressure_T_P"], "T [t sqrt(g/H)]", "P [p/(rho g H)]");
   if (v.contains("front_T_Z")) return pairs_csv(v["front_T_Z"], "T [t sqrt(2g/a)]", "Z [front distance / a]");
-  std::ostringstream out;  // closed forms: every profile, one row per x
+  std::ostringstream out;
+  if (v.contains("gauges")) {  // measured gauges (hiver-sill, spheric-test2): every gauge's series, one row per sample
+    out << "gauge,t [s],depth_sim [m]\n";
+    for (const auto& g : v["gauges"])
+      for (const auto& p : g["t_depth"]) out << g["name"].get<std::string>() << "," << number(p[0]) << "," << number(p[1]) << "\n";
+    return out.str();
+  }
+  // closed forms: every profile, one row per x
   out << "t [s],x [m],depth_sim [m],depth_exact [m]\n";
   for (const auto& p : v.value("profiles", json::array()))
     for (std::size_t k = 0; k < p["x"].size(); ++k)

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/reference/spheric_test2.hpp"
 #include "engine/scene/scheme_names.hpp"
 
 namespace dambreak::api {
@@ -196,22 +197,33 @@ json validation_json(const ValidationResult& v, const RunStats& s) {
                         {"sensors", impact}};
     return j;
   }
-  if (v.reference == ReferenceKind::HiverSill) {
+  if (v.reference == ReferenceKind::HiverSill || v.reference == ReferenceKind::SphericTest2) {
+    const bool sill = v.reference == ReferenceKind::HiverSill;
     auto number_or_null = [](double x) { return std::isfinite(x) ? json(x) : json(); };
     json gauges = json::array();
-    const auto reference = hiver_sill_gauges();
-    for (std::size_t k = 0; k < reference.size() && k < v.sill_fits.size(); ++k) {
-      const SillGaugeFit& f = v.sill_fits[k];
-      gauges.push_back({{"name", reference[k].name}, {"x", reference[k].x}, {"rms_depth", number_or_null(f.rms_depth)}, {"points", f.points},
-                        {"arrival_sim", number_or_null(f.arrival_sim)}, {"arrival_exp", number_or_null(f.arrival_exp)},
-                        {"arrival_error", number_or_null(f.arrival_sim - f.arrival_exp)}, {"t_depth", points_json(v.gauge_series[k])}});
+    const auto reference = sill ? hiver_sill_gauges() : spheric_test2_gauges();
+    for (std::size_t k = 0; k < reference.size() && k < v.gauge_fits.size(); ++k) {
+      const GaugeFit& f = v.gauge_fits[k];
+      json g{{"name", reference[k].name}, {"x", reference[k].x}, {"rms_depth", number_or_null(f.rms_depth)}, {"points", f.points},
+             {"arrival_sim", number_or_null(f.arrival_sim)}, {"arrival_exp", number_or_null(f.arrival_exp)},
+             {"arrival_error", number_or_null(f.arrival_sim - f.arrival_exp)}, {"t_depth", points_json(v.gauge_series[k])}};
+      if (!sill) g["z"] = reference[k].z;
+      gauges.push_back(std::move(g));
     }
     j["reservoir_depth"] = v.h0;
     j["gauges"] = gauges;
-    j["data"] = "Hiver (2000), CADAM, dam break over a triangular sill; digitised curves (../shared/reference/hiver2000_triangular_sill_G*.csv)";
-    j["units"] = {{"rms_depth", "RMS of depth_sim - depth_exp [m] at the digitised points the run covers, up to t = 40 s"},
-                  {"depth", "water above the local bed at the gauge [m]: the particle column within dx of x, as the gauges output"},
-                  {"arrival", "t [s] at which the depth first stands 0.02 m above its depth at t = 0 (the same rule on the data)"}};
+    if (sill) {
+      j["data"] = "Hiver (2000), CADAM, dam break over a triangular sill; digitised curves (../shared/reference/hiver2000_triangular_sill_G*.csv)";
+      j["units"] = {{"rms_depth", "RMS of depth_sim - depth_exp [m] at the digitised points the run covers, up to t = 40 s"},
+                    {"depth", "water above the local bed at the gauge [m]: the particle column within dx of x, as the gauges output"},
+                    {"arrival", "t [s] at which the depth first stands 0.02 m above its depth at t = 0 (the same rule on the data)"}};
+    } else {
+      j["data"] = "Kleefsman et al. (2005), JCP 206:363, SPHERIC test 2 (MARIN); H1-H4 records, every 10th to t = 6 s "
+                  "(../shared/reference/spheric_test2_kleefsman2005.csv)";
+      j["units"] = {{"rms_depth", "RMS of depth_sim - depth_exp [m] at the records the run covers, up to t = 6 s"},
+                    {"depth", "water on the vertical line at (x, z) [m]: the particle column within dx of x and of z, as the 3D gauges output"},
+                    {"arrival", "t [s] at which the depth first stands 0.02 m above its depth at t = 0 (the same rule on the data)"}};
+    }
     return j;
   }
   if (v.reference == ReferenceKind::MartinMoyce) {

@@ -94,7 +94,7 @@ struct ValidationResult {
   std::vector<ImpactLoadFit> impact_load;  // the same series on the impact's measures
   // The triangular sill: depth (t, h) at each of hiver_sill_gauges(), and the comparison.
   std::vector<std::vector<FrontPoint>> gauge_series;
-  std::vector<SillGaugeFit> sill_fits;
+  std::vector<GaugeFit> gauge_fits;
 };
 
 struct RunResult {

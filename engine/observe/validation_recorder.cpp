@@ -5,6 +5,7 @@
 
 #include "engine/observe/field_samplers.hpp"
 #include "engine/reference/shallow_water.hpp"
+#include "engine/reference/spheric_test2.hpp"
 
 namespace dambreak {
 
@@ -15,6 +16,7 @@ Schedule validation_schedule(const CaseConfig& cfg, const Validation& v, const W
   if (v.reference == ReferenceKind::MartinMoyce) return Schedule{0.02 / std::sqrt(2 * cfg.physics.gravity / (res.x_max - res.x_min)), {}};  // dT = 0.02
   if (v.reference == ReferenceKind::Buchner) return Schedule{0.01 / std::sqrt(cfg.physics.gravity / res.depth), {}};  // dT = 0.01
   if (v.reference == ReferenceKind::HiverSill) return Schedule{0.05, {}};  // finer than the digitised curves' points
+  if (v.reference == ReferenceKind::SphericTest2) return Schedule{0.01, {}};  // the records kept: about 100 Hz
   return Schedule{0, v.times};
 }
 
@@ -28,9 +30,9 @@ class ValidationRecorder final : public Recorder {
     validation_.reference = v.reference;
     if (v.reference == ReferenceKind::MartinMoyce) {
       validation_.h0 = res.x_max - res.x_min;
-    } else if (v.reference == ReferenceKind::HiverSill) {
+    } else if (v.reference == ReferenceKind::HiverSill || v.reference == ReferenceKind::SphericTest2) {
       validation_.h0 = res.depth;
-      validation_.gauge_series.resize(hiver_sill_gauges().size());
+      validation_.gauge_series.resize(gauges().size());
     } else if (v.reference == ReferenceKind::Buchner) {
       validation_.h0 = res.depth;
       validation_.sensor_y = v.sensor_y;
@@ -43,6 +45,12 @@ class ValidationRecorder final : public Recorder {
   }
   bool reads_surface() const override { return true; }
   void fill(RunResult& out) const override;
+  // The measured gauges of a reference that has them (none for the others).
+  std::span<const DepthGauge> gauges() const {
+    if (cfg_.validation->reference == ReferenceKind::HiverSill) return hiver_sill_gauges();
+    if (cfg_.validation->reference == ReferenceKind::SphericTest2) return spheric_test2_gauges();
+    return {};
+  }
 
  private:
   void sample(const StateView& v, const FreeSurface& surface) override;
@@ -108,8 +116,11 @@ class ValidationRecorder final : public Recorder {
 
 void ValidationRecorder::sample(const StateView& v, const FreeSurface& surface) {
   if (validation_.reference == ReferenceKind::HiverSill) {
-    const auto gauges = hiver_sill_gauges();
-    for (std::size_t k = 0; k < gauges.size(); ++k) validation_.gauge_series[k].push_back({v.t, surface.depth(gauges[k].x)});
+    const auto on = gauges();
+    for (std::size_t k = 0; k < on.size(); ++k) validation_.gauge_series[k].push_back({v.t, surface.depth(on[k].x)});
+  } else if (validation_.reference == ReferenceKind::SphericTest2) {  // on vertical lines at (x, z)
+    const auto on = gauges();
+    for (std::size_t k = 0; k < on.size(); ++k) validation_.gauge_series[k].push_back({v.t, surface.depth(on[k].x, on[k].z)});
   } else if (validation_.reference == ReferenceKind::Buchner) {
     buchner_loads(v);
   } else if (validation_.reference == ReferenceKind::MartinMoyce) {
@@ -141,12 +152,11 @@ void ValidationRecorder::fill(RunResult& out) const {
   out.validation = validation_;
   ValidationResult& v = *out.validation;
   if (v.reference == ReferenceKind::MartinMoyce && v.front.size() >= 2) v.clock_fit = fit_clock_shift(v.front);
-  if (v.reference == ReferenceKind::HiverSill) {
-    const auto gauges = hiver_sill_gauges();
-    for (std::size_t k = 0; k < gauges.size(); ++k) {
-      const auto& s = v.gauge_series[k];
-      v.sill_fits.push_back(compare_sill_gauge(gauges[k], s, s.empty() ? 0.0 : s.front().z_star));
-    }
+  const auto measured = gauges();
+  const double until = v.reference == ReferenceKind::HiverSill ? kHiverSillUntil : kSphericTest2Until;
+  for (std::size_t k = 0; k < measured.size(); ++k) {
+    const auto& s = v.gauge_series[k];
+    v.gauge_fits.push_back(compare_gauge(measured[k], s, s.empty() ? 0.0 : s.front().z_star, until));
   }
   if (v.reference == ReferenceKind::Buchner && v.pressure.size() >= 2) {
     v.pressure_fit = compare_pressure(buchner_sensor_p1(), v.pressure);

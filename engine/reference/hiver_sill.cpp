@@ -29,49 +29,9 @@ std::span<const FrontPoint> g20() {
 }
 }  // namespace
 
-std::span<const SillGauge> hiver_sill_gauges() {
-  static const SillGauge gauges[] = {{"G4", 19.5, g4()}, {"G10", 25.5, g10()}, {"G13", 28.5, g13()}, {"G20", 35.5, g20()}};
+std::span<const DepthGauge> hiver_sill_gauges() {
+  static const DepthGauge gauges[] = {{"G4", 19.5, 0, g4()}, {"G10", 25.5, 0, g10()}, {"G13", 28.5, 0, g13()}, {"G20", 35.5, 0, g20()}};
   return gauges;
-}
-
-namespace {
-// Where a series first rises `rise` above `initial`, interpolated between samples; NaN if never.
-double first_rise(const std::vector<FrontPoint>& s, double initial, double rise) {
-  const double level = initial + rise;
-  for (std::size_t k = 0; k < s.size(); ++k) {
-    if (s[k].z_star < level) continue;
-    if (k == 0) return s[0].t_star;
-    const FrontPoint a = s[k - 1], b = s[k];
-    return a.t_star + (b.t_star - a.t_star) * (level - a.z_star) / (b.z_star - a.z_star);
-  }
-  return NAN;
-}
-
-double interpolate(const std::vector<FrontPoint>& s, double t) {
-  const auto after = std::lower_bound(s.begin(), s.end(), t, [](const FrontPoint& p, double v) { return p.t_star < v; });
-  if (after == s.begin()) return after->z_star;
-  if (after == s.end()) return s.back().z_star;
-  const FrontPoint a = *(after - 1), b = *after;
-  return b.t_star == a.t_star ? b.z_star : a.z_star + (b.z_star - a.z_star) * (t - a.t_star) / (b.t_star - a.t_star);
-}
-}  // namespace
-
-SillGaugeFit compare_sill_gauge(const SillGauge& gauge, const std::vector<FrontPoint>& simulated, double initial_depth, double until) {
-  SillGaugeFit f;
-  if (simulated.size() < 2) return f;
-  const double covered = std::min(until, simulated.back().t_star);
-  double sum = 0;
-  f.arrival_exp = INFINITY;
-  for (const FrontPoint& p : gauge.data) {
-    if (p.z_star >= initial_depth + kSillArrivalRise) f.arrival_exp = std::min(f.arrival_exp, p.t_star);
-    if (p.t_star > covered) continue;
-    const double d = interpolate(simulated, p.t_star) - p.z_star;
-    sum += d * d, ++f.points;
-  }
-  if (!std::isfinite(f.arrival_exp)) f.arrival_exp = NAN;
-  f.rms_depth = f.points > 0 ? std::sqrt(sum / f.points) : NAN;
-  f.arrival_sim = first_rise(simulated, initial_depth, kSillArrivalRise);
-  return f;
 }
 
 }  // namespace dambreak

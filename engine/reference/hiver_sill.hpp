@@ -7,26 +7,11 @@
 #include <span>
 #include <vector>
 
-#include "engine/reference/martin_moyce.hpp"
+#include "engine/reference/gauge_fit.hpp"
 
 namespace dambreak {
 
-struct SillGauge {
-  const char* name;
-  double x;  // [m] along the flume
-  std::span<const FrontPoint> data;  // (t [s], depth [m])
-};
-std::span<const SillGauge> hiver_sill_gauges();  // G4, G10, G13, G20
-
-// The front has reached a gauge when its depth first stands this far above the depth it started at.
-inline constexpr double kSillArrivalRise = 0.02;  // [m]
-
-struct SillGaugeFit {
-  double rms_depth = NAN;  // RMS of depth_sim - depth_exp at the digitised points up to `until` that the run covers [m]
-  int points = 0;
-  double arrival_sim = NAN, arrival_exp = NAN;  // [s]; NaN where the depth never rises so far
-};
-// The simulated series is (t, depth) in time order; initial_depth is the gauge's depth at t = 0.
-SillGaugeFit compare_sill_gauge(const SillGauge& gauge, const std::vector<FrontPoint>& simulated, double initial_depth, double until = 40.0);
+std::span<const DepthGauge> hiver_sill_gauges();  // G4, G10, G13, G20
+inline constexpr double kHiverSillUntil = 40.0;  // [s]: the curves span the first 40 s
 
 }  // namespace dambreak

@@ -1,6 +1,7 @@
 #include "engine/scene/case_config.hpp"
 #include "engine/geometry/bed_profile.hpp"
 #include "engine/geometry/polygon.hpp"
+#include "engine/reference/spheric_test2.hpp"
 #include "engine/scene/scene_geometry.hpp"
 #include "engine/text/printf_string.hpp"
 
@@ -302,7 +303,8 @@ void validate_dimension(const CaseConfig& c) {
   require(c.physics.viscosity != ViscosityKind::LaminarSps, "/physics/viscosity", "the SPS stress is 2D only so far: use artificial or laminar");
   require(c.schemes.shifting == ShiftingKind::None, "/schemes/shifting", "particle shifting is 2D only so far: use none");
   require(c.physics.manning_n == 0, "/physics/manning_n", "bed friction is a 2D (depth-averaged) term");
-  require(!c.validation, "/validation", "no 3D reference is built in yet");
+  require(!c.validation || c.validation->reference == ReferenceKind::SphericTest2, "/validation/reference",
+          "the 3D reference is spheric-test2 (the others are 2D)");
   const auto& o = c.outputs;
   const std::pair<bool, const char*> two_d_only[] = {{o.probes.has_value(), "/outputs/probes"},
                                                      {o.splash.has_value(), "/outputs/splash"},   {o.runup.has_value(), "/outputs/runup"},
@@ -432,9 +434,26 @@ void validate_outputs(const CaseConfig& c) {
   }
 }
 
+// SPHERIC test 2: the gauges' depths hold for MARIN's tank, water and box only.
+void validate_spheric_test2(const CaseConfig& c) {
+  using G = SphericTest2Geometry;
+  const auto near = [](double a, double b) { return std::abs(a - b) < 1e-9; };
+  const bool box = c.obstacles.size() == 1 && !c.obstacles[0].polygon() && near(c.obstacles[0].x_min, G::box_x) &&
+                   near(c.obstacles[0].width, G::box_length) && near(c.obstacles[0].height, G::box_height) &&
+                   near(c.obstacles[0].z_min, G::box_z_min) && near(c.obstacles[0].z_max, G::box_z_max);
+  require(c.dimension == 3 && near(c.tank.length, G::tank_length) && near(c.tank.width, G::tank_width) && c.water.size() == 1 &&
+              c.water[0].x_min == 0 && near(c.water[0].x_max, G::water_length) && near(c.water[0].depth, G::water_depth) &&
+              c.water[0].z_min == 0 && c.water[0].z_max == 0 && box,
+          "/validation/reference",
+          "spheric-test2 compares with MARIN's 3D tank: 3.22 x 1.0 m wide, 0.55 m of water 1.228 m long across the whole width, and the "
+          "0.161 m box at x = 2.3955 m, z = 0.2985-0.7015 m (the preset)");
+}
+
 // The reference compared with, and the stability guard.
 void validate_validation_and_guard(const CaseConfig& c) {
-  if (c.validation) {
+  if (c.validation && c.validation->reference == ReferenceKind::SphericTest2) {
+    validate_spheric_test2(c);
+  } else if (c.validation) {
     const auto& v = *c.validation;
     if (v.reference == ReferenceKind::HiverSill) {
       // The gauges' depths hold for that flume's water: a reservoir 0.75 m deep behind 15.5 m, a

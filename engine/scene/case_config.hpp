@@ -40,7 +40,7 @@ enum class PairPrecision { Double, Single };  // of the fluid's pair arithmetic 
 // Newtonian fluid in the form of Lo & Shao (2002) with kinematic viscosity nu, or laminar plus
 // the sub-particle-scale turbulence of Dalrymple & Rogers (2006).
 enum class ViscosityKind { Artificial, Laminar, LaminarSps };
-enum class ReferenceKind { Ritter, Stoker, MartinMoyce, Buchner, HiverSill };
+enum class ReferenceKind { Ritter, Stoker, MartinMoyce, Buchner, HiverSill, SphericTest2 };
 
 struct Tank {
   double length = 1.0;  // inner length [m]; walls at x = 0 and x = length, floor at y = 0

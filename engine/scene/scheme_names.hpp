@@ -28,11 +28,12 @@ inline constexpr NameTable<ShiftingKind, 2> kShiftingNames{{{"none", ShiftingKin
 inline constexpr NameTable<PairPrecision, 2> kPairPrecisionNames{{{"double", PairPrecision::Double}, {"single", PairPrecision::Single}}};
 inline constexpr NameTable<ViscosityKind, 3> kViscosityNames{
     {{"artificial", ViscosityKind::Artificial}, {"laminar", ViscosityKind::Laminar}, {"laminar-sps", ViscosityKind::LaminarSps}}};
-inline constexpr NameTable<ReferenceKind, 5> kReferenceNames{{{"ritter", ReferenceKind::Ritter},
+inline constexpr NameTable<ReferenceKind, 6> kReferenceNames{{{"ritter", ReferenceKind::Ritter},
                                                               {"stoker", ReferenceKind::Stoker},
                                                               {"martin-moyce", ReferenceKind::MartinMoyce},
                                                               {"buchner", ReferenceKind::Buchner},
-                                                              {"hiver-sill", ReferenceKind::HiverSill}}};
+                                                              {"hiver-sill", ReferenceKind::HiverSill},
+                                                              {"spheric-test2", ReferenceKind::SphericTest2}}};
 
 inline constexpr NameTable<SensorPlacement, 2> kSensorPlacementNames{{{"face", SensorPlacement::Face}, {"inside", SensorPlacement::Inside}}};
 

@@ -53,7 +53,7 @@ TEST(HiverSill, EmbeddedRecordsAreTheFilesOnes) {
 
 // The data as a time series (sorted: a digitised steep rise may step back in t), shifted by dt and
 // raised by dz.
-std::vector<FrontPoint> series_from_data(const SillGauge& g, double dt, double dz) {
+std::vector<FrontPoint> series_from_data(const DepthGauge& g, double dt, double dz) {
   std::vector<FrontPoint> s(g.data.begin(), g.data.end());
   std::stable_sort(s.begin(), s.end(), [](const FrontPoint& a, const FrontPoint& b) { return a.t_star < b.t_star; });
   for (FrontPoint& p : s) p.t_star += dt, p.z_star += dz;
@@ -64,10 +64,10 @@ std::vector<FrontPoint> series_from_data(const SillGauge& g, double dt, double d
 TEST(HiverSill, RmsAndArrivalOfSeriesBuiltFromTheData) {
   const auto gauges = hiver_sill_gauges();
   for (std::size_t g = 0; g < gauges.size(); ++g) {
-    const SillGauge& gauge = gauges[g];
+    const DepthGauge& gauge = gauges[g];
     SCOPED_TRACE(gauge.name);
     const double start = kFiles[g].first.z_star;  // the gauge's depth before the front (0.01 m dry, 0.15 m pool)
-    const SillGaugeFit same = compare_sill_gauge(gauge, series_from_data(gauge, 0, 0), start);
+    const GaugeFit same = compare_gauge(gauge, series_from_data(gauge, 0, 0), start, 40.0);
     EXPECT_EQ(same.points, static_cast<int>(kFiles[g].rows));
     // Zero but where the digitised curve steps back in time (a steep rise read twice): measured
     // 0 to 0.008 m, and the interpolated rise 0 to 0.064 s before the first point that stands so high.
@@ -76,14 +76,14 @@ TEST(HiverSill, RmsAndArrivalOfSeriesBuiltFromTheData) {
     EXPECT_NEAR(same.arrival_sim, same.arrival_exp, 0.07);
     // Raised by 5 cm everywhere: the RMS is the raise, but for the step-back points (0.0488-0.0500 m);
     // the front "arrives" as soon as the series starts 2 cm over the start (at t = 0).
-    const SillGaugeFit raised = compare_sill_gauge(gauge, series_from_data(gauge, 0, 0.05), start);
+    const GaugeFit raised = compare_gauge(gauge, series_from_data(gauge, 0, 0.05), start, 40.0);
     EXPECT_NEAR(raised.rms_depth, 0.05, 0.002);
     EXPECT_EQ(raised.arrival_sim, 0.0);
     // Late by half a second: the arrival error is the delay.
-    const SillGaugeFit late = compare_sill_gauge(gauge, series_from_data(gauge, 0.5, 0), start);
+    const GaugeFit late = compare_gauge(gauge, series_from_data(gauge, 0.5, 0), start, 40.0);
     EXPECT_NEAR(late.arrival_sim - late.arrival_exp, 0.5 + (same.arrival_sim - same.arrival_exp), 1e-9);
     // A run that stops at 20 s is scored on the points it covers.
-    const SillGaugeFit half = compare_sill_gauge(gauge, series_from_data(gauge, 0, 0), start, 20.0);
+    const GaugeFit half = compare_gauge(gauge, series_from_data(gauge, 0, 0), start, 20.0);
     const auto covered = std::count_if(gauge.data.begin(), gauge.data.end(), [](const FrontPoint& p) { return p.t_star <= 20.0; });
     EXPECT_EQ(half.points, static_cast<int>(covered));
   }
@@ -99,20 +99,20 @@ TEST(HiverSill, PresetValidationScoresEachGauge) {
   ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
   ASSERT_TRUE(r.validation);
   const auto gauges = hiver_sill_gauges();
-  ASSERT_EQ(r.validation->sill_fits.size(), gauges.size());
+  ASSERT_EQ(r.validation->gauge_fits.size(), gauges.size());
   ASSERT_EQ(r.validation->gauge_series.size(), gauges.size());
   for (std::size_t g = 0; g < gauges.size(); ++g) {
     SCOPED_TRACE(gauges[g].name);
-    const SillGaugeFit& fit = r.validation->sill_fits[g];
+    const GaugeFit& fit = r.validation->gauge_fits[g];
     const auto covered = std::count_if(gauges[g].data.begin(), gauges[g].data.end(), [](const FrontPoint& p) { return p.t_star <= 4.0; });
     EXPECT_EQ(fit.points, static_cast<int>(covered));
     EXPECT_EQ(fit.arrival_exp, kFiles[g].arrival);
   }
-  const SillGaugeFit& g4 = r.validation->sill_fits[0];
+  const GaugeFit& g4 = r.validation->gauge_fits[0];
   EXPECT_GT(g4.arrival_sim, 0.74);  // not before Ritter's front (2 sqrt(g h0) over the 4 m to G4)
   EXPECT_LT(std::abs(g4.arrival_sim - g4.arrival_exp), 0.5);
   EXPECT_LT(g4.rms_depth, 0.1);
-  EXPECT_TRUE(std::isnan(r.validation->sill_fits[3].arrival_sim));  // G20: the front is still upstream of the sill
+  EXPECT_TRUE(std::isnan(r.validation->gauge_fits[3].arrival_sim));  // G20: the front is still upstream of the sill
 }
 
 }  // namespace

@@ -154,12 +154,14 @@ TEST(Study, ThroughputIsMeasuredOnTheCaseItself) {
   EXPECT_NEAR(t.particle_steps_per_second * t.calibration_seconds, t.calibration_particles * 60, 0.02 * t.calibration_particles * 60);  // 60 acoustic steps (61 if rounding adds one)
 }
 
-// bench --scaling: every preset and the paper case at 4x, 16x and 64x its particles, each rung
-// cut to the same particle-steps (CaseCost's estimate), outputs off, never run past its own end.
+// bench --scaling: every 2D preset, the paper case at 4x, 16x and 64x its particles, and the 3D
+// ladder (spheric-test2 at dx 0.04, 0.02, 0.015, 0.01 m), each rung cut to the same particle-steps
+// (CaseCost's estimate), outputs off, never run past its own end.
 TEST(Scaling, EveryRungCostsTheSameParticleStepsWithItsOutputsOff) {
   const double budget = 5e7;
   const auto ladder = orchestration::scaling_ladder(budget);
-  ASSERT_EQ(ladder.size(), api::preset_names().size() + 3);
+  const std::size_t two_d = api::preset_names().size() - 1;  // all but spheric-test2
+  ASSERT_EQ(ladder.size(), two_d + 3 + 4);
   const double paper_dx = api::preset("paper-obstacle-solid")["resolution"]["dx"].get<double>();
   for (std::size_t k = 0; k < ladder.size(); ++k) {
     const json& body = ladder[k].case_json;
@@ -167,25 +169,32 @@ TEST(Scaling, EveryRungCostsTheSameParticleStepsWithItsOutputsOff) {
     EXPECT_FALSE(body.contains("validation")) << ladder[k].label;
     const CaseConfig config = api::parse_and_validate_case(body);
     const CaseCost cost = estimate_cost(config);
-    const double preset_end = api::parse_and_validate_case(api::preset(k < api::preset_names().size() ? api::preset_names()[k]
-                                                                                                       : "paper-obstacle-solid"))
-                                  .time.end;
+    const std::string source = k < two_d ? ladder[k].label : k < two_d + 3 ? "paper-obstacle-solid" : "spheric-test2";
+    if (k < two_d) EXPECT_NE(ladder[k].label, "spheric-test2") << "the 3D preset runs in its own ladder";
+    const double preset_end = api::parse_and_validate_case(api::preset(source)).time.end;
     EXPECT_LE(config.time.end, preset_end) << ladder[k].label;
     if (config.time.end < preset_end) {  // cut: within a step of the budget
       EXPECT_NEAR(cost.particles * cost.min_steps, budget, cost.particles + 0.02 * budget) << ladder[k].label;
     }
   }
   for (int k = 0; k < 3; ++k) {
-    const CaseConfig refined = api::parse_and_validate_case(ladder[api::preset_names().size() + k].case_json);
+    const CaseConfig refined = api::parse_and_validate_case(ladder[two_d + k].case_json);
     EXPECT_DOUBLE_EQ(refined.resolution.dx, paper_dx / (2 << k));
   }
-  EXPECT_GT(estimate_cost(api::parse_and_validate_case(ladder.back().case_json)).particles, 5e5);
+  EXPECT_GT(estimate_cost(api::parse_and_validate_case(ladder[two_d + 2].case_json)).particles, 5e5);
+  const double three_d_dx[] = {0.04, 0.02, 0.015, 0.01};
+  for (int k = 0; k < 4; ++k) {
+    const CaseConfig rung = api::parse_and_validate_case(ladder[two_d + 3 + k].case_json);
+    EXPECT_EQ(rung.dimension, 3);
+    EXPECT_DOUBLE_EQ(rung.resolution.dx, three_d_dx[k]);
+  }
+  EXPECT_GT(estimate_cost(api::parse_and_validate_case(ladder.back().case_json)).particles, 1e6);  // the 3D rung at dx 0.01 m
 }
 
 // bench --scaling --set key=value: the override reaches every rung, refined ones included.
 TEST(Scaling, OverridesReachEveryRung) {
   const auto ladder = orchestration::scaling_ladder(5e7, {{"schemes.pair_precision", "double"}});  // not the default
-  ASSERT_EQ(ladder.size(), api::preset_names().size() + 3);
+  ASSERT_EQ(ladder.size(), api::preset_names().size() - 1 + 3 + 4);
   for (const auto& rung : ladder)
     EXPECT_EQ(api::parse_and_validate_case(rung.case_json).schemes.pair_precision, PairPrecision::Double) << rung.label;
   EXPECT_THROW(orchestration::scaling_ladder(5e7, {{"schemes.pair_precision", "half"}}), std::exception);

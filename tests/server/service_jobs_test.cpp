@@ -57,6 +57,27 @@ TEST_P(Service, SubmitPollAndReadEveryResult) {
   EXPECT_EQ(c.Get(("/jobs/" + id + "/results/frames/7").c_str())->status, 404);
 }
 
+// A 3D case over HTTP, unchanged: the preset at a coarse spacing, its particles in 3D, frames with
+// z, the gauges' comparison in the validation and as CSV.
+TEST_P(Service, ThreeDimensionalCaseRunsOverHttp) {
+  TestServer server(store("three_d"));
+  auto c = server.client();
+  const std::string id = submit(c, {{"preset", "spheric-test2"}, {"set", {{"resolution.dx", 0.1}, {"time.end", 0.5}}}});
+  const json doc = wait_for_job(c, id, 120);
+  ASSERT_EQ(doc["status"], "successful") << doc.dump();
+  const json frame = body_of(c.Get(("/jobs/" + id + "/results/frames/0").c_str()));
+  ASSERT_TRUE(frame["fields"].contains("z")) << frame.dump().substr(0, 200);
+  EXPECT_EQ(frame["fields"]["z"].size(), frame["fields"]["x"].size());
+  const json v = body_of(c.Get(("/jobs/" + id + "/results/validation").c_str()));
+  EXPECT_EQ(v["reference"], "spheric-test2");
+  ASSERT_EQ(v["gauges"].size(), 4u);
+  EXPECT_EQ(v["gauges"][0]["name"], "H1");
+  EXPECT_EQ(v["gauges"][0]["z"], 0.5);
+  const std::string csv = c.Get("/jobs/" + id + "/results/validation?format=csv")->body;
+  EXPECT_EQ(csv.rfind("gauge,t [s],depth_sim [m]\nH1,0,", 0), 0u) << csv.substr(0, 80);
+  EXPECT_NE(csv.find("\nH4,0.5,"), std::string::npos);
+}
+
 TEST_P(Service, ValidationResultsCarryTheirCost) {
   TestServer server(store("validation"));
   auto c = server.client();

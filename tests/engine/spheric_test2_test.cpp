@@ -1,0 +1,105 @@
+// SPHERIC test 2's embedded water heights and the `spheric-test2` validation: the records match
+// the file they were taken from (../shared/reference/spheric_test2_kleefsman2005.csv: every 10th
+// record to 6 s; counts, first and last records and the highest, read off the file), the
+// comparison scores the data against themselves as exact, and the preset runs end to end in 3D.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "engine/reference/spheric_test2.hpp"
+#include "engine/sim/simulation.hpp"
+#include "support/test_cases.hpp"
+
+namespace dambreak {
+namespace {
+
+struct FileFacts {
+  std::string name;
+  double x;
+  double first, last;   // depth at the first and last records kept (t = 2.193e-05 and 5.9900554 s)
+  FrontPoint highest;   // the first of the highest records
+  double arrival;       // the first record 0.02 m above the first (NaN: none)
+};
+
+const FileFacts kFiles[] = {
+    {"H1", 2.724, 0.0004, 0.3076, {1.6200392239, 0.3998}, 0.9200362139},
+    {"H2", 2.228, 0.0005333333, 0.2138666667, {1.780019256, 0.3398}, 0.370020939},
+    {"H3", 1.732, 0.0002666667, 0.1844666667, {2.2700291089, 0.3012}, 0.2200332039},
+    {"H4", 0.582, 0.5466666667, 0.1854, {0.010014227, 0.5506666667}, NAN},
+};
+
+TEST(SphericTest2, EmbeddedRecordsAreTheFilesOnes) {
+  const auto gauges = spheric_test2_gauges();
+  ASSERT_EQ(gauges.size(), std::size(kFiles));
+  for (std::size_t g = 0; g < gauges.size(); ++g) {
+    const FileFacts& f = kFiles[g];
+    SCOPED_TRACE(f.name);
+    const DepthGauge& gauge = gauges[g];
+    EXPECT_EQ(gauge.name, f.name);
+    EXPECT_EQ(gauge.x, f.x);
+    EXPECT_EQ(gauge.z, 0.5);  // mid-width
+    ASSERT_EQ(gauge.data.size(), 600u);
+    EXPECT_NEAR(gauge.data.front().t_star, 2.193e-05, 1e-12);
+    EXPECT_NEAR(gauge.data.back().t_star, 5.9900554, 1e-6);
+    EXPECT_NEAR(gauge.data.front().z_star, f.first, 1e-7);
+    EXPECT_NEAR(gauge.data.back().z_star, f.last, 1e-7);
+    const auto highest = std::max_element(gauge.data.begin(), gauge.data.end(), [](const FrontPoint& a, const FrontPoint& b) { return a.z_star < b.z_star; });
+    EXPECT_NEAR(highest->t_star, f.highest.t_star, 1e-6);
+    EXPECT_NEAR(highest->z_star, f.highest.z_star, 1e-7);
+    // The data against themselves: exact, and arriving when they arrive.
+    const std::vector<FrontPoint> same(gauge.data.begin(), gauge.data.end());
+    const GaugeFit fit = compare_gauge(gauge, same, same.front().z_star, kSphericTest2Until);
+    EXPECT_EQ(fit.points, 600);
+    EXPECT_LT(fit.rms_depth, 1e-15);  // (interpolation at the records themselves rounds)
+    if (std::isnan(f.arrival)) {
+      EXPECT_TRUE(std::isnan(fit.arrival_exp));
+    } else {
+      EXPECT_NEAR(fit.arrival_exp, f.arrival, 1e-6);
+      EXPECT_NEAR(fit.arrival_sim, f.arrival, 0.011);  // interpolated between records 0.01 s apart
+    }
+  }
+}
+
+// The preset at a coarse spacing for its first second: every gauge scored on the records the run
+// covers, the reservoir's H4 falling from 0.55 m and the front reaching H3 and H2 but not yet H1.
+// Measured at this dx (0.08 m, 7 particles deep): RMS 0.018 / 0.128 / 0.084 / 0.036 m, H2 and H3
+// 0.12 and 0.07 s late; the bounds say the comparison is wired, the preset's figures are in docs/three-d.md.
+TEST(SphericTest2, PresetComparesItsGaugesInThreeDimensions) {
+  Simulation sim(test::preset_case("spheric-test2", {{"resolution.dx", "0.08"}, {"time.end", "1.0"}}));
+  const RunResult r = sim.run();
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+  ASSERT_TRUE(r.validation);
+  const auto& v = *r.validation;
+  ASSERT_EQ(v.gauge_fits.size(), 4u);
+  for (const GaugeFit& f : v.gauge_fits) {
+    EXPECT_EQ(f.points, 100);  // the records up to t = 1 s
+    EXPECT_GT(f.rms_depth, 0.0);
+    EXPECT_LT(f.rms_depth, 0.15);
+  }
+  EXPECT_NEAR(v.gauge_series[3].front().z_star, 0.56, 1e-9);  // H4: 7 particles of 0.08 m
+  EXPECT_LT(v.gauge_series[3].back().z_star, 0.4);
+  EXPECT_NEAR(v.gauge_fits[2].arrival_sim, v.gauge_fits[2].arrival_exp, 0.15);  // H3
+  EXPECT_NEAR(v.gauge_fits[1].arrival_sim, v.gauge_fits[1].arrival_exp, 0.15);  // H2
+  EXPECT_TRUE(std::isnan(v.gauge_fits[0].arrival_sim));                          // H1: the front arrives there at 0.92 s, past the box
+  EXPECT_EQ(r.stats.particles_lost, 0u);
+}
+
+// 2D cases and other tanks are refused the comparison before they run.
+TEST(SphericTest2, ComparisonNeedsTheExperimentsTank) {
+  CaseConfig c = test::preset_case("spheric-test2");
+  c.obstacles[0].x_min = 2.0;
+  try {
+    validate_case(c);
+    FAIL() << "accepted a moved box";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.field, "/validation/reference");
+  }
+  CaseConfig flat = test::preset_case("ritter");
+  flat.validation->reference = ReferenceKind::SphericTest2;
+  EXPECT_THROW(validate_case(flat), CaseError);
+}
+
+}  // namespace
+}  // namespace dambreak
