@@ -4,6 +4,7 @@
 #include "engine/geometry/polygon.hpp"
 
 #include <algorithm>
+#include <numeric>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -170,6 +171,18 @@ FrameLayout frame_layout(const TankView& view, double top_y, int plot_width) {
   return l;
 }
 
+// The rectangular solids, grey.
+template <class InTank>
+void draw_solids(Image& img, const FrameLayout& l, const TankView& view, const InTank& in_tank) {
+  for (const auto& b : view.solids) {
+    const auto [x0, y1] = l.pixel(b[0], b[1]);
+    const auto [x1, y0] = l.pixel(b[2], b[3]);
+    for (int y = y0; y <= y1; ++y)
+      for (int x = x0; x < x1; ++x)
+        if (in_tank(x, y)) img.set(x, y, kGrey);
+  }
+}
+
 Image frame_image(const json& result, std::size_t k, const FrameStyle& style, const TankView& view, const FrameLayout& l) {
   const json& f = frame_fields(result, k);
   const auto xs = numbers(f["x"]), ys = numbers(f["y"]);
@@ -178,7 +191,18 @@ Image frame_image(const json& result, std::size_t k, const FrameStyle& style, co
   Image img(l.width, l.height, kWhite);
   auto in_tank = [&](int x, int y) { return x >= l.left && x < l.left + l.plot_width && y >= l.top && y < l.top + l.plot_height; };
   const int radius = std::max(1, static_cast<int>(std::lround(0.5 * view.dx * l.pixels_per_metre)));
-  for (std::size_t i = 0; i < xs.size() && i < ys.size() && i < values.size(); ++i) {
+  // A 3D frame with z is a side view from z < 0: the particles farthest across drawn first, the
+  // nearest last, over the obstacles (which stand somewhere across the width).
+  const bool side_view = f.contains("z");
+  std::vector<std::size_t> order(xs.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  if (side_view) {
+    const auto zs = numbers(f["z"]);
+    if (zs.size() == xs.size()) std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return zs[a] > zs[b]; });
+    draw_solids(img, l, view, in_tank);
+  }
+  for (const std::size_t i : order) {
+    if (i >= ys.size() || i >= values.size()) continue;
     // Outside the tank (or not a number): not drawn, and never cast to a pixel index.
     if (!(xs[i] >= 0 && xs[i] <= view.length && ys[i] >= 0 && ys[i] <= l.shown_height) || !std::isfinite(values[i])) continue;
     const Rgb c = level_colour(scale.position(values[i]));
@@ -187,19 +211,13 @@ Image frame_image(const json& result, std::size_t k, const FrameStyle& style, co
       for (int dx = -radius; dx <= radius; ++dx)
         if (dx * dx + dy * dy <= radius * radius && in_tank(cx + dx, cy + dy)) img.set(cx + dx, cy + dy, c);
   }
-  for (const auto& b : view.solids) {
-    const auto [x0, y1] = l.pixel(b[0], b[1]);
-    const auto [x1, y0] = l.pixel(b[2], b[3]);
-    for (int y = y0; y <= y1; ++y)
-      for (int x = x0; x < x1; ++x)
-        if (in_tank(x, y)) img.set(x, y, kGrey);
-  }
+  if (!side_view) draw_solids(img, l, view, in_tank);
   draw_shapes(img, l, view);
   for (int x = l.left - 1; x <= l.left + l.plot_width; ++x) img.set(x, l.top + l.plot_height, kBlack);  // the floor
   for (int y = l.top; y <= l.top + l.plot_height; ++y) img.set(l.left - 1, y, kBlack), img.set(l.left + l.plot_width, y, kBlack);  // the walls
   draw_axes(img, l, view);
   draw_colour_bar(img, l, scale);
-  const std::string title = "t = " + number(result["frames"][k].value("t", 0.0), "%.3f") + " s   " + scale.label +
+  const std::string title = "t = " + number(result["frames"][k].value("t", 0.0), "%.3f") + " s   " + (side_view ? "side view   " : "") + scale.label +
                             (style.scale == ScaleMode::Percentile ? " (2-98 percentile)" : "");
   draw_text(img, l.left + std::max(0, (l.plot_width - text_width(title, l.text_scale)) / 2), 3 * l.text_scale, title, kBlack, l.text_scale);
   return img;

@@ -21,7 +21,7 @@ SphRates::SphRates(const CaseConfig& cfg, double wall_spacing, FluidLanes lanes,
       precision_(cfg.schemes.pair_precision),
       riemann_(cfg.schemes.pressure == PressureKind::Riemann),
       twin_lanes_(lanes == FluidLanes::TwoWhereAvailable && precision_ == PairPrecision::Single && kernel_ == KernelKind::WendlandC2 &&
-                  !riemann_ && twin_lanes_available()),
+                  !riemann_ && dimension_ == 2 && twin_lanes_available()),  // (the twin pass is 2D)
       eos_{cfg.physics.rho0, sound_speed(cfg), cfg.physics.gamma},
       gravity_(cfg.physics.gravity),
       team_(team) {

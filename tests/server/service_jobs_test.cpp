@@ -68,6 +68,10 @@ TEST_P(Service, ThreeDimensionalCaseRunsOverHttp) {
   const json frame = body_of(c.Get(("/jobs/" + id + "/results/frames/0").c_str()));
   ASSERT_TRUE(frame["fields"].contains("z")) << frame.dump().substr(0, 200);
   EXPECT_EQ(frame["fields"]["z"].size(), frame["fields"]["x"].size());
+  auto png = c.Get(("/jobs/" + id + "/results/frames/0.png").c_str());  // a side view
+  ASSERT_EQ(png->status, 200) << png->body.substr(0, 200);
+  EXPECT_EQ(png->get_header_value("Content-Type"), "image/png");
+  EXPECT_EQ(png->body.substr(1, 3), "PNG");
   const json v = body_of(c.Get(("/jobs/" + id + "/results/validation").c_str()));
   EXPECT_EQ(v["reference"], "spheric-test2");
   ASSERT_EQ(v["gauges"].size(), 4u);
