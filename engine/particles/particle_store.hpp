@@ -41,7 +41,8 @@ struct ParticleStore {
   std::vector<std::int32_t> id;  // index at creation: stable across re-sorting
   std::vector<Field> extra;      // integrator-owned fields
 
-  explicit ParticleStore(int dimension = 2);
+  ParticleStore() : ParticleStore(2) {}
+  explicit ParticleStore(int dimension);
   int dimension() const { return dimension_; }
   bool three_d() const { return dimension_ == 3; }
   std::size_t size() const { return id.size(); }

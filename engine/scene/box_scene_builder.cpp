@@ -57,7 +57,8 @@ Scene build_box_scene(const CaseConfig& cfg) {
   const BoxBuilder b{cfg, dx, rho0, cfg.physics.gravity, rho0 * c0 * c0 / gamma, gamma};
   const double L = cfg.tank.length, H = cfg.tank.height, W = cfg.tank.width;
   const double t = std::ceil(2.0 * h / dx - 1e-9) * dx;  // walls as thick as the kernel support
-  Scene scene{ParticleStore(3), ParticleStore(3)};
+  Scene scene;
+  scene.fluid = ParticleStore(3), scene.walls = ParticleStore(3);
   scene.wall_spacing = dx;
   for (std::size_t k = 0; k < cfg.obstacles.size(); ++k) {
     const Obstacle& o = cfg.obstacles[k];

@@ -170,7 +170,9 @@ TEST(Scaling, EveryRungCostsTheSameParticleStepsWithItsOutputsOff) {
     const CaseConfig config = api::parse_and_validate_case(body);
     const CaseCost cost = estimate_cost(config);
     const std::string source = k < two_d ? ladder[k].label : k < two_d + 3 ? "paper-obstacle-solid" : "spheric-test2";
-    if (k < two_d) EXPECT_NE(ladder[k].label, "spheric-test2") << "the 3D preset runs in its own ladder";
+    if (k < two_d) {
+      EXPECT_NE(ladder[k].label, "spheric-test2") << "the 3D preset runs in its own ladder";
+    }
     const double preset_end = api::parse_and_validate_case(api::preset(source)).time.end;
     EXPECT_LE(config.time.end, preset_end) << ladder[k].label;
     if (config.time.end < preset_end) {  // cut: within a step of the budget
