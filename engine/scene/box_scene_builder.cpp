@@ -97,7 +97,7 @@ Scene build_box_scene(const CaseConfig& cfg) {
   for (const Box3& box : tank) tank_particles += b.fill(walls, box);
   scene.summary.walls.push_back({"tank", tank_particles});
   for (std::size_t k = 0; k < cfg.obstacles.size(); ++k)
-    scene.summary.walls.push_back({cfg.obstacles[k].name.empty() ? "obstacle " + std::to_string(k) : cfg.obstacles[k].name, per_obstacle[k]});
+    scene.summary.walls.push_back({obstacle_name(cfg, k), per_obstacle[k]});
   scene.summary.wall_layers = static_cast<int>(std::lround(t / dx));
   scene.summary.wall_spacing = dx;
   scene.fluid.assign(fluid);

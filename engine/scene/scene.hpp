@@ -2,6 +2,7 @@
 // The particles a case starts from: fluid on a square lattice at hydrostatic rest, and the walls,
 // floor, obstacles and (only if it is lifted) the gate as boundary particles. Nothing the case
 // does not hold is generated.
+#include <string>
 #include <vector>
 
 #include "engine/neighbours/cell_grid.hpp"
@@ -40,6 +41,8 @@ struct Scene {
 };
 
 Scene build_scene(const CaseConfig& config);
+// Obstacle k's name in the scene summary: its own, or "obstacle k".
+std::string obstacle_name(const CaseConfig& config, std::size_t k);
 // A 3D case's scene (dimension 3): a box tank with box obstacles (box_scene_builder.cpp).
 Scene build_box_scene(const CaseConfig& config);
 

@@ -178,9 +178,6 @@ std::vector<std::size_t> part_owners(const CaseConfig& cfg) {
     for (std::size_t n = obstacle_outlines(cfg.obstacles[k]).size(); n > 0; --n) owners.push_back(k);
   return owners;
 }
-std::string obstacle_name(const CaseConfig& cfg, std::size_t k) {
-  return cfg.obstacles[k].name.empty() ? "obstacle " + std::to_string(k) : cfg.obstacles[k].name;
-}
 // The tank's parts, then one entry an obstacle (its parts summed).
 std::vector<ScenePart> wall_parts(const CaseConfig& cfg, std::size_t tank, const std::vector<std::size_t>& per_part) {
   std::vector<ScenePart> parts{{"tank", tank}};
@@ -192,6 +189,10 @@ std::vector<ScenePart> wall_parts(const CaseConfig& cfg, std::size_t tank, const
 }
 
 }  // namespace
+
+std::string obstacle_name(const CaseConfig& cfg, std::size_t k) {
+  return cfg.obstacles[k].name.empty() ? "obstacle " + std::to_string(k) : cfg.obstacles[k].name;
+}
 
 Scene build_scene(const CaseConfig& cfg) {
   if (cfg.dimension == 3) return build_box_scene(cfg);
