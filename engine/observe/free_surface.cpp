@@ -15,13 +15,13 @@ void FreeSurface::index(const ParticleStore& fluid) {
     return;
   }
   // 3D: sorted by (x, y) along with each particle's z.
-  std::vector<std::size_t> order(fluid.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return by_x_[a] < by_x_[b]; });
-  std::vector<std::pair<double, double>> sorted(order.size());
-  z_by_x_.resize(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = by_x_[order[k]], z_by_x_[k] = fluid.z[static_cast<Eigen::Index>(order[k])];
-  by_x_.swap(sorted);
+  order_.resize(fluid.size());
+  for (std::size_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return by_x_[a] < by_x_[b]; });
+  sorted_.resize(order_.size());
+  z_by_x_.resize(order_.size());
+  for (std::size_t k = 0; k < order_.size(); ++k) sorted_[k] = by_x_[order_[k]], z_by_x_[k] = fluid.z[static_cast<Eigen::Index>(order_[k])];
+  by_x_.swap(sorted_);
 }
 
 double FreeSurface::depth(double x) const {

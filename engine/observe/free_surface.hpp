@@ -33,6 +33,8 @@ class FreeSurface {
   double column_depth(double x) const;  // from column_, the y of the column's particles
   std::vector<std::pair<double, double>> by_x_;  // (x, y) sorted by x
   std::vector<double> z_by_x_;                   // 3D: each one's z, in the same order
+  std::vector<std::size_t> order_;               // 3D: index()'s sort, kept: no allocation a sample
+  std::vector<std::pair<double, double>> sorted_;
   mutable std::vector<double> column_;
 };
 
