@@ -83,7 +83,15 @@ std::string validation_csv(const json& v) {
   if (v.contains("pressure_T_P")) return pairs_csv(v["pressure_T_P"], "T [t sqrt(g/H)]", "P [p/(rho g H)]");
   if (v.contains("front_T_Z")) return pairs_csv(v["front_T_Z"], "T [t sqrt(2g/a)]", "Z [front distance / a]");
   std::ostringstream out;
-  if (v.contains("gauges")) {  // measured gauges (hiver-sill, spheric-test2): every gauge's series, one row per sample
+  if (v.contains("pressure_sensors")) {  // spheric-test2: every gauge's depth and every sensor's pressure, one row per sample
+    out << "series,t [s],value_sim,unit\n";
+    for (const auto& g : v["gauges"])
+      for (const auto& p : g["t_depth"]) out << g["name"].get<std::string>() << "," << number(p[0]) << "," << number(p[1]) << ",m\n";
+    for (const auto& s : v["pressure_sensors"]["sensors"])
+      for (const auto& p : s["t_p"]) out << s["name"].get<std::string>() << "," << number(p[0]) << "," << number(p[1]) << ",Pa\n";
+    return out.str();
+  }
+  if (v.contains("gauges")) {  // measured gauges (hiver-sill): every gauge's series, one row per sample
     out << "gauge,t [s],depth_sim [m]\n";
     for (const auto& g : v["gauges"])
       for (const auto& p : g["t_depth"]) out << g["name"].get<std::string>() << "," << number(p[0]) << "," << number(p[1]) << "\n";

@@ -292,9 +292,10 @@ void read_output(OutputKind kind, ObjectReader& q, Outputs& o) {
         if (const json* p = s.find("point")) {
           if (s.find("edge") || s.find("obstacle") || s.find("distance"))
             throw CaseError(s.at("point"), "give either a point or an edge and a distance, not both");
-          if (!p->is_array() || p->size() != 2) throw CaseError(s.at("point"), "must be [x, y] in metres");
+          if (!p->is_array() || (p->size() != 2 && p->size() != 3)) throw CaseError(s.at("point"), "must be [x, y] (3D: [x, y, z]) in metres");
           const auto xy = numbers(*p, s.at("point"));
           spot.point = Point{xy[0], xy[1]};
+          if (xy.size() == 3) spot.z = xy[2];
         } else {
           if (const json* o = s.find("obstacle"); o && o->is_string()) spot.obstacle_name = o->get<std::string>();
           else spot.obstacle = s.integer("obstacle", -1);
@@ -452,7 +453,7 @@ json output_json(OutputKind kind, const CaseConfig& c) {
       o["sensors"] = json::array();
       for (const FaceSensorSpot& s : f.sensors) {
         if (s.point) {
-          o["sensors"].push_back({{"point", {s.point->x, s.point->y}}});
+          o["sensors"].push_back({{"point", s.z ? json{s.point->x, s.point->y, *s.z} : json{s.point->x, s.point->y}}});
           continue;
         }
         json sj{{"edge", s.edge}, {"distance", s.distance}};

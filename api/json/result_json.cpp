@@ -7,6 +7,7 @@
 
 #include "engine/reference/spheric_test2.hpp"
 #include "engine/scene/scheme_names.hpp"
+#include "engine/text/printf_string.hpp"
 
 namespace dambreak::api {
 
@@ -65,9 +66,13 @@ json optional_rows(const std::vector<std::vector<std::optional<double>>>& rows) 
 
 json face_pressure_json(const FacePressureSeries& f) {
   json points = json::array(), sensors = json::array();
+  const auto vec = [&](Point3 p) { return f.three_d ? json{p.x, p.y, p.z} : json{p.x, p.y}; };
   for (std::size_t k = 0; k < f.at.size(); ++k) {
-    points.push_back({{"x", f.at[k].x}, {"y", f.at[k].y}});
-    sensors.push_back({{"x", f.at[k].x}, {"y", f.at[k].y}, {"normal", {f.normal[k].x, f.normal[k].y}}, {"read_at", {f.read_at[k].x, f.read_at[k].y}}});
+    json at{{"x", f.at[k].x}, {"y", f.at[k].y}};
+    if (f.three_d) at["z"] = f.at[k].z;
+    points.push_back(at);
+    at["normal"] = vec(f.normal[k]), at["read_at"] = vec(f.read_at[k]);
+    sensors.push_back(at);
   }
   const bool face = f.placement == SensorPlacement::Face;
   return {{"placement", to_name(kSensorPlacementNames, f.placement)},
@@ -75,7 +80,8 @@ json face_pressure_json(const FacePressureSeries& f) {
                              "the load normal to the face"
                            : "2h into the water along the face's normal: the Shepard mean of the fluid's pressure there"},
           {"points", points}, {"sensors", sensors}, {"diameter", f.diameter}, {"t", f.t}, {"pressure", optional_rows(f.pressure)},
-          {"units", {{"x", "m"}, {"y", "m"}, {"t", "s"}, {"pressure", "Pa"}}}};
+          {"units", f.three_d ? json{{"x", "m"}, {"y", "m"}, {"z", "m"}, {"t", "s"}, {"pressure", "Pa"}}
+                              : json{{"x", "m"}, {"y", "m"}, {"t", "s"}, {"pressure", "Pa"}}}};
 }
 
 json wall_pressure_json(const WallPressureSeries& w) {
@@ -162,6 +168,30 @@ json pressure_fit_json(const PressureFit& f, const BuchnerSensor& sensor, double
                     "above level; rise: the mean over the next 0.04 in T first above level; mean over mean_window_T, null when the run "
                     "ended before it"}};
 }
+// SPHERIC test 2's pressure sensors: where each reads, its series and its first load beside the records'.
+json load_sensors_json(const ValidationResult& v) {
+  auto number_or_null = [](double x) { return std::isfinite(x) ? json(x) : json(); };
+  const auto records = spheric_test2_pressure_sensors();
+  json sensors = json::array();
+  for (std::size_t k = 0; k < records.size() && k < v.load_fits.size(); ++k) {
+    const LoadFit& f = v.load_fits[k];
+    const Point3 at = records[k].at, read = v.load_read_at[k];
+    sensors.push_back({{"name", records[k].name}, {"at", {at.x, at.y, at.z}}, {"read_at", {read.x, read.y, read.z}},
+                       {"rise_t_sim", number_or_null(f.sim.rise_t)}, {"rise_t_exp", number_or_null(f.exp.rise_t)},
+                       {"first_peak_sim", number_or_null(f.sim.peak)}, {"first_peak_exp", number_or_null(f.exp.peak)},
+                       {"first_peak_ratio", number_or_null(f.sim.peak / f.exp.peak)},
+                       {"first_peak_t_sim", number_or_null(f.sim.peak_t)}, {"first_peak_t_exp", number_or_null(f.exp.peak_t)},
+                       {"mean_sim", number_or_null(f.sim.mean)}, {"mean_exp", number_or_null(f.exp.mean)},
+                       {"t_p", points_json(v.load_series[k])}});
+  }
+  return {{"units", {{"p", "gauge pressure [Pa]"}, {"t", "s"}, {"at", "the sensor's point on the box [m] (x, y up, z across)"},
+                     {"read_at", "where it reads: 2h into the water along the face's normal (dynamic walls), the Shepard mean there; dry reads 0"}}},
+          {"measures", printf_string("rise: first sample at or above %g Pa; first peak: highest sample within %g s of the rise; mean: of the "
+                                     "samples over %g s from the rise (null when the run or the records, which reach 4 s, end first); "
+                                     "the same rule on the simulated series (every 1 ms) and on the records (about 1 kHz)",
+                                     kLoadRise, kFirstPeakWithin, kLoadMeanOver)},
+          {"sensors", sensors}};
+}
 }  // namespace
 
 json validation_json(const ValidationResult& v, const RunStats& s) {
@@ -212,6 +242,7 @@ json validation_json(const ValidationResult& v, const RunStats& s) {
     }
     j["reservoir_depth"] = v.h0;
     j["gauges"] = gauges;
+    if (!sill) j["pressure_sensors"] = load_sensors_json(v);
     if (sill) {
       j["data"] = "Hiver (2000), CADAM, dam break over a triangular sill; digitised curves (../shared/reference/hiver2000_triangular_sill_G*.csv)";
       j["units"] = {{"rms_depth", "RMS of depth_sim - depth_exp [m] at the digitised points the run covers, up to t = 40 s"},

@@ -155,4 +155,27 @@ class CellList {
   std::vector<MovedRun> runs_;
 };
 
+// Calls f(j, rx, ry, rz, r2) for each particle j of `store` (indexed by `cells`) that may lie within
+// reach of the point (x, y, z), with (rx, ry, rz) = (x, y, z) - x_j and r2 its square length; in a
+// 2D store z is not read, rz is 0 and r2 is rx^2 + ry^2 as the 2D loops sum it. For the samplers,
+// which read a point of either dimension.
+template <class F>
+void for_each_particle_near(const ParticleStore& store, const CellList& cells, double x, double y, double z, F&& f) {
+  if (store.three_d()) {
+    cells.for_each_neighbour_range(x, y, z, [&](IndexRange r) {
+      for (std::int32_t j = r.begin; j < r.end; ++j) {
+        const double rx = x - store.x[j], ry = y - store.y[j], rz = z - store.z[j];
+        f(j, rx, ry, rz, rx * rx + ry * ry + rz * rz);
+      }
+    });
+    return;
+  }
+  cells.for_each_neighbour_range(x, y, [&](IndexRange r) {
+    for (std::int32_t j = r.begin; j < r.end; ++j) {
+      const double rx = x - store.x[j], ry = y - store.y[j];
+      f(j, rx, ry, 0.0, rx * rx + ry * ry);
+    }
+  });
+}
+
 }  // namespace dambreak

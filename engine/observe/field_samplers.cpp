@@ -15,53 +15,82 @@ constexpr double kFaceCoverageShare = 0.25;
 struct WeightedSum {
   double num = 0, den = 0;
 };
-WeightedSum pressure_sum(KernelKind kernel, double h, const ParticleStore& s, const CellList& cells, double x, double y) {
+WeightedSum pressure_sum(KernelKind kernel, double h, const ParticleStore& s, const CellList& cells, Point3 at) {
   WeightedSum sum;
+  const auto add = [&](std::int32_t j, double w) {
+    const double wv = w * s.mass[j] / s.rho[j];
+    sum.num += s.p[j] * wv;
+    sum.den += wv;
+  };
+  if (s.three_d()) {
+    with_kernel(kernel, 3, h, [&](const auto& k) {
+      for_each_particle_near(s, cells, at.x, at.y, at.z, [&](std::int32_t j, double rx, double ry, double rz, double) { add(j, k.w(std::hypot(rx, ry, rz))); });
+    });
+    return sum;
+  }
+  // 2D: the plain loop over each range it has always been (through for_each_particle_near, some
+  // samples of 2D runs came out a last bit apart).
   with_kernel(kernel, h, [&](const auto& k) {
-    cells.for_each_neighbour_range(x, y, [&](IndexRange r) {
-      for (std::int32_t j = r.begin; j < r.end; ++j) {
-        const double wv = k.w(std::hypot(x - s.x[j], y - s.y[j])) * s.mass[j] / s.rho[j];
-        sum.num += s.p[j] * wv;
-        sum.den += wv;
-      }
+    cells.for_each_neighbour_range(at.x, at.y, [&](IndexRange r) {
+      for (std::int32_t j = r.begin; j < r.end; ++j) add(j, k.w(std::hypot(at.x - s.x[j], at.y - s.y[j])));
     });
   });
   return sum;
 }
+
+// The points a sensor's face is read at: its centre for a point sensor; along a 2D face, one
+// every h/4 across the diameter, 3 to 64 of them; on a 3D face, the same spacing on a square
+// grid (3 to 8 a side) clipped to the disc.
+std::vector<Point3> sensor_points(const SensorSite& site, double h) {
+  const double d = site.diameter;
+  if (!(d > 0)) return {site.at};
+  std::vector<Point3> points;
+  const bool disc = dot(site.across, site.across) > 0;
+  const int n = std::clamp(static_cast<int>(std::ceil(std::min(d / (0.25 * h), 64.0))), 3, disc ? 8 : 64);
+  const double s0 = 0.5 * d;
+  for (int k = 0; k < n; ++k) {
+    const double sk = d * (k + 0.5) / n;
+    if (!disc) {
+      // Along (0, 1) these are the side wall's points to the last bit: x - 0 + 0 is x.
+      const double x = site.at.x - s0 * site.along.x + sk * site.along.x, y = site.at.y - s0 * site.along.y + sk * site.along.y;
+      points.push_back({x, y});
+      continue;
+    }
+    for (int m = 0; m < n; ++m) {
+      const double tm = d * (m + 0.5) / n;
+      if ((sk - s0) * (sk - s0) + (tm - s0) * (tm - s0) <= s0 * s0) points.push_back(site.at + site.along * (sk - s0) + site.across * (tm - s0));
+    }
+  }
+  return points;
+}
 }  // namespace
 
 std::optional<double> probe_pressure(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells,
-                                     double x, double y, double min_coverage) {
-  const WeightedSum f = pressure_sum(kernel, h, fluid, cells, x, y);
+                                     Point3 at, double min_coverage) {
+  const WeightedSum f = pressure_sum(kernel, h, fluid, cells, at);
   if (f.den < min_coverage) return std::nullopt;
   return f.num / f.den;
 }
 
 std::optional<double> sensor_pressure(KernelKind kernel, double h, double gravity, const ParticleStore& fluid, const CellList& cells,
                                       const SensorSite& site, double min_coverage) {
-  // A point every h/4 across the face, 3 to 64 of them (a wide face at a fine dx costs no more).
-  const double diameter = site.diameter;
-  const int points = diameter > 0 ? std::clamp(static_cast<int>(std::ceil(std::min(diameter / (0.25 * h), 64.0))), 3, 64) : 1;
+  const std::vector<Point3> points = sensor_points(site, h);
   double load = 0;
   bool wet = false;
-  for (int k = 0; k < points; ++k) {
-    // Along (0, 1) these are the side wall's points to the last bit: x - 0 + 0 is x.
-    const double s0 = 0.5 * diameter, sk = diameter * (k + 0.5) / points;
-    const double xk = diameter > 0 ? site.x - s0 * site.along_x + sk * site.along_x : site.x;
-    const double yk = diameter > 0 ? site.y - s0 * site.along_y + sk * site.along_y : site.y;
+  for (const Point3& at : points) {
     std::optional<double> p;
     if (site.placement == SensorPlacement::Face) {
-      const ExtrapolatedPressure e = extrapolated_pressure(kernel, h, gravity, fluid, cells, xk, yk);
+      const ExtrapolatedPressure e = extrapolated_pressure(kernel, h, gravity, fluid, cells, at);
       if (e.coverage >= kFaceCoverageShare * min_coverage) p = e.p;
     } else {
-      p = probe_pressure(kernel, h, fluid, cells, xk, yk, min_coverage);
+      p = probe_pressure(kernel, h, fluid, cells, at, min_coverage);
     }
     if (!p) continue;  // this part of the sensor is dry: no load
     load += *p;
     wet = true;
   }
   if (!wet) return std::nullopt;
-  return load / points;
+  return load / static_cast<double>(points.size());
 }
 
 EnergySample fluid_energy(const ParticleStore& f, const TaitEos& eos, double gravity, double t) {

@@ -16,17 +16,20 @@ namespace dambreak {
 // interpolation). Dry (nullopt) when the water covers less than `min_coverage` of the kernel:
 // sum_j W_j V_j < min_coverage (1 inside the water, about 1/2 at a wall or the free surface).
 std::optional<double> probe_pressure(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells,
-                                     double x, double y, double min_coverage = 0.2);
+                                     Point3 at, double min_coverage = 0.2);  // z read in 3D only
 
-// Pressure on a wall sensor of finite diameter, centred at (x, y) and lying along its face: the mean of
-// point readings spread evenly over it (one point for diameter 0), where a dry point loads the
-// sensor with zero. On the face (x on the wall) a point reads the fluid's pressure extrapolated
-// to it (extrapolated_boundary.hpp), whatever the walls; inside the water, the Shepard mean
-// above. Dry (nullopt) when every point is dry: the fluid covers less than `min_coverage` of it.
+// Pressure on a wall sensor of finite diameter, centred at `at` and lying on its face: the mean of
+// point readings spread evenly over it (one point for diameter 0; along the face's line in 2D, over
+// a disc in the face's plane in 3D), where a dry point loads the sensor with zero. On the face a
+// point reads the fluid's pressure extrapolated to it (extrapolated_boundary.hpp), whatever the
+// walls; inside the water, the Shepard mean above. Dry (nullopt) when every point is dry: the
+// fluid covers less than `min_coverage` of it.
 struct SensorSite {
   SensorPlacement placement = SensorPlacement::Face;
-  double x = 0, y = 0, diameter = 0;
-  double along_x = 0, along_y = 1;  // the unit direction the sensor's face lies along (a side wall's: up)
+  Point3 at;
+  double diameter = 0;
+  Point3 along{0, 1};  // a unit direction the sensor's face lies along (a side wall's: up)
+  Point3 across{};     // 3D: the face's second unit tangent, which makes the sensor a disc
 };
 std::optional<double> sensor_pressure(KernelKind kernel, double h, double gravity, const ParticleStore& fluid, const CellList& cells,
                                       const SensorSite& site, double min_coverage = 0.2);

@@ -66,7 +66,9 @@ const std::vector<OutputSpec> kOutputs = {
     {OutputKind::Validation, "validation", "validation", true, true,
      [](const CaseConfig& c) { return c.validation.has_value(); },
      [](const CaseConfig& c) {  // closed forms: three numbers a dx of each compared profile; the experiments' series
-       return 3 * static_cast<double>(c.validation->times.size()) * (c.validation->x_max - c.validation->x_min) / c.resolution.dx + 2000;
+       const double profiles = 3 * static_cast<double>(c.validation->times.size()) * (c.validation->x_max - c.validation->x_min) / c.resolution.dx;
+       const bool test2 = c.validation->reference == ReferenceKind::SphericTest2;  // (t, p) of 8 sensors at 1 kHz
+       return profiles + 2000 + (test2 ? 16 * samples(c, Schedule{0.001, {}}) : 0.0);
      },
      validation_recorder},
 };

@@ -11,6 +11,7 @@
 #include "engine/reference/buchner.hpp"
 #include "engine/reference/hiver_sill.hpp"
 #include "engine/reference/martin_moyce.hpp"
+#include "engine/reference/spheric_test2.hpp"
 #include "engine/scene/case_config.hpp"
 
 namespace dambreak {
@@ -44,8 +45,9 @@ struct WallPressureSeries {
 };
 struct FacePressureSeries {  // sensors on any face (FacePressureOutput)
   SensorPlacement placement = SensorPlacement::Face;
-  std::vector<Point> at, normal;  // each sensor's point on the face and the face's normal into the water
-  std::vector<Point> read_at;     // where it reads: on the face, or 2h along the normal
+  bool three_d = false;
+  std::vector<Point3> at, normal;  // each sensor's point on the face and the face's normal into the water (z = 0 in 2D)
+  std::vector<Point3> read_at;     // where it reads: on the face, or 2h along the normal
   double diameter = 0;
   std::vector<double> t;
   std::vector<std::vector<std::optional<double>>> pressure;  // [sample][sensor]; nullopt: dry
@@ -95,6 +97,11 @@ struct ValidationResult {
   // The triangular sill: depth (t, h) at each of hiver_sill_gauges(), and the comparison.
   std::vector<std::vector<FrontPoint>> gauge_series;
   std::vector<GaugeFit> gauge_fits;
+  // SPHERIC test 2: pressure (t [s], p [Pa]) at each of spheric_test2_pressure_sensors(), read
+  // where read_at says, and each sensor's first load against the records.
+  std::vector<std::vector<FrontPoint>> load_series;
+  std::vector<Point3> load_read_at;
+  std::vector<LoadFit> load_fits;
 };
 
 struct RunResult {

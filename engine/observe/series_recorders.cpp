@@ -4,6 +4,7 @@
 
 #include "engine/observe/field_samplers.hpp"
 #include "engine/observe/sensor_signal.hpp"
+#include "engine/scene/box_faces.hpp"
 #include "engine/scene/scene_geometry.hpp"
 
 namespace dambreak {
@@ -53,7 +54,7 @@ class ProbeRecorder final : public Recorder {
     v.cells.rebuild(v.fluid, {}, v.team);  // exact cell order for the interpolation
     series_.t.push_back(v.t);
     auto& row = series_.pressure.emplace_back();
-    for (const ProbePoint& pt : series_.points) row.push_back(probe_pressure(v.rates.kernel(), v.rates.h(), v.fluid, v.cells, pt.x, pt.y));
+    for (const ProbePoint& pt : series_.points) row.push_back(probe_pressure(v.rates.kernel(), v.rates.h(), v.fluid, v.cells, {pt.x, pt.y}));
   }
   ProbeSeries series_;
 };
@@ -118,7 +119,7 @@ class WallPressureRecorder final : public Recorder {
     series_.t.push_back(v.t);
     auto& row = series_.pressure.emplace_back();
     for (double y : series_.y)
-      row.push_back(sensor_pressure(v.rates.kernel(), v.rates.h(), gravity_, v.fluid, v.cells, {series_.placement, series_.x, y, series_.diameter}));
+      row.push_back(sensor_pressure(v.rates.kernel(), v.rates.h(), gravity_, v.fluid, v.cells, {series_.placement, {series_.x, y}, series_.diameter}));
   }
   double gravity_;
   WallPressureSeries series_;
@@ -129,31 +130,34 @@ class FacePressureRecorder final : public Recorder {
   explicit FacePressureRecorder(const RecorderSetup& s) : Recorder(s.config.outputs.face_pressure->when), gravity_(s.config.physics.gravity) {
     const CaseConfig& cfg = s.config;
     const FacePressureOutput& o = *cfg.outputs.face_pressure;
-    const SceneGeometry geometry(cfg);
     series_.placement = o.placement.value_or(default_sensor_placement(cfg.schemes.boundary));
     series_.diameter = o.diameter;
+    series_.three_d = cfg.dimension == 3;
     const double inset = series_.placement == SensorPlacement::Face ? 0.0 : 2 * smoothing_length(cfg);
+    std::optional<SceneGeometry> plane;  // 2D: the faces of the scene's outlines
+    if (!series_.three_d) plane.emplace(cfg);
     for (std::size_t k = 0; k < o.sensors.size(); ++k) {
-      const FaceSite f = locate_face_sensor(cfg, geometry, o.sensors[k], "/outputs/face_pressure/sensors/" + std::to_string(k));
+      const FaceSite3 f = locate(cfg, plane, o.sensors[k], "/outputs/face_pressure/sensors/" + std::to_string(k));
       series_.at.push_back(f.at), series_.normal.push_back(f.normal), series_.read_at.push_back(f.at + f.normal * inset);
-      along_.push_back(f.along);
+      sites_.push_back({series_.placement, f.at + f.normal * inset, series_.diameter, f.along, f.across});
     }
   }
   void fill(RunResult& out) const override { out.face_pressure = series_; }
 
  private:
+  static FaceSite3 locate(const CaseConfig& cfg, const std::optional<SceneGeometry>& plane, const FaceSensorSpot& spot, const std::string& at) {
+    if (!plane) return locate_box_face_sensor(cfg, {spot.point->x, spot.point->y, spot.z.value_or(0.0)}, at);
+    const FaceSite f = locate_face_sensor(cfg, *plane, spot, at);
+    return {f.at, f.along, {}, f.normal};
+  }
   void sample(const StateView& v, const FreeSurface&) override {
     v.cells.rebuild(v.fluid, {}, v.team);
     series_.t.push_back(v.t);
     auto& row = series_.pressure.emplace_back();
-    for (std::size_t k = 0; k < series_.read_at.size(); ++k) {
-      const Point p = series_.read_at[k];
-      const SensorSite site{series_.placement, p.x, p.y, series_.diameter, along_[k].x, along_[k].y};
-      row.push_back(sensor_pressure(v.rates.kernel(), v.rates.h(), gravity_, v.fluid, v.cells, site));
-    }
+    for (const SensorSite& site : sites_) row.push_back(sensor_pressure(v.rates.kernel(), v.rates.h(), gravity_, v.fluid, v.cells, site));
   }
   double gravity_;
-  std::vector<Point> along_;
+  std::vector<SensorSite> sites_;
   FacePressureSeries series_;
 };
 

@@ -6,6 +6,7 @@
 #include "engine/observe/field_samplers.hpp"
 #include "engine/reference/shallow_water.hpp"
 #include "engine/reference/spheric_test2.hpp"
+#include "engine/scene/box_faces.hpp"
 
 namespace dambreak {
 
@@ -16,7 +17,7 @@ Schedule validation_schedule(const CaseConfig& cfg, const Validation& v, const W
   if (v.reference == ReferenceKind::MartinMoyce) return Schedule{0.02 / std::sqrt(2 * cfg.physics.gravity / (res.x_max - res.x_min)), {}};  // dT = 0.02
   if (v.reference == ReferenceKind::Buchner) return Schedule{0.01 / std::sqrt(cfg.physics.gravity / res.depth), {}};  // dT = 0.01
   if (v.reference == ReferenceKind::HiverSill) return Schedule{0.05, {}};  // finer than the digitised curves' points
-  if (v.reference == ReferenceKind::SphericTest2) return Schedule{0.01, {}};  // the records kept: about 100 Hz
+  if (v.reference == ReferenceKind::SphericTest2) return Schedule{0.001, {}};  // the pressure records': about 1 kHz
   return Schedule{0, v.times};
 }
 
@@ -33,6 +34,7 @@ class ValidationRecorder final : public Recorder {
     } else if (v.reference == ReferenceKind::HiverSill || v.reference == ReferenceKind::SphericTest2) {
       validation_.h0 = res.depth;
       validation_.gauge_series.resize(gauges().size());
+      if (v.reference == ReferenceKind::SphericTest2) place_load_sensors();
     } else if (v.reference == ReferenceKind::Buchner) {
       validation_.h0 = res.depth;
       validation_.sensor_y = v.sensor_y;
@@ -43,7 +45,9 @@ class ValidationRecorder final : public Recorder {
       exact_.emplace(res.depth, h1, x_dam_, cfg.physics.gravity);
     }
   }
-  bool reads_surface() const override { return true; }
+  // SPHERIC test 2 reads its pressures every sample and its gauges every tenth (the 100 Hz of the
+  // height records kept): only those samples need the free surface.
+  bool reads_surface() const override { return validation_.reference != ReferenceKind::SphericTest2 || samples_ % kGaugeEvery == 0; }
   void fill(RunResult& out) const override;
   // The measured gauges of a reference that has them (none for the others).
   std::span<const DepthGauge> gauges() const {
@@ -55,6 +59,8 @@ class ValidationRecorder final : public Recorder {
  private:
   void sample(const StateView& v, const FreeSurface& surface) override;
   void buchner_loads(const StateView& v);
+  void place_load_sensors();
+  void test2_loads(const StateView& v);
   // Depth profile against the closed form over the compared region; the front is the leading
   // edge on a dry bed, and on a wet bed the bore: the last x where the depth exceeds (hm + h1)/2.
   ProtocolComparison protocol_comparison(const FreeSurface& surface, double t) const {
@@ -108,8 +114,11 @@ class ValidationRecorder final : public Recorder {
     validation_.profiles.push_back(std::move(c));
   }
 
+  static constexpr long kGaugeEvery = 10;
   const CaseConfig& cfg_;
   double x_dam_;
+  long samples_ = 0;
+  std::vector<SensorSite> load_sites_;
   ValidationResult validation_;
   std::optional<DamBreakSolution> exact_;
 };
@@ -120,7 +129,9 @@ void ValidationRecorder::sample(const StateView& v, const FreeSurface& surface) 
     for (std::size_t k = 0; k < on.size(); ++k) validation_.gauge_series[k].push_back({v.t, surface.depth(on[k].x)});
   } else if (validation_.reference == ReferenceKind::SphericTest2) {  // on vertical lines at (x, z)
     const auto on = gauges();
-    for (std::size_t k = 0; k < on.size(); ++k) validation_.gauge_series[k].push_back({v.t, surface.depth(on[k].x, on[k].z)});
+    if (samples_ % kGaugeEvery == 0)
+      for (std::size_t k = 0; k < on.size(); ++k) validation_.gauge_series[k].push_back({v.t, surface.depth(on[k].x, on[k].z)});
+    test2_loads(v);
   } else if (validation_.reference == ReferenceKind::Buchner) {
     buchner_loads(v);
   } else if (validation_.reference == ReferenceKind::MartinMoyce) {
@@ -128,6 +139,29 @@ void ValidationRecorder::sample(const StateView& v, const FreeSurface& surface) 
     validation_.front.push_back({v.t * std::sqrt(2 * cfg_.physics.gravity / a), surface.front(x_dam_ - 0.5 * cfg_.resolution.dx) / a});
   } else {
     compare_profile(v, surface);
+  }
+  ++samples_;
+}
+
+// Each of MARIN's sensors where the case's walls read a face (default_sensor_placement): on it,
+// or 2h into the water along its normal.
+void ValidationRecorder::place_load_sensors() {
+  const SensorPlacement placement = default_sensor_placement(cfg_.schemes.boundary);
+  const double inset = placement == SensorPlacement::Face ? 0.0 : 2 * smoothing_length(cfg_);
+  const auto sensors = spheric_test2_pressure_sensors();
+  for (std::size_t k = 0; k < sensors.size(); ++k) {
+    const FaceSite3 f = locate_box_face_sensor(cfg_, sensors[k].at, "/validation/sensors/" + std::to_string(k));
+    load_sites_.push_back({placement, f.at + f.normal * inset, 0.0, f.along, f.across});
+    validation_.load_read_at.push_back(f.at + f.normal * inset);
+  }
+  validation_.load_series.resize(sensors.size());
+}
+
+void ValidationRecorder::test2_loads(const StateView& v) {
+  v.cells.rebuild(v.fluid, {}, v.team);
+  for (std::size_t k = 0; k < load_sites_.size(); ++k) {  // dry: no load
+    const double p = sensor_pressure(v.rates.kernel(), v.rates.h(), cfg_.physics.gravity, v.fluid, v.cells, load_sites_[k]).value_or(0.0);
+    validation_.load_series[k].push_back({v.t, p});
   }
 }
 
@@ -139,7 +173,7 @@ void ValidationRecorder::buchner_loads(const StateView& v) {
   const SensorPlacement placement = default_sensor_placement(cfg_.schemes.boundary);
   const double x = wall_sensor_x(cfg_, WallSide::Right, placement);
   const auto load = [&](double y, double diameter) {  // dry: no load
-    return sensor_pressure(v.rates.kernel(), v.rates.h(), g, v.fluid, v.cells, {placement, x, y, diameter}).value_or(0.0) / rho_g_H;
+    return sensor_pressure(v.rates.kernel(), v.rates.h(), g, v.fluid, v.cells, {placement, {x, y}, diameter}).value_or(0.0) / rho_g_H;
   };
   validation_.pressure.push_back({T, load(validation_.sensor_y, 0.0)});
   if (buchner_sensor_p2().y < cfg_.tank.height) validation_.pressure_p2.push_back({T, load(buchner_sensor_p2().y, 0.0)});
@@ -157,6 +191,12 @@ void ValidationRecorder::fill(RunResult& out) const {
   for (std::size_t k = 0; k < measured.size(); ++k) {
     const auto& s = v.gauge_series[k];
     v.gauge_fits.push_back(compare_gauge(measured[k], s, s.empty() ? 0.0 : s.front().z_star, until));
+  }
+  const auto records = spheric_test2_pressure_sensors();
+  for (std::size_t k = 0; k < v.load_series.size(); ++k) {
+    std::vector<double> t, p;
+    for (const FrontPoint& s : v.load_series[k]) t.push_back(s.t_star), p.push_back(s.z_star);
+    v.load_fits.push_back({load_figures(t, p), load_figures(spheric_test2_pressure_times(), records[k].p)});
   }
   if (v.reference == ReferenceKind::Buchner && v.pressure.size() >= 2) {
     v.pressure_fit = compare_pressure(buchner_sensor_p1(), v.pressure);

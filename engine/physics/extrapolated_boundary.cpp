@@ -14,19 +14,16 @@ struct FluidSums {  // the sums of eq. 27 and the Shepard velocity about a point
 };
 
 template <class Kernel>
-FluidSums sum_about(const Kernel& k, double gravity, double x, double y, const ParticleStore& f, const CellList& cells) {
+FluidSums sum_about(const Kernel& k, double gravity, double x, double y, double z, const ParticleStore& f, const CellList& cells) {
   FluidSums s;
   const double support2 = k.support * k.support;
-  cells.for_each_neighbour_range(x, y, [&](IndexRange r) {
-    for (std::int32_t j = r.begin; j < r.end; ++j) {
-      const double rx = x - f.x[j], ry = y - f.y[j], r2 = rx * rx + ry * ry;
-      if (r2 >= support2) continue;
-      const double w = k.w(std::sqrt(r2));
-      s.w += w, s.vw += f.volume[j] * w;
-      s.pw += f.p[j] * w;
-      s.head += f.rho[j] * (-gravity * ry) * w;  // g . (x_w - x_f) rho_f W, g = (0, -gravity)
-      s.vx += f.vx[j] * w, s.vy += f.vy[j] * w;
-    }
+  for_each_particle_near(f, cells, x, y, z, [&](std::int32_t j, double, double ry, double, double r2) {
+    if (r2 >= support2) return;
+    const double w = k.w(std::sqrt(r2));
+    s.w += w, s.vw += f.volume[j] * w;
+    s.pw += f.p[j] * w;
+    s.head += f.rho[j] * (-gravity * ry) * w;  // g . (x_w - x_f) rho_f W, g = (0, -gravity, 0)
+    s.vx += f.vx[j] * w, s.vy += f.vy[j] * w;
   });
   return s;
 }
@@ -40,7 +37,7 @@ void ExtrapolatedBoundary::extrapolate(KernelKind kernel, double h, const Partic
   with_kernel(kernel, h, [&](const auto& k) {
     for_each_dealt(team, n, 64, [&](std::int64_t i) {
       walls.vx[i] = motion_vx[i], walls.vy[i] = motion_vy[i];
-      const FluidSums s = sum_about(k, gravity, walls.x[i], walls.y[i], fluid, fluid_cells);
+      const FluidSums s = sum_about(k, gravity, walls.x[i], walls.y[i], 0.0, fluid, fluid_cells);
       if (!(s.w > 0)) {  // deep in the wall: no fluid within reach
         walls.rho[i] = eos.rho0;
         return;
@@ -63,9 +60,9 @@ void ExtrapolatedBoundary::extrapolate(KernelKind kernel, double h, const Partic
 }
 
 ExtrapolatedPressure extrapolated_pressure(KernelKind kernel, double h, double gravity, const ParticleStore& fluid,
-                                           const CellList& fluid_cells, double x, double y) {
-  return with_kernel(kernel, h, [&](const auto& k) {
-    const FluidSums s = sum_about(k, gravity, x, y, fluid, fluid_cells);
+                                           const CellList& fluid_cells, Point3 at) {
+  return with_kernel(kernel, fluid.three_d() ? 3 : 2, h, [&](const auto& k) {
+    const FluidSums s = sum_about(k, gravity, at.x, at.y, at.z, fluid, fluid_cells);
     return s.w > 0 ? ExtrapolatedPressure{(s.pw + s.head) / s.w, s.vw} : ExtrapolatedPressure{};
   });
 }

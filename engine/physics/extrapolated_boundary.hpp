@@ -14,6 +14,7 @@
 // The pressure is not clipped at zero, as in the paper: clipped, Buchner's run-up jet at dx 0.01 m
 // with the Riemann pressure term tore (density 0.70 rho0 at t = 0.78 s) where unclipped it ran
 // through.
+#include "engine/geometry/point.hpp"
 #include "engine/kernels/kernel_kind.hpp"
 #include "engine/neighbours/cell_list.hpp"
 #include "engine/particles/particle_store.hpp"
@@ -32,13 +33,13 @@ struct ExtrapolatedBoundary {
                    const Field& motion_vx, const Field& motion_vy, ThreadTeam* team = nullptr) const;
 };
 
-// The fluid's pressure extrapolated to a point (x, y) of a wall at rest, by eq. 27 above: the load a
+// The fluid's pressure extrapolated to a point of a wall at rest (z read in 3D only), by eq. 27 above: the load a
 // sensor on the wall face reads whatever the wall particles are. Dry (coverage = 0) where no fluid
 // particle is within the kernel's support; coverage is sum_f V_f W (1 inside the water).
 struct ExtrapolatedPressure {
   double p = 0, coverage = 0;
 };
 ExtrapolatedPressure extrapolated_pressure(KernelKind kernel, double h, double gravity, const ParticleStore& fluid,
-                                           const CellList& fluid_cells, double x, double y);
+                                           const CellList& fluid_cells, Point3 at);
 
 }  // namespace dambreak

@@ -2,6 +2,7 @@
 #include "engine/geometry/bed_profile.hpp"
 #include "engine/geometry/polygon.hpp"
 #include "engine/reference/spheric_test2.hpp"
+#include "engine/scene/box_faces.hpp"
 #include "engine/scene/scene_geometry.hpp"
 #include "engine/text/printf_string.hpp"
 
@@ -309,10 +310,9 @@ void validate_dimension(const CaseConfig& c) {
   const std::pair<bool, const char*> two_d_only[] = {{o.probes.has_value(), "/outputs/probes"},
                                                      {o.splash.has_value(), "/outputs/splash"},   {o.runup.has_value(), "/outputs/runup"},
                                                      {o.wall_pressure.has_value(), "/outputs/wall_pressure"},
-                                                     {o.face_pressure.has_value(), "/outputs/face_pressure"},
                                                      {o.cavities.has_value(), "/outputs/cavities"}};
   for (const auto& [asked, at] : two_d_only)
-    require(!asked, at, "this output samples a 2D slice and is not yet measured in 3D (3D: front, gauges, energy, frames)");
+    require(!asked, at, "this output samples a 2D slice and is not yet measured in 3D (3D: front, gauges, face_pressure, energy, frames)");
 }
 
 // The gate and the physical constants.
@@ -424,9 +424,19 @@ void validate_outputs(const CaseConfig& c) {
     require(!f.sensors.empty(), "/outputs/face_pressure/sensors", "give at least one sensor");
     require(std::isfinite(f.diameter) && f.diameter >= 0 && f.diameter <= c.tank.height, "/outputs/face_pressure/diameter",
             "sensor diameter must lie in [0, tank.height] m");
-    const SceneGeometry geometry(c);
-    for (std::size_t k = 0; k < f.sensors.size(); ++k)
-      locate_face_sensor(c, geometry, f.sensors[k], "/outputs/face_pressure/sensors/" + std::to_string(k));
+    std::optional<SceneGeometry> plane;  // 2D: the faces of the scene's outlines
+    if (c.dimension != 3) plane.emplace(c);
+    for (std::size_t k = 0; k < f.sensors.size(); ++k) {
+      const FaceSensorSpot& spot = f.sensors[k];
+      const std::string at = "/outputs/face_pressure/sensors/" + std::to_string(k);
+      if (c.dimension == 3) {
+        require(spot.point && spot.z, at + "/point", "a 3D sensor is a point [x, y, z] on a face (edges and distances are 2D only)");
+        locate_box_face_sensor(c, {spot.point->x, spot.point->y, *spot.z}, at);
+      } else {
+        require(!spot.z, at + "/point", "a 2D sensor's point is [x, y]");
+        locate_face_sensor(c, *plane, spot, at);
+      }
+    }
   }
   if (o.cavities) {
     check_schedule(o.cavities->when, "/outputs/cavities", c);

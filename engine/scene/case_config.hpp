@@ -153,7 +153,7 @@ struct WallPressureOutput {  // pressure sensors up a wall
   std::optional<SensorPlacement> placement;  // absent: default_sensor_placement of the case's walls
 };
 struct CavityOutput { Schedule when; };                                  // enclosed air
-// A pressure sensor on any face water touches: at a point on it (the nearest point of a face is
+// A pressure sensor on any face water touches (in 3D: of the tank or a box obstacle): at a point on it (the nearest point of a face is
 // taken, which must lie within half a spacing), or a distance along an edge of the bed (edge k
 // runs from bed point k to k + 1; edge 0 of a flat floor is the floor) or of an obstacle's polygon
 // (from vertex k to k + 1, in the order given). It reads the load normal to the face: the fluid's
@@ -164,6 +164,7 @@ struct FaceSensorSpot {
   int edge = -1;
   double distance = 0;  // [m] along the edge from its first vertex
   std::string obstacle_name;  // or the obstacle by its name
+  std::optional<double> z;    // 3D: the point's z (a 3D sensor is a point [x, y, z] on a face)
 };
 struct FacePressureOutput {
   std::vector<FaceSensorSpot> sensors;

@@ -1,4 +1,4 @@
-// SPHERIC test 2's embedded water heights and the `spheric-test2` validation: the records match
+// SPHERIC test 2's embedded water heights and pressures and the `spheric-test2` validation: the records match
 // the file they were taken from (../shared/reference/spheric_test2_kleefsman2005.csv: every 10th
 // record to 6 s; counts, first and last records and the highest, read off the file), the
 // comparison scores the data against themselves as exact, and the preset runs end to end in 3D.
@@ -62,6 +62,38 @@ TEST(SphericTest2, EmbeddedRecordsAreTheFilesOnes) {
   }
 }
 
+// The pressure records: 4000 a sensor to 4 s, and the first load of each by load_figures, against
+// the same rule applied to the file independently (numpy over every record of the CSV): P1 rises
+// at 0.394 s and peaks at 11,239 Pa at 0.415 s; the top sensors first take 1 kPa at 1.44-1.49 s
+// and rise on past the first peak's 0.1 s (P6's lies on the window's last record, 1.586 s).
+TEST(SphericTest2, PressureRecordsAndTheirFirstLoads) {
+  const auto t = spheric_test2_pressure_times();
+  const auto sensors = spheric_test2_pressure_sensors();
+  ASSERT_EQ(t.size(), 4000u);
+  ASSERT_EQ(sensors.size(), 8u);
+  struct Load { double rise, peak, peak_t, mean; };
+  const Load file[] = {{0.394, 11239, 0.415, 3449}, {0.411, 8127, 0.426, 2895}, {0.424, 6564, 0.459, 2791}, {0.433, 7203, 0.455, 2421},
+                       {1.480, 1593, 1.523, 1119}, {1.486, 1701, 1.586, 1129}, {1.437, 1854, 1.520, 1206}, {1.481, 1689, 1.523, 1087}};
+  for (std::size_t k = 0; k < sensors.size(); ++k) {
+    SCOPED_TRACE(sensors[k].name);
+    ASSERT_EQ(sensors[k].p.size(), t.size());
+    const LoadFigures f = load_figures(t, sensors[k].p);
+    EXPECT_NEAR(f.rise_t, file[k].rise, 6e-4);
+    EXPECT_NEAR(f.peak, file[k].peak, 1.0);
+    EXPECT_NEAR(f.peak_t, file[k].peak_t, 6e-4);
+    EXPECT_NEAR(f.mean, file[k].mean, 1.0);
+  }
+  EXPECT_EQ(sensors[0].at, (Point3{2.3955, 0.021, 0.529}));  // P1 on the front face, in this engine's axes
+  EXPECT_EQ(sensors[4].at, (Point3{2.4165, 0.161, 0.471}));  // P5 on the top
+  // A series that never reaches the level has no load; one that ends inside the mean's span no mean.
+  const std::vector<double> tt = {0, 0.5, 1.0}, low = {0, 900, 10}, short_load = {0, 2000, 3000};
+  EXPECT_TRUE(std::isnan(load_figures(tt, low).rise_t));
+  const LoadFigures cut = load_figures(tt, short_load);
+  EXPECT_EQ(cut.rise_t, 0.5);
+  EXPECT_EQ(cut.peak, 2000);  // 1.0 s lies past the 0.1 s of the first peak
+  EXPECT_TRUE(std::isnan(cut.mean));
+}
+
 // The preset at a coarse spacing for its first second: every gauge scored on the records the run
 // covers, the reservoir's H4 falling from 0.55 m and the front reaching H3 and H2 but not yet H1.
 // Measured at this dx (0.08 m, 7 particles deep): RMS 0.018 / 0.128 / 0.084 / 0.036 m, H2 and H3
@@ -84,6 +116,16 @@ TEST(SphericTest2, PresetComparesItsGaugesInThreeDimensions) {
   EXPECT_NEAR(v.gauge_fits[1].arrival_sim, v.gauge_fits[1].arrival_exp, 0.15);  // H2
   EXPECT_TRUE(std::isnan(v.gauge_fits[0].arrival_sim));                          // H1: the front arrives there at 0.92 s, past the box
   EXPECT_EQ(r.stats.particles_lost, 0u);
+  // The pressures every 1 ms, read 2h upstream of the front face and above the top: the flow
+  // loads P1 (measured at this dx: 0.15 s after the records, as the front is late at H2); the top
+  // stays dry before 1 s.
+  ASSERT_EQ(v.load_fits.size(), 8u);
+  ASSERT_EQ(v.load_series[0].size(), 1001u);
+  EXPECT_NEAR(v.load_read_at[0].x, 2.3955 - 2 * 1.4 * 0.08, 1e-12);
+  EXPECT_NEAR(v.load_read_at[4].y, 0.161 + 2 * 1.4 * 0.08, 1e-12);
+  EXPECT_NEAR(v.load_fits[0].sim.rise_t, v.load_fits[0].exp.rise_t, 0.2);
+  EXPECT_GT(v.load_fits[0].sim.peak, 2000);
+  EXPECT_TRUE(std::isnan(v.load_fits[4].sim.rise_t));
 }
 
 // 2D cases and other tanks are refused the comparison before they run.

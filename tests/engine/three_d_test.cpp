@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
+#include "engine/scene/box_faces.hpp"
 #include "engine/sim/simulation.hpp"
 
 namespace dambreak {
@@ -125,6 +127,73 @@ TEST(ThreeD, SceneIsTheBoxAndItsObstacle) {
   EXPECT_EQ(s.summary.walls[0].particles, 26u * 3u * 16u + 2u * 3u * 20u * 16u + 2u * 20u * 20u * 3u);
   EXPECT_EQ(s.walls.size(), s.summary.walls[0].particles + s.summary.walls[1].particles);
   EXPECT_EQ(s.grid.nz, static_cast<int>(std::ceil((0.2 + 2 * (0.06 + 0.056)) / 0.056)));
+}
+
+// A 3D pressure sensor sits on a face of the tank or of a box, the nearest within dx / 2 with
+// water on its side; the box's underside and points in mid-water are refused at the sensor's field.
+TEST(ThreeD, FaceSensorsSitOnWetFaces) {
+  CaseConfig c = box_tank(0.4, 0.2, 0.2, 0.02);
+  Obstacle o;
+  o.x_min = 0.2, o.width = 0.06, o.height = 0.08, o.z_min = 0.06, o.z_max = 0.14;
+  c.obstacles = {o};
+  const FaceSite3 front = locate_box_face_sensor(c, {0.195, 0.04, 0.1}, "/s");  // 5 mm upstream of the front face
+  EXPECT_EQ(front.at, (Point3{0.2, 0.04, 0.1}));
+  EXPECT_EQ(front.normal, (Point3{-1, 0, 0}));
+  const FaceSite3 top = locate_box_face_sensor(c, {0.23, 0.08, 0.1}, "/s");
+  EXPECT_EQ(top.normal, (Point3{0, 1, 0}));
+  EXPECT_EQ(locate_box_face_sensor(c, {0.1, 0.0, 0.1}, "/s").normal, (Point3{0, 1, 0}));    // the floor
+  EXPECT_EQ(locate_box_face_sensor(c, {0.1, 0.1, 0.2}, "/s").normal, (Point3{0, 0, -1}));   // the far side wall
+  EXPECT_EQ(locate_box_face_sensor(c, {0.23, 0.04, 0.06}, "/s").normal, (Point3{0, 0, -1}));  // the box's near side
+  for (const Point3 bad : {Point3{0.1, 0.05, 0.1}, Point3{0.23, 0.0, 0.1}, Point3{0.1, 0.1, 0.25}}) {
+    try {
+      locate_box_face_sensor(c, bad, "/outputs/face_pressure/sensors/0");
+      ADD_FAILURE() << "accepted (" << bad.x << ", " << bad.y << ", " << bad.z << ")";
+    } catch (const CaseError& e) {
+      EXPECT_EQ(e.field, "/outputs/face_pressure/sensors/0/point");
+    }
+  }
+  // The case refuses an edge sensor in 3D and a 3D point in 2D, at the sensor.
+  c.outputs.face_pressure = FacePressureOutput{{FaceSensorSpot{std::nullopt, -1, 0, 0.1}}, Schedule{0.1, {}}};
+  try {
+    validate_case(c);
+    ADD_FAILURE() << "accepted an edge sensor in 3D";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.field, "/outputs/face_pressure/sensors/0/point");
+  }
+}
+
+// At rest, a 3D tank's sensors on the floor, a side wall and a box's front face and top read the
+// hydrostatic pressure at their reading points (2h into the water with dynamic walls).
+TEST(ThreeD, FaceSensorsReadHydrostaticPressureAtRest) {
+  CaseConfig c = box_tank(0.4, 0.2, 0.2, 0.02);
+  Obstacle o;
+  o.x_min = 0.2, o.width = 0.06, o.height = 0.08, o.z_min = 0.06, o.z_max = 0.14;
+  c.obstacles = {o};
+  c.time.end = 0.6;
+  FacePressureOutput sensors;
+  for (const Point3 p : {Point3{0.1, 0.0, 0.1}, Point3{0.1, 0.06, 0.0}, Point3{0.2, 0.04, 0.1}, Point3{0.23, 0.08, 0.1}})
+    sensors.sensors.push_back(FaceSensorSpot{Point{p.x, p.y}, -1, -1, 0, "", p.z});
+  sensors.when = Schedule{0.02, {}};
+  sensors.diameter = 0.02;
+  c.outputs.face_pressure = sensors;
+  Simulation sim(c);
+  const RunResult r = sim.run();
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+  const FacePressureSeries& f = *r.face_pressure;
+  ASSERT_TRUE(f.three_d);
+  ASSERT_EQ(f.at.size(), 4u);
+  const double surface = sim.fluid().y.maxCoeff() + 0.5 * c.resolution.dx;
+  for (std::size_t k = 0; k < f.at.size(); ++k) {
+    double mean = 0;
+    int n = 0;
+    for (std::size_t i = 0; i < f.t.size(); ++i)
+      if (f.t[i] >= 0.3) mean += f.pressure[i][k].value_or(0.0), ++n;
+    mean /= n;
+    const double expected = c.physics.rho0 * c.physics.gravity * (surface - f.read_at[k].y);
+    EXPECT_NEAR(mean / expected, 1.0, 0.02) << "sensor " << k << " reading at y = " << f.read_at[k].y << ": " << mean << " Pa against " << expected;
+    std::printf("3D sensor %zu at (%g, %g, %g), read at y = %g: %.0f Pa, hydrostatic %.0f (ratio %.3f)\n", k, f.at[k].x, f.at[k].y, f.at[k].z,
+                f.read_at[k].y, mean, expected, mean / expected);
+  }
 }
 
 }  // namespace
