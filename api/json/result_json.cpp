@@ -238,6 +238,9 @@ json validation_json(const ValidationResult& v, const RunStats& s) {
              {"arrival_sim", number_or_null(f.arrival_sim)}, {"arrival_exp", number_or_null(f.arrival_exp)},
              {"arrival_error", number_or_null(f.arrival_sim - f.arrival_exp)}, {"t_depth", points_json(v.gauge_series[k])}};
       if (!sill) g["z"] = reference[k].z;
+      if (k < v.column_fits.size())
+        g["column_depth"] = {{"rms_depth", number_or_null(v.column_fits[k].rms_depth)}, {"arrival_sim", number_or_null(v.column_fits[k].arrival_sim)},
+                             {"t_depth", points_json(v.column_series[k])}};
       gauges.push_back(std::move(g));
     }
     j["reservoir_depth"] = v.h0;
@@ -252,7 +255,10 @@ json validation_json(const ValidationResult& v, const RunStats& s) {
       j["data"] = "Kleefsman et al. (2005), JCP 206:363, SPHERIC test 2 (MARIN); H1-H4 records, every 10th to t = 6 s "
                   "(../shared/reference/spheric_test2_kleefsman2005.csv)";
       j["units"] = {{"rms_depth", "RMS of depth_sim - depth_exp [m] at the records the run covers, up to t = 6 s"},
-                    {"depth", "water on the vertical line at (x, z) [m]: the particle column within dx of x and of z, as the 3D gauges output"},
+                    {"depth", "water level on the vertical line at (x, z) [m], by DualSPHysics' gauge rule: walking up every dx/2, the first "
+                              "height where the fluid's kernel coverage sum V W falls below 0.5, interpolated"},
+                    {"column_depth", "the same line's depth as the gauges output reads it: the particle column within dx of x and of z, "
+                                     "its top plus dx/2"},
                     {"arrival", "t [s] at which the depth first stands 0.02 m above its depth at t = 0 (the same rule on the data)"}};
     }
     return j;

@@ -93,6 +93,17 @@ std::optional<double> sensor_pressure(KernelKind kernel, double h, double gravit
   return load / static_cast<double>(points.size());
 }
 
+double kernel_water_level(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells, double x, double z, double top,
+                          double step, double level) {
+  double above = 0;  // the coverage at the last point that stood above the level (0: none yet)
+  for (int k = 0; k * step <= top + 1e-9 * top; ++k) {
+    const double y = k * step, coverage = pressure_sum(kernel, h, fluid, cells, {x, y, z}).den;
+    if (coverage > level) above = coverage;
+    else if (above > 0) return y - step + step * (level - above) / (coverage - above);
+  }
+  return above > 0 ? top : 0.0;
+}
+
 EnergySample fluid_energy(const ParticleStore& f, const TaitEos& eos, double gravity, double t) {
   EnergySample e;
   e.t = t;

@@ -34,6 +34,15 @@ struct SensorSite {
 std::optional<double> sensor_pressure(KernelKind kernel, double h, double gravity, const ParticleStore& fluid, const CellList& cells,
                                       const SensorSite& site, double min_coverage = 0.2);
 
+// The water level on the vertical line at (x, z) (z read in 3D only), by the rule of DualSPHysics'
+// water-level gauges (JGaugeSwl, DualSPHysics 5.4): walking up from the floor every `step` to
+// `top`, the first height where the fluid's kernel coverage sum_j V_j W falls below `level` after
+// standing above it, interpolated linearly between the two points; 0 where it never stands above.
+// DualSPHysics takes level 0.5 in 3D (0.4 in 2D) and step dp/2. Unlike the column depth of the
+// gauges output (free_surface.hpp) it does not read the top particle of a rough surface.
+double kernel_water_level(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& cells, double x, double z, double top,
+                          double step, double level);
+
 struct EnergySample {
   double t = 0, kinetic = 0, potential = 0, internal = 0;
   double wall_work = 0;  // work done on the fluid by the wall forces since t = 0

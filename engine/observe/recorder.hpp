@@ -49,6 +49,9 @@ class Recorder {
   bool due(double t) const { return at_.due(t); }
   // Whether its samples read the free surface, which the set then indexes once for all of them.
   virtual bool reads_surface() const { return false; }
+  // Whether the time step lands on its sample times (else it samples at the first step's end at or
+  // past each one, and records that step's time).
+  virtual bool pins_time_step() const { return true; }
   void record(const StateView& view, const FreeSurface& surface) {
     sample(view, surface);
     at_.advance();

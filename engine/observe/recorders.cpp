@@ -26,6 +26,13 @@ double Recorders::next_due() const {
   return t;
 }
 
+double Recorders::next_pinned() const {
+  double t = std::numeric_limits<double>::infinity();
+  for (const auto& r : recorders_)
+    if (r->pins_time_step()) t = std::min(t, r->next_due());
+  return t;
+}
+
 bool Recorders::any_due(double t) const { return t >= next_due() - 1e-9 * std::max(1.0, t); }
 
 void Recorders::record_due(const StateView& v) {

@@ -13,6 +13,7 @@ class Recorders {
  public:
   Recorders(const CaseConfig& config, const std::vector<Box>& obstacle_solids);
   double next_due() const;         // the earliest upcoming sample time; +inf if none
+  double next_pinned() const;      // the same over the recorders that the time step lands on
   bool any_due(double t) const;    // something is to be sampled at time t
   void record_due(const StateView& view);
   void fill(RunResult& out) const;  // copies what was recorded so far

@@ -99,6 +99,10 @@ struct ValidationResult {
   std::vector<GaugeFit> gauge_fits;
   // SPHERIC test 2: pressure (t [s], p [Pa]) at each of spheric_test2_pressure_sensors(), read
   // where read_at says, and each sensor's first load against the records.
+  // SPHERIC test 2 compares the kernel water level (kernel_water_level, DualSPHysics' measure) in
+  // gauge_series; the column depth of the gauges output is scored beside it.
+  std::vector<std::vector<FrontPoint>> column_series;
+  std::vector<GaugeFit> column_fits;
   std::vector<std::vector<FrontPoint>> load_series;
   std::vector<Point3> load_read_at;
   std::vector<LoadFit> load_fits;

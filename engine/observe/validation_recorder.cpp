@@ -48,6 +48,9 @@ class ValidationRecorder final : public Recorder {
   // SPHERIC test 2 reads its pressures every sample and its gauges every tenth (the 100 Hz of the
   // height records kept): only those samples need the free surface.
   bool reads_surface() const override { return validation_.reference != ReferenceKind::SphericTest2 || samples_ % kGaugeEvery == 0; }
+  // SPHERIC test 2 samples every 1 ms, where the time step is about 0.15 ms at dx 0.02 m: landing on
+  // each sample would shorten a step every 1 ms. It takes the first step's end at or past each.
+  bool pins_time_step() const override { return validation_.reference != ReferenceKind::SphericTest2; }
   void fill(RunResult& out) const override;
   // The measured gauges of a reference that has them (none for the others).
   std::span<const DepthGauge> gauges() const {
@@ -61,6 +64,7 @@ class ValidationRecorder final : public Recorder {
   void buchner_loads(const StateView& v);
   void place_load_sensors();
   void test2_loads(const StateView& v);
+  void test2_levels(const StateView& v, const FreeSurface& surface);
   // Depth profile against the closed form over the compared region; the front is the leading
   // edge on a dry bed, and on a wet bed the bore: the last x where the depth exceeds (hm + h1)/2.
   ProtocolComparison protocol_comparison(const FreeSurface& surface, double t) const {
@@ -128,10 +132,8 @@ void ValidationRecorder::sample(const StateView& v, const FreeSurface& surface) 
     const auto on = gauges();
     for (std::size_t k = 0; k < on.size(); ++k) validation_.gauge_series[k].push_back({v.t, surface.depth(on[k].x)});
   } else if (validation_.reference == ReferenceKind::SphericTest2) {  // on vertical lines at (x, z)
-    const auto on = gauges();
-    if (samples_ % kGaugeEvery == 0)
-      for (std::size_t k = 0; k < on.size(); ++k) validation_.gauge_series[k].push_back({v.t, surface.depth(on[k].x, on[k].z)});
-    test2_loads(v);
+    test2_loads(v);  // (re-sorts the fluid into cell order, which the water level reads too)
+    if (samples_ % kGaugeEvery == 0) test2_levels(v, surface);
   } else if (validation_.reference == ReferenceKind::Buchner) {
     buchner_loads(v);
   } else if (validation_.reference == ReferenceKind::MartinMoyce) {
@@ -155,6 +157,18 @@ void ValidationRecorder::place_load_sensors() {
     validation_.load_read_at.push_back(f.at + f.normal * inset);
   }
   validation_.load_series.resize(sensors.size());
+  validation_.column_series.resize(gauges().size());
+}
+
+// DualSPHysics' rule at its defaults for 3D: coverage 0.5, a point every dx/2 up the line.
+void ValidationRecorder::test2_levels(const StateView& v, const FreeSurface& surface) {
+  const auto on = gauges();
+  const double dx = cfg_.resolution.dx;
+  for (std::size_t k = 0; k < on.size(); ++k) {
+    const double level = kernel_water_level(v.rates.kernel(), v.rates.h(), v.fluid, v.cells, on[k].x, on[k].z, cfg_.tank.height, 0.5 * dx, 0.5);
+    validation_.gauge_series[k].push_back({v.t, level});
+    validation_.column_series[k].push_back({v.t, surface.depth(on[k].x, on[k].z)});
+  }
 }
 
 void ValidationRecorder::test2_loads(const StateView& v) {
@@ -191,6 +205,10 @@ void ValidationRecorder::fill(RunResult& out) const {
   for (std::size_t k = 0; k < measured.size(); ++k) {
     const auto& s = v.gauge_series[k];
     v.gauge_fits.push_back(compare_gauge(measured[k], s, s.empty() ? 0.0 : s.front().z_star, until));
+  }
+  for (std::size_t k = 0; k < v.column_series.size(); ++k) {
+    const auto& s = v.column_series[k];
+    v.column_fits.push_back(compare_gauge(measured[k], s, s.empty() ? 0.0 : s.front().z_star, until));
   }
   const auto records = spheric_test2_pressure_sensors();
   for (std::size_t k = 0; k < v.load_series.size(); ++k) {

@@ -46,7 +46,7 @@ double Simulation::next_time_step() const {
   double dt = cfg_.time.cfl * std::min(by_force, by_sound);
   // Laminar viscosity: the explicit diffusion limit dt <= 0.125 h^2 / nu (Morris et al. 1997).
   if (cfg_.physics.viscosity != ViscosityKind::Artificial) dt = std::min(dt, 0.125 * h * h / cfg_.physics.nu);
-  const double next_stop = std::min(recorders_.next_due(), cfg_.time.end);
+  const double next_stop = std::min(recorders_.next_pinned(), cfg_.time.end);
   if (t_ + dt > next_stop) dt = next_stop - t_;
   else if (t_ + 1.5 * dt > next_stop) dt = 0.5 * (next_stop - t_);  // avoid a sliver step after this one
   return dt;

@@ -96,8 +96,8 @@ TEST(SphericTest2, PressureRecordsAndTheirFirstLoads) {
 
 // The preset at a coarse spacing for its first second: every gauge scored on the records the run
 // covers, the reservoir's H4 falling from 0.55 m and the front reaching H3 and H2 but not yet H1.
-// Measured at this dx (0.08 m, 7 particles deep): RMS 0.018 / 0.128 / 0.084 / 0.036 m, H2 and H3
-// 0.12 and 0.07 s late; the bounds say the comparison is wired, the preset's figures are in docs/three-d.md.
+// Measured at this dx (0.08 m, 7 particles deep), on the kernel water level: RMS 0.018 / 0.102 /
+// 0.081 / 0.032 m (the column depth: 0.018 / 0.129 / 0.084 / 0.037), H2 and H3 0.13 and 0.09 s late; the bounds say the comparison is wired, the preset's figures are in docs/three-d.md.
 TEST(SphericTest2, PresetComparesItsGaugesInThreeDimensions) {
   Simulation sim(test::preset_case("spheric-test2", {{"resolution.dx", "0.08"}, {"time.end", "1.0"}}));
   const RunResult r = sim.run();
@@ -110,7 +110,12 @@ TEST(SphericTest2, PresetComparesItsGaugesInThreeDimensions) {
     EXPECT_GT(f.rms_depth, 0.0);
     EXPECT_LT(f.rms_depth, 0.15);
   }
-  EXPECT_NEAR(v.gauge_series[3].front().z_star, 0.56, 1e-9);  // H4: 7 particles of 0.08 m
+  // H4 at rest: 7 particles of 0.08 m, the column's top plus dx/2 at 0.56 m; the kernel coverage
+  // falls through 0.5 within 0.1 mm of it.
+  EXPECT_NEAR(v.column_series[3].front().z_star, 0.56, 1e-9);
+  EXPECT_NEAR(v.gauge_series[3].front().z_star, 0.56, 0.001);
+  ASSERT_EQ(v.column_fits.size(), 4u);
+  EXPECT_EQ(v.column_fits[0].points, 100);
   EXPECT_LT(v.gauge_series[3].back().z_star, 0.4);
   EXPECT_NEAR(v.gauge_fits[2].arrival_sim, v.gauge_fits[2].arrival_exp, 0.15);  // H3
   EXPECT_NEAR(v.gauge_fits[1].arrival_sim, v.gauge_fits[1].arrival_exp, 0.15);  // H2

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "engine/observe/field_samplers.hpp"
 #include "engine/scene/box_faces.hpp"
 #include "engine/sim/simulation.hpp"
 
@@ -194,6 +195,17 @@ TEST(ThreeD, FaceSensorsReadHydrostaticPressureAtRest) {
     std::printf("3D sensor %zu at (%g, %g, %g), read at y = %g: %.0f Pa, hydrostatic %.0f (ratio %.3f)\n", k, f.at[k].x, f.at[k].y, f.at[k].z,
                 f.read_at[k].y, mean, expected, mean / expected);
   }
+  // The kernel water level (DualSPHysics' gauge rule) on vertical lines in the water, before and
+  // past the box: the surface of the lattice (top particle plus dx/2) to a tenth of a spacing; a
+  // line outside the tank reads 0.
+  ParticleStore fluid = sim.fluid();
+  const double h = smoothing_length(c);
+  CellList cells(CellGrid::covering(-0.1, -0.1, -0.1, 0.5, 0.5, 0.3, 2 * h));
+  cells.rebuild(fluid);
+  const double dx = c.resolution.dx;
+  EXPECT_NEAR(kernel_water_level(c.schemes.kernel, h, fluid, cells, 0.1, 0.1, c.tank.height, 0.5 * dx, 0.5), surface, 0.1 * dx);
+  EXPECT_NEAR(kernel_water_level(c.schemes.kernel, h, fluid, cells, 0.35, 0.05, c.tank.height, 0.5 * dx, 0.5), surface, 0.1 * dx);
+  EXPECT_EQ(kernel_water_level(c.schemes.kernel, h, fluid, cells, 0.1, 0.35, c.tank.height, 0.5 * dx, 0.5), 0.0);  // beyond the side wall
 }
 
 }  // namespace

@@ -81,7 +81,7 @@ TEST_P(Service, ThreeDimensionalCaseRunsOverHttp) {
   EXPECT_EQ(csv.rfind("series,t [s],value_sim,unit\nH1,0,", 0), 0u) << csv.substr(0, 80);
   EXPECT_NE(csv.find("\nH4,0.5,"), std::string::npos);
   EXPECT_NE(csv.find("\nP8,0.5,"), std::string::npos);  // the pressures, every 1 ms
-  EXPECT_NE(csv.find("\nP1,0.001,"), std::string::npos);
+  EXPECT_NE(csv.find("\nP1,0.001"), std::string::npos);  // the first step past 1 ms
   ASSERT_EQ(v["pressure_sensors"]["sensors"].size(), 8u);
   EXPECT_EQ(v["pressure_sensors"]["sensors"][0]["t_p"].size(), 501u);
   EXPECT_NEAR(v["pressure_sensors"]["sensors"][0]["first_peak_exp"].get<double>(), 11239, 1);  // the records' P1
