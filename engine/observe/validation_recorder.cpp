@@ -202,14 +202,12 @@ void ValidationRecorder::fill(RunResult& out) const {
   if (v.reference == ReferenceKind::MartinMoyce && v.front.size() >= 2) v.clock_fit = fit_clock_shift(v.front);
   const auto measured = gauges();
   const double until = v.reference == ReferenceKind::HiverSill ? kHiverSillUntil : kSphericTest2Until;
-  for (std::size_t k = 0; k < measured.size(); ++k) {
-    const auto& s = v.gauge_series[k];
-    v.gauge_fits.push_back(compare_gauge(measured[k], s, s.empty() ? 0.0 : s.front().z_star, until));
-  }
-  for (std::size_t k = 0; k < v.column_series.size(); ++k) {
-    const auto& s = v.column_series[k];
-    v.column_fits.push_back(compare_gauge(measured[k], s, s.empty() ? 0.0 : s.front().z_star, until));
-  }
+  const auto score = [&](const std::vector<std::vector<FrontPoint>>& series, std::vector<GaugeFit>& fits) {
+    for (std::size_t k = 0; k < series.size(); ++k)
+      fits.push_back(compare_gauge(measured[k], series[k], series[k].empty() ? 0.0 : series[k].front().z_star, until));
+  };
+  score(v.gauge_series, v.gauge_fits);
+  score(v.column_series, v.column_fits);  // test 2 only (empty otherwise)
   const auto records = spheric_test2_pressure_sensors();
   for (std::size_t k = 0; k < v.load_series.size(); ++k) {
     std::vector<double> t, p;
