@@ -101,6 +101,29 @@ class CellList {
       for (int ly = std::max(cy - 1, 0); ly <= std::min(cy + 1, grid_.ny - 1); ++ly) visit_row((cz + 1) * grid_.ny + ly, x, x, y, z, f);
   }
 
+  // In 3D, that stencil for particles i and i + 1 of one row together (the twin pair kernel's), x
+  // in [x_min, x_max]: range[0] the rest of the row from i + 1 to where the radius reaches from
+  // x_max (it may be empty), then the rows after it that either particle's sphere reaches, each
+  // the union of the two particles' chords; `count` ranges in all.
+  struct TwinForwardRanges3 {
+    IndexRange range[5];
+    int count = 0;
+  };
+  [[gnu::always_inline]] TwinForwardRanges3 forward_ranges(std::int32_t i, double x_min, double x_max, double y0, double z0, double y1,
+                                                           double z1) const {
+    const int row = key_[static_cast<std::size_t>(i)] / grid_.nx, cy = row % grid_.ny, cz = row / grid_.ny;
+    TwinForwardRanges3 out;
+    out.range[out.count++] = {i + 1, at(row, grid_.column(x_max + grid_.size) + 1)};
+    auto add = [&](IndexRange r) __attribute__((always_inline)) { out.range[out.count++] = r; };
+    auto pair_row = [&](int r) __attribute__((always_inline)) {
+      if (r >= row_lo_ && r <= row_hi_) visit_row_within(r, x_min, x_max, std::max(grid_.reach(r, y0, z0), grid_.reach(r, y1, z1)), add);
+    };
+    if (cy + 1 < grid_.ny) pair_row(row + 1);
+    if (cz + 1 < grid_.nz)
+      for (int ly = std::max(cy - 1, 0); ly <= std::min(cy + 1, grid_.ny - 1); ++ly) pair_row((cz + 1) * grid_.ny + ly);
+    return out;
+  }
+
   // The two ranges of that stencil (either may be empty: begin >= end).
   struct ForwardRanges {
     IndexRange row, above;
@@ -124,7 +147,11 @@ class CellList {
   template <class F>
   [[gnu::always_inline]] void visit_row(int r, double x_min, double x_max, double y, double z, F&& f) const {
     if (r < row_lo_ || r > row_hi_) return;
-    const double reach = grid_.reach(r, y, z);
+    visit_row_within(r, x_min, x_max, grid_.reach(r, y, z), f);
+  }
+  // The same for a reach along x already known (none where it is negative); r is indexed.
+  template <class F>
+  [[gnu::always_inline]] void visit_row_within(int r, double x_min, double x_max, double reach, F&& f) const {
     if (reach < 0) return;
     const IndexRange range{at(r, grid_.column(x_min - reach)), at(r, grid_.column(x_max + reach) + 1)};
     if (range.begin < range.end) f(range);

@@ -21,7 +21,7 @@ SphRates::SphRates(const CaseConfig& cfg, double wall_spacing, FluidLanes lanes,
       precision_(cfg.schemes.pair_precision),
       riemann_(cfg.schemes.pressure == PressureKind::Riemann),
       twin_lanes_(lanes == FluidLanes::TwoWhereAvailable && precision_ == PairPrecision::Single && kernel_ == KernelKind::WendlandC2 &&
-                  !riemann_ && dimension_ == 2 && twin_lanes_available()),  // (the twin pass is 2D)
+                  !riemann_ && twin_lanes_available()),
       eos_{cfg.physics.rho0, sound_speed(cfg), cfg.physics.gamma},
       gravity_(cfg.physics.gravity),
       team_(team) {
@@ -161,9 +161,9 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_fluid_pairs(const Ker
   const PairConstantsOf<Real> fluid_pair = pair_.as<Real>();
   bool twins = false;  // the block's pairs summed two particles a register (twin_pair_terms.hpp)
 #if DAMBREAK_TWIN_LANES
-  if constexpr (std::is_same_v<Real, float> && std::is_same_v<Kernel, WendlandC2> && kDiffusion != Diffusion::Riemann) {
+  if constexpr (std::is_same_v<Real, float> && std::is_same_v<Kernel, WendlandC2Kernel<D>> && kDiffusion != Diffusion::Riemann) {
     if (twin_lanes_ && fluid_source.n >= kLanes) {
-      maxima = sum_twin_fluid_pairs<kDiffusion, kLaminar>(k, fluid, fluid_source, fluid_cells, u);
+      maxima = sum_twin_fluid_pairs<kDiffusion, kLaminar, D>(k, fluid, fluid_source, fluid_cells, u);
       twins = true;
     }
   }
@@ -198,13 +198,13 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_fluid_pairs(const Ker
 }
 
 #if DAMBREAK_TWIN_LANES
-template <Diffusion kDiffusion, bool kLaminar>
-DAMBREAK_TWIN_TARGET SphRates::BlockMaxima SphRates::sum_twin_fluid_pairs(const WendlandC2& k, const ParticleStore& fluid,
+template <Diffusion kDiffusion, bool kLaminar, int D>
+DAMBREAK_TWIN_TARGET SphRates::BlockMaxima SphRates::sum_twin_fluid_pairs(const WendlandC2Kernel<D>& k, const ParticleStore& fluid,
                                                                           const PairSource<float>& source, const CellList& fluid_cells,
                                                                           std::size_t u) const {
   BlockMaxima maxima;
   FloatBlockPartials& partials = fluid_partials_single_;
-  const RateAccumulatorsOf<float> fa{partials.field(u, 0), partials.field(u, 1), partials.field(u, 2)};
+  const RateAccumulatorsOf<float> fa{partials.field(u, 0), partials.field(u, 1), partials.field(u, 2), D == 3 ? partials.field(u, 3) : nullptr};
   const PairConstantsOf<float> pc = pair_.as<float>();
   const std::int32_t hi = blocks_[u].hi;
   for (std::int32_t i = blocks_[u].lo; i < hi;) {
@@ -212,17 +212,29 @@ DAMBREAK_TWIN_TARGET SphRates::BlockMaxima SphRates::sum_twin_fluid_pairs(const 
     // row above); else i alone, the high half dead.
     const bool twin = i + 1 < hi && fluid_cells.row_of(i + 1) == fluid_cells.row_of(i);
     const std::int32_t i1 = twin ? i + 1 : i;
-    const TwinI pi = twin_particles(source, i, i1);
-    const CellList::ForwardRanges r =
-        fluid_cells.forward_ranges(i, std::min(fluid.x[i], fluid.x[i1]), std::max(fluid.x[i], fluid.x[i1]), std::max(fluid.y[i], fluid.y[i1]));
+    const TwinI pi = twin_particles<D>(source, i, i1);
+    const double x_min = std::min(fluid.x[i], fluid.x[i1]), x_max = std::max(fluid.x[i], fluid.x[i1]);
     TwinSums sums = zero_twin_sums();
     const std::int32_t i1_from = twin ? i + 2 : INT32_MAX;  // i1's pairs in its row start after it
-    if (r.row.begin < r.row.end) add_twin_pair_terms<kDiffusion, kLaminar>(k, pc, pi, source, r.row, i1_from, sums, fa);
-    if (r.above.begin < r.above.end)
-      add_twin_pair_terms<kDiffusion, kLaminar>(k, pc, pi, source, r.above, twin ? r.above.begin : INT32_MAX, sums, fa);
-    const TwinTotals t = twin_totals(sums);
+    if constexpr (D == 3) {
+      const CellList::TwinForwardRanges3 r = fluid_cells.forward_ranges(i, x_min, x_max, fluid.y[i], fluid.z[i], fluid.y[i1], fluid.z[i1]);
+      for (int k_range = 0; k_range < r.count; ++k_range) {
+        const IndexRange range = r.range[k_range];
+        if (range.begin < range.end)
+          add_twin_pair_terms<kDiffusion, kLaminar>(k, pc, pi, source, range, k_range == 0 ? i1_from : twin ? range.begin : INT32_MAX, sums, fa);
+      }
+    } else {
+      const CellList::ForwardRanges r = fluid_cells.forward_ranges(i, x_min, x_max, std::max(fluid.y[i], fluid.y[i1]));
+      if (r.row.begin < r.row.end) add_twin_pair_terms<kDiffusion, kLaminar>(k, pc, pi, source, r.row, i1_from, sums, fa);
+      if (r.above.begin < r.above.end)
+        add_twin_pair_terms<kDiffusion, kLaminar>(k, pc, pi, source, r.above, twin ? r.above.begin : INT32_MAX, sums, fa);
+    }
+    const TwinTotals t = twin_totals<D>(sums);
     const int particles = twin ? 2 : 1;
-    for (int half = 0; half < particles; ++half) add_particle_totals(fa, fluid, i + half, t.ax[half], t.ay[half], t.drho[half], t.mu_max[half], maxima);
+    for (int half = 0; half < particles; ++half) {
+      add_particle_totals(fa, fluid, i + half, t.ax[half], t.ay[half], t.drho[half], t.mu_max[half], maxima);
+      if constexpr (D == 3) add_particle_total_az(fa, i + half, t.az[half]);
+    }
     i += particles;
   }
   return maxima;

@@ -97,8 +97,8 @@ class SphRates {
 #if DAMBREAK_TWIN_LANES
   // The same in single precision, two particles of a row at a time (twin_pair_terms.hpp), built
   // for AVX-512 and run where the CPU has it (twin_lanes_).
-  template <Diffusion kDiffusion, bool kLaminar>
-  DAMBREAK_TWIN_TARGET BlockMaxima sum_twin_fluid_pairs(const WendlandC2& k, const ParticleStore& fluid, const PairSource<float>& source,
+  template <Diffusion kDiffusion, bool kLaminar, int D>
+  DAMBREAK_TWIN_TARGET BlockMaxima sum_twin_fluid_pairs(const WendlandC2Kernel<D>& k, const ParticleStore& fluid, const PairSource<float>& source,
                                                         const CellList& fluid_cells, std::size_t u) const;
 #endif
 

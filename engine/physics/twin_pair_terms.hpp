@@ -46,25 +46,30 @@ inline bool twin_lanes_available() {
 // Particles i0 (lanes 0-7) and i1 (lanes 8-15), each field in the half of its particle.
 struct TwinI {
   __m512 x, y, vx, vy, rho, p_over_rho2, c, mass, volume;
+  __m512 z, vz;  // 3D (zero in 2D)
 };
 
 // Per-lane sums of both particles (LaneSumsOf, two at a time).
 struct TwinSums {
   __m512 ax, ay, drho, mu_max;
+  __m512 az;  // 3D
 };
 
 DAMBREAK_TWIN_INLINE __m512 twin_field(const float* f, std::int32_t i0, std::int32_t i1) {
   return _mm512_mask_broadcastss_ps(_mm512_set1_ps(f[i0]), 0xFF00, _mm_load_ss(f + i1));
 }
-// Particles i0 and i1 of s (i1 = i0 for i0 alone) into the halves.
+// Particles i0 and i1 of s (i1 = i0 for i0 alone) into the halves; D: the dimension.
+template <int D>
 DAMBREAK_TWIN_INLINE TwinI twin_particles(const PairSource<float>& s, std::int32_t i0, std::int32_t i1) {
+  const __m512 z = D == 3 ? twin_field(s.z, i0, i1) : _mm512_setzero_ps(), vz = D == 3 ? twin_field(s.vz, i0, i1) : _mm512_setzero_ps();
   return {twin_field(s.x, i0, i1),      twin_field(s.y, i0, i1),   twin_field(s.vx, i0, i1),
           twin_field(s.vy, i0, i1),     twin_field(s.rho, i0, i1), twin_field(s.p_rho2, i0, i1),
-          twin_field(s.c, i0, i1),      twin_field(s.mass, i0, i1), twin_field(s.volume, i0, i1)};
+          twin_field(s.c, i0, i1),      twin_field(s.mass, i0, i1), twin_field(s.volume, i0, i1),
+          z,                            vz};
 }
 
 DAMBREAK_TWIN_INLINE TwinSums zero_twin_sums() {
-  return {_mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps()};
+  return {_mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps(), _mm512_setzero_ps()};
 }
 
 // The 8 floats at p in both halves.
@@ -95,23 +100,28 @@ DAMBREAK_TWIN_INLINE void fold_halves(__m512 v, float (&out)[2]) {
 }
 struct TwinTotals {
   float ax[2], ay[2], drho[2], mu_max[2];  // of i0 and i1
+  float az[2] = {0, 0};                     // 3D
 };
+template <int D>
 DAMBREAK_TWIN_INLINE TwinTotals twin_totals(const TwinSums& s) {
   TwinTotals t;
   fold_halves<false>(s.ax, t.ax), fold_halves<false>(s.ay, t.ay), fold_halves<false>(s.drho, t.drho);
   fold_halves<true>(s.mu_max, t.mu_max);
+  if constexpr (D == 3) fold_halves<false>(s.az, t.az);
   return t;
 }
 
 // The pairs (i0, j) for j in r and (i1, j) for j in [max(r.begin, i1_from), r.end), in chunks of 8
 // j from r.begin (a chunk past the store's end, of s.n >= 8 particles, shifted back to end there,
-// as in for_each_kept_chunk); i1_from = INT32_MAX leaves the high half dead. Wendland C2 kernel.
+// as in for_each_kept_chunk); i1_from = INT32_MAX leaves the high half dead. Wendland C2 kernel,
+// in D dimensions (in 3D every vector has its z component, as in add_pair_terms).
 // The terms of add_pair_terms (pair_terms.hpp): continuity and momentum (paper eqs. 7-8), Monaghan's
 // viscosity (eq. 6) or the laminar term (Lo & Shao 2002), and the density diffusion (Molteni &
 // Colagrossi 2009; Fourtakas et al. 2019 less the hydrostatic part).
-template <Diffusion kDiffusion, bool kLaminar>
-DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2& k, const PairConstantsOf<float>& pc, const TwinI& pi, const PairSource<float>& s,
-                                              IndexRange r, std::int32_t i1_from, TwinSums& out, const RateAccumulatorsOf<float>& acc) {
+template <Diffusion kDiffusion, bool kLaminar, int D>
+DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2Kernel<D>& k, const PairConstantsOf<float>& pc, const TwinI& pi,
+                                              const PairSource<float>& s, IndexRange r, std::int32_t i1_from, TwinSums& out,
+                                              const RateAccumulatorsOf<float>& acc) {
   assert(s.n >= kLanes);
   const __m512i lane_j = _mm512_set_epi32(7, 6, 5, 4, 3, 2, 1, 0, 7, 6, 5, 4, 3, 2, 1, 0);
   const __m512i from = _mm512_inserti32x8(_mm512_set1_epi32(r.begin), _mm256_set1_epi32(std::max(r.begin, i1_from)), 1);
@@ -123,7 +133,8 @@ DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2& k, const PairCon
   for (std::int32_t b = r.begin; b < r.end; b += kLanes) {
     const std::int32_t first = std::min(b, s.n - kLanes);
     const __m512 dx = _mm512_sub_ps(pi.x, load_twice(s.x + first)), dy = _mm512_sub_ps(pi.y, load_twice(s.y + first));
-    const __m512 r2 = _mm512_fmadd_ps(dx, dx, _mm512_mul_ps(dy, dy));
+    __m512 dz = zero, r2 = _mm512_fmadd_ps(dx, dx, _mm512_mul_ps(dy, dy));
+    if constexpr (D == 3) dz = _mm512_sub_ps(pi.z, load_twice(s.z + first)), r2 = _mm512_fmadd_ps(dz, dz, r2);
     // Lanes live from max(b, from) (a shifted chunk's first lanes are the previous chunk's) to r.end.
     const __m512i j = _mm512_add_epi32(_mm512_set1_epi32(first), lane_j);
     const __mmask16 live = _mm512_cmpge_epi32_mask(j, _mm512_max_epi32(from, _mm512_set1_epi32(b))) & _mm512_cmplt_epi32_mask(j, end);
@@ -136,7 +147,8 @@ DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2& k, const PairCon
     const __m512 sk = _mm512_fnmadd_ps(half_inv_h, _mm512_sqrt_ps(_mm512_min_ps(r2, support2)), one);
     const __m512 f = _mm512_maskz_mul_ps(inside, _mm512_mul_ps(grad_scale, sk), _mm512_mul_ps(sk, sk));
     const __m512 dvx = _mm512_sub_ps(pi.vx, load_twice(s.vx + first)), dvy = _mm512_sub_ps(pi.vy, load_twice(s.vy + first));
-    const __m512 vr = _mm512_fmadd_ps(dvx, dx, _mm512_mul_ps(dvy, dy));
+    __m512 vr = _mm512_fmadd_ps(dvx, dx, _mm512_mul_ps(dvy, dy)), dvz = zero;
+    if constexpr (D == 3) dvz = _mm512_sub_ps(pi.vz, load_twice(s.vz + first)), vr = _mm512_fmadd_ps(dvz, dz, vr);
     const __m512 rho_j = load_twice(s.rho + first);
     const __m512 r2e = _mm512_add_ps(r2, eta2), rho_sum = _mm512_add_ps(pi.rho, rho_j);
     const __m512 inv = _mm512_div_ps(one, _mm512_mul_ps(r2e, rho_sum)), inv_r2e = _mm512_mul_ps(inv, rho_sum);
@@ -155,11 +167,13 @@ DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2& k, const PairCon
     const __m512 mf_j = _mm512_mul_ps(m_j, force);
     out.ax = _mm512_fnmadd_ps(mf_j, dx, out.ax);
     out.ay = _mm512_fnmadd_ps(mf_j, dy, out.ay);
-    __m512 i_ax = _mm512_mul_ps(_mm512_mul_ps(pi.mass, force), dx), i_ay = _mm512_mul_ps(_mm512_mul_ps(pi.mass, force), dy);
+    __m512 i_ax = _mm512_mul_ps(_mm512_mul_ps(pi.mass, force), dx), i_ay = _mm512_mul_ps(_mm512_mul_ps(pi.mass, force), dy), i_az = zero;
+    if constexpr (D == 3) out.az = _mm512_fnmadd_ps(mf_j, dz, out.az), i_az = _mm512_mul_ps(_mm512_mul_ps(pi.mass, force), dz);
     if constexpr (kLaminar) {
       const __m512 ml_j = _mm512_mul_ps(m_j, lam), ml_i = _mm512_mul_ps(pi.mass, lam);
       out.ax = _mm512_fmadd_ps(ml_j, dvx, out.ax), out.ay = _mm512_fmadd_ps(ml_j, dvy, out.ay);
       i_ax = _mm512_fnmadd_ps(ml_i, dvx, i_ax), i_ay = _mm512_fnmadd_ps(ml_i, dvy, i_ay);
+      if constexpr (D == 3) out.az = _mm512_fmadd_ps(ml_j, dvz, out.az), i_az = _mm512_fnmadd_ps(ml_i, dvz, i_az);
     }
     const __m512 fvr = _mm512_mul_ps(f, vr);
     out.drho = _mm512_fmadd_ps(_mm512_mul_ps(pi.rho, vol_j), fvr, out.drho);
@@ -176,6 +190,7 @@ DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2& k, const PairCon
     add_both_halves(acc.ax + first, i_ax);
     add_both_halves(acc.ay + first, i_ay);
     add_both_halves(acc.drho + first, drho_j);
+    if constexpr (D == 3) add_both_halves(acc.az + first, i_az);
   }
 }
 #endif

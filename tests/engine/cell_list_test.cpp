@@ -463,5 +463,43 @@ TEST(CellList, ThreeDimensionalStencilsAgainstBruteForce) {
   for (std::int32_t i = 0; i < n; ++i) ASSERT_EQ(cells.cell_of(i), cells.grid().cell(s.x[i], s.y[i], s.z[i])) << i;
 }
 
+// The 3D ranges of two particles of a row together (what the twin pair kernel walks in 3D), with
+// j > i for i and j > i + 1 for i + 1 in the first range, the rest of their row: every pair within
+// the radius of either, exactly once, against brute force.
+TEST(CellList, ThreeDimensionalTwoParticlesRangesVisitEveryPairOnce) {
+  const double radius = 0.06;
+  ParticleStore s = random_points_3d(6000, 45);
+  CellList cells(CellGrid::covering(0, 0, 0, 1, 0.5, 0.3, radius));
+  cells.rebuild(s);
+  const auto n = static_cast<std::int32_t>(s.size());
+  Pairs expected, found;
+  for (std::int32_t i = 0; i < n; ++i)
+    for (std::int32_t j = i + 1; j < n; ++j)
+      if (distance_3d(s, i, s.x[j], s.y[j], s.z[j]) < radius) expected.insert(std::minmax(s.id[i], s.id[j]));
+  std::size_t visits = 0, twins = 0;
+  for (std::int32_t i = 0; i < n;) {
+    const bool twin = i + 1 < n && cells.row_of(i + 1) == cells.row_of(i);
+    const std::int32_t i1 = twin ? i + 1 : i;
+    const CellList::TwinForwardRanges3 r =
+        cells.forward_ranges(i, std::min(s.x[i], s.x[i1]), std::max(s.x[i], s.x[i1]), s.y[i], s.z[i], s.y[i1], s.z[i1]);
+    ASSERT_GE(r.count, 1);
+    ASSERT_LE(r.count, 5);
+    for (int k = 0; k < r.count; ++k)
+      for (std::int32_t j = r.range[k].begin; j < r.range[k].end; ++j)
+        for (int half = 0; half < (twin ? 2 : 1); ++half) {
+          const std::int32_t p = i + half;
+          if (k == 0 && j <= p) continue;  // in their own row, i + 1's pairs start after it
+          ASSERT_GT(j, p) << "a range after the row holds a particle stored before it";
+          if (distance_3d(s, p, s.x[j], s.y[j], s.z[j]) < radius) found.insert(std::minmax(s.id[p], s.id[j])), ++visits;
+        }
+    twins += twin;
+    i += twin ? 2 : 1;
+  }
+  EXPECT_EQ(found, expected);
+  EXPECT_EQ(visits, expected.size());  // no pair twice
+  EXPECT_GT(expected.size(), 3000u);
+  EXPECT_GT(twins, 1000u);  // many particles went in twos
+}
+
 }  // namespace
 }  // namespace dambreak

@@ -41,6 +41,35 @@ Scene disordered_block(int n) {
   return s;
 }
 
+// The same in 3D: a jittered cube of water on three layers of wall particles.
+Scene disordered_cube(int n) {
+  const double radius = 2 * 1.4 * kDx, span = n * kDx + 0.05;
+  const CellGrid grid = CellGrid::covering(-0.05, -0.05, -0.05, span, span, span, radius);
+  Scene s{ParticleStore(3), ParticleStore(3), CellList(grid), CellList(grid, CellList::Density::Sparse)};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<NewParticle> fluid, walls;
+  const double volume = kDx * kDx * kDx;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        NewParticle q{(i + 0.5 + 0.2 * u(rng)) * kDx, (j + 0.5 + 0.2 * u(rng)) * kDx, 1000 * (1 + 0.01 * u(rng)), 1000 * volume, 0.5 * u(rng),
+                      0.5 * u(rng)};
+        q.z = (k + 0.5 + 0.2 * u(rng)) * kDx, q.vz = 0.5 * u(rng);
+        fluid.push_back(q);
+      }
+  for (int i = -3; i < n + 3; ++i)
+    for (int k = -3; k < n + 3; ++k)
+      for (int layer = 0; layer < 3; ++layer) {
+        NewParticle w{(i + 0.5) * kDx, -(layer + 0.5) * kDx, 1000.0, 1000 * volume};
+        w.z = (k + 0.5) * kDx;
+        walls.push_back(w);
+      }
+  s.fluid.assign(fluid), s.walls.assign(walls);
+  s.wall_cells.rebuild(s.walls);
+  return s;
+}
+
 struct Worst {
   double a = 0, drho = 0;  // largest difference over the largest value, of |a| and of |drho|
 };
@@ -80,6 +109,26 @@ Worst single_against_double(ViscosityKind viscosity, DiffusionKind diffusion) {
                  SphRates(variant(viscosity, diffusion, PairPrecision::Single), kDx));
 }
 
+// The 3D rates of the disordered cube from rates a against those from rates b.
+Worst compare_3d(const SphRates& a, const SphRates& b) {
+  Scene sa = disordered_cube(12), sb = disordered_cube(12);
+  a.compute(sa.fluid, sa.fluid_cells, sa.walls, sa.wall_cells, false);
+  b.compute(sb.fluid, sb.fluid_cells, sb.walls, sb.wall_cells, false);
+  double a_max = 0, drho_max = 0, a_diff = 0, drho_diff = 0;
+  for (Eigen::Index i = 0; i < sa.fluid.x.size(); ++i) {
+    EXPECT_EQ(sa.fluid.x[i], sb.fluid.x[i]);
+    const ParticleStore &p = sa.fluid, &q = sb.fluid;
+    a_max = std::max(a_max, std::sqrt(p.ax[i] * p.ax[i] + p.ay[i] * p.ay[i] + p.az[i] * p.az[i]));
+    drho_max = std::max(drho_max, std::abs(p.drho[i]));
+    const double ex = p.ax[i] - q.ax[i], ey = p.ay[i] - q.ay[i], ez = p.az[i] - q.az[i];
+    a_diff = std::max(a_diff, std::sqrt(ex * ex + ey * ey + ez * ez));
+    drho_diff = std::max(drho_diff, std::abs(p.drho[i] - q.drho[i]));
+  }
+  for (Eigen::Index j = 0; j < sa.walls.drho.size(); ++j) drho_diff = std::max(drho_diff, std::abs(sa.walls.drho[j] - sb.walls.drho[j]));
+  EXPECT_GT(a_max, 10.0);
+  return {a_diff / a_max, drho_diff / drho_max};
+}
+
 // Float rounds to 6e-8; a sum of some twenty pair terms, with cancellation, to about 1e-6 of
 // its largest value. The bound leaves a factor of ten above what was measured.
 TEST(PairPrecision, SingleRatesMatchDoubleOnEveryVariant) {
@@ -104,6 +153,24 @@ TEST(PairPrecision, TwoParticlesARegisterMatchOne) {
       ASSERT_FALSE(one.twin_lanes());
       ASSERT_TRUE(two.twin_lanes());
       const Worst w = compare(one, two);
+      EXPECT_LT(w.a, 2e-6) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
+      EXPECT_LT(w.drho, 2e-6) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
+      EXPECT_GT(w.a, 0.0);  // and the sums' order shows
+    }
+}
+
+// The same in 3D (the twin pass walks the five forward ranges of two particles of a row). Measured:
+// at most 2.7e-7 of the largest value.
+TEST(PairPrecision, TwoParticlesARegisterMatchOneIn3D) {
+  if (!twin_lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: one particle a register only";
+  for (ViscosityKind v : {ViscosityKind::Artificial, ViscosityKind::Laminar})
+    for (DiffusionKind d : {DiffusionKind::None, DiffusionKind::Molteni, DiffusionKind::Fourtakas}) {
+      CaseConfig c = variant(v, d, PairPrecision::Single);
+      c.dimension = 3, c.tank.width = 0.2;
+      const SphRates one(c, kDx, SphRates::FluidLanes::One), two(c, kDx);
+      ASSERT_FALSE(one.twin_lanes());
+      ASSERT_TRUE(two.twin_lanes());
+      const Worst w = compare_3d(one, two);
       EXPECT_LT(w.a, 2e-6) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
       EXPECT_LT(w.drho, 2e-6) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
       EXPECT_GT(w.a, 0.0);  // and the sums' order shows
