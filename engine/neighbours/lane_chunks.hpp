@@ -158,7 +158,23 @@ template <class Real, class Lane>
 }
 
 // 3D: a chunk is skipped when none of its points (x, y, z)[l] lies within sqrt(radius2) of
-// (xi, yi, zi). The generic test (the nearest lane's r^2 as a min reduction) in every build.
+// (xi, yi, zi). A native AVX-512 build tests the compare's mask register, as in 2D (the generic
+// reduction's folds were 8 % of the 3D wall pairs' samples: measured, docs/three-d.md); other
+// builds the generic test, the nearest lane's r^2 as a min reduction.
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+[[gnu::always_inline]] inline bool any_within(const double* x, const double* y, const double* z, double xi, double yi, double zi, double radius2) {
+  const __m512d dx = _mm512_sub_pd(_mm512_set1_pd(xi), _mm512_loadu_pd(x)), dy = _mm512_sub_pd(_mm512_set1_pd(yi), _mm512_loadu_pd(y));
+  const __m512d dz = _mm512_sub_pd(_mm512_set1_pd(zi), _mm512_loadu_pd(z));
+  const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy)));
+  return _mm512_cmp_pd_mask(r2, _mm512_set1_pd(radius2), _CMP_LT_OQ) != 0;
+}
+[[gnu::always_inline]] inline bool any_within(const float* x, const float* y, const float* z, float xi, float yi, float zi, float radius2) {
+  const __m256 dx = _mm256_sub_ps(_mm256_set1_ps(xi), _mm256_loadu_ps(x)), dy = _mm256_sub_ps(_mm256_set1_ps(yi), _mm256_loadu_ps(y));
+  const __m256 dz = _mm256_sub_ps(_mm256_set1_ps(zi), _mm256_loadu_ps(z));
+  const __m256 r2 = _mm256_fmadd_ps(dz, dz, _mm256_fmadd_ps(dx, dx, _mm256_mul_ps(dy, dy)));
+  return _mm256_cmp_ps_mask(r2, _mm256_set1_ps(radius2), _CMP_LT_OQ) != 0;
+}
+#else
 template <class Real>
 [[gnu::always_inline]] inline bool any_within(const Real* __restrict x, const Real* __restrict y, const Real* __restrict z, Real xi, Real yi,
                                               Real zi, Real radius2) {
@@ -170,6 +186,7 @@ template <class Real>
   }
   return nearest2 < radius2;
 }
+#endif
 
 template <class Real, class Lane>
 [[gnu::always_inline]] inline void for_each_lane_within(IndexRange r, std::int32_t n, const Real* __restrict x, const Real* __restrict y,
