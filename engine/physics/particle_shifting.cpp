@@ -11,6 +11,7 @@ namespace dambreak {
 namespace {
 struct ShiftSums {
   double gcx = 0, gcy = 0, div = 0;
+  double gcz = 0;  // 3D
 };
 // Branch-free so the compiler vectorises over j: beyond the support the term is masked to zero,
 // and the self term (r = 0) adds nothing to either sum.
@@ -32,6 +33,24 @@ template <class Kernel>
   }
   out.gcx += gcx, out.gcy += gcy, out.div += div;
 }
+// The same in 3D.
+template <class Kernel>
+[[gnu::always_inline]] inline void add_neighbours(const Kernel& k, double xi, double yi, double zi, const ParticleStore& s, IndexRange r,
+                                                  ShiftSums& out) {
+  const double support2 = k.support * k.support;
+  const double* __restrict x = s.x.data();
+  const double* __restrict y = s.y.data();
+  const double* __restrict z = s.z.data();
+  const double* __restrict vol = s.volume.data();
+  double gcx = 0, gcy = 0, gcz = 0, div = 0;
+#pragma omp simd reduction(+ : gcx, gcy, gcz, div)
+  for (std::int32_t j = r.begin; j < r.end; ++j) {
+    const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j], r2 = dx * dx + dy * dy + dz * dz;
+    const double f = k.grad_factor(std::min(r2, support2)) * vol[j];
+    gcx += f * dx, gcy += f * dy, gcz += f * dz, div -= f * r2;
+  }
+  out.gcx += gcx, out.gcy += gcy, out.gcz += gcz, out.div += div;
+}
 }  // namespace
 
 // Built for each vector ISA where the build dispatches by CPU, as the rates' pair passes: this is
@@ -40,12 +59,21 @@ template <class Kernel>
 DAMBREAK_VECTOR_CLONES void ParticleShifting::sums(const Kernel& k, const ParticleStore& fluid, const CellList& fluid_cells, const ParticleStore& walls,
                             const CellList& wall_cells) {
   const auto n = static_cast<Eigen::Index>(fluid.size());
+  constexpr bool k3D = Kernel::kDimension == 3;
   if (gcx_.size() != n) gcx_.resize(n), gcy_.resize(n), div_.resize(n);
+  if (k3D && gcz_.size() != n) gcz_.resize(n);
   for_each_dealt(team_, n, 64, [&](Eigen::Index i) {
     ShiftSums s;
     const double x = fluid.x[i], y = fluid.y[i];
-    fluid_cells.for_each_neighbour_range(x, y, [&](IndexRange r) __attribute__((always_inline)) { add_neighbours(k, x, y, fluid, r, s); });
-    wall_cells.for_each_neighbour_range(x, y, [&](IndexRange r) __attribute__((always_inline)) { add_neighbours(k, x, y, walls, r, s); });
+    if constexpr (k3D) {
+      const double z = fluid.z[i];
+      fluid_cells.for_each_neighbour_range(x, y, z, [&](IndexRange r) __attribute__((always_inline)) { add_neighbours(k, x, y, z, fluid, r, s); });
+      wall_cells.for_each_neighbour_range(x, y, z, [&](IndexRange r) __attribute__((always_inline)) { add_neighbours(k, x, y, z, walls, r, s); });
+      gcz_[i] = s.gcz;
+    } else {
+      fluid_cells.for_each_neighbour_range(x, y, [&](IndexRange r) __attribute__((always_inline)) { add_neighbours(k, x, y, fluid, r, s); });
+      wall_cells.for_each_neighbour_range(x, y, [&](IndexRange r) __attribute__((always_inline)) { add_neighbours(k, x, y, walls, r, s); });
+    }
     gcx_[i] = s.gcx, gcy_[i] = s.gcy, div_[i] = s.div;
   });
 }
@@ -54,17 +82,22 @@ std::size_t ParticleShifting::apply(double dt, ParticleStore& fluid, const CellL
                                     const CellList& wall_cells) {
   // The cells of the step's last evaluation: positions moved since by a fraction of h, which
   // only shifts which pairs sit at the edge of the support, where the kernel gradient vanishes.
-  with_kernel(kernel_, h_, [&](const auto& k) { sums(k, fluid, fluid_cells, walls, wall_cells); });
+  const bool three_d = fluid.three_d();
+  with_kernel(kernel_, three_d ? 3 : 2, h_, [&](const auto& k) { sums(k, fluid, fluid_cells, walls, wall_cells); });
   std::size_t surface = 0;
   const auto n = static_cast<Eigen::Index>(fluid.size());
+  const double surface_below = surface_divergence(three_d);
   for (Eigen::Index i = 0; i < n; ++i) {
-    if (div_[i] < kSurfaceDivergence) {
+    if (div_[i] < surface_below) {
       ++surface;
       continue;
     }
-    const double scale = -kCoefficient * h_ * std::sqrt(fluid.vx[i] * fluid.vx[i] + fluid.vy[i] * fluid.vy[i]) * dt;
+    double speed2 = fluid.vx[i] * fluid.vx[i] + fluid.vy[i] * fluid.vy[i];
+    if (three_d) speed2 += fluid.vz[i] * fluid.vz[i];
+    const double scale = -kCoefficient * h_ * std::sqrt(speed2) * dt;
     fluid.x[i] += scale * gcx_[i];
     fluid.y[i] += scale * gcy_[i];
+    if (three_d) fluid.z[i] += scale * gcz_[i];
   }
   return surface;
 }

@@ -7,7 +7,8 @@
 // that spoil pressure. Wall particles count in the sums, so the fluid is not drawn into walls.
 // At the free surface the concentration falls off by itself, and shifting would spray particles
 // outwards: particles whose position divergence div r_i = -sum_j V_j r_ij . grad_i W_ij (2 in a
-// full 2D support) is below 1.5 are not shifted (DualSPHysics's free-surface threshold).
+// full 2D support, 3 in 3D) is below 1.5 (3D: 2.75) are not shifted (DualSPHysics's free-surface
+// thresholds, its `shiftingtfs`). In 3D every vector has its z component; a 3D store is shifted in 3D.
 // Velocities and densities are not corrected for the move: the shift is a fraction of a
 // spacing per step (Skillen et al. show the correction is second order).
 #include "engine/kernels/kernel_kind.hpp"
@@ -19,7 +20,9 @@ namespace dambreak {
 class ParticleShifting {
  public:
   static constexpr double kCoefficient = 2.0;        // A, Skillen et al. (2013)
-  static constexpr double kSurfaceDivergence = 1.5;  // div r below this: free surface, not shifted (2D)
+  static constexpr double kSurfaceDivergence = 1.5;    // div r below this: free surface, not shifted (2D)
+  static constexpr double kSurfaceDivergence3D = 2.75;  // the same in 3D
+  static constexpr double surface_divergence(bool three_d) { return three_d ? kSurfaceDivergence3D : kSurfaceDivergence; }
 
   // Its neighbour sums run on the team's threads (on this one without a team).
   ParticleShifting(KernelKind kernel, double h, ThreadTeam* team = nullptr) : kernel_(kernel), h_(h), team_(team) {}
@@ -32,6 +35,7 @@ class ParticleShifting {
   // grad C and div r of the last apply(), per fluid particle (for tests and diagnostics).
   const Field& grad_cx() const { return gcx_; }
   const Field& grad_cy() const { return gcy_; }
+  const Field& grad_cz() const { return gcz_; }  // 3D
   const Field& divergence() const { return div_; }
 
  private:
@@ -41,7 +45,7 @@ class ParticleShifting {
   KernelKind kernel_;
   double h_;
   ThreadTeam* team_;
-  Field gcx_, gcy_, div_;
+  Field gcx_, gcy_, gcz_, div_;
 };
 
 }  // namespace dambreak

@@ -302,7 +302,6 @@ void validate_dimension(const CaseConfig& c) {
   }
   require(c.schemes.boundary == BoundaryKind::Dynamic, "/schemes/boundary", "3D walls are dynamic so far (mdbc, adami and repulsive walls are 2D only)");
   require(c.physics.viscosity != ViscosityKind::LaminarSps, "/physics/viscosity", "the SPS stress is 2D only so far: use artificial or laminar");
-  require(c.schemes.shifting == ShiftingKind::None, "/schemes/shifting", "particle shifting is 2D only so far: use none");
   require(c.physics.manning_n == 0, "/physics/manning_n", "bed friction is a 2D (depth-averaged) term");
   require(!c.validation || c.validation->reference == ReferenceKind::SphericTest2, "/validation/reference",
           "the 3D reference is spheric-test2 (the others are 2D)");

@@ -84,5 +84,89 @@ TEST(ParticleShifting, EvensOutADisorderedBlockAndKeepsItsSurface) {
   EXPECT_EQ(r.surface_moved, 0.0);
 }
 
+// In 3D: a 16 x 16 x 16 cube moving at 1 m/s along (0.6, 0, 0.8), so that vz takes part in the
+// speed; the same three checks, the surface by the 3D threshold (div r 2.75 of a full support's 3).
+constexpr int kSide = 16;
+constexpr double kSpan = kSide * kDx;
+
+ParticleStore cube(double jitter, unsigned seed) {
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-jitter * kDx, jitter * kDx);
+  std::vector<NewParticle> ps;
+  for (int i = 0; i < kSide; ++i)
+    for (int j = 0; j < kSide; ++j)
+      for (int k = 0; k < kSide; ++k) {
+        NewParticle q{(i + 0.5) * kDx + u(gen), (j + 0.5) * kDx + u(gen), 1000.0, 1000.0 * kDx * kDx * kDx, 0.6, 0.0};
+        q.z = (k + 0.5) * kDx + u(gen), q.vz = 0.8;
+        ps.push_back(q);
+      }
+  ParticleStore s(3);
+  s.assign(ps);
+  s.volume = s.mass / s.rho;
+  return s;
+}
+
+double clearance_3d(const ParticleStore& s, Eigen::Index i) {
+  return std::min({s.x[i], s.y[i], s.z[i], kSpan - s.x[i], kSpan - s.y[i], kSpan - s.z[i]});
+}
+
+Shifted shift_3d(ParticleStore& s, int times) {
+  const CellGrid grid = CellGrid::covering(-0.05, -0.05, -0.05, kSpan + 0.05, kSpan + 0.05, kSpan + 0.05, 2 * kH);
+  CellList cells(grid), wall_cells(grid);
+  ParticleStore walls(3);
+  wall_cells.rebuild(walls);
+  ParticleShifting shifting(KernelKind::WendlandC2, kH);
+  Shifted out;
+  const double dt = 0.1 * kH / 1.0;  // |v| dt = 0.1 h
+  for (int k = 0; k < times; ++k) {
+    cells.rebuild(s);
+    const Field x0 = s.x, y0 = s.y, z0 = s.z;
+    out.surface = shifting.apply(dt, s, cells, walls, wall_cells);
+    for (Eigen::Index i = 0; i < s.x.size(); ++i)
+      if (shifting.divergence()[i] < ParticleShifting::kSurfaceDivergence3D) {
+        const double dx = s.x[i] - x0[i], dy = s.y[i] - y0[i], dz = s.z[i] - z0[i];
+        out.surface_moved = std::max(out.surface_moved, std::sqrt(dx * dx + dy * dy + dz * dz));
+      }
+  }
+  cells.rebuild(s);
+  shifting.apply(0.0, s, cells, walls, wall_cells);
+  double sum = 0;
+  int n = 0;
+  for (Eigen::Index i = 0; i < s.x.size(); ++i)
+    if (clearance_3d(s, i) > 3 * kH) {
+      const double gx = shifting.grad_cx()[i], gy = shifting.grad_cy()[i], gz = shifting.grad_cz()[i];
+      sum += gx * gx + gy * gy + gz * gz, ++n;
+    }
+  EXPECT_GT(n, 200);
+  out.interior_rms_grad_c = std::sqrt(sum / n);
+  return out;
+}
+
+TEST(ParticleShifting, LeavesAPerfectCubicLatticeInPlaceIn3D) {
+  ParticleStore s = cube(0.0, 1);
+  CellList(CellGrid::covering(-0.05, -0.05, -0.05, kSpan + 0.05, kSpan + 0.05, kSpan + 0.05, 2 * kH)).rebuild(s);
+  const Field x0 = s.x, y0 = s.y, z0 = s.z;
+  const Shifted r = shift_3d(s, 1);
+  EXPECT_LT(r.interior_rms_grad_c, 1e-9);
+  for (Eigen::Index i = 0; i < s.x.size(); ++i)
+    if (std::min({x0[i], y0[i], z0[i], kSpan - x0[i], kSpan - y0[i], kSpan - z0[i]}) > 3 * kH) {
+      EXPECT_LT(std::abs(s.x[i] - x0[i]) + std::abs(s.y[i] - y0[i]) + std::abs(s.z[i] - z0[i]), 1e-12);
+    }
+}
+
+TEST(ParticleShifting, EvensOutADisorderedCubeAndKeepsItsSurfaceIn3D) {
+  ParticleStore before = cube(0.25, 7), after = before;
+  const double disorder = shift_3d(before, 0).interior_rms_grad_c;
+  const Shifted r = shift_3d(after, 20);
+  std::printf("3D: RMS |grad C| in the cube: %.3g 1/m before, %.3g after 20 shifts; %zu surface particles kept\n", disorder,
+              r.interior_rms_grad_c, r.surface);
+  EXPECT_GT(disorder, 1.0);
+  EXPECT_LT(r.interior_rms_grad_c, 0.2 * disorder) << "before " << disorder << ", after " << r.interior_rms_grad_c;
+  // The cube's faces are a free surface: about its outer layer and a half (16^3 - 13^3 = 1,899).
+  EXPECT_GT(r.surface, 1352u);  // 16^3 - 14^3: at least the outer layer
+  EXPECT_LT(r.surface, 2368u);  // 16^3 - 12^3: at most two layers
+  EXPECT_EQ(r.surface_moved, 0.0);
+}
+
 }  // namespace
 }  // namespace dambreak
