@@ -172,6 +172,7 @@ template <Diffusion kDiffusion, bool kJMomentum, bool kLaminar, bool kRiemann = 
 //   a_i += m_j (t_i + t_j) . grad_i W_ij,  a_j -= m_i (t_i + t_j) . grad_i W_ij,  t = tau / rho^2
 struct StressI {
   double xx, xy, yy;
+  double xz = 0, yz = 0, zz = 0;  // 3D
 };
 // In double precision, whatever the accumulators' (Real: the fluid's pair precision).
 template <class Kernel, class Real>
@@ -191,6 +192,39 @@ template <class Kernel, class Real>
     const double fx = sxx * gx + sxy * gy, fy = sxy * gx + syy * gy;
     out.ax[l] += m[j] * fx, out.ay[l] += m[j] * fy;
     acc_ax[j] -= static_cast<Real>(pi.mass * fx), acc_ay[j] -= static_cast<Real>(pi.mass * fy);
+  });
+}
+
+// The same in 3D: t has six components (sps_stress.hpp), t . grad_i W its z row too.
+struct StressFields3 {
+  const double *xx, *xy, *yy, *xz, *yz, *zz;
+};
+template <class Kernel, class Real>
+[[gnu::always_inline]] inline void add_sps_terms(const Kernel k, double support2, const ParticleI pi, const StressI ti, const ParticleStore& s,
+                                                 const StressFields3 t, IndexRange r, LaneSumsOf<double, 3>& out, const RateAccumulatorsOf<Real>& acc) {
+  Real* __restrict acc_ax = acc.ax;
+  Real* __restrict acc_ay = acc.ay;
+  Real* __restrict acc_az = acc.az;
+  const double* __restrict x = s.x.data();
+  const double* __restrict y = s.y.data();
+  const double* __restrict z = s.z.data();
+  const double* __restrict m = s.mass.data();
+  const double* __restrict txx = t.xx;
+  const double* __restrict txy = t.xy;
+  const double* __restrict tyy = t.yy;
+  const double* __restrict txz = t.xz;
+  const double* __restrict tyz = t.yz;
+  const double* __restrict tzz = t.zz;
+  for_each_lane_within(r, static_cast<std::int32_t>(s.size()), x, y, z, pi.x, pi.y, pi.z, support2,
+                       [&](int l, std::int32_t j, bool live) __attribute__((always_inline)) {
+    const double dx = pi.x - x[j], dy = pi.y - y[j], dz = pi.z - z[j], r2 = dx * dx + dy * dy + dz * dz;
+    const double f = (live && r2 < support2 ? 1.0 : 0.0) * k.grad_factor(std::min(r2, support2));
+    const double gx = f * dx, gy = f * dy, gz = f * dz;
+    const double sxx = ti.xx + txx[j], sxy = ti.xy + txy[j], syy = ti.yy + tyy[j];
+    const double sxz = ti.xz + txz[j], syz = ti.yz + tyz[j], szz = ti.zz + tzz[j];
+    const double fx = sxx * gx + sxy * gy + sxz * gz, fy = sxy * gx + syy * gy + syz * gz, fz = sxz * gx + syz * gy + szz * gz;
+    out.ax[l] += m[j] * fx, out.ay[l] += m[j] * fy, out.az[l] += m[j] * fz;
+    acc_ax[j] -= static_cast<Real>(pi.mass * fx), acc_ay[j] -= static_cast<Real>(pi.mass * fy), acc_az[j] -= static_cast<Real>(pi.mass * fz);
   });
 }
 

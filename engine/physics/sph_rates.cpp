@@ -181,9 +181,21 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_fluid_pairs(const Ker
     if constexpr (D == 3) add_particle_total_az(fa, i, sums.total_az());
   }
   // Laminar + SPS: the SPS stress over the same pairs, a pass of its own (not one more variant
-  // of the pass above: that would compile every combination once more). 2D only (validate_case).
-  if constexpr (D == 3) return maxima;
-  else if (turbulent_) {
+  // of the pass above: that would compile every combination once more).
+  if constexpr (D == 3) {
+    if (turbulent_) {
+      const StressFields3 t{sps_.txx.data(), sps_.txy.data(), sps_.tyy.data(), sps_.txz.data(), sps_.tyz.data(), sps_.tzz.data()};
+      for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
+        const ParticleI pi = particle_i<3>(fluid, i);
+        const StressI ti{sps_.txx[i], sps_.txy[i], sps_.tyy[i], sps_.txz[i], sps_.tyz[i], sps_.tzz[i]};
+        LaneSumsOf<double, 3> sums;
+        fluid_cells.for_each_forward_range(i, pi.x, pi.y, pi.z, [&](IndexRange r) __attribute__((always_inline)) {
+          add_sps_terms(k, pair_.support2, pi, ti, fluid, t, r, sums, fa);
+        });
+        fa.ax[i] += static_cast<Real>(sums.total_ax()), fa.ay[i] += static_cast<Real>(sums.total_ay()), fa.az[i] += static_cast<Real>(sums.total_az());
+      }
+    }
+  } else if (turbulent_) {
     for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
       const ParticleI pi = particle_i(fluid, i);
       const StressI ti{sps_.txx[i], sps_.txy[i], sps_.tyy[i]};

@@ -301,7 +301,6 @@ void validate_dimension(const CaseConfig& c) {
     require(across_ok(o.z_min, o.z_max), idx("obstacles", i) + "/z_range", "must lie across the tank, in [0, tank.width], at least one spacing wide");
   }
   require(c.schemes.boundary == BoundaryKind::Dynamic, "/schemes/boundary", "3D walls are dynamic so far (mdbc, adami and repulsive walls are 2D only)");
-  require(c.physics.viscosity != ViscosityKind::LaminarSps, "/physics/viscosity", "the SPS stress is 2D only so far: use artificial or laminar");
   require(c.physics.manning_n == 0, "/physics/manning_n", "bed friction is a 2D (depth-averaged) term");
   require(!c.validation || c.validation->reference == ReferenceKind::SphericTest2, "/validation/reference",
           "the 3D reference is spheric-test2 (the others are 2D)");

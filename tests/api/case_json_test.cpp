@@ -158,7 +158,7 @@ TEST(CaseJson, ThreeDimensionalCasesNameTheirFields) {
   EXPECT_EQ(with("/obstacles/0/z_range", json{0.1}), "/obstacles/0/z_range");
   EXPECT_EQ(with("/schemes", json{{"boundary", "mdbc-slip"}}), "/schemes/boundary");
   EXPECT_EQ(with("/schemes", json{{"shifting", "fickian"}}), "(accepted)");  // shifting runs in 3D
-  EXPECT_EQ(with("/physics", json{{"viscosity", "laminar-sps"}}), "/physics/viscosity");
+  EXPECT_EQ(with("/physics", json{{"viscosity", "laminar-sps"}}), "(accepted)");  // SPS runs in 3D
   EXPECT_EQ(with("/schemes", json{{"pressure", "riemann"}, {"diffusion", "none"}}), "/time/cfl");  // CFL 0.2 > its 3D limit
   EXPECT_EQ(with("/gate", json{{"lift_speed", 1.0}}), "/gate");
   EXPECT_EQ(with("/outputs/gauges", json{{"every", 0.1}, {"x", {0.5}}}), "/outputs/gauges/z");  // (x, z) in 3D
