@@ -174,13 +174,18 @@ struct StressI {
   double xx, xy, yy;
   double xz = 0, yz = 0, zz = 0;  // 3D
 };
+struct StressFields {  // t of every fluid particle j (xz, yz, zz: 3D only)
+  const double *xx, *xy, *yy, *xz = nullptr, *yz = nullptr, *zz = nullptr;
+};
 // In double precision, whatever the accumulators' (Real: the fluid's pair precision).
 template <class Kernel, class Real>
 [[gnu::always_inline]] inline void add_sps_terms(const Kernel k, double support2, const ParticleI pi, const StressI ti, const ParticleStore& s,
-                          const double* __restrict txx, const double* __restrict txy, const double* __restrict tyy, IndexRange r,
-                          LaneSums& out, const RateAccumulatorsOf<Real>& acc) {
+                                                 const StressFields t, IndexRange r, LaneSums& out, const RateAccumulatorsOf<Real>& acc) {
   Real* __restrict acc_ax = acc.ax;
   Real* __restrict acc_ay = acc.ay;
+  const double* __restrict txx = t.xx;
+  const double* __restrict txy = t.xy;
+  const double* __restrict tyy = t.yy;
   const double* __restrict x = s.x.data();
   const double* __restrict y = s.y.data();
   const double* __restrict m = s.mass.data();
@@ -196,12 +201,9 @@ template <class Kernel, class Real>
 }
 
 // The same in 3D: t has six components (sps_stress.hpp), t . grad_i W its z row too.
-struct StressFields3 {
-  const double *xx, *xy, *yy, *xz, *yz, *zz;
-};
 template <class Kernel, class Real>
 [[gnu::always_inline]] inline void add_sps_terms(const Kernel k, double support2, const ParticleI pi, const StressI ti, const ParticleStore& s,
-                                                 const StressFields3 t, IndexRange r, LaneSumsOf<double, 3>& out, const RateAccumulatorsOf<Real>& acc) {
+                                                 const StressFields t, IndexRange r, LaneSumsOf<double, 3>& out, const RateAccumulatorsOf<Real>& acc) {
   Real* __restrict acc_ax = acc.ax;
   Real* __restrict acc_ay = acc.ay;
   Real* __restrict acc_az = acc.az;

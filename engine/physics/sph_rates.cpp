@@ -182,28 +182,20 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_fluid_pairs(const Ker
   }
   // Laminar + SPS: the SPS stress over the same pairs, a pass of its own (not one more variant
   // of the pass above: that would compile every combination once more).
-  if constexpr (D == 3) {
-    if (turbulent_) {
-      const StressFields3 t{sps_.txx.data(), sps_.txy.data(), sps_.tyy.data(), sps_.txz.data(), sps_.tyz.data(), sps_.tzz.data()};
-      for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
-        const ParticleI pi = particle_i<3>(fluid, i);
-        const StressI ti{sps_.txx[i], sps_.txy[i], sps_.tyy[i], sps_.txz[i], sps_.tyz[i], sps_.tzz[i]};
-        LaneSumsOf<double, 3> sums;
-        fluid_cells.for_each_forward_range(i, pi.x, pi.y, pi.z, [&](IndexRange r) __attribute__((always_inline)) {
-          add_sps_terms(k, pair_.support2, pi, ti, fluid, t, r, sums, fa);
-        });
-        fa.ax[i] += static_cast<Real>(sums.total_ax()), fa.ay[i] += static_cast<Real>(sums.total_ay()), fa.az[i] += static_cast<Real>(sums.total_az());
-      }
-    }
-  } else if (turbulent_) {
+  if (turbulent_) {
+    constexpr bool k3D = D == 3;
+    const StressFields t{sps_.txx.data(), sps_.txy.data(), sps_.tyy.data(), k3D ? sps_.txz.data() : nullptr, k3D ? sps_.tyz.data() : nullptr,
+                         k3D ? sps_.tzz.data() : nullptr};
     for (std::int32_t i = blocks_[u].lo; i < blocks_[u].hi; ++i) {
-      const ParticleI pi = particle_i(fluid, i);
-      const StressI ti{sps_.txx[i], sps_.txy[i], sps_.tyy[i]};
-      LaneSums sums;
-      fluid_cells.for_each_forward_range(i, pi.x, pi.y, [&](IndexRange r) __attribute__((always_inline)) {
-        add_sps_terms(k, pair_.support2, pi, ti, fluid, sps_.txx.data(), sps_.txy.data(), sps_.tyy.data(), r, sums, fa);
-      });
+      const ParticleI pi = particle_i<D>(fluid, i);
+      StressI ti{sps_.txx[i], sps_.txy[i], sps_.tyy[i]};
+      if constexpr (k3D) ti.xz = sps_.txz[i], ti.yz = sps_.tyz[i], ti.zz = sps_.tzz[i];
+      LaneSumsOf<double, D> sums;
+      auto add_range = [&](IndexRange r) __attribute__((always_inline)) { add_sps_terms(k, pair_.support2, pi, ti, fluid, t, r, sums, fa); };
+      if constexpr (k3D) fluid_cells.for_each_forward_range(i, pi.x, pi.y, pi.z, add_range);
+      else fluid_cells.for_each_forward_range(i, pi.x, pi.y, add_range);
       fa.ax[i] += static_cast<Real>(sums.total_ax()), fa.ay[i] += static_cast<Real>(sums.total_ay());
+      if constexpr (k3D) fa.az[i] += static_cast<Real>(sums.total_az());
     }
   }
   return maxima;

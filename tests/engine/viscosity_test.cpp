@@ -143,15 +143,30 @@ TEST(SpsTurbulence, SimpleShearsGiveTheSmagorinskyStressIn3D) {
   const double nu_t = (sps.cs * dx) * (sps.cs * dx) * std::sqrt(2.0) * g, rho = 1000.0;
   const double diagonal = -2.0 / 3.0 * sps.ci * dx * dx * 2 * g * g;
   const double margin = 3 * 1.4 * dx, size = n * dx;
+  // On a lattice the SPH gradient of a linear field is c times the exact one, c = -sum_j V_j f_ij
+  // (y_i - y_j)^2 about any interior particle (the same along x and z: a cubic lattice); the
+  // stresses, quadratic in the gradient, are c^2 times their closed forms.
+  const WendlandC2Kernel<3> kernel(1.4 * dx);
+  Eigen::Index centre = 0;  // the particle nearest the middle (rebuild() re-sorted the store)
+  for (Eigen::Index j = 0; j < l.fluid.x.size(); ++j) {
+    auto off = [&](Eigen::Index q) { return std::abs(l.fluid.x[q] - size / 2) + std::abs(l.fluid.y[q] - size / 2) + std::abs(l.fluid.z[q] - size / 2); };
+    if (off(j) < off(centre)) centre = j;
+  }
+  double c = 0;
+  for (Eigen::Index j = 0; j < l.fluid.x.size(); ++j) {
+    const double dxj = l.fluid.x[centre] - l.fluid.x[j], dyj = l.fluid.y[centre] - l.fluid.y[j], dzj = l.fluid.z[centre] - l.fluid.z[j];
+    const double r2 = dxj * dxj + dyj * dyj + dzj * dzj;
+    if (r2 < 4 * kernel.h * kernel.h) c -= l.fluid.volume[j] * kernel.grad_factor(r2) * dyj * dyj;
+  }
+  ASSERT_NEAR(c, 1.0, 0.02);  // measured 0.9914 (the stresses 0.983 of the closed forms)
   int checked = 0;
   for (Eigen::Index i = 0; i < l.fluid.x.size(); ++i) {
     const double x = l.fluid.x[i], y = l.fluid.y[i], z = l.fluid.z[i];
     if (std::min({x, y, z, size - x, size - y, size - z}) < margin) continue;
-    // On this lattice the gradient comes out 0.9 % low, the stresses (quadratic in it) 1.7 % (measured 0.983).
-    EXPECT_NEAR(sps.txy[i] * rho * rho / (nu_t * g * rho), 1.0, 0.025);
-    EXPECT_NEAR(sps.txz[i] * rho * rho / (nu_t * g * rho), 1.0, 0.025);
+    EXPECT_NEAR(sps.txy[i] * rho * rho / (nu_t * g * rho), c * c, 1e-9);
+    EXPECT_NEAR(sps.txz[i] * rho * rho / (nu_t * g * rho), c * c, 1e-9);
     EXPECT_NEAR(sps.tyz[i] * rho * rho / (nu_t * g * rho), 0.0, 1e-9);
-    for (const Field* d : {&sps.txx, &sps.tyy, &sps.tzz}) EXPECT_NEAR((*d)[i] * rho * rho / (diagonal * rho), 1.0, 0.025);
+    for (const Field* d : {&sps.txx, &sps.tyy, &sps.tzz}) EXPECT_NEAR((*d)[i] * rho * rho / (diagonal * rho), c * c, 1e-9);
     ++checked;
   }
   EXPECT_GT(checked, 300);
