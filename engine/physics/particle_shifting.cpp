@@ -14,42 +14,32 @@ struct ShiftSums {
   double gcz = 0;  // 3D
 };
 // Branch-free so the compiler vectorises over j: beyond the support the term is masked to zero,
-// and the self term (r = 0) adds nothing to either sum.
+// and the self term (r = 0) adds nothing to either sum. In 3D (the kernel's dimension) with the z
+// components; zi is not read in 2D.
 template <class Kernel>
-[[gnu::always_inline]] inline void add_neighbours(const Kernel& k, double xi, double yi, const ParticleStore& s, IndexRange r, ShiftSums& out) {
+[[gnu::always_inline]] inline void add_neighbours(const Kernel& k, double xi, double yi, double zi, const ParticleStore& s, IndexRange r,
+                                                  ShiftSums& out) {
+  constexpr bool k3D = Kernel::kDimension == 3;
   const double support2 = k.support * k.support;
   const double* __restrict x = s.x.data();
   const double* __restrict y = s.y.data();
+  [[maybe_unused]] const double* __restrict z = k3D ? s.z.data() : nullptr;
   const double* __restrict vol = s.volume.data();
-  double gcx = 0, gcy = 0, div = 0;
-#pragma omp simd reduction(+ : gcx, gcy, div)
+  double gcx = 0, gcy = 0, gcz = 0, div = 0;
+#pragma omp simd reduction(+ : gcx, gcy, gcz, div)
   for (std::int32_t j = r.begin; j < r.end; ++j) {
-    const double dx = xi - x[j], dy = yi - y[j], r2 = dx * dx + dy * dy;
+    const double dx = xi - x[j], dy = yi - y[j];
+    double r2 = dx * dx + dy * dy, dz = 0;
+    if constexpr (k3D) dz = zi - z[j], r2 += dz * dz;
     // The kernel's gradient at r = 2h is zero: clamped to the support, no branch is left to keep
     // the loop from vectorising (with one, it ran scalar and took most of Buchner's run at
     // dx 0.01 m: measured, docs/performance.md).
     const double f = k.grad_factor(std::min(r2, support2)) * vol[j];  // V_j grad_i W_ij = f (x_i - x_j)
     gcx += f * dx, gcy += f * dy, div -= f * r2;
+    if constexpr (k3D) gcz += f * dz;
   }
   out.gcx += gcx, out.gcy += gcy, out.div += div;
-}
-// The same in 3D.
-template <class Kernel>
-[[gnu::always_inline]] inline void add_neighbours(const Kernel& k, double xi, double yi, double zi, const ParticleStore& s, IndexRange r,
-                                                  ShiftSums& out) {
-  const double support2 = k.support * k.support;
-  const double* __restrict x = s.x.data();
-  const double* __restrict y = s.y.data();
-  const double* __restrict z = s.z.data();
-  const double* __restrict vol = s.volume.data();
-  double gcx = 0, gcy = 0, gcz = 0, div = 0;
-#pragma omp simd reduction(+ : gcx, gcy, gcz, div)
-  for (std::int32_t j = r.begin; j < r.end; ++j) {
-    const double dx = xi - x[j], dy = yi - y[j], dz = zi - z[j], r2 = dx * dx + dy * dy + dz * dz;
-    const double f = k.grad_factor(std::min(r2, support2)) * vol[j];
-    gcx += f * dx, gcy += f * dy, gcz += f * dz, div -= f * r2;
-  }
-  out.gcx += gcx, out.gcy += gcy, out.gcz += gcz, out.div += div;
+  if constexpr (k3D) out.gcz += gcz;
 }
 }  // namespace
 
@@ -71,8 +61,8 @@ DAMBREAK_VECTOR_CLONES void ParticleShifting::sums(const Kernel& k, const Partic
       wall_cells.for_each_neighbour_range(x, y, z, [&](IndexRange r) __attribute__((always_inline)) { add_neighbours(k, x, y, z, walls, r, s); });
       gcz_[i] = s.gcz;
     } else {
-      fluid_cells.for_each_neighbour_range(x, y, [&](IndexRange r) __attribute__((always_inline)) { add_neighbours(k, x, y, fluid, r, s); });
-      wall_cells.for_each_neighbour_range(x, y, [&](IndexRange r) __attribute__((always_inline)) { add_neighbours(k, x, y, walls, r, s); });
+      fluid_cells.for_each_neighbour_range(x, y, [&](IndexRange r) __attribute__((always_inline)) { add_neighbours(k, x, y, 0.0, fluid, r, s); });
+      wall_cells.for_each_neighbour_range(x, y, [&](IndexRange r) __attribute__((always_inline)) { add_neighbours(k, x, y, 0.0, walls, r, s); });
     }
     gcx_[i] = s.gcx, gcy_[i] = s.gcy, div_[i] = s.div;
   });
