@@ -16,6 +16,7 @@ add_library(dambreak_engine
   parallel/core_round_trip.cpp
   physics/modified_boundary.cpp
   physics/extrapolated_boundary.cpp
+  physics/no_penetration.cpp
   physics/particle_shifting.cpp
   physics/sps_stress.cpp
   physics/bed_friction.cpp

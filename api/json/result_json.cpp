@@ -38,6 +38,7 @@ json stats_json(const RunStats& s) {
           {"dt_max", s.dt_max},
           {"max_density_deviation", s.max_density_deviation},
           {"particles_lost", s.particles_lost},
+          {"no_penetration_corrections", s.no_penetration_corrections},
           {"scene", scene_json(s.scene)}};
 }
 

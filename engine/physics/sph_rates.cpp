@@ -113,8 +113,9 @@ DAMBREAK_VECTOR_CLONES double SphRates::sum_wall_pairs(const Kernel& k, const Pa
     }
     const ParticleI pi = particle_i<D>(fluid, i);
     LaneSumsOf<double, D> by_walls;  // kept apart to account for the work the walls do on the fluid
-    // Walls that take their state from the fluid push and never pull: a fluid particle in tension (p < 0, the stretched
-    // tongue of a dam break) is not drawn into the wall, whose own pressure is >= 0.
+    // Walls that take their state from the fluid push and never pull by the fluid particle's own tension (p < 0, the
+    // stretched tongue of a dam break). mDBC's pressure is >= 0; Adami's follows the fluid's, tension too, which
+    // draws a film in: no_penetration.hpp.
     ParticleI pw = pi;
     if (push_only_walls) pw.p_over_rho2 = std::max(0.0, pi.p_over_rho2);
     ContactLanesOf<D> contact;

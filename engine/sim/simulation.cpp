@@ -21,6 +21,7 @@ Simulation::Simulation(CaseConfig config)
       guard_(cfg_, scene_, cfg_.guard.dt_floor_ratio * acoustic_time_step(cfg_), &team_),
       stores_{&scene_.fluid, &scene_.walls} {
   wall_cells_.rebuild(scene_.walls, {}, &team_);
+  if (walls_from_fluid(cfg_.schemes.boundary)) no_penetration_.emplace(cfg_.resolution.dx);
   if (cfg_.schemes.shifting == ShiftingKind::Fickian) shifting_.emplace(cfg_.schemes.kernel, smoothing_length(cfg_), &team_);
   if (cfg_.physics.manning_n > 0)
     bed_friction_.emplace(cfg_.physics.manning_n, cfg_.physics.gravity, cfg_.resolution.dx, cfg_.tank.length);
@@ -60,7 +61,7 @@ bool Simulation::step() {
   wall_work_ += last_rates_.wall_power * dt;  // power at the step's (last) evaluation
   dt_min_ = steps_ == 1 ? dt : std::min(dt_min_, dt);
   dt_max_ = std::max(dt_max_, dt);
-  after_step(dt);                                   // wall density floor, shifting, Shepard filter
+  after_step(dt);                                   // wall density floor, no-penetration, shifting, Shepard filter
   auto failure = guard_.check(scene_.fluid, dt, t_, steps_);
   if (!failure && steps_ % kEnergyCheckEvery == 0) {
     const double e = fluid_energy(scene_.fluid, rates_.eos(), cfg_.physics.gravity, t_).total();
@@ -81,6 +82,12 @@ bool Simulation::step() {
 void Simulation::after_step(double dt) {
   // Walls never pull on the fluid: their density is kept at or above rho0 (as DualSPHysics does).
   scene_.walls.rho = scene_.walls.rho.max(cfg_.physics.rho0);
+  if (no_penetration_) {
+    const NoPenetration::Outcome o =
+        no_penetration_->apply(scene_.fluid, scene_.walls, wall_cells_, scene_.walls.vx, scene_.walls.vy, &team_);  // (their own motion)
+    no_penetration_corrections_ += o.corrected;
+    wall_work_ += o.work;  // the walls stopped that motion: their work, or the energy check would count it as made
+  }
   if (shifting_) shifting_->apply(dt, scene_.fluid, fluid_cells_, scene_.walls, wall_cells_);
   if (cfg_.schemes.shepard_every > 0 && steps_ % cfg_.schemes.shepard_every == 0) rates_.shepard(scene_.fluid, fluid_cells_, scratch_);
 }
@@ -141,6 +148,7 @@ RunResult Simulation::result() const {
   s.dt_min = dt_min_, s.dt_max = dt_max_;
   s.max_density_deviation = guard_.max_density_deviation();
   s.particles_lost = guard_.particles_lost();
+  s.no_penetration_corrections = no_penetration_corrections_;
   s.scene = scene_.summary;
   recorders_.fill(r);
   return r;

@@ -11,6 +11,7 @@
 #include "engine/neighbours/cell_list.hpp"
 #include "engine/observe/recorders.hpp"
 #include "engine/physics/bed_friction.hpp"
+#include "engine/physics/no_penetration.hpp"
 #include "engine/physics/particle_shifting.hpp"
 #include "engine/physics/sph_rates.hpp"
 #include "engine/scene/scene.hpp"
@@ -68,6 +69,7 @@ class Simulation {
   CellList fluid_cells_, wall_cells_;
   SphRates rates_;
   std::optional<ParticleShifting> shifting_;
+  std::optional<NoPenetration> no_penetration_;  // walls that take their state from the fluid
   std::optional<BedFriction> bed_friction_;  // where physics.manning_n > 0
   std::unique_ptr<Integrator> integrator_;
   Recorders recorders_;
@@ -77,6 +79,7 @@ class Simulation {
   Field scratch_;
   RateSummary last_rates_;
   static constexpr long kEnergyCheckEvery = 10;  // steps between energy-budget checks (an O(N) pass)
+  std::size_t no_penetration_corrections_ = 0;
   double t_ = 0, dt_min_ = 0, dt_max_ = 0, wall_seconds_ = 0, wall_work_ = 0, initial_energy_ = 0;
   long steps_ = 0, evaluations_ = 0;
   RunStatus status_ = RunStatus::Running;
