@@ -20,7 +20,7 @@ StabilityGuard::StabilityGuard(const CaseConfig& cfg, const Scene& scene, double
       energy_growth_(cfg.guard.energy_growth),
       team_(team) {
   const double half = 0.5 * cfg.resolution.dx;
-  x_lo_ = -half, x_hi_ = cfg.tank.length + half, y_lo_ = -half;
+  x_lo_ = -half, x_hi_ = cfg.tank.length + half, y_lo_ = -half, wall_top_ = cfg.tank.height;
   z_lo_ = -half, z_hi_ = cfg.tank.width + half;
   for (const Box3& b : scene.obstacle_boxes)
     boxes_.push_back({b.x_min + half, b.y_min + half, b.z_min + half, b.x_max - half, b.y_max - half, b.z_max - half});
@@ -199,7 +199,11 @@ std::optional<std::string> StabilityGuard::check(const ParticleStore& f, double 
         out_or_inside(f, j, out_j);
         lost_ += out_j;
       }
-      why << (out ? "fluid left the tank through a wall: " : "fluid entered an obstacle or the bed: ") << describe(f, i, t, step);
+      if (out && f.y[i] > wall_top_)  // a run-up or a splash over an end or side wall: the tank has no roof
+        why << "fluid went over the top of the tank's walls (tank.height = " << wall_top_ << " m; a taller tank keeps it in): ";
+      else
+        why << (out ? "fluid left the tank through a wall: " : "fluid entered an obstacle or the bed: ");
+      why << describe(f, i, t, step);
       return why.str();
     }
   }

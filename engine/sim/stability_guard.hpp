@@ -37,6 +37,7 @@ class StabilityGuard {
   std::string describe(const ParticleStore& fluid, Eigen::Index i, double t, long step) const;
   double rho0_, rho_lo_, rho_hi_, band_lo_, band_hi_, dt_floor_, energy_growth_;
   double x_lo_, x_hi_, y_lo_;   // containment: half a spacing beyond the wall faces
+  double wall_top_;             // the tank's walls end here: above it the tank is open
   double z_lo_ = 0, z_hi_ = 0;  // and across the width (3D)
   std::vector<Box> obstacles_;  // obstacle solids shrunk by half a spacing
   std::vector<Box3> boxes_;     // 3D: likewise

@@ -58,6 +58,24 @@ TEST(Guard, EveryKindOfNonFiniteValueIsCaught) {
     }
 }
 
+// Fluid out of the tank is named by where it went: through a wall, or over the top of the walls
+// (the tank is open above tank.height; a run-up on slip walls can pass it).
+TEST(Guard, FluidOverTheWallsIsToldFromFluidThroughThem) {
+  const CaseConfig cfg = test::preset_case("paper-obstacle-solid");
+  const Scene scene = build_scene(cfg);
+  const Eigen::Index last = static_cast<Eigen::Index>(scene.fluid.size()) - 1;
+  const double dx = cfg.resolution.dx;
+  auto why_at = [&](double x, double y) {
+    ParticleStore fluid = scene.fluid;
+    fluid.x[last] = x, fluid.y[last] = y;
+    return StabilityGuard(cfg, scene, 0.0).check(fluid, 1e-5, 0.5, 9).value_or("");
+  };
+  EXPECT_NE(why_at(cfg.tank.length + dx, cfg.tank.height + dx).find("over the top of the tank's walls"), std::string::npos);
+  EXPECT_NE(why_at(-dx, cfg.tank.height + 0.1).find("over the top of the tank's walls"), std::string::npos);
+  EXPECT_NE(why_at(cfg.tank.length + dx, 0.5 * cfg.tank.height).find("left the tank through a wall"), std::string::npos);
+  EXPECT_EQ(why_at(0.5 * cfg.tank.length, cfg.tank.height + 0.1), "");  // above the water, inside the walls: no fault
+}
+
 TEST(Guard, CancelStopsARun) {
   Simulation sim(test::preset_case("martin-moyce"));
   std::atomic<bool> cancel{true};
