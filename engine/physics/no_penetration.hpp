@@ -8,7 +8,7 @@
 // component of its velocity relative to the wall:
 //   u_n = (v_i - v_k) . n_k < 0:  v_i -= u_n n_k,
 // for each first-layer particle k whose face point q_k = x_k + o_k has (x_i - q_k) . n_k < 0 and
-// lies within dx of i along the face (in 3D, at most 1.5 dx behind it, as the spring); the spring
+// lies within dx of i along the face, at most 1.5 dx behind it (as the spring in 3D); the spring
 // then pushes it back out. A fully inelastic form of the wall bounce of AQUAgpusph (Cercos-Pita
 // 2015, Comput. Phys. Commun. 192:295, its ElasticBounce boundary) and of the no-penetration
 // correction of DualSPHysics' mDBC (v5.4). It acts behind the face only: the fluid's first row
