@@ -30,7 +30,7 @@ struct RunStats {
   double dt_min = 0, dt_max = 0;
   double max_density_deviation = 0;      // max |rho / rho0 - 1| over the fluid and the run
   std::size_t particles_lost = 0;
-  // Walls taken from the fluid: fluid particles whose approach into a face was stopped
+  // Walls taken from the fluid: fluid particles behind a face stopped from moving deeper
   // (no_penetration.hpp), summed over the steps. 0 on other walls.
   std::size_t no_penetration_corrections = 0;
   SceneSummary scene;
