@@ -16,7 +16,7 @@ double speed2(const ParticleStore& f, Eigen::Index i, bool three_d) {
 NoPenetration::Outcome NoPenetration::apply(ParticleStore& fluid, const ParticleStore& walls, const CellList& wall_cells, const Field& wall_vx,
                                             const Field& wall_vy, ThreadTeam* team) {
   const bool three_d = fluid.three_d();
-  const double dx = dx_, first_layer2 = 0.36 * dx * dx, reach = kReach * dx;
+  const double dx = dx_, first_layer2 = 0.36 * dx * dx;
   const auto n = static_cast<Eigen::Index>(fluid.size());
   if (work_.size() != n) work_.resize(n);
   std::atomic<std::size_t> corrected{0};
@@ -33,7 +33,7 @@ NoPenetration::Outcome NoPenetration::apply(ParticleStore& fluid, const Particle
       const double inv = 1.0 / std::sqrt(o2), nx = ox * inv, ny = oy * inv, nz = oz * inv;
       const double dx_ = rx - ox, dy_ = ry - oy, dz_ = rz - oz;  // x_i - q_k
       const double psi = dx_ * nx + dy_ * ny + dz_ * nz;
-      if (psi >= reach || psi < -1.5 * dx) return;
+      if (psi >= 0 || psi < -1.5 * dx) return;  // in front of the face: the flow's own
       const double tx = dx_ - psi * nx, ty = dy_ - psi * ny, tz = dz_ - psi * nz;
       if (tx * tx + ty * ty + tz * tz >= dx * dx) return;  // beyond the face's stretch of this particle
       double un = (fluid.vx[i] - wall_vx[k]) * nx + (fluid.vy[i] - wall_vy[k]) * ny;

@@ -24,7 +24,6 @@ class ThreadTeam;
 
 class NoPenetration {
  public:
-  static constexpr double kReach = 0.0;  // how far in front of the face it acts, in spacings
   explicit NoPenetration(double dx) : dx_(dx) {}
 
   struct Outcome {
