@@ -39,6 +39,7 @@ add_library(dambreak_engine
   observe/validation_recorder.cpp
   observe/output_table.cpp
   text/printf_string.cpp
+  sim/overtopping.cpp
   sim/stability_guard.cpp
   sim/simulation.cpp)
 target_include_directories(dambreak_engine PUBLIC ${PROJECT_SOURCE_DIR})

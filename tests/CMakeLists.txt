@@ -51,6 +51,7 @@ target_compile_definitions(case_json_test PRIVATE DAMBREAK_PRESET_DIR="${PROJECT
 dambreak_test(engine/rest_tank_test)
 dambreak_test(engine/three_d_test)
 dambreak_test(engine/no_penetration_test)
+dambreak_test(engine/overtopping_test)
 dambreak_test(engine/dam_break_test LONG DamBreak.BuchnerP1AndP2OnTheFaceOfModifiedWalls)
 # Under ASan the mDBC no-slip run on the solid obstacle and the repulsive run on the perforated one stay.
 dambreak_test(engine/violent_break_test LONG "ViolentBreak.SolidObstacleModifiedSlipWalls:ViolentBreak.SolidObstacleDynamicWalls:ViolentBreak.SolidObstacleDynamicWallsWithShifting:ViolentBreak.SolidObstacleRepulsiveWalls:ViolentBreak.PerforatedObstacleDynamicWalls")

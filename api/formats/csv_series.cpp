@@ -128,7 +128,7 @@ std::string series_csv(const std::string& part, const json& s) {
     case OutputKind::Gauges: t.matrix("depth", "depth", "x", "m"); break;
     case OutputKind::Probes: t.matrix("pressure", "p", "points", "Pa"); break;
     case OutputKind::Energy:
-      for (const char* k : {"kinetic", "potential", "internal", "total", "wall_work", "dissipated"}) t.vector(k, std::string(k) + " [J/m]");
+      for (const char* k : {"kinetic", "potential", "internal", "total", "wall_work", "outflow", "dissipated"}) t.vector(k, std::string(k) + " [J/m]");
       break;
     case OutputKind::Splash:
     case OutputKind::Runup: t.vector("height", "height [m]"); break;

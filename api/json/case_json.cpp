@@ -112,6 +112,7 @@ Tank read_tank(ObjectReader& root) {
   tank.height = r.required_number("height");
   if (const json* bed = r.find("bed")) tank.bed = read_outline(*bed, r.at("bed"), OutlineKind::Open);
   tank.width = r.number("width", 0.0);
+  tank.overtopping = r.choice("overtopping", kOvertoppingNames, tank.overtopping);
   r.finish();
   return tank;
 }
@@ -483,6 +484,7 @@ json case_to_json(const CaseConfig& c) {
     return a;
   };
   if (!c.tank.bed.empty()) j["tank"]["bed"] = points_json(c.tank.bed);
+  if (c.tank.overtopping != OvertoppingKind::Stop) j["tank"]["overtopping"] = to_name(kOvertoppingNames, c.tank.overtopping);
   j["water"] = json::array();
   for (const auto& w : c.water) {
     json wj;

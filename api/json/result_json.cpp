@@ -26,7 +26,7 @@ json scene_json(const SceneSummary& s) {
 }
 
 json stats_json(const RunStats& s) {
-  return {{"fluid_particles", s.fluid_particles},
+  json j{{"fluid_particles", s.fluid_particles},
           {"wall_particles", s.wall_particles},
           {"steps", s.steps},
           {"rate_evaluations", s.rate_evaluations},
@@ -40,6 +40,9 @@ json stats_json(const RunStats& s) {
           {"particles_lost", s.particles_lost},
           {"no_penetration_corrections", s.no_penetration_corrections},
           {"scene", scene_json(s.scene)}};
+  if (const auto& o = s.overtopped)
+    j["overtopped"] = {{"particles", o->particles}, {"volume", o->volume}, {"first_t", o->first_t >= 0 ? json(o->first_t) : json(nullptr)}};
+  return j;
 }
 
 json front_json(const FrontSeries& f) { return {{"t", f.t}, {"x", f.x}}; }
@@ -129,13 +132,16 @@ json cavities_json(const CavitySeries& c) {
 
 json energy_json(const EnergySeries& e) {
   json j{{"initial_total", e.initial_total}};
-  std::vector<double> t, k, p, i, total, work, lost;
+  std::vector<double> t, k, p, i, total, work, out, lost;
   for (const auto& s : e.samples) {
     t.push_back(s.t), k.push_back(s.kinetic), p.push_back(s.potential), i.push_back(s.internal);
-    total.push_back(s.total()), work.push_back(s.wall_work), lost.push_back(e.initial_total + s.wall_work - s.total());
+    total.push_back(s.total()), work.push_back(s.wall_work), out.push_back(s.outflow);
+    lost.push_back(e.initial_total + s.wall_work - s.outflow - s.total());
   }
-  // Budget: E(t) = E(0) + W_walls(t) - dissipated(t), with dissipated >= 0.
-  j["t"] = t, j["kinetic"] = k, j["potential"] = p, j["internal"] = i, j["total"] = total, j["wall_work"] = work, j["dissipated"] = lost;
+  // Budget: E(t) = E(0) + W_walls(t) - E_out(t) - dissipated(t), with dissipated >= 0 (E_out:
+  // what the water over the walls took out).
+  j["t"] = t, j["kinetic"] = k, j["potential"] = p, j["internal"] = i, j["total"] = total, j["wall_work"] = work, j["outflow"] = out;
+  j["dissipated"] = lost;
   // Mechanical energy above the final rest state is not known in advance, so the fraction
   // reported is of the initial total (potential measured from the floor).
   j["fraction_remaining"] = e.samples.empty() || e.initial_total == 0 ? json(nullptr) : json(total.back() / e.initial_total);

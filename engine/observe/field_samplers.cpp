@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 #include "engine/physics/extrapolated_boundary.hpp"
 
@@ -107,17 +108,31 @@ double kernel_water_level(KernelKind kernel, double h, const ParticleStore& flui
 EnergySample fluid_energy(const ParticleStore& f, const TaitEos& eos, double gravity, double t) {
   EnergySample e;
   e.t = t;
-  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(f.size()); ++i) {
-    e.kinetic += 0.5 * f.mass[i] * (f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i]);
-    if (f.three_d()) e.kinetic += 0.5 * f.mass[i] * f.vz[i] * f.vz[i];
-    e.potential += f.mass[i] * gravity * f.y[i];
-    e.internal += f.mass[i] * eos.internal_energy(f.rho[i]);
-  }
+  for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(f.size()); ++i) add_particle_energy(e, f, i, eos, gravity);
   return e;
+}
+
+void add_particle_energy(EnergySample& e, const ParticleStore& f, Eigen::Index i, const TaitEos& eos, double gravity) {
+  e.kinetic += 0.5 * f.mass[i] * (f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i]);
+  if (f.three_d()) e.kinetic += 0.5 * f.mass[i] * f.vz[i] * f.vz[i];
+  e.potential += f.mass[i] * gravity * f.y[i];
+  e.internal += f.mass[i] * eos.internal_energy(f.rho[i]);
 }
 
 Frame capture_frame(const ParticleStore& f, const std::vector<std::string>& fields, double t) {
   Frame frame{t, fields, {}};
+  // Each particle's place in creation order: its id, unless some have left the run (overtopping),
+  // when the ids left are ranked.
+  std::vector<std::size_t> place(f.size());
+  const bool all_there = std::all_of(f.id.begin(), f.id.end(), [n = f.size()](std::int32_t id) { return static_cast<std::size_t>(id) < n; });
+  if (all_there) {
+    for (std::size_t i = 0; i < f.size(); ++i) place[i] = static_cast<std::size_t>(f.id[i]);
+  } else {
+    std::vector<std::size_t> by_id(f.size());
+    std::iota(by_id.begin(), by_id.end(), std::size_t{0});
+    std::sort(by_id.begin(), by_id.end(), [&](std::size_t a, std::size_t b) { return f.id[a] < f.id[b]; });
+    for (std::size_t k = 0; k < by_id.size(); ++k) place[by_id[k]] = k;
+  }
   for (const std::string& name : fields) {
     const Field& src = name == "x"    ? f.x
                        : name == "y"  ? f.y
@@ -128,7 +143,7 @@ Frame capture_frame(const ParticleStore& f, const std::vector<std::string>& fiel
                        : name == "p"  ? f.p
                                       : f.rho;
     std::vector<double> column(f.size());
-    for (std::size_t i = 0; i < f.size(); ++i) column[static_cast<std::size_t>(f.id[i])] = src[static_cast<Eigen::Index>(i)];
+    for (std::size_t i = 0; i < f.size(); ++i) column[place[i]] = src[static_cast<Eigen::Index>(i)];
     frame.values.push_back(std::move(column));
   }
   return frame;

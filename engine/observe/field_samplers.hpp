@@ -46,10 +46,13 @@ double kernel_water_level(KernelKind kernel, double h, const ParticleStore& flui
 struct EnergySample {
   double t = 0, kinetic = 0, potential = 0, internal = 0;
   double wall_work = 0;  // work done on the fluid by the wall forces since t = 0
+  double outflow = 0;    // energy the water that went over the walls took out of the run since t = 0
   double total() const { return kinetic + potential + internal; }
 };
 // Kinetic sum m v^2/2, potential sum m g y, internal sum m e(rho) (Tait, zero at rho0).
 EnergySample fluid_energy(const ParticleStore& fluid, const TaitEos& eos, double gravity, double t);
+// Adds particle i's terms of that sum to e.
+void add_particle_energy(EnergySample& e, const ParticleStore& fluid, Eigen::Index i, const TaitEos& eos, double gravity);
 
 struct Frame {
   double t = 0;

@@ -31,6 +31,7 @@ struct StateView {
   const SphRates& rates;
   double t;
   double wall_work = 0;  // work the walls have done on the fluid so far
+  double outflow = 0;    // energy the water over the walls has taken out of the run so far
   ThreadTeam* team = nullptr;          // the simulation's, for re-sorting the fluid into cell order
 };
 

@@ -2,6 +2,7 @@
 // The figures every run reports: what it cost and how far it got. Light on purpose (no Eigen):
 // the service's headers, which include httplib.h, read it.
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,13 @@ struct RunStats {
   // Walls taken from the fluid: fluid particles behind a face stopped from moving deeper
   // (no_penetration.hpp), summed over the steps. 0 on other walls.
   std::size_t no_penetration_corrections = 0;
+  // tank.overtopping = "outflow": the water that went over the walls' top and left the run.
+  struct Overtopped {
+    std::size_t particles = 0;
+    double volume = 0;    // its mass over rho0 [m^3] (per metre of width in 2D: m^2)
+    double first_t = -1;  // when the first particle left [s]; -1 while none has
+  };
+  std::optional<Overtopped> overtopped;  // only where the case lets water out
   SceneSummary scene;
 };
 

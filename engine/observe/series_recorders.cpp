@@ -192,7 +192,7 @@ class EnergyRecorder final : public Recorder {
  private:
   void sample(const StateView& v, const FreeSurface&) override {
     EnergySample e = fluid_energy(v.fluid, v.rates.eos(), gravity_, v.t);
-    e.wall_work = v.wall_work;
+    e.wall_work = v.wall_work, e.outflow = v.outflow;
     if (series_.samples.empty()) series_.initial_total = e.total();
     series_.samples.push_back(e);
   }

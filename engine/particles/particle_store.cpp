@@ -66,6 +66,16 @@ std::size_t ParticleStore::add_field() {
   return extra.size() - 1;
 }
 
+void ParticleStore::keep(std::span<const std::int32_t> kept) {
+  // Increasing indices: each value moves down or stays, so one forward pass compacts in place.
+  auto compact = [&](auto& a) {
+    for (std::size_t k = 0; k < kept.size(); ++k) a[static_cast<Eigen::Index>(k)] = a[static_cast<Eigen::Index>(kept[k])];
+  };
+  for_each_field(*this, compact);
+  for (std::size_t k = 0; k < kept.size(); ++k) id[k] = id[static_cast<std::size_t>(kept[k])];
+  resize(kept.size());
+}
+
 const std::vector<Field*>& ParticleStore::moved_fields(std::span<Field* const> stale) {
   std::vector<Field*>& fields = permuted_fields_;  // kept: no allocation in the time step
   fields.clear();

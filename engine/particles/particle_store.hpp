@@ -64,6 +64,9 @@ struct ParticleStore {
   // place; the others, any order (the particles that changed cell), go through a buffer.
   void move_runs(std::span<const MovedRun> runs, std::span<Field* const> stale = {}, ThreadTeam* team = nullptr,
                  std::size_t in_order = 0);
+  // Keeps only the particles `kept` (old indices, increasing), in their order, in every field and
+  // id, and drops the others (water leaving the run). Ids are not renumbered: they stay unique.
+  void keep(std::span<const std::int32_t> kept);
   // The fields a re-sort of the fluid before a rate evaluation need not move: those the evaluation
   // writes before it reads them (the equation of state's p, c, p/rho^2, volume and the rates a,
   // drho) and the wall normals (nx, ny), zero in a fluid store and read only from the walls'.

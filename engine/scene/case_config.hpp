@@ -41,6 +41,9 @@ enum class PairPrecision { Double, Single };  // of the fluid's pair arithmetic 
 // the sub-particle-scale turbulence of Dalrymple & Rogers (2006).
 enum class ViscosityKind { Artificial, Laminar, LaminarSps };
 enum class ReferenceKind { Ritter, Stoker, MartinMoyce, Buchner, HiverSill, SphericTest2 };
+// Water that goes over the top of the tank's walls (the tank has no roof): the run stops and says
+// so, or the water leaves the run as it leaves a real open tank, and is counted (engine/sim/overtopping.hpp).
+enum class OvertoppingKind { Stop, Outflow };
 
 struct Tank {
   double length = 1.0;  // inner length [m]; walls at x = 0 and x = length, floor at y = 0
@@ -48,6 +51,7 @@ struct Tank {
   // The floor as a polyline from x = 0 to x = length, x increasing (empty: flat at y = 0).
   std::vector<Point> bed;
   double width = 0;  // 3D: inner width [m], side walls at z = 0 and z = width
+  OvertoppingKind overtopping = OvertoppingKind::Stop;
 };
 
 // Water at rest below a level: the cells of [x_min, x_max] x [0, depth] that lie above the bed

@@ -35,6 +35,8 @@ inline constexpr NameTable<ReferenceKind, 6> kReferenceNames{{{"ritter", Referen
                                                               {"hiver-sill", ReferenceKind::HiverSill},
                                                               {"spheric-test2", ReferenceKind::SphericTest2}}};
 
+inline constexpr NameTable<OvertoppingKind, 2> kOvertoppingNames{{{"stop", OvertoppingKind::Stop}, {"outflow", OvertoppingKind::Outflow}}};
+
 inline constexpr NameTable<SensorPlacement, 2> kSensorPlacementNames{{{"face", SensorPlacement::Face}, {"inside", SensorPlacement::Inside}}};
 
 template <class E, std::size_t N>

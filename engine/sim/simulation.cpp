@@ -23,6 +23,8 @@ Simulation::Simulation(CaseConfig config)
   wall_cells_.rebuild(scene_.walls, {}, &team_);
   if (walls_from_fluid(cfg_.schemes.boundary)) no_penetration_.emplace(cfg_.resolution.dx);
   if (cfg_.schemes.shifting == ShiftingKind::Fickian) shifting_.emplace(cfg_.schemes.kernel, smoothing_length(cfg_), &team_);
+  if (cfg_.tank.overtopping == OvertoppingKind::Outflow) overtopping_.emplace(cfg_);
+  initial_fluid_ = scene_.fluid.size();
   if (cfg_.physics.manning_n > 0)
     bed_friction_.emplace(cfg_.physics.manning_n, cfg_.physics.gravity, cfg_.resolution.dx, cfg_.tank.length);
   rates_fn_ = [this] { compute_rates(); };
@@ -62,10 +64,11 @@ bool Simulation::step() {
   dt_min_ = steps_ == 1 ? dt : std::min(dt_min_, dt);
   dt_max_ = std::max(dt_max_, dt);
   after_step(dt);                                   // wall density floor, no-penetration, shifting, Shepard filter
+  if (overtopping_) let_out_overtopping();
   auto failure = guard_.check(scene_.fluid, dt, t_, steps_);
   if (!failure && steps_ % kEnergyCheckEvery == 0) {
     const double e = fluid_energy(scene_.fluid, rates_.eos(), cfg_.physics.gravity, t_).total();
-    failure = guard_.check_energy((e - wall_work_ - initial_energy_) / initial_energy_, t_, steps_);
+    failure = guard_.check_energy((e + outflow_energy_ - wall_work_ - initial_energy_) / initial_energy_, t_, steps_);
   }
   if (failure) {
     finish(RunStatus::Failed, *failure);
@@ -92,10 +95,21 @@ void Simulation::after_step(double dt) {
   if (cfg_.schemes.shepard_every > 0 && steps_ % cfg_.schemes.shepard_every == 0) rates_.shepard(scene_.fluid, fluid_cells_, scratch_);
 }
 
+void Simulation::let_out_overtopping() {
+  const Overtopping::Outcome o = overtopping_->remove(scene_.fluid, rates_.eos());
+  if (o.removed == 0) return;
+  if (overtopped_.particles == 0) overtopped_.first_t = t_;
+  overtopped_.particles += o.removed;
+  overtopped_.volume += o.mass / cfg_.physics.rho0;
+  outflow_energy_ += o.energy.total();
+  // The store lost particles: index it again before anything samples it (the sort keeps the order).
+  fluid_cells_.rebuild(scene_.fluid, {}, &team_);
+}
+
 void Simulation::record() {
   if (!recorders_.any_due(t_)) return;  // most steps sample nothing: skip the equation-of-state pass
   rates_.eos().update(scene_.fluid, &team_);   // pressures of the state being sampled
-  recorders_.record_due({scene_.fluid, fluid_cells_, rates_, t_, wall_work_, &team_});
+  recorders_.record_due({scene_.fluid, fluid_cells_, rates_, t_, wall_work_, outflow_energy_, &team_});
 }
 
 void Simulation::finish(RunStatus status, std::string message) {
@@ -137,7 +151,7 @@ RunResult Simulation::result() const {
   r.message = message_;
   RunStats& s = r.stats;
   s.dx = cfg_.resolution.dx, s.h = smoothing_length(cfg_);
-  s.fluid_particles = scene_.fluid.size();
+  s.fluid_particles = initial_fluid_;  // at the start (water over the walls leaves: stats.overtopped)
   s.wall_particles = scene_.walls.size();
   s.steps = steps_;
   s.rate_evaluations = evaluations_;
@@ -149,6 +163,7 @@ RunResult Simulation::result() const {
   s.max_density_deviation = guard_.max_density_deviation();
   s.particles_lost = guard_.particles_lost();
   s.no_penetration_corrections = no_penetration_corrections_;
+  if (overtopping_) s.overtopped = overtopped_;
   s.scene = scene_.summary;
   recorders_.fill(r);
   return r;

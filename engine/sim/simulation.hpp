@@ -16,6 +16,7 @@
 #include "engine/physics/sph_rates.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/observe/run_result.hpp"
+#include "engine/sim/overtopping.hpp"
 #include "engine/sim/stability_guard.hpp"
 
 namespace dambreak {
@@ -57,6 +58,7 @@ class Simulation {
   double next_time_step() const;
   void compute_rates();
   void after_step(double dt);
+  void let_out_overtopping();
   void record();
   void finish(RunStatus status, std::string message);
 
@@ -71,6 +73,7 @@ class Simulation {
   std::optional<ParticleShifting> shifting_;
   std::optional<NoPenetration> no_penetration_;  // walls that take their state from the fluid
   std::optional<BedFriction> bed_friction_;  // where physics.manning_n > 0
+  std::optional<Overtopping> overtopping_;  // where tank.overtopping = "outflow"
   std::unique_ptr<Integrator> integrator_;
   Recorders recorders_;
   StabilityGuard guard_;
@@ -80,6 +83,9 @@ class Simulation {
   RateSummary last_rates_;
   static constexpr long kEnergyCheckEvery = 10;  // steps between energy-budget checks (an O(N) pass)
   std::size_t no_penetration_corrections_ = 0;
+  std::size_t initial_fluid_ = 0;
+  RunStats::Overtopped overtopped_;
+  double outflow_energy_ = 0;  // what the water over the walls took out of the run [J]
   double t_ = 0, dt_min_ = 0, dt_max_ = 0, wall_seconds_ = 0, wall_work_ = 0, initial_energy_ = 0;
   long steps_ = 0, evaluations_ = 0;
   RunStatus status_ = RunStatus::Running;

@@ -200,7 +200,8 @@ std::optional<std::string> StabilityGuard::check(const ParticleStore& f, double 
         lost_ += out_j;
       }
       if (out && f.y[i] > wall_top_)  // a run-up or a splash over an end or side wall: the tank has no roof
-        why << "fluid went over the top of the tank's walls (tank.height = " << wall_top_ << " m; a taller tank keeps it in): ";
+        why << "fluid went over the top of the tank's walls (tank.height = " << wall_top_
+            << " m; a taller tank keeps it in, tank.overtopping = \"outflow\" lets it leave): ";
       else
         why << (out ? "fluid left the tank through a wall: " : "fluid entered an obstacle or the bed: ");
       why << describe(f, i, t, step);

@@ -57,6 +57,12 @@ TEST(CaseJson, BadInputNamesTheField) {
   EXPECT_EQ(field_of_error(b), "/resolution/dx");
   b = ok, b["tank"]["colour"] = "blue";
   EXPECT_EQ(field_of_error(b), "/tank/colour");
+  b = ok, b["tank"]["overtopping"] = "spill";
+  EXPECT_EQ(field_of_error(b), "/tank/overtopping");
+  EXPECT_FALSE(case_to_json(parse_and_validate_case(ok))["tank"].contains("overtopping"));  // "stop", the default, is not echoed
+  b = ok, b["tank"]["overtopping"] = "outflow";
+  EXPECT_EQ(parse_and_validate_case(b).tank.overtopping, OvertoppingKind::Outflow);
+  EXPECT_EQ(case_to_json(parse_and_validate_case(b))["tank"]["overtopping"], "outflow");
   b = ok, b["water"][0]["x_max"] = 7.0;
   EXPECT_EQ(field_of_error(b), "/water/0/x_max");
   b = ok, b["schemes"]["kernel"] = "gaussian";
