@@ -52,9 +52,10 @@ struct BoxBuilder {
   // Each wall particle's offset to the nearest point of a wet face of the solids (the tank's walls
   // and the obstacles): the face normal the walls taken from the fluid mirror the velocity across
   // (extrapolated_boundary.hpp), along an edge or a corner where that is nearest (the floor under
-  // a box points at the box's foot). As the 2D builder's point_at_faces.
+  // a box points at the box's foot), at the edge or corner itself where two or three faces are as
+  // near (a box's convex edges). As the 2D builder's point_at_faces.
   void point_at_faces(std::vector<NewParticle>& walls, std::span<const Box3> solids, std::span<const Box3> obstacles) const {
-    const double L = cfg.tank.length, W = cfg.tank.width, eps = 1e-6 * dx;
+    const double L = cfg.tank.length, W = cfg.tank.width, eps = 1e-6 * dx, tie = 1e-9 * dx;
     auto wet = [&](double x, double y, double z) {
       return x > 0 && x < L && y > 0 && z > 0 && z < W &&
              std::none_of(obstacles.begin(), obstacles.end(), [&](const Box3& o) { return o.contains(x, y, z); });
@@ -63,8 +64,13 @@ struct BoxBuilder {
       double best = std::numeric_limits<double>::infinity(), ox = 0, oy = 0, oz = 0;
       auto consider = [&](double qx, double qy, double qz) {
         const double ex = qx - w.x, ey = qy - w.y, ez = qz - w.z, d = std::sqrt(ex * ex + ey * ey + ez * ez);
-        if (d <= 0 || d >= best || !wet(qx + eps * ex / d, qy + eps * ey / d, qz + eps * ez / d)) return;
-        best = d, ox = ex, oy = ey, oz = ez;
+        if (d <= 0 || d > best + tie || !wet(qx + eps * ex / d, qy + eps * ey / d, qz + eps * ez / d)) return;
+        if (d < best - tie) {
+          best = d, ox = ex, oy = ey, oz = ez;
+          return;
+        }
+        // As near to a face at right angles to those found: a convex edge (or, three, a box's corner).
+        if (std::abs(ex * ox + ey * oy + ez * oz) <= tie * d) ox += ex, oy += ey, oz += ez;
       };
       for (const Box3& b : solids) {  // the nearest point of each of the box's six faces
         const double cx = std::clamp(w.x, b.x_min, b.x_max), cy = std::clamp(w.y, b.y_min, b.y_max), cz = std::clamp(w.z, b.z_min, b.z_max);

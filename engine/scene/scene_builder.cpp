@@ -135,7 +135,10 @@ struct Builder {
   }
   // Modified dynamic walls (English et al. 2022): each wall particle points at the nearest point
   // of a face that water can touch (inside the tank, outside every solid); its ghost node lies
-  // twice as far along that vector, mirrored across the face. Corner particles point at the corner.
+  // twice as far along that vector, mirrored across the face. Corner particles point at the corner:
+  // in a convex corner, one as near to both faces, not at the first face found. Pointing at
+  // that face, it took the water beside the other face for water behind its own (pair_terms.hpp's
+  // contact spring, no_penetration.hpp): at rest beside a box, jets of 3 m/s up the box's sides.
   void point_at_faces(std::vector<NewParticle>& walls) const {
     if (shape) {  // the nearest point of a wet face, a corner where that is nearest
       for (NewParticle& w : walls) {
@@ -144,14 +147,19 @@ struct Builder {
       }
       return;
     }
-    const double eps = 1e-6 * dx;
+    const double eps = 1e-6 * dx, tie = 1e-9 * dx;
     auto wet = [&](double x, double y) { return x > 0 && x < cfg.tank.length && y > 0 && !inside_solid(x, y); };
     for (NewParticle& w : walls) {
       double best = std::numeric_limits<double>::infinity(), ox = 0, oy = 0;
       auto consider = [&](double qx, double qy) {
         const double dx_ = qx - w.x, dy_ = qy - w.y, d = std::hypot(dx_, dy_);
-        if (d <= 0 || d >= best || !wet(qx + eps * dx_ / d, qy + eps * dy_ / d)) return;
-        best = d, ox = dx_, oy = dy_;
+        if (d <= 0 || d > best + tie || !wet(qx + eps * dx_ / d, qy + eps * dy_ / d)) return;
+        if (d < best - tie) {
+          best = d, ox = dx_, oy = dy_;
+          return;
+        }
+        // As near to a second face at right angles: the particle sits in a convex corner.
+        if (std::abs(dx_ * ox + dy_ * oy) <= tie * d) ox += dx_, oy += dy_;
       };
       for (const Box& b : solids) {
         const double cx = std::clamp(w.x, b.x_min, b.x_max), cy = std::clamp(w.y, b.y_min, b.y_max);

@@ -84,6 +84,29 @@ TEST(RestTank, RiemannPressureTermStaysAtRest) {
 
 // mDBC (English et al. 2022) and Adami's walls leave no gap: after 1 s the first fluid layer still
 // sits half a spacing from the floor and the side walls (within 0.1 dx). (Their face sensor: below.)
+// Water at rest beside a box stays at rest on walls taken from the fluid. The box's wall particle
+// in each convex corner once pointed at one of the two faces, and the contact spring and the
+// no-penetration correction took the water beside the other face for water behind its own: jets
+// of about 3 m/s up the box's sides (this basin at dx 0.01 m, 0.35 m deep, before the builder
+// pointed them at the corner; 0.001 m/s after, with no correction made).
+TEST(RestTank, WaterBesideABoxStaysAtRestOnWallsTakenFromTheFluid) {
+  for (BoundaryKind walls : {BoundaryKind::ModifiedSlip, BoundaryKind::AdamiSlip, BoundaryKind::AdamiNoSlip}) {
+    CaseConfig c = rest_tank(walls);
+    c.resolution.dx = 0.01;
+    c.time.end = 0.5;
+    c.obstacles = {{0.1, 0.16, 0.1}};
+    c.outputs.probes.reset();
+    Simulation sim(c);
+    const RunResult r = sim.run();
+    ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+    const ParticleStore& f = sim.fluid();
+    double vmax = 0;
+    for (Eigen::Index i = 0; i < f.x.size(); ++i) vmax = std::max(vmax, std::hypot(f.vx[i], f.vy[i]));
+    EXPECT_LT(vmax, 0.02) << "m/s, boundary " << static_cast<int>(walls);
+    EXPECT_EQ(r.stats.no_penetration_corrections, 0u) << "boundary " << static_cast<int>(walls);
+  }
+}
+
 TEST(RestTank, WallsTakenFromTheFluidKeepNoGap) {
   for (BoundaryKind b : {BoundaryKind::ModifiedSlip, BoundaryKind::ModifiedNoSlip, BoundaryKind::AdamiSlip, BoundaryKind::AdamiNoSlip}) {
     SCOPED_TRACE(static_cast<int>(b));

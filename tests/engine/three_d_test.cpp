@@ -79,14 +79,37 @@ TEST(ThreeD, BoxTankStaysAtRestWithSinglePrecisionAndTheRiemannTerm) {
 
 // Adami's pressure-extrapolated walls (slip, with the Riemann term and Fickian shifting as the
 // buchner preset runs them in 2D) hold a 3D tank at rest as the dynamic walls do.
-TEST(ThreeD, BoxTankStaysAtRestOnAdamiSlipWalls) {
-  CaseConfig c = box_tank(0.3, 0.2, 0.2, 0.02);
+// The scheme of the buchner preset: Adami slip walls, the Riemann pressure term, shifting.
+CaseConfig on_adami_slip_walls(CaseConfig c) {
   c.schemes.boundary = BoundaryKind::AdamiSlip;
   c.schemes.pressure = PressureKind::Riemann;
   c.schemes.diffusion = DiffusionKind::None;
   c.schemes.shifting = ShiftingKind::Fickian;
   c.time.cfl = 0.15;
-  expect_at_rest(c);
+  return c;
+}
+
+TEST(ThreeD, BoxTankStaysAtRestOnAdamiSlipWalls) { expect_at_rest(on_adami_slip_walls(box_tank(0.3, 0.2, 0.2, 0.02))); }
+
+// Water at rest round a box on walls taken from the fluid stays at rest. Each of the box's wall
+// particles in a convex edge once pointed at one of its two faces, and the contact spring and the
+// no-penetration correction took the water beside the other face for water behind it: jets of
+// 1.4-1.5 m/s up the box's vertical edges within 0.1 s (this case, before the builder pointed
+// them at the edge; 0.004-0.015 m/s after).
+TEST(ThreeD, WaterRoundABoxStaysAtRestOnAdamiSlipWalls) {
+  CaseConfig c = on_adami_slip_walls(box_tank(0.4, 0.24, 0.2, 0.02));
+  c.time.end = 0.2;
+  Obstacle o;
+  o.x_min = 0.14, o.width = 0.1, o.height = 0.1, o.z_min = 0.08, o.z_max = 0.16;
+  c.obstacles = {o};
+  Simulation sim(c);
+  const RunResult r = sim.run();
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+  const ParticleStore& f = sim.fluid();
+  double vmax = 0;
+  for (Eigen::Index i = 0; i < f.x.size(); ++i) vmax = std::max(vmax, std::sqrt(f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i] + f.vz[i] * f.vz[i]));
+  EXPECT_LT(vmax, 0.05) << "m/s; sqrt(g H) = " << std::sqrt(9.81 * 0.2);
+  EXPECT_EQ(r.stats.no_penetration_corrections, 0u);
 }
 
 // Adami's walls mirror the fluid's velocity across the face nearest each wall particle: the
@@ -121,6 +144,8 @@ TEST(ThreeD, AdamiWallParticlesPointAtTheirWetFaces) {
   expect_offset({-0.01, -0.01, -0.01}, {0.01, 0.01, 0.01});  // the tank's corner
   expect_offset({0.27, 0.03, 0.11}, {-0.01, 0, 0});          // the box, by its upstream face
   expect_offset({0.29, 0.05, 0.09}, {0, 0.01, 0});           // by its top
+  expect_offset({0.27, 0.05, 0.09}, {-0.01, 0.01, 0});       // as near its top as its face: the edge between them
+  expect_offset({0.27, 0.05, 0.07}, {-0.01, 0.01, -0.01});   // and in its corner, the corner
   expect_offset({0.27, -0.05, 0.09}, {-0.01, 0.05, 0});      // the floor under the box: to its foot
 }
 

@@ -16,13 +16,19 @@ void expect_contained(const std::string& preset, const std::string& boundary, co
   const std::string guard_band = "[" + std::to_string(1 - band) + ", " + std::to_string(1 + band) + "]";
   std::vector<std::pair<std::string, std::string>> overrides{{"resolution.dx", "0.01"}, {"schemes.boundary", "\"" + boundary + "\""},
                                                                    {"schemes.shifting", "\"" + shifting + "\""}, {"guard.density_band", guard_band},
-                            {"schemes.pressure", "\"" + pressure + "\""}};
+                            {"schemes.pressure", "\"" + pressure + "\""},
+                                                                   // a spray particle over the 2 m walls leaves (it is no leak): counted below
+                                                                   {"tank.overtopping", "\"outflow\""}};
   if (pressure == "riemann") overrides.push_back({"schemes.diffusion", "\"none\""});
   Simulation sim(test::preset_case(preset, overrides));
   const RunResult r = sim.run();
   EXPECT_EQ(r.status, RunStatus::Completed) << r.message;
   EXPECT_EQ(r.stats.particles_lost, 0u);
   EXPECT_DOUBLE_EQ(r.stats.simulated_time, 1.0);
+  // Spray thrown from the obstacle rises to 2.05-2.2 m near the left wall (mDBC slip walls); a few
+  // particles may go over it, never a sheet of water.
+  ASSERT_TRUE(r.stats.overtopped);
+  EXPECT_LE(r.stats.overtopped->particles, 10u);
   // Independent of the guard: every particle is inside the tank and outside the obstacle. mDBC and
   // Adami walls keep no gap and stop an impact with a contact spring behind the face: within 0.1 dx.
   const ParticleStore& f = sim.fluid();
