@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "engine/parallel/threads.hpp"
+#include "engine/physics/pair_terms.hpp"
 
 namespace dambreak {
 
@@ -25,17 +26,35 @@ NoPenetration::Outcome NoPenetration::apply(ParticleStore& fluid, const Particle
     const double xi = fluid.x[i], yi = fluid.y[i], zi = three_d ? fluid.z[i] : 0.0;
     if (three_d ? !wall_cells.may_reach(xi, yi, zi) : !wall_cells.may_reach(xi, yi)) return;
     const double v2_before = speed2(fluid, i, three_d);
-    bool any = false;
-    for_each_particle_near(walls, wall_cells, xi, yi, zi, [&](std::int32_t k, double rx, double ry, double rz, double) {
+    // Particle i against first-layer particle k's face: false for no first-layer face.
+    struct Facing {
+      double nx, ny, nz, psi, along;  // the face's unit normal, i's height over it and distance along it
+    };
+    auto facing = [&](std::int32_t k, double rx, double ry, double rz, Facing& f) {
       const double ox = walls.nx[k], oy = walls.ny[k], oz = three_d ? walls.nz[k] : 0.0;
       const double o2 = ox * ox + oy * oy + oz * oz;
-      if (!(o2 > 0 && o2 < first_layer2)) return;  // not the first layer, or no wet face
-      const double inv = 1.0 / std::sqrt(o2), nx = ox * inv, ny = oy * inv, nz = oz * inv;
+      if (!(o2 > 0 && o2 < first_layer2)) return false;  // not the first layer, or no wet face
+      const double inv = 1.0 / std::sqrt(o2);
+      f.nx = ox * inv, f.ny = oy * inv, f.nz = oz * inv;
       const double dx_ = rx - ox, dy_ = ry - oy, dz_ = rz - oz;  // x_i - q_k
-      const double psi = dx_ * nx + dy_ * ny + dz_ * nz;
+      f.psi = dx_ * f.nx + dy_ * f.ny + dz_ * f.nz;
+      const double tx = dx_ - f.psi * f.nx, ty = dy_ - f.psi * f.ny, tz = dz_ - f.psi * f.nz;
+      f.along = std::sqrt(tx * tx + ty * ty + tz * tz);
+      return true;
+    };
+    bool in_water = false;  // squarely in front of a face: in the water, whatever else (pair_terms.hpp)
+    for_each_particle_near(walls, wall_cells, xi, yi, zi, [&](std::int32_t k, double rx, double ry, double rz, double) {
+      Facing f;
+      in_water = in_water || (facing(k, rx, ry, rz, f) && squarely_in_front(f.psi, f.along, dx));
+    });
+    if (in_water) return;
+    bool any = false;
+    for_each_particle_near(walls, wall_cells, xi, yi, zi, [&](std::int32_t k, double rx, double ry, double rz, double) {
+      Facing f;
+      if (!facing(k, rx, ry, rz, f)) return;
+      const double psi = f.psi, nx = f.nx, ny = f.ny, nz = f.nz;
       if (psi >= 0 || psi < -1.5 * dx) return;  // in front of the face: the flow's own
-      const double tx = dx_ - psi * nx, ty = dy_ - psi * ny, tz = dz_ - psi * nz;
-      if (tx * tx + ty * ty + tz * tz >= dx * dx) return;  // beyond the face's stretch of this particle
+      if (f.along >= dx) return;  // beyond the face's stretch of this particle
       double un = (fluid.vx[i] - wall_vx[k]) * nx + (fluid.vy[i] - wall_vy[k]) * ny;
       if (three_d) un += fluid.vz[i] * nz;
       if (un >= 0) return;

@@ -291,18 +291,31 @@ struct ContactConstants {
   }
 };
 
+// A fluid particle that lies squarely in front of a face is in the water, whatever other face it
+// lies behind: within a spacing in front of a first-layer particle's face point and within half a
+// spacing of it along the face (the stretch that particle stands for). Beside a solid's convex
+// corner, and most of all an acute one (a wedge's tip), the water by one face lies behind the
+// other face's line, within its particles' reach along it: at rest round a triangle 0.16 m high
+// (a 53-degree tip) the spring, pushing it, threw jets of 2.5 m/s off the tip.
+[[gnu::always_inline]] inline bool squarely_in_front(double psi, double along, double dx) { return psi >= 0.0 && psi < dx && along < 0.5 * dx; }
+
 // The deepest penetration of particle i seen by each lane, over all its wall ranges.
 template <int D = 2>
 struct ContactLanesOf {
   double depth[kLanes], nx[kLanes], ny[kLanes];  // depth = min(1, -psi / (dx/2))
   double nz[D == 3 ? kLanes : 1];                // 3D
+  double facing[kLanes];                         // 1 where the lane found i squarely in front of a face
   ContactLanesOf() {
     zero_lanes(depth, nx, ny);
+    zero_lanes(facing);
     if constexpr (D == 3) zero_lanes(nz);
   }
-  // Adds the spring of the deepest face (the first lane of equal depth: a fixed order) to out.
+  // Adds the spring of the deepest face (the first lane of equal depth: a fixed order) to out,
+  // unless i lies squarely in front of a face.
   void add_force(const ContactConstants& cc, LaneSumsOf<double, D>& out) const {
     int k = 0;
+    for (int l = 0; l < kLanes; ++l)
+      if (facing[l] > 0) return;
     for (int l = 1; l < kLanes; ++l)
       if (depth[l] > depth[k]) k = l;
     out.ax[0] += cc.a * depth[k] * nx[k], out.ay[0] += cc.a * depth[k] * ny[k];
@@ -312,9 +325,10 @@ struct ContactLanesOf {
 using ContactLanes = ContactLanesOf<2>;
 
 // In 3D the same spring; "along the face" is then the distance from the face point q_k within
-// the face's plane, |(x_i - q_k) - psi_k n_k|, and only a face the particle lies at most 1.5 dx
-// behind pushes: a particle just past a box's front face also lies "behind" its top face (the
-// box's height behind it) and would be pushed up through the box.
+// the face's plane, |(x_i - q_k) - psi_k n_k|. Only a face the particle lies at most 1.5 dx
+// behind pushes: in 3D a particle just past a box's front face also lies "behind" its top face
+// (the box's height behind it) and would be pushed up through the box; in 2D one just past a
+// side of a wedge lies deep behind the other side and would be pushed out through it.
 template <int D = 2>
 [[gnu::always_inline]] inline void find_contact(const ContactConstants& cc, const ParticleI& pi, const ParticleStore& w, IndexRange r,
                                                 ContactLanesOf<D>& lanes) {
@@ -341,8 +355,9 @@ template <int D = 2>
     } else {
       xi = std::abs(dy * nx - dx * ny);
     }
-    bool near = live && o2 > 0 && o2 < first_layer2 && psi < 0.0 && xi < cc.dx;
-    if constexpr (D == 3) near = near && psi > -1.5 * cc.dx;
+    const bool first_layer = live && o2 > 0 && o2 < first_layer2;
+    const bool near = first_layer && psi < 0.0 && psi > -1.5 * cc.dx && xi < cc.dx;
+    lanes.facing[l] = first_layer && squarely_in_front(psi, xi, cc.dx) ? 1.0 : lanes.facing[l];
     const double depth = near ? std::min(1.0, -psi / (0.5 * cc.dx)) : 0.0;
     const bool deeper = depth > lanes.depth[l];
     lanes.depth[l] = deeper ? depth : lanes.depth[l];

@@ -323,8 +323,8 @@ void validate_dimension(const CaseConfig& c) {
 void validate_gate_and_physics(const CaseConfig& c) {
   if (c.gate) require(std::isfinite(c.gate->lift_speed) && c.gate->lift_speed > 0, "/gate/lift_speed", "must be > 0 (omit the gate to remove it at t = 0)");
   // Walls taken from the fluid are not yet right on faces across the lattice: at rest on a 1-in-2
-  // slope at dx 0.01 m, mDBC and Adami's read +19 % over hydrostatic on the face (dynamic walls
-  // +6 %), and Adami's let water into a triangle standing in the basin (docs/geometry.md).
+  // slope at dx 0.01 m, mDBC and Adami's read +14 to +19 % over hydrostatic on the face (dynamic
+  // walls +6 %; docs/geometry.md).
   require(!shaped_geometry(c) || !walls_from_fluid(c.schemes.boundary), "/schemes/boundary",
           "a scene with a bed or polygons needs dynamic or repulsive walls (mdbc and adami walls are not yet right on sloped faces)");
   const auto& ph = c.physics;

@@ -142,7 +142,15 @@ struct Builder {
   void point_at_faces(std::vector<NewParticle>& walls) const {
     if (shape) {  // the nearest point of a wet face, a corner where that is nearest
       for (NewParticle& w : walls) {
-        const Point q = shape->nearest_wet_point({w.x, w.y});
+        const Point p{w.x, w.y};
+        Point q = shape->nearest_wet_point(p);
+        // A particle of the first row (within 0.6 dx of its face, as pair_terms.hpp counts it)
+        // pushes along a spacing of its face each way: within a spacing of a convex corner that
+        // reaches round it, into the water beside the next face. It points at the corner, as a
+        // lattice's corner particle does, and so is no first-row particle.
+        if (norm(q - p) < 0.6 * dx)
+          for (const Point& e : shape->convex_corners())
+            if (norm(q - e) < dx) q = e;
         w.nx = q.x - w.x, w.ny = q.y - w.y;
       }
       return;

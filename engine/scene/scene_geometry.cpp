@@ -79,6 +79,12 @@ void SceneGeometry::find_wet_faces() {
       if (in_water_region(mid + left * std::max(1.0, norm(mid)))) faces_.push_back({a, b});
     }
   }
+  // The solid lies to the right of each face: turning right into the next one goes round it.
+  for (const Face& f : faces_)
+    for (const Face& g : faces_) {
+      const Point gap = g.a - f.b;
+      if (dot(gap, gap) <= 1e-24 * std::max(1.0, dot(f.b, f.b)) && cross(f.b - f.a, g.b - g.a) < 0) convex_corners_.push_back(f.b);
+    }
 }
 
 FaceSite locate_face_sensor(const CaseConfig& c, const SceneGeometry& g, const FaceSensorSpot& spot, const std::string& at) {

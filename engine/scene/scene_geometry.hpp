@@ -27,6 +27,9 @@ class SceneGeometry {
   const std::vector<Face>& wet_faces() const { return faces_; }
   const Face* nearest_wet_face(Point p) const;  // nullptr in a scene with no wet face
   Point nearest_wet_point(Point p) const;
+  // Where one wet face ends and the next begins with a turn to the right: a corner of a solid
+  // that points into the water (a box's top corners, a sill's crest, a wedge's tip).
+  const std::vector<Point>& convex_corners() const { return convex_corners_; }
   double distance_to_wet_face(Point p) const { return norm(nearest_wet_point(p) - p); }
 
  private:
@@ -36,6 +39,7 @@ class SceneGeometry {
   Path tank_;
   std::vector<Path> obstacles_;
   std::vector<Face> faces_;
+  std::vector<Point> convex_corners_;
 };
 
 // A face sensor's place: the point on the face, the face's unit tangent and its unit normal into

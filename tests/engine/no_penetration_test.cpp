@@ -4,6 +4,8 @@
 // are left as they are. On the walls the scene builder makes.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "engine/physics/no_penetration.hpp"
 #include "engine/scene/scene.hpp"
 
@@ -61,6 +63,50 @@ TEST(NoPenetration, StopsTheNormalApproachIntoTheFloorOnly) {
   v = corrected(c, {{0.1, -0.1 * kDx, 0}, {0, 1.0, 0}}, 0, 0, &count);  // on its way back out
   EXPECT_EQ(count, 0u);
   EXPECT_EQ(v.y, 1.0);
+}
+
+// Beside a solid's acute tip the water by one face lies behind the other face's line: squarely in
+// front of a face (a fifth of a spacing off it, near its first first-layer particle) it is in the
+// water and keeps its velocity, though face 1 alone would stop it. Two faces of a 53-degree tip,
+// as pair_terms' contact spring is checked on (violent_break_test.cpp).
+TEST(NoPenetration, LeavesWaterSquarelyInFrontOfAFaceAlone) {
+  const Scene s = build_scene(tank(2));  // for its grid
+  const Point tip{0.2, 0.25};
+  const double a = std::atan(0.5);
+  const Point down1{-std::sin(a), -std::cos(a)}, down2{std::sin(a), -std::cos(a)};
+  const Point out1{down1.y, -down1.x}, out2{-down2.y, down2.x};
+  auto face = [&](Point down, Point out) {
+    std::vector<NewParticle> ps;
+    for (int k = 0; k < 6; ++k) {
+      const Point q = tip + down * ((1.5 + k) * kDx), at = q - out * (0.5 * kDx);
+      NewParticle w{at.x, at.y, 1000, 1};
+      w.nx = q.x - at.x, w.ny = q.y - at.y;
+      ps.push_back(w);
+    }
+    return ps;
+  };
+  const Point at = tip + down2 * (1.2 * kDx) + out2 * (0.2 * kDx);
+  const Point v0 = out1 * -1.0;  // towards face 1's solid side
+  auto after = [&](const std::vector<NewParticle>& ws) {
+    ParticleStore walls;
+    walls.assign(ws);
+    CellList cells(s.grid, CellList::Density::Sparse);
+    cells.rebuild(walls);
+    ParticleStore fluid;
+    NewParticle q{at.x, at.y, 1000, 1};
+    q.vx = v0.x, q.vy = v0.y;
+    fluid.assign({q});
+    const auto n = static_cast<Eigen::Index>(walls.size());
+    NoPenetration(kDx).apply(fluid, walls, cells, Field::Zero(n), Field::Zero(n), nullptr);
+    return Point{fluid.vx[0], fluid.vy[0]};
+  };
+  std::vector<NewParticle> both = face(down1, out1), two = face(down2, out2);
+  const Point by_one = after(both);
+  EXPECT_NEAR(dot(by_one, out1), 0.0, 1e-12) << "face 1 alone takes it for water behind it";
+  both.insert(both.end(), two.begin(), two.end());
+  const Point by_both = after(both);
+  EXPECT_EQ(by_both.x, v0.x);
+  EXPECT_EQ(by_both.y, v0.y);
 }
 
 TEST(NoPenetration, IsRelativeToAMovingWall) {

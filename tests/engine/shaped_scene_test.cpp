@@ -3,6 +3,7 @@
 // every face; a rectangle given as a polygon is the lattice of the rectangle; bad shapes are refused.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "engine/scene/scene.hpp"
@@ -53,6 +54,19 @@ TEST(ShapedScene, WetFacesAreTheOutlineThatTouchesWater) {
   const Point apex{3.2, 0.45}, left = meets_bed(bed, apex, {3.0, 0.02}), right = meets_bed(bed, apex, {3.4, 0.02});
   const double expected = 1.0 + 0.9 + bed_length - norm(right - left) + norm(left - apex) + norm(right - apex);
   EXPECT_NEAR(length, expected, 1e-9);
+}
+
+// The corners of the solids that point into the water: the sill's crest and the wedge's tip, not
+// the bed's concave toes, nor where the wedge's sides meet the bed, nor the open tank's wall tops.
+TEST(ShapedScene, ConvexCornersAreTheCrestAndTheTip) {
+  const SceneGeometry g(sill_basin());
+  ASSERT_EQ(g.convex_corners().size(), 2u);
+  std::vector<Point> corners = g.convex_corners();
+  std::sort(corners.begin(), corners.end(), [](Point a, Point b) { return a.x < b.x; });
+  EXPECT_NEAR(corners[0].x, 2.0, 1e-12);
+  EXPECT_NEAR(corners[0].y, 0.3, 1e-12);
+  EXPECT_NEAR(corners[1].x, 3.2, 1e-12);
+  EXPECT_NEAR(corners[1].y, 0.45, 1e-12);
 }
 
 TEST(ShapedScene, WallsCoverEveryFaceToTheirDepthWithoutDoubles) {

@@ -107,5 +107,49 @@ TEST(ViolentBreak, ModifiedWallsPushBackAParticlePastTheirCorner) {
   EXPECT_NEAR(ay, 0.4 * cc.a, 1e-9 * cc.a);
 }
 
+// Beside a solid's acute tip the water by one face lies behind the other face's line, within its
+// first-layer particles' reach along it: a particle squarely in front of a face (within a spacing
+// of it, within half a spacing along it of a first-layer particle's face point) is in the water,
+// and no face behind whose line it lies pushes it. Two faces of a 53-degree tip at the origin,
+// first-layer particles half a spacing behind each, from a spacing and a half along it (the
+// builder points those nearer the tip at the tip: no first layer).
+TEST(ViolentBreak, NoSpringPushesWaterSquarelyInFrontOfAFace) {
+  const double dx = 0.02, half_angle = std::atan(0.5);  // the rest basin's triangle: 0.16 m high on a 0.16 m base
+  const ContactConstants cc = ContactConstants::for_spacing(dx, 20.0);
+  // Face 1 runs down the tip's left side, face 2 down its right; water on the outside of each.
+  const Point down1{-std::sin(half_angle), -std::cos(half_angle)}, down2{std::sin(half_angle), -std::cos(half_angle)};
+  const Point out1{down1.y, -down1.x}, out2{-down2.y, down2.x};  // unit normals into the water
+  auto face = [&](Point down, Point out) {
+    std::vector<NewParticle> ps;
+    for (int k = 0; k < 6; ++k) {
+      const Point q = down * ((1.5 + k) * dx), at = q - out * (0.5 * dx);
+      NewParticle w{at.x, at.y, 1000, 1000 * dx * dx};
+      w.nx = q.x - at.x, w.ny = q.y - at.y;
+      ps.push_back(w);
+    }
+    return ps;
+  };
+  std::vector<NewParticle> one = face(down1, out1), both = one, two = face(down2, out2);
+  both.insert(both.end(), two.begin(), two.end());
+  ASSERT_GT(dot(out1, Point{-1, 0}), 0);  // face 1's water lies to the left of the tip
+  ASSERT_GT(dot(out2, Point{1, 0}), 0);
+  ParticleStore walls_one, walls_both;
+  walls_one.assign(one), walls_both.assign(both);
+  // A fifth of a spacing off face 2, near its first particle: in the water, and a spacing behind
+  // face 1's line, within a spacing along it of face 1's first particle.
+  const Point by_face2 = down2 * (1.2 * dx) + out2 * (0.2 * dx);
+  const auto [ax1, ay1] = contact_push(cc, walls_one, by_face2.x, by_face2.y);
+  ASSERT_GT(std::hypot(ax1, ay1), 0.0) << "face 1 alone takes it for water behind it";
+  const auto [ax, ay] = contact_push(cc, walls_both, by_face2.x, by_face2.y);
+  EXPECT_EQ(ax, 0.0);
+  EXPECT_EQ(ay, 0.0);
+  // Behind face 2, lower down: pushed back out along face 2's normal, not through the tip by face
+  // 1, which it lies 1.9 spacings behind.
+  const Point behind2 = down2 * (2.5 * dx) - out2 * (0.2 * dx);
+  const auto [bx, by] = contact_push(cc, walls_both, behind2.x, behind2.y);
+  EXPECT_NEAR(bx, cc.a * 0.4 * out2.x, 1e-9 * cc.a);
+  EXPECT_NEAR(by, cc.a * 0.4 * out2.y, 1e-9 * cc.a);
+}
+
 }  // namespace
 }  // namespace dambreak
