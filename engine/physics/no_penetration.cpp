@@ -30,10 +30,12 @@ NoPenetration::Outcome NoPenetration::apply(ParticleStore& fluid, const Particle
     struct Facing {
       double nx, ny, nz, psi, along;  // the face's unit normal, i's height over it and distance along it
     };
-    auto facing = [&](std::int32_t k, double rx, double ry, double rz, Facing& f) {
+    // Against first-layer particles' faces, or (corners) the corner particles' diagonals.
+    auto facing = [&](std::int32_t k, double rx, double ry, double rz, Facing& f, bool corners = false) {
       const double ox = walls.nx[k], oy = walls.ny[k], oz = three_d ? walls.nz[k] : 0.0;
       const double o2 = ox * ox + oy * oy + oz * oz;
-      if (!(o2 > 0 && o2 < first_layer2)) return false;  // not the first layer, or no wet face
+      const bool wanted = corners ? o2 >= first_layer2 && o2 < kCornerReach2 * dx * dx : o2 > 0 && o2 < first_layer2;
+      if (!wanted) return false;  // not the first layer (not a corner), or no wet face
       const double inv = 1.0 / std::sqrt(o2);
       f.nx = ox * inv, f.ny = oy * inv, f.nz = oz * inv;
       const double dx_ = rx - ox, dy_ = ry - oy, dz_ = rz - oz;  // x_i - q_k
@@ -43,18 +45,21 @@ NoPenetration::Outcome NoPenetration::apply(ParticleStore& fluid, const Particle
       return true;
     };
     bool in_water = false;  // squarely in front of a face: in the water, whatever else (pair_terms.hpp)
+    bool behind_face = false;  // else behind a face, within its stretch: the faces act, not the corners
     for_each_particle_near(walls, wall_cells, xi, yi, zi, [&](std::int32_t k, double rx, double ry, double rz, double) {
       Facing f;
-      in_water = in_water || (facing(k, rx, ry, rz, f) && squarely_in_front(f.psi, f.along, dx));
+      if (!facing(k, rx, ry, rz, f)) return;
+      in_water = in_water || squarely_in_front(f.psi, f.along, dx);
+      behind_face = behind_face || (f.psi < 0 && f.psi >= -1.5 * dx && f.along < dx);
     });
     if (in_water) return;
     bool any = false;
     for_each_particle_near(walls, wall_cells, xi, yi, zi, [&](std::int32_t k, double rx, double ry, double rz, double) {
       Facing f;
-      if (!facing(k, rx, ry, rz, f)) return;
+      if (!facing(k, rx, ry, rz, f, !behind_face)) return;
       const double psi = f.psi, nx = f.nx, ny = f.ny, nz = f.nz;
       if (psi >= 0 || psi < -1.5 * dx) return;  // in front of the face: the flow's own
-      if (f.along >= dx) return;  // beyond the face's stretch of this particle
+      if (f.along >= (behind_face ? 1.0 : kCornerAlong) * dx) return;  // beyond the face's stretch of this particle
       double un = (fluid.vx[i] - wall_vx[k]) * nx + (fluid.vy[i] - wall_vy[k]) * ny;
       if (three_d) un += fluid.vz[i] * nz;
       if (un >= 0) return;

@@ -299,25 +299,47 @@ struct ContactConstants {
 // (a 53-degree tip) the spring, pushing it, threw jets of 2.5 m/s off the tip.
 [[gnu::always_inline]] inline bool squarely_in_front(double psi, double along, double dx) { return psi >= 0.0 && psi < dx && along < 0.5 * dx; }
 
+// A wall particle pointing at a corner or an edge, as near to its faces (0.71 dx in a lattice's
+// corner or edge, 0.87 dx in a box's corner), is no first-layer particle: it pushes only where no
+// face does, from the small region behind both faces at a convex corner that the faces' first
+// layers do not reach (they stop dx/2 short of it), along its diagonal, within 0.6 dx of the
+// corner along that. Without it a particle falling onto SPHERIC test 2's box slipped in at its
+// top edge (t = 1.91 s, Adami slip walls).
+constexpr double kCornerReach2 = 0.81;  // corner particles lie within 0.9 dx of their corner
+constexpr double kCornerAlong = 0.6;
+
 // The deepest penetration of particle i seen by each lane, over all its wall ranges.
 template <int D = 2>
 struct ContactLanesOf {
   double depth[kLanes], nx[kLanes], ny[kLanes];  // depth = min(1, -psi / (dx/2))
   double nz[D == 3 ? kLanes : 1];                // 3D
   double facing[kLanes];                         // 1 where the lane found i squarely in front of a face
+  double corner[kLanes], cx[kLanes], cy[kLanes];  // the same behind corner particles
+  double cz[D == 3 ? kLanes : 1];
   ContactLanesOf() {
     zero_lanes(depth, nx, ny);
     zero_lanes(facing);
-    if constexpr (D == 3) zero_lanes(nz);
+    zero_lanes(corner, cx, cy);
+    if constexpr (D == 3) zero_lanes(nz), zero_lanes(cz);
   }
   // Adds the spring of the deepest face (the first lane of equal depth: a fixed order) to out,
-  // unless i lies squarely in front of a face.
+  // where none that of the deepest corner, unless i lies squarely in front of a face.
   void add_force(const ContactConstants& cc, LaneSumsOf<double, D>& out) const {
     int k = 0;
     for (int l = 0; l < kLanes; ++l)
       if (facing[l] > 0) return;
     for (int l = 1; l < kLanes; ++l)
       if (depth[l] > depth[k]) k = l;
+    if (depth[k] == 0) {
+      int c = 0;
+      for (int l = 1; l < kLanes; ++l)
+        if (corner[l] > corner[c]) c = l;
+      if (corner[c] > 0) {
+        out.ax[0] += cc.a * corner[c] * cx[c], out.ay[0] += cc.a * corner[c] * cy[c];
+        if constexpr (D == 3) out.az[0] += cc.a * corner[c] * cz[c];
+        return;
+      }
+    }
     out.ax[0] += cc.a * depth[k] * nx[k], out.ay[0] += cc.a * depth[k] * ny[k];
     if constexpr (D == 3) out.az[0] += cc.a * depth[k] * nz[k];
   }
@@ -358,6 +380,14 @@ template <int D = 2>
     const bool first_layer = live && o2 > 0 && o2 < first_layer2;
     const bool near = first_layer && psi < 0.0 && psi > -1.5 * cc.dx && xi < cc.dx;
     lanes.facing[l] = first_layer && squarely_in_front(psi, xi, cc.dx) ? 1.0 : lanes.facing[l];
+    const bool in_corner = live && o2 >= first_layer2 && o2 < kCornerReach2 * cc.dx * cc.dx && psi < 0.0 && psi > -1.5 * cc.dx &&
+                           xi < kCornerAlong * cc.dx;
+    const double corner_depth = in_corner ? std::min(1.0, -psi / (0.5 * cc.dx)) : 0.0;
+    const bool deeper_corner = corner_depth > lanes.corner[l];
+    lanes.corner[l] = deeper_corner ? corner_depth : lanes.corner[l];
+    lanes.cx[l] = deeper_corner ? nx : lanes.cx[l];
+    lanes.cy[l] = deeper_corner ? ny : lanes.cy[l];
+    if constexpr (D == 3) lanes.cz[l] = deeper_corner ? nz : lanes.cz[l];
     const double depth = near ? std::min(1.0, -psi / (0.5 * cc.dx)) : 0.0;
     const bool deeper = depth > lanes.depth[l];
     lanes.depth[l] = deeper ? depth : lanes.depth[l];

@@ -107,6 +107,32 @@ TEST(ViolentBreak, ModifiedWallsPushBackAParticlePastTheirCorner) {
   EXPECT_NEAR(ay, 0.4 * cc.a, 1e-9 * cc.a);
 }
 
+// At a box's convex corner the wall particle as near to both faces points at the corner: water
+// beside one face just below the corner is not pushed (it was, along the other face's normal, when
+// that particle pointed at the other face: jets up a box's sides at rest), and a particle that has
+// slipped into the corner, behind both faces where their first layers do not reach, is pushed back
+// out along the diagonal.
+TEST(ViolentBreak, ModifiedWallsPushOutOfABoxsCornerOnlyFromInsideIt) {
+  CaseConfig c;
+  c.tank = {0.6, 0.4};
+  c.water = {{0.0, 0.6, 0.3}};
+  c.resolution.dx = 0.02;
+  c.schemes.boundary = BoundaryKind::ModifiedSlip;
+  c.obstacles = {{0.2, 0.12, 0.1}};  // its top-left corner at (0.2, 0.1)
+  const Simulation sim(c);
+  const double dx = c.resolution.dx, x0 = 0.2, top = 0.1;
+  const ContactConstants cc = ContactConstants::for_spacing(dx, sound_speed(c));
+  for (const double below : {0.2, 0.5, 0.8}) {  // beside the left face, just below the corner
+    const auto [ax, ay] = contact_push(cc, sim.walls(), x0 - 0.45 * dx, top - below * dx);
+    EXPECT_EQ(ax, 0.0) << below;
+    EXPECT_EQ(ay, 0.0) << below;
+  }
+  const auto [ax, ay] = contact_push(cc, sim.walls(), x0 + 0.2 * dx, top - 0.2 * dx);  // in the corner
+  const double depth = 0.2 * std::sqrt(2.0) / 0.5;
+  EXPECT_NEAR(ax, -cc.a * depth / std::sqrt(2.0), 1e-9 * cc.a);
+  EXPECT_NEAR(ay, cc.a * depth / std::sqrt(2.0), 1e-9 * cc.a);
+}
+
 // Beside a solid's acute tip the water by one face lies behind the other face's line, within its
 // first-layer particles' reach along it: a particle squarely in front of a face (within a spacing
 // of it, within half a spacing along it of a first-layer particle's face point) is in the water,
