@@ -308,40 +308,52 @@ struct ContactConstants {
 constexpr double kCornerReach2 = 0.81;  // corner particles lie within 0.9 dx of their corner
 constexpr double kCornerAlong = 0.6;
 
-// The deepest penetration of particle i seen by each lane, over all its wall ranges.
-template <int D = 2>
-struct ContactLanesOf {
+// The deepest penetration of particle i seen by each lane, with the normal it is pushed along.
+template <int D>
+struct DeepestLanes {
   double depth[kLanes], nx[kLanes], ny[kLanes];  // depth = min(1, -psi / (dx/2))
   double nz[D == 3 ? kLanes : 1];                // 3D
-  double facing[kLanes];                         // 1 where the lane found i squarely in front of a face
-  double corner[kLanes], cx[kLanes], cy[kLanes];  // the same behind corner particles
-  double cz[D == 3 ? kLanes : 1];
-  ContactLanesOf() {
+  DeepestLanes() {
     zero_lanes(depth, nx, ny);
-    zero_lanes(facing);
-    zero_lanes(corner, cx, cy);
-    if constexpr (D == 3) zero_lanes(nz), zero_lanes(cz);
+    if constexpr (D == 3) zero_lanes(nz);
   }
-  // Adds the spring of the deepest face (the first lane of equal depth: a fixed order) to out,
-  // where none that of the deepest corner, unless i lies squarely in front of a face.
-  void add_force(const ContactConstants& cc, LaneSumsOf<double, D>& out) const {
+  [[gnu::always_inline]] void keep(int l, double d, double x, double y, double z) {
+    const bool deeper = d > depth[l];
+    depth[l] = deeper ? d : depth[l];
+    nx[l] = deeper ? x : nx[l];
+    ny[l] = deeper ? y : ny[l];
+    if constexpr (D == 3) nz[l] = deeper ? z : nz[l];
+  }
+  int deepest() const {  // the first lane of equal depth: a fixed order
     int k = 0;
-    for (int l = 0; l < kLanes; ++l)
-      if (facing[l] > 0) return;
     for (int l = 1; l < kLanes; ++l)
       if (depth[l] > depth[k]) k = l;
-    if (depth[k] == 0) {
-      int c = 0;
-      for (int l = 1; l < kLanes; ++l)
-        if (corner[l] > corner[c]) c = l;
-      if (corner[c] > 0) {
-        out.ax[0] += cc.a * corner[c] * cx[c], out.ay[0] += cc.a * corner[c] * cy[c];
-        if constexpr (D == 3) out.az[0] += cc.a * corner[c] * cz[c];
-        return;
-      }
-    }
+    return k;
+  }
+  void add(const ContactConstants& cc, int k, LaneSumsOf<double, D>& out) const {
     out.ax[0] += cc.a * depth[k] * nx[k], out.ay[0] += cc.a * depth[k] * ny[k];
     if constexpr (D == 3) out.az[0] += cc.a * depth[k] * nz[k];
+  }
+};
+
+// What particle i's lanes found over all its wall ranges: behind faces, behind corners, and
+// whether squarely in front of a face.
+template <int D = 2>
+struct ContactLanesOf {
+  DeepestLanes<D> face, corner;
+  double facing[kLanes];  // 1 where the lane found i squarely in front of a face
+  ContactLanesOf() { zero_lanes(facing); }
+  // Adds the spring of the deepest face to out, where none that of the deepest corner, unless i
+  // lies squarely in front of a face.
+  void add_force(const ContactConstants& cc, LaneSumsOf<double, D>& out) const {
+    for (int l = 0; l < kLanes; ++l)
+      if (facing[l] > 0) return;
+    const int k = face.deepest();
+    if (face.depth[k] == 0) {
+      const int c = corner.deepest();
+      if (corner.depth[c] > 0) return corner.add(cc, c, out);
+    }
+    face.add(cc, k, out);
   }
 };
 using ContactLanes = ContactLanesOf<2>;
@@ -382,18 +394,9 @@ template <int D = 2>
     lanes.facing[l] = first_layer && squarely_in_front(psi, xi, cc.dx) ? 1.0 : lanes.facing[l];
     const bool in_corner = live && o2 >= first_layer2 && o2 < kCornerReach2 * cc.dx * cc.dx && psi < 0.0 && psi > -1.5 * cc.dx &&
                            xi < kCornerAlong * cc.dx;
-    const double corner_depth = in_corner ? std::min(1.0, -psi / (0.5 * cc.dx)) : 0.0;
-    const bool deeper_corner = corner_depth > lanes.corner[l];
-    lanes.corner[l] = deeper_corner ? corner_depth : lanes.corner[l];
-    lanes.cx[l] = deeper_corner ? nx : lanes.cx[l];
-    lanes.cy[l] = deeper_corner ? ny : lanes.cy[l];
-    if constexpr (D == 3) lanes.cz[l] = deeper_corner ? nz : lanes.cz[l];
-    const double depth = near ? std::min(1.0, -psi / (0.5 * cc.dx)) : 0.0;
-    const bool deeper = depth > lanes.depth[l];
-    lanes.depth[l] = deeper ? depth : lanes.depth[l];
-    lanes.nx[l] = deeper ? nx : lanes.nx[l];
-    lanes.ny[l] = deeper ? ny : lanes.ny[l];
-    if constexpr (D == 3) lanes.nz[l] = deeper ? nz : lanes.nz[l];
+    const double depth = std::min(1.0, -psi / (0.5 * cc.dx));
+    lanes.corner.keep(l, in_corner ? depth : 0.0, nx, ny, nz);
+    lanes.face.keep(l, near ? depth : 0.0, nx, ny, nz);
   });
 }
 
