@@ -1,5 +1,7 @@
 #include "engine/sim/overtopping.hpp"
 
+#include <numeric>
+
 namespace dambreak {
 
 Overtopping::Overtopping(const CaseConfig& c) : top_(c.tank.height), gravity_(c.physics.gravity) {
@@ -20,9 +22,10 @@ Overtopping::Outcome Overtopping::remove(ParticleStore& f, const TaitEos& eos) {
   Eigen::Index first = 0;
   while (first < n && !over(f, first)) ++first;
   if (first == n) return out;
-  kept_.clear();
-  for (Eigen::Index i = 0; i < n; ++i) {
-    if (i < first || !over(f, i)) {
+  kept_.resize(static_cast<std::size_t>(first));
+  std::iota(kept_.begin(), kept_.end(), 0);
+  for (Eigen::Index i = first; i < n; ++i) {
+    if (!over(f, i)) {
       kept_.push_back(static_cast<std::int32_t>(i));
       continue;
     }

@@ -8,6 +8,7 @@
 
 #include "engine/physics/no_penetration.hpp"
 #include "engine/scene/scene.hpp"
+#include "support/acute_tip.hpp"
 
 namespace dambreak {
 namespace {
@@ -67,26 +68,13 @@ TEST(NoPenetration, StopsTheNormalApproachIntoTheFloorOnly) {
 
 // Beside a solid's acute tip the water by one face lies behind the other face's line: squarely in
 // front of a face (a fifth of a spacing off it, near its first first-layer particle) it is in the
-// water and keeps its velocity, though face 1 alone would stop it. Two faces of a 53-degree tip,
-// as pair_terms' contact spring is checked on (violent_break_test.cpp).
+// water and keeps its velocity, though face 1 alone would stop it. The tip of
+// support/acute_tip.hpp, as pair_terms' contact spring is checked on (violent_break_test.cpp).
 TEST(NoPenetration, LeavesWaterSquarelyInFrontOfAFaceAlone) {
   const Scene s = build_scene(tank(2));  // for its grid
-  const Point tip{0.2, 0.25};
-  const double a = std::atan(0.5);
-  const Point down1{-std::sin(a), -std::cos(a)}, down2{std::sin(a), -std::cos(a)};
-  const Point out1{down1.y, -down1.x}, out2{-down2.y, down2.x};
-  auto face = [&](Point down, Point out) {
-    std::vector<NewParticle> ps;
-    for (int k = 0; k < 6; ++k) {
-      const Point q = tip + down * ((1.5 + k) * kDx), at = q - out * (0.5 * kDx);
-      NewParticle w{at.x, at.y, 1000, 1};
-      w.nx = q.x - at.x, w.ny = q.y - at.y;
-      ps.push_back(w);
-    }
-    return ps;
-  };
-  const Point at = tip + down2 * (1.2 * kDx) + out2 * (0.2 * kDx);
-  const Point v0 = out1 * -1.0;  // towards face 1's solid side
+  const test::AcuteTip t{{0.2, 0.25}, kDx};
+  const Point at = t.tip + t.down2 * (1.2 * kDx) + t.out2 * (0.2 * kDx);
+  const Point v0 = t.out1 * -1.0;  // towards face 1's solid side
   auto after = [&](const std::vector<NewParticle>& ws) {
     ParticleStore walls;
     walls.assign(ws);
@@ -100,11 +88,9 @@ TEST(NoPenetration, LeavesWaterSquarelyInFrontOfAFaceAlone) {
     NoPenetration(kDx).apply(fluid, walls, cells, Field::Zero(n), Field::Zero(n), nullptr);
     return Point{fluid.vx[0], fluid.vy[0]};
   };
-  std::vector<NewParticle> both = face(down1, out1), two = face(down2, out2);
-  const Point by_one = after(both);
-  EXPECT_NEAR(dot(by_one, out1), 0.0, 1e-12) << "face 1 alone takes it for water behind it";
-  both.insert(both.end(), two.begin(), two.end());
-  const Point by_both = after(both);
+  const Point by_one = after(t.face1(1));
+  EXPECT_NEAR(dot(by_one, t.out1), 0.0, 1e-12) << "face 1 alone takes it for water behind it";
+  const Point by_both = after(t.both_faces(1));
   EXPECT_EQ(by_both.x, v0.x);
   EXPECT_EQ(by_both.y, v0.y);
 }

@@ -4,6 +4,7 @@
 
 #include "engine/physics/pair_terms.hpp"
 #include "engine/sim/simulation.hpp"
+#include "support/acute_tip.hpp"
 #include "support/test_cases.hpp"
 
 namespace dambreak {
@@ -136,28 +137,14 @@ TEST(ViolentBreak, ModifiedWallsPushOutOfABoxsCornerOnlyFromInsideIt) {
 // Beside a solid's acute tip the water by one face lies behind the other face's line, within its
 // first-layer particles' reach along it: a particle squarely in front of a face (within a spacing
 // of it, within half a spacing along it of a first-layer particle's face point) is in the water,
-// and no face behind whose line it lies pushes it. Two faces of a 53-degree tip at the origin,
-// first-layer particles half a spacing behind each, from a spacing and a half along it (the
-// builder points those nearer the tip at the tip: no first layer).
+// and no face behind whose line it lies pushes it. The tip of support/acute_tip.hpp, at the origin.
 TEST(ViolentBreak, NoSpringPushesWaterSquarelyInFrontOfAFace) {
-  const double dx = 0.02, half_angle = std::atan(0.5);  // the rest basin's triangle: 0.16 m high on a 0.16 m base
+  const double dx = 0.02;
   const ContactConstants cc = ContactConstants::for_spacing(dx, 20.0);
-  // Face 1 runs down the tip's left side, face 2 down its right; water on the outside of each.
-  const Point down1{-std::sin(half_angle), -std::cos(half_angle)}, down2{std::sin(half_angle), -std::cos(half_angle)};
-  const Point out1{down1.y, -down1.x}, out2{-down2.y, down2.x};  // unit normals into the water
-  auto face = [&](Point down, Point out) {
-    std::vector<NewParticle> ps;
-    for (int k = 0; k < 6; ++k) {
-      const Point q = down * ((1.5 + k) * dx), at = q - out * (0.5 * dx);
-      NewParticle w{at.x, at.y, 1000, 1000 * dx * dx};
-      w.nx = q.x - at.x, w.ny = q.y - at.y;
-      ps.push_back(w);
-    }
-    return ps;
-  };
-  std::vector<NewParticle> one = face(down1, out1), both = one, two = face(down2, out2);
-  both.insert(both.end(), two.begin(), two.end());
-  ASSERT_GT(dot(out1, Point{-1, 0}), 0);  // face 1's water lies to the left of the tip
+  const test::AcuteTip t{{0, 0}, dx};
+  const Point down2 = t.down2, out2 = t.out2;
+  const std::vector<NewParticle> one = t.face1(1000 * dx * dx), both = t.both_faces(1000 * dx * dx);
+  ASSERT_GT(dot(t.out1, Point{-1, 0}), 0);  // face 1's water lies to the left of the tip
   ASSERT_GT(dot(out2, Point{1, 0}), 0);
   ParticleStore walls_one, walls_both;
   walls_one.assign(one), walls_both.assign(both);
