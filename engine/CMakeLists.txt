@@ -5,6 +5,7 @@ add_library(dambreak_engine
   scene/scene_builder.cpp
   scene/box_scene_builder.cpp
   scene/scene_geometry.cpp
+  scene/fill_relaxation.cpp
   scene/box_faces.cpp
   geometry/polygon.cpp
   geometry/bed_profile.cpp

@@ -375,7 +375,9 @@ CaseConfig parse_case(const json& body) {
   c.obstacles = read_obstacles(root);
   c.gate = optional_object<Gate>(root, "gate", [](ObjectReader& r) { return Gate{r.required_number("lift_speed")}; });
   if (auto res = optional_object<Resolution>(root, "resolution", [](ObjectReader& r) {
-        return Resolution{r.required_number("dx"), r.number("h_over_dx", 1.4)};
+        Resolution res{r.required_number("dx"), r.number("h_over_dx", 1.4)};
+        res.packing = r.choice("packing", kPackingNames, res.packing);
+        return res;
       }))
     c.resolution = *res;
   else
@@ -511,6 +513,7 @@ json case_to_json(const CaseConfig& c) {
   }
   if (c.gate) j["gate"] = {{"lift_speed", c.gate->lift_speed}};
   j["resolution"] = {{"dx", c.resolution.dx}, {"h_over_dx", c.resolution.h_over_dx}};
+  if (c.resolution.packing != PackingKind::Lattice) j["resolution"]["packing"] = to_name(kPackingNames, c.resolution.packing);
   j["physics"] = {{"rho0", c.physics.rho0}, {"gravity", c.physics.gravity}, {"c0", sound_speed(c)},
                   {"gamma", c.physics.gamma}, {"alpha", c.physics.alpha}, {"beta", c.physics.beta},
                   {"viscosity", to_name(kViscosityNames, c.physics.viscosity)}, {"nu", c.physics.nu}};

@@ -22,6 +22,9 @@ json scene_json(const SceneSummary& s) {
   json j{{"walls_laid", s.shaped ? "along outlines" : "lattice"}, {"wall_layers", s.wall_layers}, {"wall_spacing", s.wall_spacing},
          {"water", parts(s.water)}, {"walls", parts(s.walls)}};
   if (s.shaped) j["wet_faces"] = s.wet_faces;
+  if (s.packing)
+    j["packing"] = {{"iterations", s.packing->iterations}, {"moved", s.packing->moved}, {"largest_move", s.packing->largest_move},
+                    {"residual_before", s.packing->residual_before}, {"residual_after", s.packing->residual_after}};
   return j;
 }
 

@@ -19,6 +19,13 @@ struct SceneSummary {
   double wall_spacing = 0;   // [m]
   std::size_t wet_faces = 0; // shaped scenes: the pieces of outline that water can touch
   std::vector<ScenePart> water, walls;
+  struct Packing {            // resolution.packing = "relaxed": what the relaxation did
+    int iterations = 0;
+    std::size_t moved = 0;    // fluid particles moved off the lattice
+    double largest_move = 0;  // [m]
+    double residual_before = 0, residual_after = 0;  // largest h |sum_j V_j grad W_ij| over the fluid
+  };
+  std::optional<Packing> packing;
 };
 
 struct RunStats {

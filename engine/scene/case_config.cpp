@@ -308,6 +308,7 @@ void validate_dimension(const CaseConfig& c) {
   require(!adami_walls(c.schemes.boundary) || c.obstacles.empty() || c.schemes.shifting == ShiftingKind::Fickian, "/schemes/shifting",
           "in 3D, adami walls round an obstacle need fickian shifting (without it water leaked into a box at its edges)");
   require(c.physics.manning_n == 0, "/physics/manning_n", "bed friction is a 2D (depth-averaged) term");
+  require(c.resolution.packing == PackingKind::Lattice, "/resolution/packing", "a 3D box tank's faces follow the lattice: its packing is lattice");
   require(!c.validation || c.validation->reference == ReferenceKind::SphericTest2, "/validation/reference",
           "the 3D reference is spheric-test2 (the others are 2D)");
   const auto& o = c.outputs;
@@ -359,6 +360,9 @@ void validate_schemes_and_time(const CaseConfig& c) {
                            : "with the riemann pressure term and the beeman integrator the step must keep CFL <= 0.2 (measured unstable at 0.22)");
   require(c.schemes.pressure != PressureKind::Riemann || c.schemes.boundary != BoundaryKind::Repulsive, "/schemes/boundary",
           "the riemann pressure term needs layered walls (dynamic, mdbc-* or adami-*), not the repulsive line");
+  // Relaxed against the repulsive line, which fills no kernel's depth, the water would be drawn into the wall.
+  require(c.resolution.packing != PackingKind::Relaxed || layered_walls(c.schemes.boundary), "/resolution/packing",
+          "relaxed packing needs layered walls (dynamic, mdbc-* or adami-*), not the repulsive line");
   require(std::isfinite(c.time.end) && c.time.end > 0, "/time/end", "must be > 0");
   require(std::isfinite(c.time.cfl) && c.time.cfl > 0 && c.time.cfl <= 1, "/time/cfl", "must lie in (0, 1]");
 }

@@ -85,9 +85,14 @@ struct Gate {  // lifted at constant speed from the reservoir's downstream edge 
   double lift_speed = 0;  // [m/s]
 };
 
+// The water's particles at the start: the square lattice, or that lattice relaxed against walls
+// that cross it (engine/scene/fill_relaxation.hpp), in 2D on walls of layers.
+enum class PackingKind { Lattice, Relaxed };
+
 struct Resolution {
   double dx = 0.01;        // particle spacing [m]
   double h_over_dx = 1.4;  // smoothing length h = h_over_dx * dx (paper's Table 1: 0.007 / 0.005)
+  PackingKind packing = PackingKind::Lattice;
 };
 
 struct Physics {

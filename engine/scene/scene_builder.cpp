@@ -4,6 +4,7 @@
 #include <limits>
 #include <unordered_map>
 
+#include "engine/scene/fill_relaxation.hpp"
 #include "engine/scene/scene.hpp"
 #include "engine/scene/scene_geometry.hpp"
 
@@ -176,6 +177,54 @@ struct Builder {
       w.nx = ox, w.ny = oy;  // stays zero for a particle with no wet face (it then keeps rho0)
     }
   }
+  // No solid within `margin` of p.
+  bool clear_of_solids(Point p, double margin) const {
+    if (shape && (!shape->in_water_region(p) || shape->distance_to_wet_face(p) < margin)) return false;
+    return std::none_of(solids.begin(), solids.end(), [&](const Box& s) {
+      return Box{s.x_min - margin, s.y_min - margin, s.x_max + margin, s.y_max + margin}.contains(p.x, p.y);
+    });
+  }
+  // The surface over the point (x, y) of water block k.
+  double block_surface(std::size_t k, double x, double y) const {
+    const WaterBlock& w = cfg.water[k];
+    return w.outline.empty() ? w.depth : surface_above(w.outline, x, y);
+  }
+  // resolution.packing = "relaxed": the fluid relaxed among the walls and the lattice continued a
+  // kernel's reach past each block's free edges (held, so that a free surface keeps its place),
+  // then hydrostatic again where each particle now lies.
+  SceneSummary::Packing relax(std::vector<NewParticle>& fluid, const std::vector<std::size_t>& block_of, const std::vector<NewParticle>& walls,
+                              double h) const {
+    std::vector<Point> pts, fixed;
+    SpacedPoints water(0.5 * dx, dx);
+    for (const NewParticle& f : fluid) pts.push_back({f.x, f.y}), water.keep({f.x, f.y});
+    for (const NewParticle& w : walls) fixed.push_back({w.x, w.y});
+    const int reach = static_cast<int>(std::ceil(2.0 * h / dx - 1e-9));
+    for (const WaterBlock& w : cfg.water) {
+      const int ni = cells_along(w.x_max - w.x_min, dx), nj = cells_along(w.depth, dx);
+      for (int i = -reach; i < ni + reach; ++i)
+        for (int j = 0; j < nj + reach; ++j) {
+          const Point p{w.x_min + (i + 0.5) * dx, (j + 0.5) * dx};
+          if (!clear_of_solids(p, 0.5 * dx * (1 - 1e-9)) || water.crowded(p)) continue;
+          fixed.push_back(p);
+        }
+    }
+    RelaxationSettings settings;
+    settings.dx = dx, settings.h = h, settings.kernel = cfg.schemes.kernel;
+    // A particle stays in the water, and a quarter spacing off every face once it is that far.
+    const double margin = 0.25 * dx;
+    auto allowed = [&](Point from, Point to) {
+      if (clear_of_solids(to, margin)) return true;
+      return clear_of_solids(to, 0) && (!shape || shape->distance_to_wet_face(to) > shape->distance_to_wet_face(from));
+    };
+    const RelaxationReport r = relax_fill(pts, fixed, settings, allowed);
+    for (std::size_t i = 0; i < fluid.size(); ++i) {
+      NewParticle& f = fluid[i];
+      f.x = pts[i].x, f.y = pts[i].y;
+      f.rho = density_at(f.y, block_surface(block_of[i], f.x, f.y));
+      f.mass = f.rho * dx * dx;
+    }
+    return {r.iterations, r.moved, r.largest_move, r.residual_before, r.residual_after};
+  }
   double surface_near(double x) const {  // water level beside a wall particle at x (0 if dry)
     double best = 0, dist = 1e300;
     for (const auto& w : cfg.water) {
@@ -254,8 +303,13 @@ Scene build_scene(const CaseConfig& cfg) {
   }
 
   std::vector<NewParticle> fluid, walls;
+  std::vector<std::size_t> block_of;  // each fluid particle's water block
   // Fluid: square lattice, hydrostatic density, mass = rho dx^2 so each particle is one cell. In
-  // a shaped scene a cell is water only half a spacing clear of every face, as on a flat floor.
+  // a shaped scene a cell is water only half a spacing clear of every face, as on a flat floor; to
+  // be relaxed, every cell whose centre is in the water, so that the cells hold the water's area,
+  // and the relaxation moves them off the faces.
+  const bool relaxed = cfg.resolution.packing == PackingKind::Relaxed;
+  const double clearance = relaxed ? 0.0 : 0.5 * dx * (1 - 1e-9);
   for (std::size_t k = 0; k < cfg.water.size(); ++k) {
     const auto& w = cfg.water[k];
     const int ni = cells_along(w.x_max - w.x_min, dx), nj = cells_along(w.depth, dx);
@@ -264,9 +318,10 @@ Scene build_scene(const CaseConfig& cfg) {
       for (int j = 0; j < nj; ++j) {
         const double x = w.x_min + (i + 0.5) * dx, y = (j + 0.5) * dx;
         if (b.inside_solid(x, y) || (!w.outline.empty() && !contains(w.outline, {x, y}))) continue;
-        if (shape && shape->distance_to_wet_face({x, y}) < 0.5 * dx * (1 - 1e-9)) continue;
-        const double rho = b.density_at(y, w.outline.empty() ? w.depth : surface_above(w.outline, x, y));
+        if (shape && shape->distance_to_wet_face({x, y}) < clearance) continue;
+        const double rho = b.density_at(y, b.block_surface(k, x, y));
         fluid.push_back({x, y, rho, rho * dx * dx, w.vx, w.vy});
+        block_of.push_back(k);
       }
     if (fluid.size() == before)
       throw CaseError("/water/" + std::to_string(k), "holds no water: the block lies under the bed or inside an obstacle");
@@ -310,6 +365,7 @@ Scene build_scene(const CaseConfig& cfg) {
     for (std::size_t i = first; i < walls.size(); ++i) walls[i].vy = cfg.gate->lift_speed;
     scene.summary.walls.push_back({"gate", walls.size() - first});
   }
+  if (relaxed) scene.summary.packing = b.relax(fluid, block_of, walls, h);
   scene.summary.shaped = shape.has_value();
   scene.summary.wall_layers = layers;
   scene.summary.wall_spacing = dx;

@@ -37,6 +37,8 @@ inline constexpr NameTable<ReferenceKind, 6> kReferenceNames{{{"ritter", Referen
 
 inline constexpr NameTable<OvertoppingKind, 2> kOvertoppingNames{{{"stop", OvertoppingKind::Stop}, {"outflow", OvertoppingKind::Outflow}}};
 
+inline constexpr NameTable<PackingKind, 2> kPackingNames{{{"lattice", PackingKind::Lattice}, {"relaxed", PackingKind::Relaxed}}};
+
 inline constexpr NameTable<SensorPlacement, 2> kSensorPlacementNames{{{"face", SensorPlacement::Face}, {"inside", SensorPlacement::Inside}}};
 
 template <class E, std::size_t N>

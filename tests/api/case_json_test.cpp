@@ -63,6 +63,15 @@ TEST(CaseJson, BadInputNamesTheField) {
   b = ok, b["tank"]["overtopping"] = "outflow";
   EXPECT_EQ(parse_and_validate_case(b).tank.overtopping, OvertoppingKind::Outflow);
   EXPECT_EQ(case_to_json(parse_and_validate_case(b))["tank"]["overtopping"], "outflow");
+  b = ok, b["resolution"]["packing"] = "hexagonal";
+  EXPECT_EQ(field_of_error(b), "/resolution/packing");
+  EXPECT_FALSE(case_to_json(parse_and_validate_case(ok))["resolution"].contains("packing"));  // "lattice", the default, is not echoed
+  b = ok, b["resolution"]["packing"] = "relaxed";
+  EXPECT_EQ(case_to_json(parse_and_validate_case(b))["resolution"]["packing"], "relaxed");
+  b["schemes"]["boundary"] = "repulsive";
+  EXPECT_EQ(field_of_error(b), "/resolution/packing");  // the repulsive line fills no kernel's depth to relax against
+  b = preset("spheric-test2"), b["resolution"]["packing"] = "relaxed";
+  EXPECT_EQ(field_of_error(b), "/resolution/packing");  // a 3D box tank's faces follow the lattice
   b = ok, b["water"][0]["x_max"] = 7.0;
   EXPECT_EQ(field_of_error(b), "/water/0/x_max");
   b = ok, b["schemes"]["kernel"] = "gaussian";

@@ -37,45 +37,53 @@ CaseConfig rest_basin(BoundaryKind walls) {
   return c;
 }
 
-TEST(ShapedRest, SlopedFacesCarryTheHydrostaticLoadAndTheWaterStaysPut) {
-  for (BoundaryKind walls : {BoundaryKind::Dynamic}) {
-    SCOPED_TRACE("dynamic");
-    const CaseConfig c = rest_basin(walls);
-    Simulation sim(c);
-    const RunResult r = sim.run();
-    ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
-    EXPECT_EQ(r.stats.particles_lost, 0u);
-    const ParticleStore& f = sim.fluid();
-    const double g = 9.81, scale = std::sqrt(g * kLevel);
-    double vmax = 0;
-    for (Eigen::Index i = 0; i < f.vx.size(); ++i) vmax = std::max(vmax, std::hypot(f.vx[i], f.vy[i]));
-    RecordProperty(walls == BoundaryKind::Dynamic ? "dynamic_speed" : "adami_speed", std::to_string(vmax / scale));
-    EXPECT_LT(vmax / scale, 0.02) << "max speed " << vmax << " m/s";
-    // No particle in the solid: in the water region, off every face.
-    const SceneGeometry geometry(c);
-    for (Eigen::Index i = 0; i < f.x.size(); ++i) ASSERT_TRUE(geometry.in_water_region({f.x[i], f.y[i]})) << f.x[i] << ", " << f.y[i];
-    // The load on each sloped face over the last second, against the weight of the water above
-    // it as it stands (its surface: the top particle plus half a spacing).
-    const double surface = f.y.maxCoeff() + 0.5 * c.resolution.dx;
-    ASSERT_TRUE(r.face_pressure);
-    for (std::size_t k = 0; k < r.face_pressure->at.size(); ++k) {
-      double mean = 0;
-      int n = 0;
-      for (std::size_t s = 0; s < r.face_pressure->t.size(); ++s)
-        if (r.face_pressure->t[s] >= 1.0 && r.face_pressure->pressure[s][k]) mean += *r.face_pressure->pressure[s][k], ++n;
-      ASSERT_GT(n, 0);
-      mean /= n;
-      const double expected = 1000 * g * (surface - r.face_pressure->at[k].y);
-      // Measured +5.5 to +6.5 % on these slopes at dx 0.01 m, where the flat faces of the same
-      // basin read +0.7 to +1.1 % (the lattice's own bias, rest_tank_test): the water beside a
-      // face across the lattice packs denser (docs/geometry.md). Held here so that it grows no worse.
-      EXPECT_NEAR(mean / expected, 1.0, 0.075) << "sensor " << k << " at y = " << r.face_pressure->at[k].y << ": " << mean << " Pa against " << expected;
-      std::printf("rest basin %s sensor %zu at (%.3f, %.3f): %.1f Pa, hydrostatic %.1f Pa, ratio %.4f\n",
-                  walls == BoundaryKind::Dynamic ? "dynamic" : "adami-slip", k, r.face_pressure->at[k].x, r.face_pressure->at[k].y, mean,
-                  expected, mean / expected);
-    }
-    std::printf("rest basin %s: max speed %.3g sqrt(gH)\n", walls == BoundaryKind::Dynamic ? "dynamic" : "adami-slip", vmax / scale);
+// Runs the basin and checks it: no particle lost or in a solid, the fastest particle at the end
+// under `speed` sqrt(gH), and the load on each sloped face over the last second within
+// `load` of the weight of the water above it as it stands (its surface: the top particle plus
+// half a spacing).
+void expect_basin_at_rest(const CaseConfig& c, double speed, double load, const char* label) {
+  Simulation sim(c);
+  const RunResult r = sim.run();
+  ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+  EXPECT_EQ(r.stats.particles_lost, 0u);
+  const ParticleStore& f = sim.fluid();
+  const double g = 9.81, scale = std::sqrt(g * kLevel);
+  double vmax = 0;
+  for (Eigen::Index i = 0; i < f.vx.size(); ++i) vmax = std::max(vmax, std::hypot(f.vx[i], f.vy[i]));
+  EXPECT_LT(vmax / scale, speed) << "max speed " << vmax << " m/s";
+  const SceneGeometry geometry(c);
+  for (Eigen::Index i = 0; i < f.x.size(); ++i) ASSERT_TRUE(geometry.in_water_region({f.x[i], f.y[i]})) << f.x[i] << ", " << f.y[i];
+  const double surface = f.y.maxCoeff() + 0.5 * c.resolution.dx;
+  ASSERT_TRUE(r.face_pressure);
+  for (std::size_t k = 0; k < r.face_pressure->at.size(); ++k) {
+    double mean = 0;
+    int n = 0;
+    for (std::size_t s = 0; s < r.face_pressure->t.size(); ++s)
+      if (r.face_pressure->t[s] >= 1.0 && r.face_pressure->pressure[s][k]) mean += *r.face_pressure->pressure[s][k], ++n;
+    ASSERT_GT(n, 0);
+    mean /= n;
+    const double expected = 1000 * g * (surface - r.face_pressure->at[k].y);
+    EXPECT_NEAR(mean / expected, 1.0, load) << "sensor " << k << " at y = " << r.face_pressure->at[k].y << ": " << mean << " Pa against " << expected;
+    std::printf("rest basin %s sensor %zu at (%.3f, %.3f): %.1f Pa, hydrostatic %.1f Pa, ratio %.4f\n", label, k, r.face_pressure->at[k].x,
+                r.face_pressure->at[k].y, mean, expected, mean / expected);
   }
+  std::printf("rest basin %s: max speed %.3g sqrt(gH)\n", label, vmax / scale);
+}
+
+// On the lattice: measured +5.5 to +6.5 % on these slopes at dx 0.01 m, where the flat faces of
+// the same basin read +0.7 to +1.1 % (the lattice's own bias, rest_tank_test): the lattice cut by
+// a face leaves a gap that the run closes, a slow transient (docs/geometry.md). Held here so that
+// it grows no worse.
+TEST(ShapedRest, SlopedFacesCarryTheHydrostaticLoadAndTheWaterStaysPut) {
+  expect_basin_at_rest(rest_basin(BoundaryKind::Dynamic), 0.02, 0.075, "dynamic");
+}
+
+// Relaxed (resolution.packing): the water fills the cut cells and is moved off the faces before
+// the run, so there is no gap to close. Measured +0.6 to +1.0 % on the slopes, 9e-4 sqrt(gH).
+TEST(ShapedRest, RelaxedWaterCarriesTheHydrostaticLoadWithinOnePercent) {
+  CaseConfig c = rest_basin(BoundaryKind::Dynamic);
+  c.resolution.packing = PackingKind::Relaxed;
+  expect_basin_at_rest(c, 1e-3, 0.01, "dynamic, relaxed");
 }
 
 // A column released against a thin inclined plate (two spacings thick) and a wedge with a 20
