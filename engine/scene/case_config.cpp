@@ -323,11 +323,12 @@ void validate_dimension(const CaseConfig& c) {
 // The gate and the physical constants.
 void validate_gate_and_physics(const CaseConfig& c) {
   if (c.gate) require(std::isfinite(c.gate->lift_speed) && c.gate->lift_speed > 0, "/gate/lift_speed", "must be > 0 (omit the gate to remove it at t = 0)");
-  // Walls taken from the fluid are not yet right on faces across the lattice: at rest on a 1-in-2
-  // slope at dx 0.01 m, mDBC and Adami's read +14 to +19 % over hydrostatic on the face (dynamic
-  // walls +6 %; docs/geometry.md).
+  // Walls taken from the fluid are right at rest on a slope once the water is relaxed (within
+  // 1.1 % of hydrostatic), but not yet past thin and acute polygons: a column released past a thin
+  // plate and a 20-degree wedge at dx 0.01 m left the density band in the wedge's wake on
+  // mdbc-slip walls, and adami-slip let a particle into the plate's edge (docs/geometry.md).
   require(!shaped_geometry(c) || !walls_from_fluid(c.schemes.boundary), "/schemes/boundary",
-          "a scene with a bed or polygons needs dynamic or repulsive walls (mdbc and adami walls are not yet right on sloped faces)");
+          "a scene with a bed or polygons needs dynamic or repulsive walls (mdbc and adami walls are not yet right past thin or acute polygons)");
   const auto& ph = c.physics;
   require(std::isfinite(ph.rho0) && ph.rho0 > 0, "/physics/rho0", "must be > 0");
   require(std::isfinite(ph.gravity) && ph.gravity > 0, "/physics/gravity", "must be > 0");
