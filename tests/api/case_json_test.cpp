@@ -70,6 +70,14 @@ TEST(CaseJson, BadInputNamesTheField) {
   EXPECT_EQ(case_to_json(parse_and_validate_case(b))["resolution"]["packing"], "relaxed");
   b["schemes"]["boundary"] = "repulsive";
   EXPECT_EQ(field_of_error(b), "/resolution/packing");  // the repulsive line fills no kernel's depth to relax against
+  b = preset("triangular-sill"), b["schemes"]["boundary"] = "adami-slip";
+  EXPECT_EQ(field_of_error(b), "/resolution/packing");  // walls taken from the fluid on a shaped scene need it relaxed
+  b["resolution"]["packing"] = "relaxed";
+  EXPECT_EQ(field_of_error(b), "(accepted)");
+  b["schemes"]["boundary"] = "mdbc-slip";
+  EXPECT_EQ(field_of_error(b), "/schemes/boundary");  // not yet right on violent shaped cases
+  b["schemes"]["boundary"] = "mdbc-no-slip";
+  EXPECT_EQ(field_of_error(b), "(accepted)");
   b = preset("spheric-test2"), b["resolution"]["packing"] = "relaxed";
   EXPECT_EQ(field_of_error(b), "/resolution/packing");  // a 3D box tank's faces follow the lattice
   b = ok, b["water"][0]["x_max"] = 7.0;

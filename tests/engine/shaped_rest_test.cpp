@@ -4,9 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "engine/geometry/polygon.hpp"
 #include "engine/scene/scene_geometry.hpp"
+#include "engine/scene/scheme_names.hpp"
 #include "engine/sim/simulation.hpp"
 
 namespace dambreak {
@@ -86,12 +88,43 @@ TEST(ShapedRest, RelaxedWaterCarriesTheHydrostaticLoadWithinOnePercent) {
   expect_basin_at_rest(c, 1e-3, 0.01, "dynamic, relaxed");
 }
 
+// Walls taken from the fluid rest as well once the water is relaxed (and are refused without
+// that). Measured +0.35 to +1.14 % on the slopes over 1.5-2 s, 0.86-1.11e-3 sqrt(gH); from the
+// lattice +13 to +17 %. mdbc-slip, which rests as well (+0.55 to +1.03 %, 1.36e-3), is refused for
+// its violent runs.
+TEST(ShapedRest, RelaxedWaterRestsOnWallsTakenFromTheFluid) {
+  CaseConfig slip = rest_basin(BoundaryKind::ModifiedSlip);
+  slip.resolution.packing = PackingKind::Relaxed;
+  try {
+    validate_case(slip);
+    ADD_FAILURE() << "mdbc-slip accepted on a shaped scene";
+  } catch (const CaseError& e) {
+    EXPECT_EQ(e.field, "/schemes/boundary");
+  }
+  for (BoundaryKind walls : {BoundaryKind::AdamiSlip, BoundaryKind::AdamiNoSlip, BoundaryKind::ModifiedNoSlip}) {
+    CaseConfig c = rest_basin(walls);
+    try {
+      validate_case(c);
+      ADD_FAILURE() << "walls taken from the fluid accepted on the lattice";
+    } catch (const CaseError& e) {
+      EXPECT_EQ(e.field, "/resolution/packing");
+    }
+    c.resolution.packing = PackingKind::Relaxed;
+    const std::string label = std::string(to_name(kBoundaryNames, walls)) + ", relaxed";
+    SCOPED_TRACE(label);
+    expect_basin_at_rest(c, 2e-3, 0.015, label.c_str());
+  }
+}
+
 // A column released against a thin inclined plate (two spacings thick) and a wedge with a 20
 // degree tip pointing into the flow: the guard stops a run the moment a particle enters either
-// (or the bed), so a completed run with none inside them is a run without a leak.
+// (or the bed), so a completed run with none inside them is a run without a leak. Walls taken from
+// the fluid run on relaxed water, as they must; their slip variants are left out: at 1 s adami-slip
+// had a particle 0.2 dx inside the plate's lower edge, and mdbc-slip left the density band in the
+// wedge's wake at t = 0.53 s (docs/geometry.md).
 TEST(ShapedRest, NoLeakThroughAThinPlateOrAnAcuteWedge) {
-  for (BoundaryKind walls : {BoundaryKind::Dynamic, BoundaryKind::Repulsive}) {
-    SCOPED_TRACE(static_cast<int>(walls));
+  for (BoundaryKind walls : {BoundaryKind::Dynamic, BoundaryKind::Repulsive, BoundaryKind::AdamiNoSlip, BoundaryKind::ModifiedNoSlip}) {
+    SCOPED_TRACE(to_name(kBoundaryNames, walls));
     CaseConfig c;
     c.tank = {1.6, 0.8, {{0, 0}, {0.8, 0}, {1.6, 0.1}}};
     c.water = {{0.0, 0.4, 0.4}};
@@ -104,6 +137,7 @@ TEST(ShapedRest, NoLeakThroughAThinPlateOrAnAcuteWedge) {
     c.resolution.dx = dx;
     c.schemes.boundary = walls;
     c.schemes.diffusion = DiffusionKind::Fourtakas;
+    if (walls_from_fluid(walls)) c.resolution.packing = PackingKind::Relaxed;
     c.time.end = 1.0;
     Simulation sim(c);
     const RunResult r = sim.run();
