@@ -33,7 +33,9 @@ endfunction()
 dambreak_test(engine/kernels_test)
 dambreak_test(engine/geometry_test)
 dambreak_test(engine/shaped_scene_test)
-dambreak_test(engine/shaped_rest_test)
+# The rest basin on both Adami walls (two 2 s runs): the relaxation and the walls are run by the
+# dynamic basin and three_d_test under the sanitizers too.
+dambreak_test(engine/shaped_rest_test LONG "ShapedRest.RelaxedWaterRestsOnAdamiWalls")
 dambreak_test(engine/fill_relaxation_test)
 dambreak_test(engine/slope_dam_break_test)
 dambreak_test(engine/bed_friction_test)

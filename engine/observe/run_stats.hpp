@@ -23,7 +23,7 @@ struct SceneSummary {
     int iterations = 0;
     std::size_t moved = 0;    // fluid particles moved off the lattice
     double largest_move = 0;  // [m]
-    double residual_before = 0, residual_after = 0;  // largest h |sum_j V_j grad W_ij| over the fluid
+    double residual_before = 0, residual_after = 0;  // root mean square of h |sum_j V_j grad W_ij| over the fluid
   };
   std::optional<Packing> packing;
 };

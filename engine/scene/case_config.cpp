@@ -323,19 +323,19 @@ void validate_dimension(const CaseConfig& c) {
 // The gate and the physical constants.
 void validate_gate_and_physics(const CaseConfig& c) {
   if (c.gate) require(std::isfinite(c.gate->lift_speed) && c.gate->lift_speed > 0, "/gate/lift_speed", "must be > 0 (omit the gate to remove it at t = 0)");
-  // Walls taken from the fluid need the water relaxed on a shaped scene: at rest on a 1-in-2 slope
-  // at dx 0.01 m they read 13 to 17 % over hydrostatic on the face from the lattice, within 1.1 %
-  // relaxed (docs/geometry.md).
-  require(!shaped_geometry(c) || !walls_from_fluid(c.schemes.boundary) || c.resolution.packing == PackingKind::Relaxed, "/resolution/packing",
-          "mdbc and adami walls on a scene with a bed or polygons need packing \"relaxed\" (from the lattice they read 13-17 % over "
+  // mDBC walls are not yet right on shaped scenes: relaxed, they rest on a slope as Adami's do, but
+  // on the violent shaped cases measured mdbc-slip left the density band past a thin plate and a
+  // wedge at dx 0.01 m (t = 0.53 s) and over the CADAM sill's crest at dx 0.04 m (2.68 s), and
+  // mdbc-no-slip grew the energy past the guard's limit on the first (0.19 s from the lattice, 0.32 s
+  // relaxed) and left the band on the second (14.8 s); Adami's walls ran both (docs/geometry.md).
+  require(!shaped_geometry(c) || !modified_walls(c.schemes.boundary), "/schemes/boundary",
+          "mdbc walls are not yet right on a scene with a bed or polygons (they failed past a wedge and over a sill's crest): "
+          "take dynamic, repulsive, or adami-slip or adami-no-slip with packing \"relaxed\"");
+  // Adami's walls need the water relaxed there: at rest on a 1-in-2 slope at dx 0.01 m they read
+  // 13 to 17 % over hydrostatic on the face from the lattice, within 1.1 % relaxed (docs/geometry.md).
+  require(!shaped_geometry(c) || !adami_walls(c.schemes.boundary) || c.resolution.packing == PackingKind::Relaxed, "/resolution/packing",
+          "adami walls on a scene with a bed or polygons need packing \"relaxed\" (from the lattice they read 13-17 % over "
           "hydrostatic on a slope at rest)");
-  // Relaxed, mdbc-slip walls rest on a slope as the others do, but left the density band on both
-  // violent shaped cases measured: past a thin plate and a wedge at dx 0.01 m (t = 0.53 s) and over
-  // the CADAM sill's crest at dx 0.04 m (t = 2.68 s), where mdbc-no-slip ran to 14.8 s and adami's
-  // walls to 39.8 and 40 s (docs/geometry.md).
-  require(!shaped_geometry(c) || c.schemes.boundary != BoundaryKind::ModifiedSlip, "/schemes/boundary",
-          "mdbc-slip walls are not yet right on a scene with a bed or polygons (they left the density band past a wedge and over "
-          "a sill's crest): take mdbc-no-slip, adami-slip or adami-no-slip");
   const auto& ph = c.physics;
   require(std::isfinite(ph.rho0) && ph.rho0 > 0, "/physics/rho0", "must be > 0");
   require(std::isfinite(ph.gravity) && ph.gravity > 0, "/physics/gravity", "must be > 0");

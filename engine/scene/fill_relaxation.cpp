@@ -43,7 +43,7 @@ class Bins {
 
 template <class Kernel>
 RelaxationReport relax(std::vector<Point>& pts, const std::vector<Point>& fixed, const RelaxationSettings& s, const Kernel& kernel,
-                       const std::function<bool(Point, Point)>& allowed) {
+                       const std::function<bool(std::size_t, Point, Point)>& allowed) {
   RelaxationReport report;
   if (pts.empty()) return report;
   double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
@@ -54,10 +54,10 @@ RelaxationReport relax(std::vector<Point>& pts, const std::vector<Point>& fixed,
   still.fill(fixed);
   const std::vector<Point> start = pts;
   std::vector<Point> grad(pts.size());
-  // The kernel sum's gradient at each fluid particle: h sum_j V_j grad W_ij, dimensionless.
+  // The kernel sum's gradient at each fluid particle, h sum_j V_j grad W_ij (dimensionless), and its root mean square.
   auto gradients = [&]() {
     moving.fill(pts);
-    double largest = 0;
+    double sum2 = 0;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       const Point pi = pts[i];
       Point g;
@@ -70,12 +70,12 @@ RelaxationReport relax(std::vector<Point>& pts, const std::vector<Point>& fixed,
       moving.around(pi, [&](std::size_t j) { add(pts[j]); });
       still.around(pi, [&](std::size_t j) { add(fixed[j]); });
       grad[i] = g * s.h;
-      largest = std::max(largest, norm(grad[i]));
+      sum2 += dot(grad[i], grad[i]);
     }
-    return largest;
+    return std::sqrt(sum2 / static_cast<double>(pts.size()));
   };
   report.residual_before = gradients();
-  const double cap = s.max_step * s.dx, still_below = 1e-9 * s.dx;
+  const double cap = s.max_step * s.dx, still_below = 1e-9 * s.dx, travel2 = s.max_travel * s.dx * s.max_travel * s.dx;
   for (int it = 0; it < s.iterations; ++it) {
     for (std::size_t i = 0; i < pts.size(); ++i) {
       Point step = grad[i] * (-s.beta * s.h);  // -beta h^2 sum_j V_j grad W_ij
@@ -83,7 +83,8 @@ RelaxationReport relax(std::vector<Point>& pts, const std::vector<Point>& fixed,
       if (len < still_below) continue;  // the lattice's interior: stays to the bit
       if (len > cap) step = step * (cap / len);
       const Point to = pts[i] + step;
-      if (allowed(pts[i], to)) pts[i] = to;
+      const Point from_start = to - start[i];
+      if (dot(from_start, from_start) <= travel2 && allowed(i, pts[i], to)) pts[i] = to;
     }
     report.iterations = it + 1;
     report.residual_after = gradients();
@@ -99,7 +100,7 @@ RelaxationReport relax(std::vector<Point>& pts, const std::vector<Point>& fixed,
 }  // namespace
 
 RelaxationReport relax_fill(std::vector<Point>& points, const std::vector<Point>& fixed, const RelaxationSettings& settings,
-                            const std::function<bool(Point, Point)>& allowed) {
+                            const std::function<bool(std::size_t, Point, Point)>& allowed) {
   return with_kernel(settings.kernel, settings.h, [&](const auto& kernel) { return relax(points, fixed, settings, kernel, allowed); });
 }
 

@@ -210,9 +210,12 @@ struct Builder {
     }
     RelaxationSettings settings;
     settings.dx = dx, settings.h = h, settings.kernel = cfg.schemes.kernel;
-    // A particle stays in the water, and a quarter spacing off every face once it is that far.
+    // A particle stays in its block's water (within its ends, under its surface less half a
+    // spacing, where the top row's centres lie), and a quarter spacing off every face once it is that far.
     const double margin = 0.25 * dx;
-    auto allowed = [&](Point from, Point to) {
+    auto allowed = [&](std::size_t i, Point from, Point to) {
+      const WaterBlock& w = cfg.water[block_of[i]];
+      if (to.x < w.x_min || to.x > w.x_max || to.y > block_surface(block_of[i], to.x, to.y) - 0.5 * dx * (1 - 1e-9)) return false;
       if (clear_of_solids(to, margin)) return true;
       return clear_of_solids(to, 0) && (!shape || shape->distance_to_wet_face(to) > shape->distance_to_wet_face(from));
     };

@@ -77,7 +77,7 @@ TEST(CaseJson, BadInputNamesTheField) {
   b["schemes"]["boundary"] = "mdbc-slip";
   EXPECT_EQ(field_of_error(b), "/schemes/boundary");  // not yet right on violent shaped cases
   b["schemes"]["boundary"] = "mdbc-no-slip";
-  EXPECT_EQ(field_of_error(b), "(accepted)");
+  EXPECT_EQ(field_of_error(b), "/schemes/boundary");
   b = preset("spheric-test2"), b["resolution"]["packing"] = "relaxed";
   EXPECT_EQ(field_of_error(b), "/resolution/packing");  // a 3D box tank's faces follow the lattice
   b = ok, b["water"][0]["x_max"] = 7.0;

@@ -32,7 +32,7 @@ Split lattice(int i0, int i1, int j0, int j1, int wi0, int wi1, int wj0, int wj1
     }
   return s;
 }
-auto anywhere = [](Point, Point) { return true; };
+auto anywhere = [](std::size_t, Point, Point) { return true; };
 
 TEST(FillRelaxation, ALatticeAmongItsOwnContinuationStaysToTheBit) {
   Split s = lattice(-4, 24, -4, 24, 0, 20, 0, 20);
@@ -63,7 +63,7 @@ TEST(FillRelaxation, AMoveRefusedIsNotMade) {
   Split s = lattice(-4, 24, -4, 24, 0, 20, 0, 20);
   s.inside[0] = s.inside[0] + Point{0.3 * kDx, 0.3 * kDx};  // pushed towards its neighbours: it would move back
   const Point held = s.inside[0];
-  const RelaxationReport r = relax_fill(s.inside, s.around, settings(), [&](Point from, Point) { return !(from == held); });
+  const RelaxationReport r = relax_fill(s.inside, s.around, settings(), [&](std::size_t i, Point, Point) { return i != 0; });
   EXPECT_EQ(s.inside[0], held);
   EXPECT_GT(r.moved, 0u);  // its neighbours moved away from it
 }
@@ -90,7 +90,7 @@ TEST(FillRelaxation, WaterCutByASlopeIsMovedOffIt) {
   for (const Point& p : water) nearest = std::min(nearest, height(p));
   ASSERT_LT(nearest, 0.25 * kDx);  // the cut lattice leaves particles nearly on the face
   RelaxationSettings st = settings();
-  const RelaxationReport r = relax_fill(water, fixed, st, [&](Point, Point to) { return height(to) > 0; });
+  const RelaxationReport r = relax_fill(water, fixed, st, [&](std::size_t, Point, Point to) { return height(to) > 0; });
   EXPECT_GT(r.moved, 0u);
   EXPECT_LT(r.residual_after, 0.1 * r.residual_before);
   nearest = 1;

@@ -88,24 +88,25 @@ TEST(ShapedRest, RelaxedWaterCarriesTheHydrostaticLoadWithinOnePercent) {
   expect_basin_at_rest(c, 1e-3, 0.01, "dynamic, relaxed");
 }
 
-// Walls taken from the fluid rest as well once the water is relaxed (and are refused without
-// that). Measured +0.35 to +1.14 % on the slopes over 1.5-2 s, 0.86-1.11e-3 sqrt(gH); from the
-// lattice +13 to +17 %. mdbc-slip, which rests as well (+0.55 to +1.03 %, 1.36e-3), is refused for
-// its violent runs.
-TEST(ShapedRest, RelaxedWaterRestsOnWallsTakenFromTheFluid) {
-  CaseConfig slip = rest_basin(BoundaryKind::ModifiedSlip);
-  slip.resolution.packing = PackingKind::Relaxed;
-  try {
-    validate_case(slip);
-    ADD_FAILURE() << "mdbc-slip accepted on a shaped scene";
-  } catch (const CaseError& e) {
-    EXPECT_EQ(e.field, "/schemes/boundary");
+// Adami's walls rest as well once the water is relaxed, and are refused without that. Measured
+// +0.5 to +1.14 % on the slopes over 1.5-2 s, 0.89-1.11e-3 sqrt(gH); from the lattice +13 to +17 %.
+// mDBC's, which rest as well (+0.35 to +1.14 %, 0.86-1.36e-3), are refused for their violent runs.
+TEST(ShapedRest, RelaxedWaterRestsOnAdamiWalls) {
+  for (BoundaryKind walls : {BoundaryKind::ModifiedSlip, BoundaryKind::ModifiedNoSlip}) {
+    CaseConfig mdbc = rest_basin(walls);
+    mdbc.resolution.packing = PackingKind::Relaxed;
+    try {
+      validate_case(mdbc);
+      ADD_FAILURE() << to_name(kBoundaryNames, walls) << " accepted on a shaped scene";
+    } catch (const CaseError& e) {
+      EXPECT_EQ(e.field, "/schemes/boundary");
+    }
   }
-  for (BoundaryKind walls : {BoundaryKind::AdamiSlip, BoundaryKind::AdamiNoSlip, BoundaryKind::ModifiedNoSlip}) {
+  for (BoundaryKind walls : {BoundaryKind::AdamiSlip, BoundaryKind::AdamiNoSlip}) {
     CaseConfig c = rest_basin(walls);
     try {
       validate_case(c);
-      ADD_FAILURE() << "walls taken from the fluid accepted on the lattice";
+      ADD_FAILURE() << "adami walls accepted on the lattice";
     } catch (const CaseError& e) {
       EXPECT_EQ(e.field, "/resolution/packing");
     }
@@ -118,12 +119,10 @@ TEST(ShapedRest, RelaxedWaterRestsOnWallsTakenFromTheFluid) {
 
 // A column released against a thin inclined plate (two spacings thick) and a wedge with a 20
 // degree tip pointing into the flow: the guard stops a run the moment a particle enters either
-// (or the bed), so a completed run with none inside them is a run without a leak. Walls taken from
-// the fluid run on relaxed water, as they must; their slip variants are left out: at 1 s adami-slip
-// had a particle 0.2 dx inside the plate's lower edge, and mdbc-slip left the density band in the
-// wedge's wake at t = 0.53 s (docs/geometry.md).
+// (or the bed), so a completed run with none inside them is a run without a leak. Adami's walls run
+// on relaxed water, as they must.
 TEST(ShapedRest, NoLeakThroughAThinPlateOrAnAcuteWedge) {
-  for (BoundaryKind walls : {BoundaryKind::Dynamic, BoundaryKind::Repulsive, BoundaryKind::AdamiNoSlip, BoundaryKind::ModifiedNoSlip}) {
+  for (BoundaryKind walls : {BoundaryKind::Dynamic, BoundaryKind::Repulsive, BoundaryKind::AdamiSlip, BoundaryKind::AdamiNoSlip}) {
     SCOPED_TRACE(to_name(kBoundaryNames, walls));
     CaseConfig c;
     c.tank = {1.6, 0.8, {{0, 0}, {0.8, 0}, {1.6, 0.1}}};
