@@ -324,12 +324,12 @@ void validate_dimension(const CaseConfig& c) {
 void validate_gate_and_physics(const CaseConfig& c) {
   if (c.gate) require(std::isfinite(c.gate->lift_speed) && c.gate->lift_speed > 0, "/gate/lift_speed", "must be > 0 (omit the gate to remove it at t = 0)");
   // mDBC walls are not yet right on shaped scenes: relaxed, they rest on a slope as Adami's do, but
-  // on the violent shaped cases measured mdbc-slip left the density band past a thin plate and a
-  // wedge at dx 0.01 m (t = 0.53 s) and over the CADAM sill's crest at dx 0.04 m (2.68 s), and
-  // mdbc-no-slip grew the energy past the guard's limit on the first (0.19 s from the lattice, 0.32 s
-  // relaxed) and left the band on the second (14.8 s); Adami's walls ran both (docs/geometry.md).
+  // past a thin plate and a 20-degree wedge at dx 0.01 m mdbc-slip let water into the wedge's tip
+  // (t = 0.755 s) and mdbc-no-slip grew the energy past the guard's limit (0.32 s), and over the
+  // CADAM sill at dx 0.04 m mdbc-no-slip left the density band at 14.25 s, where with a flat floor
+  // it runs the 40 s; Adami's walls ran both cases (docs/geometry.md).
   require(!shaped_geometry(c) || !modified_walls(c.schemes.boundary), "/schemes/boundary",
-          "mdbc walls are not yet right on a scene with a bed or polygons (they failed past a wedge and over a sill's crest): "
+          "mdbc walls are not yet right on a scene with a bed or polygons (they let water into a wedge's tip and failed over a sill): "
           "take dynamic, repulsive, or adami-slip or adami-no-slip with packing \"relaxed\"");
   // Adami's walls need the water relaxed there: at rest on a 1-in-2 slope at dx 0.01 m they read
   // 13 to 17 % over hydrostatic on the face from the lattice, within 1.1 % relaxed (docs/geometry.md).
