@@ -174,10 +174,30 @@ std::vector<Obstacle> read_obstacles(ObjectReader& root) {
     const std::string at = "/obstacles/" + std::to_string(i);
     ObjectReader r(obstacles[i], at);
     if (const json* outline = r.find("polygon")) {
-      for (const char* rect : {"x_min", "width", "height", "slots"})
-        if (r.find(rect)) throw CaseError(r.at(rect), "a polygon obstacle takes no rectangle fields");
+      for (const char* rect : {"x_min", "width", "height", "slots", "polyline", "thickness"})
+        if (r.find(rect)) throw CaseError(r.at(rect), "a polygon obstacle takes no rectangle or polyline fields");
       Obstacle o;
       o.outline = read_outline(*outline, r.at("polygon"), OutlineKind::Closed);
+      o.name = r.string("name", "");
+      r.finish();
+      list.push_back(std::move(o));
+      continue;
+    }
+    if (const json* line = r.find("polyline")) {  // a plate: the line and its thickness
+      for (const char* rect : {"x_min", "width", "height", "slots"})
+        if (r.find(rect)) throw CaseError(r.at(rect), "a polyline obstacle takes no rectangle fields");
+      Obstacle o;
+      o.polyline = read_outline(*line, r.at("polyline"), OutlineKind::Open);
+      o.thickness = r.required_number("thickness");
+      if (!(std::isfinite(o.thickness) && o.thickness > 0)) throw CaseError(r.at("thickness"), "must be > 0 (m)");
+      // What its outline needs: two points or more, each apart from the next (validate_case checks the rest).
+      if (o.polyline.size() < 2) throw CaseError(r.at("polyline"), "a plate's polyline needs at least two points");
+      for (std::size_t k = 0; k + 1 < o.polyline.size(); ++k)
+        if (norm(o.polyline[k + 1] - o.polyline[k]) < 1e-9 * std::max(1.0, norm(o.polyline[k])))
+          throw CaseError(r.at("polyline") + "/" + std::to_string(k), "repeats the next point");
+      if (const auto crossing = first_crossing(o.polyline, false))
+        throw CaseError(r.at("polyline") + "/" + std::to_string(crossing->second), "the polyline crosses itself");
+      o.outline = plate_outline(o.polyline, o.thickness);
       o.name = r.string("name", "");
       r.finish();
       list.push_back(std::move(o));
@@ -498,6 +518,12 @@ json case_to_json(const CaseConfig& c) {
   }
   if (!c.obstacles.empty()) {
     for (const auto& o : c.obstacles) {
+      if (!o.polyline.empty()) {
+        json pj{{"polyline", points_json(o.polyline)}, {"thickness", o.thickness}};
+        if (!o.name.empty()) pj["name"] = o.name;
+        j["obstacles"].push_back(pj);
+        continue;
+      }
       if (o.polygon()) {
         json pj{{"polygon", points_json(o.outline)}};
         if (!o.name.empty()) pj["name"] = o.name;

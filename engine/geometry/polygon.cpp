@@ -96,6 +96,13 @@ Path offset_to_right(const Path& p, bool closed, double distance) {
   return out;
 }
 
+Path plate_outline(const Path& polyline, double thickness) {
+  Path out = offset_to_right(polyline, false, 0.5 * thickness);
+  const Path left = offset_to_right(polyline, false, -0.5 * thickness);
+  out.insert(out.end(), left.rbegin(), left.rend());
+  return out;
+}
+
 Path sample_path(const Path& p, bool closed, double spacing) {
   Path out;
   const std::size_t n = edge_count(p, closed);

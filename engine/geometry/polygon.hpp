@@ -26,6 +26,11 @@ Point nearest_on_path(const Path& path, bool closed, Point p);
 // A vertex whose edges run back along each other (a turn of nearly 180 degrees) has no mitre:
 // it is moved square to its first edge.
 Path offset_to_right(const Path& path, bool closed, double distance);
+// A plate `thickness` thick along an open polyline (a baffle, a weir plate): the closed outline of
+// the polyline moved thickness/2 to its right, forward, then thickness/2 to its left, back; its
+// ends square to their edges. Edges 0 to n-2 are its right side, n-1 its far end, n to 2n-2 its
+// left side (backwards) and 2n-1 its near end, for a polyline of n points.
+Path plate_outline(const Path& polyline, double thickness);
 // Points along each edge in a whole number of equal steps, the nearest to `spacing` (a polygon
 // of whole spacings gives the lattice), vertices included once; an open path keeps its last vertex.
 Path sample_path(const Path& path, bool closed, double spacing);

@@ -112,6 +112,9 @@ const WaterBlock& reservoir(const CaseConfig& c) {
 }
 
 namespace {
+// The JSON field an obstacle's outline came from: "/polygon", or "/polyline" for a plate.
+std::string outline_field(const Obstacle& o) { return o.polyline.empty() ? "/polygon" : "/polyline"; }
+
 // Counts first: the checks below visit every entry (water blocks pairwise).
 void check_counts(const CaseConfig& c) {
   using L = CountLimits;
@@ -119,7 +122,8 @@ void check_counts(const CaseConfig& c) {
   require_count(c.obstacles.size(), L::max_obstacles, "/obstacles", "max_obstacles");
   for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
     require_count(c.obstacles[i].slots.size(), L::max_slots, idx("obstacles", i) + "/slots", "max_slots");
-    require_count(c.obstacles[i].outline.size(), L::max_outline_points, idx("obstacles", i) + "/polygon", "max_outline_points");
+    require_count(c.obstacles[i].outline.size(), L::max_outline_points, idx("obstacles", i) + outline_field(c.obstacles[i]),
+                  "max_outline_points (a plate's outline has two points a point of its polyline)");
   }
   require_count(c.tank.bed.size(), L::max_outline_points, "/tank/bed", "max_outline_points");
   std::size_t scene_points = c.tank.bed.size();
@@ -234,25 +238,32 @@ void validate_bed(const CaseConfig& c) {
 }
 
 // A polygon obstacle: simple, inside the tank, and at least a spacing thick everywhere, so that
-// its walls hold particles through it (a thinner part would let water through).
+// its walls hold particles through it (a thinner part would let water through). A plate's outline
+// is checked the same way, each fault named at the point of its polyline it comes from.
 void validate_polygons(const CaseConfig& c) {
   const double dx = c.resolution.dx, L = c.tank.length;
   for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
     const auto& o = c.obstacles[i];
     if (!o.polygon()) continue;
-    const auto at = idx("obstacles", i) + "/polygon";
+    const auto at = idx("obstacles", i) + outline_field(o);
     const auto& p = o.outline;
+    const std::size_t n = o.polyline.size();
+    // Outline vertex k of a plate lies beside polyline point k, or (on the way back) 2n - 1 - k.
+    auto vertex_at = [&](std::size_t k) { return at + "/" + std::to_string(n == 0 ? k : (k < n ? k : 2 * n - 1 - k)); };
+    if (n > 0) require(o.thickness >= dx * (1 - 1e-9), idx("obstacles", i) + "/thickness",
+                       "a plate must be at least one spacing thick (dx = " + printf_string("%g", dx) + " m) for its wall to hold particles");
     require(p.size() >= 3, at, "a polygon needs at least three vertices");
     for (std::size_t k = 0; k < p.size(); ++k) {
-      require(std::isfinite(p[k].x) && std::isfinite(p[k].y), at + "/" + std::to_string(k), "must be two finite numbers [x, y]");
-      require(p[k].x >= 2 * dx && p[k].x <= L - 2 * dx && p[k].y >= 0 && p[k].y <= c.tank.height, at + "/" + std::to_string(k),
+      require(std::isfinite(p[k].x) && std::isfinite(p[k].y), vertex_at(k), "must be two finite numbers [x, y]");
+      require(p[k].x >= 2 * dx && p[k].x <= L - 2 * dx && p[k].y >= 0 && p[k].y <= c.tank.height, vertex_at(k),
               "the obstacle must stand inside the tank, clear of the walls by two spacings");
-      require(norm(p[(k + 1) % p.size()] - p[k]) > 1e-9 * std::max(1.0, L), at + "/" + std::to_string(k), "repeats the next vertex");
+      require(norm(p[(k + 1) % p.size()] - p[k]) > 1e-9 * std::max(1.0, L), vertex_at(k), "repeats the next vertex");
     }
     if (const auto crossing = first_crossing(p, true))
-      throw CaseError(at + "/" + std::to_string(crossing->first),
-                      "the polygon intersects itself: its edge from vertex " + std::to_string(crossing->first) + " meets the edge from vertex " +
-                          std::to_string(crossing->second));
+      throw CaseError(vertex_at(crossing->first),
+                      n > 0 ? "the plate's outline crosses itself here (a turn too sharp for its thickness)"
+                            : "the polygon intersects itself: its edge from vertex " + std::to_string(crossing->first) + " meets the edge from vertex " +
+                                  std::to_string(crossing->second));
     // Moved half a spacing inwards, every edge must keep its direction and the outline stay
     // simple: else some part is under a spacing thick.
     Path clockwise(p.begin(), p.end());
@@ -264,7 +275,7 @@ void validate_polygons(const CaseConfig& c) {
       const bool folds = inner_crossing && inner_crossing->first == k;
       if (folds || dot(inner[n] - inner[k], clockwise[n] - clockwise[k]) <= 0) {
         const std::size_t original = signed_area(p) > 0 ? p.size() - 1 - k : k;
-        throw CaseError(at + "/" + std::to_string(original),
+        throw CaseError(vertex_at(original),
                         "the polygon is thinner than one spacing (dx = " + printf_string("%g", dx) +
                             " m) near this vertex: its wall cannot hold a particle there (make it thicker or dx finer)");
       }
@@ -296,7 +307,7 @@ void validate_dimension(const CaseConfig& c) {
   }
   for (std::size_t i = 0; i < c.obstacles.size(); ++i) {
     const Obstacle& o = c.obstacles[i];
-    require(!o.polygon(), idx("obstacles", i) + "/polygon", "a 3D obstacle is a box (polygons are 2D only)");
+    require(!o.polygon(), idx("obstacles", i) + outline_field(o), "a 3D obstacle is a box (polygons and plates are 2D only)");
     require(o.slots.empty(), idx("obstacles", i) + "/slots", "a 3D obstacle has no slots yet");
     require(across_ok(o.z_min, o.z_max), idx("obstacles", i) + "/z_range", "must lie across the tank, in [0, tank.width], at least one spacing wide");
   }

@@ -78,6 +78,10 @@ struct Obstacle {
   std::vector<Point> outline;  // non-empty: a polygon, and the rectangle's fields are unused
   std::string name;            // optional; face sensors may name it
   double z_min = 0, z_max = 0; // 3D: a box across [z_min, z_max] (both 0: the tank's whole width)
+  // A plate along an open polyline (the JSON's "polyline" and "thickness"): `outline` is then its
+  // plate_outline (engine/geometry/polygon.hpp), kept with the line it was made from for the echo.
+  std::vector<Point> polyline;
+  double thickness = 0;
   bool polygon() const { return !outline.empty(); }
 };
 

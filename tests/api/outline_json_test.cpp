@@ -4,6 +4,7 @@
 
 #include "api/json/case_json.hpp"
 #include "api/json/outline_json.hpp"
+#include "engine/scene/scene.hpp"
 
 namespace dambreak::api {
 namespace {
@@ -126,6 +127,58 @@ TEST(OutlineJson, WaterMayBeAPolygon) {
   c["water"][0].erase("depth");
   c["water"][0]["polygon"] = json::array({{0, 0}, {1.5, 0.3}, {1.5, 0}, {0, 0.3}});
   EXPECT_EQ(field_of_error(c), "/water/0/polygon/0");  // crosses itself
+}
+
+// A plate along an open polyline (a baffle, a weir plate): its outline is the line moved half its
+// thickness to each side, so a straight vertical plate is the rectangle, to the last particle; a
+// bent one has mitred corners; it round-trips; each fault is refused at the polyline's point.
+TEST(OutlineJson, APlateAlongAPolylineIsItsOutline) {
+  json plate = sill_case(kBed, kWedge);
+  plate["obstacles"][0] = {{"polyline", {{0.8, 0.05}, {0.8, 0.35}}}, {"thickness", 0.04}, {"name", "baffle"}};
+  const CaseConfig parsed = parse_and_validate_case(plate);
+  const Path rectangle{{0.82, 0.05}, {0.82, 0.35}, {0.78, 0.35}, {0.78, 0.05}};  // right side up, left side down
+  ASSERT_EQ(parsed.obstacles[0].outline.size(), rectangle.size());
+  for (std::size_t k = 0; k < rectangle.size(); ++k) {
+    EXPECT_NEAR(parsed.obstacles[0].outline[k].x, rectangle[k].x, 1e-12) << k;
+    EXPECT_NEAR(parsed.obstacles[0].outline[k].y, rectangle[k].y, 1e-12) << k;
+  }
+  json polygon = sill_case(kBed, kWedge);
+  polygon["obstacles"][0] = {{"polygon", json::array({{0.82, 0.05}, {0.82, 0.35}, {0.78, 0.35}, {0.78, 0.05}})}, {"name", "baffle"}};
+  const Scene from_plate = build_scene(parsed), from_polygon = build_scene(parse_and_validate_case(polygon));
+  ASSERT_EQ(from_plate.walls.size(), from_polygon.walls.size());
+  ASSERT_EQ(from_plate.fluid.size(), from_polygon.fluid.size());
+  for (Eigen::Index i = 0; i < from_plate.walls.x.size(); ++i) {
+    ASSERT_NEAR(from_plate.walls.x[i], from_polygon.walls.x[i], 1e-12) << i;
+    ASSERT_NEAR(from_plate.walls.y[i], from_polygon.walls.y[i], 1e-12) << i;
+  }
+  const json echo = case_to_json(parsed);
+  EXPECT_EQ(echo["obstacles"][0]["polyline"], json::array({{0.8, 0.05}, {0.8, 0.35}}));
+  EXPECT_EQ(echo["obstacles"][0]["thickness"], 0.04);
+  EXPECT_EQ(case_to_json(parse_and_validate_case(echo)), echo);
+  // A weir plate bent at a right angle: a mitred outer corner 0.02 m out along the bisector.
+  plate["obstacles"][0] = {{"polyline", {{"csv", "0.6,0.05\n0.6,0.3\n0.9,0.3\n"}}}, {"thickness", 0.04}};
+  const Path bent = parse_and_validate_case(plate).obstacles[0].outline;
+  ASSERT_EQ(bent.size(), 6u);
+  EXPECT_NEAR(bent[1].x, 0.62, 1e-12);
+  EXPECT_NEAR(bent[1].y, 0.28, 1e-12);  // the inner corner
+  EXPECT_NEAR(bent[4].x, 0.58, 1e-12);
+  EXPECT_NEAR(bent[4].y, 0.32, 1e-12);  // the outer corner
+  auto with_plate = [&](json line, json thickness) {
+    json c = sill_case(kBed, kWedge);
+    c["obstacles"][0] = {{"polyline", std::move(line)}, {"thickness", std::move(thickness)}};
+    return field_of_error(c);
+  };
+  const json straight = json::array({{0.8, 0.05}, {0.8, 0.35}});
+  EXPECT_EQ(with_plate(straight, 0.0), "/obstacles/0/thickness");
+  EXPECT_EQ(with_plate(straight, 0.01), "/obstacles/0/thickness");  // under the spacing, 0.02 m
+  EXPECT_EQ(with_plate(json::array({{0.8, 0.05}}), 0.04), "/obstacles/0/polyline");
+  EXPECT_EQ(with_plate(json::array({{0.8, 0.05}, {0.8, 0.05}, {0.8, 0.3}}), 0.04), "/obstacles/0/polyline/0");
+  EXPECT_EQ(with_plate(json::array({{0.6, 0.1}, {0.9, 0.3}, {0.9, 0.1}, {0.6, 0.3}}), 0.04), "/obstacles/0/polyline/2");  // crosses itself
+  EXPECT_EQ(with_plate(json::array({{0.02, 0.1}, {0.4, 0.1}}), 0.04), "/obstacles/0/polyline/0");  // in the wall
+  EXPECT_EQ(with_plate(json::array({{0.6, 0.1}, {0.9, 0.1}, {0.6, 0.12}}), 0.04).rfind("/obstacles/0/polyline/", 0), 0u);  // folds back
+  json both = plate;
+  both["obstacles"][0]["polygon"] = kWedge;
+  EXPECT_EQ(field_of_error(both), "/obstacles/0/polyline");
 }
 
 TEST(OutlineJson, CsvAllowsOneHeaderAndCommentsOnly) {
