@@ -190,13 +190,12 @@ std::vector<Obstacle> read_obstacles(ObjectReader& root) {
       o.polyline = read_outline(*line, r.at("polyline"), OutlineKind::Open);
       o.thickness = r.required_number("thickness");
       if (!(std::isfinite(o.thickness) && o.thickness > 0)) throw CaseError(r.at("thickness"), "must be > 0 (m)");
-      // What its outline needs: two points or more, each apart from the next (validate_case checks the rest).
+      // What its outline needs: two points or more, each apart from the next. validate_case checks
+      // the rest on the outline, after the point counts (a crossing costs the square of the points).
       if (o.polyline.size() < 2) throw CaseError(r.at("polyline"), "a plate's polyline needs at least two points");
       for (std::size_t k = 0; k + 1 < o.polyline.size(); ++k)
         if (norm(o.polyline[k + 1] - o.polyline[k]) < 1e-9 * std::max(1.0, norm(o.polyline[k])))
           throw CaseError(r.at("polyline") + "/" + std::to_string(k), "repeats the next point");
-      if (const auto crossing = first_crossing(o.polyline, false))
-        throw CaseError(r.at("polyline") + "/" + std::to_string(crossing->second), "the polyline crosses itself");
       o.outline = plate_outline(o.polyline, o.thickness);
       o.name = r.string("name", "");
       r.finish();
