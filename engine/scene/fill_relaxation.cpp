@@ -46,12 +46,18 @@ RelaxationReport relax(std::vector<Point>& pts, const std::vector<Point>& fixed,
                        const std::function<bool(std::size_t, Point, Point)>& allowed) {
   RelaxationReport report;
   if (pts.empty()) return report;
-  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
-  for (const std::vector<Point>* set : {static_cast<const std::vector<Point>*>(&pts), &fixed})
-    for (const Point& p : *set) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  // The box the fluid may reach, and the fixed points within a kernel's support of it: the walls
+  // of a tall or long tank far from the water are left out of the bins.
   const double support = kernel.support, r2max = support * support, volume = s.dx * s.dx;
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+  for (const Point& p : pts) x0 = std::min(x0, p.x), y0 = std::min(y0, p.y), x1 = std::max(x1, p.x), y1 = std::max(y1, p.y);
+  const double grow = support + s.max_travel * s.dx;
+  x0 -= grow, y0 -= grow, x1 += grow, y1 += grow;
+  std::vector<Point> near;
+  for (const Point& p : fixed)
+    if (p.x >= x0 && p.x <= x1 && p.y >= y0 && p.y <= y1) near.push_back(p);
   Bins still(x0, y0, x1, y1, support), moving(x0, y0, x1, y1, support);
-  still.fill(fixed);
+  still.fill(near);
   const std::vector<Point> start = pts;
   std::vector<Point> grad(pts.size());
   // The kernel sum's gradient at each fluid particle, h sum_j V_j grad W_ij (dimensionless), and its root mean square.
@@ -68,7 +74,7 @@ RelaxationReport relax(std::vector<Point>& pts, const std::vector<Point>& fixed,
         g = g + d * (kernel.grad_factor(r2) * volume);
       };
       moving.around(pi, [&](std::size_t j) { add(pts[j]); });
-      still.around(pi, [&](std::size_t j) { add(fixed[j]); });
+      still.around(pi, [&](std::size_t j) { add(near[j]); });
       grad[i] = g * s.h;
       sum2 += dot(grad[i], grad[i]);
     }
