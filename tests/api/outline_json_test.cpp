@@ -4,6 +4,7 @@
 
 #include "api/json/case_json.hpp"
 #include "api/json/outline_json.hpp"
+#include "api/json/result_json.hpp"
 #include "engine/scene/scene.hpp"
 
 namespace dambreak::api {
@@ -179,6 +180,26 @@ TEST(OutlineJson, APlateAlongAPolylineIsItsOutline) {
   json both = plate;
   both["obstacles"][0]["polygon"] = kWedge;
   EXPECT_EQ(field_of_error(both), "/obstacles/0/polyline");
+}
+
+// Relaxed packing (resolution.packing) is echoed, and the result's stats say what it did; a scene
+// of rectangles on the lattice says nothing of it.
+TEST(OutlineJson, RelaxedPackingIsEchoedAndReported) {
+  json c = sill_case(kBed, kWedge);
+  c["resolution"]["packing"] = "relaxed";
+  const CaseConfig parsed = parse_and_validate_case(c);
+  EXPECT_EQ(case_to_json(parsed)["resolution"]["packing"], "relaxed");
+  RunStats stats;
+  stats.scene = build_scene(parsed).summary;
+  const json packing = stats_json(stats)["scene"]["packing"];
+  EXPECT_EQ(packing["iterations"], 200);
+  EXPECT_GT(packing["moved"].get<int>(), 0);
+  EXPECT_GT(packing["largest_move"].get<double>(), 0.0);
+  EXPECT_LE(packing["largest_move"].get<double>(), 0.02 * (1 + 1e-9));  // at most a spacing from its start
+  EXPECT_LT(packing["residual_after"].get<double>(), packing["residual_before"].get<double>());
+  RunStats lattice;
+  lattice.scene = build_scene(parse_and_validate_case(sill_case(kBed, kWedge))).summary;
+  EXPECT_FALSE(stats_json(lattice)["scene"].contains("packing"));
 }
 
 TEST(OutlineJson, CsvAllowsOneHeaderAndCommentsOnly) {
