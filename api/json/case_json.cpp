@@ -158,7 +158,10 @@ std::vector<WaterBlock> read_water(ObjectReader& root) {
     // the height of the surface above y = 0.
     const bool level = r.find("level") != nullptr;
     if (level && r.find("depth")) throw CaseError(r.at("level"), "give either depth or level, not both");
-    WaterBlock w{r.required_number("x_min"), r.required_number("x_max"), level ? r.required_number("level") : r.required_number("depth")};
+    WaterBlock w;
+    w.x_min = r.required_number("x_min");
+    w.x_max = r.required_number("x_max");
+    w.depth = level ? r.required_number("level") : r.required_number("depth");
     read_velocity(r, w);
     read_z_range(r, w.z_min, w.z_max);
     r.finish();
@@ -202,7 +205,11 @@ std::vector<Obstacle> read_obstacles(ObjectReader& root) {
       list.push_back(std::move(o));
       continue;
     }
-    Obstacle o{r.required_number("x_min"), r.required_number("width"), r.required_number("height"), {}, {}, r.string("name", "")};
+    Obstacle o;
+    o.x_min = r.required_number("x_min");
+    o.width = r.required_number("width");
+    o.height = r.required_number("height");
+    o.name = r.string("name", "");
     const json& slots = r.array("slots", kEmptyArray);
     for (std::size_t k = 0; k < slots.size(); ++k) {
       ObjectReader s(slots[k], at + "/slots/" + std::to_string(k));
@@ -296,7 +303,10 @@ void read_output(OutputKind kind, ObjectReader& q, Outputs& o) {
     }
     case OutputKind::WallPressure: {
       const WallSide w = read_wall(q);
-      WallPressureOutput out{w, numbers(q.array("y", kEmptyArray), q.at("y")), schedule(q)};
+      WallPressureOutput out;
+      out.wall = w;
+      out.y = numbers(q.array("y", kEmptyArray), q.at("y"));
+      out.when = schedule(q);
       out.diameter = q.number("diameter", 0.0);
       out.cutoff_hz = q.number("cutoff_hz", 0.0);
       if (q.find("placement")) out.placement = q.choice("placement", kSensorPlacementNames, SensorPlacement::Face);
@@ -394,9 +404,9 @@ CaseConfig parse_case(const json& body) {
   c.obstacles = read_obstacles(root);
   c.gate = optional_object<Gate>(root, "gate", [](ObjectReader& r) { return Gate{r.required_number("lift_speed")}; });
   if (auto res = optional_object<Resolution>(root, "resolution", [](ObjectReader& r) {
-        Resolution res{r.required_number("dx"), r.number("h_over_dx", 1.4)};
-        res.packing = r.choice("packing", kPackingNames, res.packing);
-        return res;
+        Resolution read{r.required_number("dx"), r.number("h_over_dx", 1.4)};
+        read.packing = r.choice("packing", kPackingNames, read.packing);
+        return read;
       }))
     c.resolution = *res;
   else
