@@ -1,7 +1,8 @@
 #pragma once
 // Modified dynamic boundary conditions (mDBC; English, Dominguez, Vacondio, Crespo, Stansby,
 // Lind, Chiapponi & Gomez-Gesteira 2022, Comp. Part. Mech. 9:1-15). Each wall particle b takes
-// the state of the fluid at its ghost node g, mirrored across the wall face:
+// the state of the fluid at its ghost node g, mirrored across the wall face (in 3D the same with
+// z: a 4 x 4 system, and the velocity mirrored with vz; a 3D wall rests):
 //   density: first-order kernel-corrected interpolation at g (Liu & Liu 2006),
 //     [ sum V W      sum V dx W      sum V dy W    ] [rho_g    ]   [ sum m W    ]
 //     [ sum V W,x    sum V dx W,x    sum V dy W,x  ] [rho_g,x  ] = [ sum m W,x  ]   dx = x_j - x_g
@@ -23,7 +24,7 @@ struct ModifiedBoundary {
   double rho0 = 1000;
   double determinant_floor = 1e-3;
 
-  // Sets walls.rho and walls.vx, walls.vy (the velocity the pair terms see) from the fluid;
+  // Sets walls.rho and walls.vx, walls.vy (and vz in 3D: the velocity the pair terms see) from the fluid;
   // motion_vx, motion_vy are the walls' own velocities. fluid.volume must be current.
   void extrapolate(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& fluid_cells,
                    ParticleStore& walls, const Field& motion_vx, const Field& motion_vy, ThreadTeam* team = nullptr) const;

@@ -311,8 +311,8 @@ void validate_dimension(const CaseConfig& c) {
     require(o.slots.empty(), idx("obstacles", i) + "/slots", "a 3D obstacle has no slots yet");
     require(across_ok(o.z_min, o.z_max), idx("obstacles", i) + "/z_range", "must lie across the tank, in [0, tank.width], at least one spacing wide");
   }
-  require(c.schemes.boundary == BoundaryKind::Dynamic || adami_walls(c.schemes.boundary), "/schemes/boundary",
-          "3D walls are dynamic or adami so far (mdbc and repulsive walls are 2D only)");
+  require(c.schemes.boundary != BoundaryKind::Repulsive, "/schemes/boundary",
+          "3D walls are dynamic, mdbc or adami (the repulsive line is 2D only)");
   // Measured on SPHERIC test 2 at dx 0.02 m: without shifting, the water turning round the box's
   // vertical edges was drawn in through its front face beside them (t = 0.48 s with the Riemann
   // term, 0.51 s with the central one); with Fickian shifting it ran to 0.6 s, none lost.

@@ -179,7 +179,8 @@ TEST(CaseJson, ThreeDimensionalCasesNameTheirFields) {
   EXPECT_EQ(with("/water/0/z_range", json{0.2, 0.4}), "/water/0/z_range");  // beyond the width
   EXPECT_EQ(with("/water/0/z_range", json{0.2, 0.1}), "/water/0/z_range");
   EXPECT_EQ(with("/obstacles/0/z_range", json{0.1}), "/obstacles/0/z_range");
-  EXPECT_EQ(with("/schemes", json{{"boundary", "mdbc-slip"}}), "/schemes/boundary");
+  EXPECT_EQ(with("/schemes", json{{"boundary", "mdbc-slip"}}), "(accepted)");  // mDBC's walls run in 3D
+  EXPECT_EQ(with("/schemes", json{{"boundary", "mdbc-no-slip"}}), "(accepted)");
   EXPECT_EQ(with("/schemes", json{{"boundary", "repulsive"}}), "/schemes/boundary");
   EXPECT_EQ(with("/schemes", json{{"boundary", "adami-slip"}}), "/schemes/shifting");  // round a box, with shifting only
   EXPECT_EQ(with("/schemes", json{{"boundary", "adami-slip"}, {"shifting", "fickian"}}), "(accepted)");  // Adami's walls run in 3D

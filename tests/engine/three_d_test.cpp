@@ -49,16 +49,31 @@ Hydrostatic pressure_at(const Simulation& sim, double y) {
 
 void expect_at_rest(CaseConfig c) {
   Simulation sim(c);
-  const RunResult r = sim.run();
+  // The two bands' pressures averaged over the second half of the run, every 0.02 s: a snapshot
+  // carries the tank's acoustic sloshing (about +-4 % at a band of 36 particles).
+  Hydrostatic low, high;
+  int samples = 0;
+  double next_sample = 0.5 * c.time.end;
+  while (sim.step())
+    if (sim.time() >= next_sample) {
+      const Hydrostatic l = pressure_at(sim, 0.05), h = pressure_at(sim, 0.13);
+      low.measured += l.measured, low.expected += l.expected, high.measured += h.measured, high.expected += h.expected;
+      low.particles = std::min(low.particles ? low.particles : l.particles, l.particles), ++samples;
+      next_sample += 0.02;
+    }
+  const RunResult r = sim.result();
   ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
+  ASSERT_GT(samples, 10);
+  for (Hydrostatic* band : {&low, &high}) band->measured /= samples, band->expected /= samples;
   const ParticleStore& f = sim.fluid();
   ASSERT_EQ(f.dimension(), 3);
   const double scale = std::sqrt(c.physics.gravity * c.water[0].depth);
   double vmax = 0;
   for (Eigen::Index i = 0; i < f.x.size(); ++i) vmax = std::max(vmax, std::sqrt(f.vx[i] * f.vx[i] + f.vy[i] * f.vy[i] + f.vz[i] * f.vz[i]));
   EXPECT_LT(vmax / scale, 0.02) << "max speed " << vmax << " m/s";
-  const Hydrostatic low = pressure_at(sim, 0.05), high = pressure_at(sim, 0.13);
   ASSERT_GT(low.particles, 20);
+  std::printf("3D at rest: 0.05 m up %.4f of hydrostatic, gradient %.4f of rho0 g, fastest %.2e sqrt(gH)\n", low.measured / low.expected,
+              (low.measured - high.measured) / (0.08 * c.physics.rho0 * c.physics.gravity), vmax / scale);
   EXPECT_NEAR(low.measured / low.expected, 1.0, 0.02) << low.measured << " Pa against " << low.expected;
   EXPECT_NEAR((low.measured - high.measured) / (0.08 * c.physics.rho0 * c.physics.gravity), 1.0, 0.03);
   EXPECT_NEAR(f.y.maxCoeff() + 0.5 * c.resolution.dx, c.water[0].depth, 0.005);
@@ -90,6 +105,19 @@ CaseConfig on_adami_slip_walls(CaseConfig c) {
 }
 
 TEST(ThreeD, BoxTankStaysAtRestOnAdamiSlipWalls) { expect_at_rest(on_adami_slip_walls(box_tank(0.3, 0.2, 0.2, 0.02))); }
+
+// mDBC's walls (English et al. 2022) in 3D: each wall particle takes the fluid's density at its
+// ghost node mirrored across its face, edge or corner, from a 4 x 4 kernel-corrected system.
+CaseConfig on_modified_walls(CaseConfig c, BoundaryKind walls) {
+  c.schemes.boundary = walls;
+  return c;
+}
+TEST(ThreeD, BoxTankStaysAtRestOnModifiedSlipWalls) {
+  expect_at_rest(on_modified_walls(box_tank(0.3, 0.2, 0.2, 0.02), BoundaryKind::ModifiedSlip));
+}
+TEST(ThreeD, BoxTankStaysAtRestOnModifiedNoSlipWalls) {
+  expect_at_rest(on_modified_walls(box_tank(0.3, 0.2, 0.2, 0.02), BoundaryKind::ModifiedNoSlip));
+}
 
 // Water at rest round a box on walls taken from the fluid stays at rest. Each of the box's wall
 // particles in a convex edge once pointed at one of its two faces, and the contact spring and the
@@ -257,6 +285,15 @@ TEST(ThreeD, DamBreakBetweenSlipSideWallsIsThe2DSlice) {
   // within 0.0014 m (0.0085 m between dynamic side walls).
   EXPECT_LT(gaps.front, 0.03) << "front";
   EXPECT_LT(gaps.depth, 0.003) << "depth";
+}
+
+// mDBC's slip walls in both runs. Measured: the front within 0.024 m, the depths within 0.0070 m,
+// all of it at the far gauge at t = 0.2 s, 0.14 m behind the tongue's tip, where the depth rises
+// steeply along x (0.079 m in 2D, 0.086 in 3D); elsewhere within 0.0013 m, as Adami's walls.
+TEST(ThreeD, DamBreakBetweenModifiedSlipSideWallsIsThe2DSlice) {
+  const SliceGaps gaps = gaps_to_the_2d_slice(BoundaryKind::ModifiedSlip);
+  EXPECT_LT(gaps.front, 0.03) << "front";
+  EXPECT_LT(gaps.depth, 0.01) << "depth";
 }
 
 // The scene holds what the case asks for: the fluid lattice and five wall faces as thick as the
