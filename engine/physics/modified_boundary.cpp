@@ -43,6 +43,16 @@ GhostSums<Kernel::kDimension> sum_at(const Kernel& k, double gx, double gy, doub
   return s;
 }
 
+// Whether any fluid particle lies within the kernel's support of (x, y, z): a wall particle none
+// reaches is read by no pair term, and its state need not be taken from the fluid. (The third
+// layer of a wall, 2.5 dx behind its face, has its ghost node deep in the water but no fluid
+// particle within 2h = 2.8 dx of itself.)
+bool fluid_within(double support2, double x, double y, double z, const ParticleStore& f, const CellList& cells) {
+  bool any = false;
+  for_each_particle_near(f, cells, x, y, z, [&](std::int32_t, double, double, double, double r2) { any = any || r2 < support2; });
+  return any;
+}
+
 }  // namespace
 
 void ModifiedBoundary::extrapolate(KernelKind kernel, double h, const ParticleStore& fluid, const CellList& fluid_cells,
@@ -56,7 +66,8 @@ void ModifiedBoundary::extrapolate(KernelKind kernel, double h, const ParticleSt
       // 3D walls rest (a 3D case has no gate): their own vz is 0.
       walls.vx[i] = motion_vx[i], walls.vy[i] = motion_vy[i];
       if constexpr (D == 3) walls.vz[i] = 0;
-      if (len == 0) {  // no face water can touch
+      if (len == 0 || !fluid_within(k.support * k.support, walls.x[i], walls.y[i], D == 3 ? walls.z[i] : 0.0, fluid, fluid_cells)) {
+        // no face water can touch, or no water near
         walls.rho[i] = rho0;
         return;
       }
