@@ -52,7 +52,9 @@ dambreak_test(api/case_json_test)
 dambreak_test(api/outline_json_test)
 target_compile_definitions(case_json_test PRIVATE DAMBREAK_PRESET_DIR="${PROJECT_SOURCE_DIR}/api/presets/cases")
 dambreak_test(engine/rest_tank_test)
-dambreak_test(engine/three_d_test)
+# The rest tanks on mDBC walls (about 200 s each under ASan): the sanitizers run 3D mDBC walls in
+# the dam break between their slip side walls.
+dambreak_test(engine/three_d_test LONG "ThreeD.BoxTankStaysAtRestOnModifiedSlipWalls:ThreeD.BoxTankStaysAtRestOnModifiedNoSlipWalls")
 dambreak_test(engine/no_penetration_test)
 dambreak_test(engine/overtopping_test)
 dambreak_test(engine/dam_break_test LONG DamBreak.BuchnerP1AndP2OnTheFaceOfModifiedWalls)
