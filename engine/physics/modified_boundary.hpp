@@ -8,7 +8,7 @@
 //     [ sum V W,x    sum V dx W,x    sum V dy W,x  ] [rho_g,x  ] = [ sum m W,x  ]   dx = x_j - x_g
 //     [ sum V W,y    sum V dx W,y    sum V dy W,y  ] [rho_g,y  ]   [ sum m W,y  ]
 //     rho_b = rho_g + (x_b - x_g) . grad rho_g; the Shepard value sum m W / sum V W where the
-//     matrix is near singular (|det| < 1e-3, as DualSPHysics), rho0 where no fluid is near g;
+//     matrix is near singular (|det| < 1e-3, as DualSPHysics), rho0 where no fluid is near g, or none within the support of b (then no pair term reads b);
 //     never below rho0 (walls do not pull on the fluid);
 //   velocity, for the pair terms only: the wall's own normal motion, and the fluid's tangential
 //     velocity at g (slip) or its mirror image (no-slip, the wall's velocity at the face).
