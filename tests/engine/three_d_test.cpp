@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "engine/observe/field_samplers.hpp"
 #include "engine/physics/pair_terms.hpp"
@@ -51,14 +52,17 @@ void expect_at_rest(CaseConfig c) {
   Simulation sim(c);
   // The two bands' pressures averaged over the second half of the run, every 0.02 s: a snapshot
   // carries the tank's acoustic sloshing (about +-4 % at a band of 36 particles).
-  Hydrostatic low, high;
+  Hydrostatic low, high;  // sums over the samples, then their means; particles: the fewest a sample
+  low.particles = high.particles = std::numeric_limits<int>::max();
+  auto add = [](Hydrostatic& band, const Hydrostatic& sample) {
+    band.measured += sample.measured, band.expected += sample.expected;
+    band.particles = std::min(band.particles, sample.particles);
+  };
   int samples = 0;
   double next_sample = 0.5 * c.time.end;
   while (sim.step())
     if (sim.time() >= next_sample) {
-      const Hydrostatic l = pressure_at(sim, 0.05), h = pressure_at(sim, 0.13);
-      low.measured += l.measured, low.expected += l.expected, high.measured += h.measured, high.expected += h.expected;
-      low.particles = std::min(low.particles ? low.particles : l.particles, l.particles), ++samples;
+      add(low, pressure_at(sim, 0.05)), add(high, pressure_at(sim, 0.13)), ++samples;
       next_sample += 0.02;
     }
   const RunResult r = sim.result();
