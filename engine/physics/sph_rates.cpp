@@ -21,7 +21,7 @@ SphRates::SphRates(const CaseConfig& cfg, double wall_spacing, FluidLanes lanes,
       precision_(cfg.schemes.pair_precision),
       riemann_(cfg.schemes.pressure == PressureKind::Riemann),
       twin_lanes_(lanes == FluidLanes::TwoWhereAvailable && precision_ == PairPrecision::Single && kernel_ == KernelKind::WendlandC2 &&
-                  !riemann_ && twin_lanes_available()),
+                  twin_lanes_available()),
       eos_{cfg.physics.rho0, sound_speed(cfg), cfg.physics.gamma},
       gravity_(cfg.physics.gravity),
       team_(team) {
@@ -159,7 +159,7 @@ DAMBREAK_VECTOR_CLONES SphRates::BlockMaxima SphRates::sum_fluid_pairs(const Ker
   const PairConstantsOf<Real> fluid_pair = pair_.as<Real>();
   bool twins = false;  // the block's pairs summed two particles a register (twin_pair_terms.hpp)
 #if DAMBREAK_TWIN_LANES
-  if constexpr (std::is_same_v<Real, float> && std::is_same_v<Kernel, WendlandC2Kernel<D>> && kDiffusion != Diffusion::Riemann) {
+  if constexpr (std::is_same_v<Real, float> && std::is_same_v<Kernel, WendlandC2Kernel<D>>) {
     if (twin_lanes_ && fluid_source.n >= kLanes) {
       maxima = sum_twin_fluid_pairs<kDiffusion, kLaminar, D>(k, fluid, fluid_source, fluid_cells, u);
       twins = true;

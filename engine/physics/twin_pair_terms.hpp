@@ -117,7 +117,9 @@ DAMBREAK_TWIN_INLINE TwinTotals twin_totals(const TwinSums& s) {
 // in D dimensions (in 3D every vector has its z component, as in add_pair_terms).
 // The terms of add_pair_terms (pair_terms.hpp): continuity and momentum (paper eqs. 7-8), Monaghan's
 // viscosity (eq. 6) or the laminar term (Lo & Shao 2002), and the density diffusion (Molteni &
-// Colagrossi 2009; Fourtakas et al. 2019 less the hydrostatic part).
+// Colagrossi 2009; Fourtakas et al. 2019 less the hydrostatic part); with Diffusion::Riemann the
+// Riemann solver's momentum term and pressure jump (Zhang, Hu & Adams 2017) in place of the
+// viscosity and the diffusion, as add_pair_terms has them with kRiemann.
 template <Diffusion kDiffusion, bool kLaminar, int D>
 DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2Kernel<D>& k, const PairConstantsOf<float>& pc, const TwinI& pi,
                                               const PairSource<float>& s, IndexRange r, std::int32_t i1_from, TwinSums& out,
@@ -130,6 +132,8 @@ DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2Kernel<D>& k, cons
   const __m512 one = _mm512_set1_ps(1.0f), zero = _mm512_setzero_ps();
   const __m512 half_inv_h = _mm512_set1_ps(static_cast<float>(k.half_inv_h)), grad_scale = _mm512_set1_ps(static_cast<float>(k.grad_scale));
   const __m512 eta2 = _mm512_set1_ps(pc.eta2), h = _mm512_set1_ps(pc.h);
+  constexpr bool kRiemann = kDiffusion == Diffusion::Riemann;
+  [[maybe_unused]] const __m512 p_i = _mm512_mul_ps(pi.p_over_rho2, _mm512_mul_ps(pi.rho, pi.rho));  // kRiemann: p_i
   for (std::int32_t b = r.begin; b < r.end; b += kLanes) {
     const std::int32_t first = std::min(b, s.n - kLanes);
     const __m512 dx = _mm512_sub_ps(pi.x, load_twice(s.x + first)), dy = _mm512_sub_ps(pi.y, load_twice(s.y + first));
@@ -144,7 +148,8 @@ DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2Kernel<D>& k, cons
     if ((_mm512_cmp_ps_mask(r2, skip_beyond2, _CMP_LT_OQ) & live) == 0) continue;  // no neighbour of either in this chunk
     const __mmask16 inside = live & _mm512_cmp_ps_mask(r2, support2, _CMP_LT_OQ);
     // grad_i W_ij = f (x_i - x_j), f = grad_scale (1 - q/2)^3 (wendland_c2.hpp), zero outside.
-    const __m512 sk = _mm512_fnmadd_ps(half_inv_h, _mm512_sqrt_ps(_mm512_min_ps(r2, support2)), one);
+    const __m512 r = _mm512_sqrt_ps(_mm512_min_ps(r2, support2));  // r where f is not zero
+    const __m512 sk = _mm512_fnmadd_ps(half_inv_h, r, one);
     const __m512 f = _mm512_maskz_mul_ps(inside, _mm512_mul_ps(grad_scale, sk), _mm512_mul_ps(sk, sk));
     const __m512 dvx = _mm512_sub_ps(pi.vx, load_twice(s.vx + first)), dvy = _mm512_sub_ps(pi.vy, load_twice(s.vy + first));
     __m512 vr = _mm512_fmadd_ps(dvx, dx, _mm512_mul_ps(dvy, dy)), dvz = zero;
@@ -153,16 +158,25 @@ DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2Kernel<D>& k, cons
     const __m512 r2e = _mm512_add_ps(r2, eta2), rho_sum = _mm512_add_ps(pi.rho, rho_j);
     const __m512 inv = _mm512_div_ps(one, _mm512_mul_ps(r2e, rho_sum)), inv_r2e = _mm512_mul_ps(inv, rho_sum);
     const __m512 mu = _mm512_mul_ps(_mm512_mul_ps(h, vr), inv_r2e);
-    __m512 visc = zero, lam = zero;
+    [[maybe_unused]] __m512 visc = zero, lam = zero;
     if constexpr (kLaminar) {
       lam = _mm512_mul_ps(_mm512_mul_ps(_mm512_set1_ps(pc.four_nu), f), _mm512_mul_ps(r2, inv));
-    } else {  // Pi_ij where the pair approaches (v_ij . x_ij < 0)
+    } else if constexpr (!kRiemann) {  // Pi_ij where the pair approaches (v_ij . x_ij < 0)
       const __m512 c_mean = _mm512_mul_ps(_mm512_set1_ps(0.5f), _mm512_add_ps(pi.c, load_twice(s.c + first)));
       const __m512 alpha_c_mu = _mm512_mul_ps(_mm512_set1_ps(pc.alpha), _mm512_mul_ps(c_mean, mu));
       const __m512 pi_ij = _mm512_fmsub_ps(_mm512_set1_ps(pc.beta), _mm512_mul_ps(mu, mu), alpha_c_mu);  // beta mu^2 - alpha c mu
       visc = _mm512_maskz_mul_ps(_mm512_cmp_ps_mask(vr, zero, _CMP_LT_OQ), _mm512_mul_ps(pi_ij, _mm512_set1_ps(2.0f)), _mm512_mul_ps(inv, r2e));
     }
-    const __m512 force = _mm512_mul_ps(_mm512_add_ps(_mm512_add_ps(pi.p_over_rho2, load_twice(s.p_rho2 + first)), visc), f);
+    __m512 force, p_j = zero;  // a_i -= m_j force x_ij, a_j += m_i force x_ij
+    if constexpr (kRiemann) {  // 2 P* / (rho_i rho_j), 2 P* = p_i + p_j + rho0 c0 beta U
+      p_j = _mm512_mul_ps(load_twice(s.p_rho2 + first), _mm512_mul_ps(rho_j, rho_j));
+      const __m512 closing = _mm512_div_ps(_mm512_sub_ps(zero, vr), _mm512_max_ps(r, _mm512_set1_ps(pc.eta)));
+      const __m512 limiter = _mm512_min_ps(one, _mm512_mul_ps(_mm512_mul_ps(_mm512_set1_ps(3.0f), _mm512_max_ps(closing, zero)), _mm512_set1_ps(pc.inv_c0)));
+      const __m512 p_star2 = _mm512_fmadd_ps(_mm512_mul_ps(_mm512_set1_ps(pc.rho0_c0), limiter), closing, _mm512_add_ps(p_i, p_j));
+      force = _mm512_mul_ps(_mm512_div_ps(p_star2, _mm512_mul_ps(pi.rho, rho_j)), f);
+    } else {
+      force = _mm512_mul_ps(_mm512_add_ps(_mm512_add_ps(pi.p_over_rho2, load_twice(s.p_rho2 + first)), visc), f);
+    }
     const __m512 m_j = load_twice(s.mass + first), vol_j = load_twice(s.volume + first);
     const __m512 mf_j = _mm512_mul_ps(m_j, force);
     out.ax = _mm512_fnmadd_ps(mf_j, dx, out.ax);
@@ -179,7 +193,12 @@ DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2Kernel<D>& k, cons
     out.drho = _mm512_fmadd_ps(_mm512_mul_ps(pi.rho, vol_j), fvr, out.drho);
     __m512 drho_j = _mm512_mul_ps(_mm512_mul_ps(rho_j, pi.volume), fvr);
     out.mu_max = _mm512_max_ps(out.mu_max, _mm512_maskz_mov_ps(inside, _mm512_abs_ps(mu)));
-    if constexpr (kDiffusion != Diffusion::Off) {
+    if constexpr (kRiemann) {  // the pressure jump, less its hydrostatic part, times rho V of the other particle
+      const __m512 jump = _mm512_mul_ps(_mm512_mul_ps(_mm512_fmadd_ps(_mm512_set1_ps(pc.rho0_g), dy, _mm512_sub_ps(p_i, p_j)), _mm512_set1_ps(pc.inv_rho0_c0)),
+                                        _mm512_mul_ps(f, r));
+      out.drho = _mm512_fmadd_ps(_mm512_mul_ps(pi.rho, vol_j), jump, out.drho);
+      drho_j = _mm512_fnmadd_ps(_mm512_mul_ps(rho_j, pi.volume), jump, drho_j);
+    } else if constexpr (kDiffusion != Diffusion::Off) {
       __m512 drho_ji = _mm512_sub_ps(rho_j, pi.rho);
       if constexpr (kDiffusion == Diffusion::Hydrostatic) drho_ji = _mm512_fnmadd_ps(_mm512_set1_ps(pc.hydrostatic_drho), dy, drho_ji);
       // d = delta h c0 2 (rho_j - rho_i - rho^H_ji) (-f r^2) / (r^2 + eta^2)

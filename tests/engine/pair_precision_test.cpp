@@ -1,10 +1,12 @@
 // Single-precision pair sums (engine/physics/pair_source.hpp) against the double-precision ones
-// they round: the rates of one disordered scene for every viscosity and diffusion variant, and
+// they round: the rates of one disordered scene for every viscosity, diffusion and pressure variant, and
 // the protocol errors of a dam break against its closed form.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <ostream>
 #include <random>
+#include <vector>
 
 #include "engine/physics/sph_rates.hpp"
 #include "engine/sim/simulation.hpp"
@@ -74,13 +76,37 @@ struct Worst {
   double a = 0, drho = 0;  // largest difference over the largest value, of |a| and of |drho|
 };
 
-CaseConfig variant(ViscosityKind viscosity, DiffusionKind diffusion, PairPrecision precision) {
+// One variant of the pair terms: the viscosity, the density diffusion and the pressure term (the
+// Riemann term goes without diffusion: its pressure jump takes the diffusion's place).
+struct Variant {
+  ViscosityKind viscosity;
+  DiffusionKind diffusion;
+  PressureKind pressure = PressureKind::Central;
+};
+std::ostream& operator<<(std::ostream& o, const Variant& v) {
+  return o << "viscosity " << static_cast<int>(v.viscosity) << " diffusion " << static_cast<int>(v.diffusion) << " pressure "
+           << static_cast<int>(v.pressure);
+}
+
+// Every variant, the SPS stress's too unless without_sps.
+std::vector<Variant> every_variant(bool without_sps = false) {
+  std::vector<Variant> all;
+  for (ViscosityKind v : {ViscosityKind::Artificial, ViscosityKind::Laminar, ViscosityKind::LaminarSps}) {
+    if (without_sps && v == ViscosityKind::LaminarSps) continue;
+    for (DiffusionKind d : {DiffusionKind::None, DiffusionKind::Molteni, DiffusionKind::Fourtakas}) all.push_back({v, d});
+    all.push_back({v, DiffusionKind::None, PressureKind::Riemann});
+  }
+  return all;
+}
+
+CaseConfig variant(const Variant& v, PairPrecision precision) {
   CaseConfig c;
   c.water = {{0, 1, 1}};
   c.resolution.dx = kDx;
-  c.physics.viscosity = viscosity;
+  c.physics.viscosity = v.viscosity;
   c.physics.nu = 1e-3;
-  c.schemes.diffusion = diffusion;
+  c.schemes.diffusion = v.diffusion;
+  c.schemes.pressure = v.pressure;
   c.schemes.pair_precision = precision;
   return c;
 }
@@ -104,9 +130,8 @@ Worst compare(const SphRates& a, const SphRates& b) {
   return {a_diff / a_max, drho_diff / drho_max};
 }
 
-Worst single_against_double(ViscosityKind viscosity, DiffusionKind diffusion) {
-  return compare(SphRates(variant(viscosity, diffusion, PairPrecision::Double), kDx),
-                 SphRates(variant(viscosity, diffusion, PairPrecision::Single), kDx));
+Worst single_against_double(const Variant& v) {
+  return compare(SphRates(variant(v, PairPrecision::Double), kDx), SphRates(variant(v, PairPrecision::Single), kDx));
 }
 
 // The 3D rates of the disordered cube from rates a against those from rates b.
@@ -132,49 +157,40 @@ Worst compare_3d(const SphRates& a, const SphRates& b) {
 // Float rounds to 6e-8; a sum of some twenty pair terms, with cancellation, to about 1e-6 of
 // its largest value. The bound leaves a factor of ten above what was measured.
 TEST(PairPrecision, SingleRatesMatchDoubleOnEveryVariant) {
-  for (ViscosityKind v : {ViscosityKind::Artificial, ViscosityKind::Laminar, ViscosityKind::LaminarSps})
-    for (DiffusionKind d : {DiffusionKind::None, DiffusionKind::Molteni, DiffusionKind::Fourtakas}) {
-      const Worst w = single_against_double(v, d);
-      EXPECT_LT(w.a, 2e-5) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
-      EXPECT_LT(w.drho, 2e-5) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
-      EXPECT_GT(w.a, 0.0);  // single precision did run: its rounding shows
-    }
+  for (const Variant& v : every_variant()) {
+    const Worst w = single_against_double(v);
+    EXPECT_LT(w.a, 2e-5) << v;
+    EXPECT_LT(w.drho, 2e-5) << v;
+    EXPECT_GT(w.a, 0.0);  // single precision did run: its rounding shows
+  }
 }
 
-// Two particles a register (AVX-512, twin_pair_terms.hpp) against one: the same float pair terms
-// added in another order (lanes and chunks fall otherwise), so equal to float rounding, on every
-// variant. Measured: at most 3.4e-7 of the largest value (single against double: 1.9e-6).
+// Two particles a register (AVX-512, twin_pair_terms.hpp) against one on variant v, in 2D or in 3D
+// (where the twin pass walks the five forward ranges of two particles of a row): the same float
+// pair terms added in another order (lanes and chunks fall otherwise), so equal to float rounding.
+void expect_two_a_register_match_one(const Variant& v, int dimension) {
+  CaseConfig c = variant(v, PairPrecision::Single);
+  if (dimension == 3) c.dimension = 3, c.tank.width = 0.2;
+  const SphRates one(c, kDx, SphRates::FluidLanes::One), two(c, kDx);
+  ASSERT_FALSE(one.twin_lanes());
+  ASSERT_TRUE(two.twin_lanes());
+  const Worst w = dimension == 3 ? compare_3d(one, two) : compare(one, two);
+  EXPECT_LT(w.a, 2e-6) << v;
+  EXPECT_LT(w.drho, 2e-6) << v;
+  EXPECT_GT(w.a, 0.0);  // and the sums' order shows
+}
+
+// Measured: at most 3.4e-7 of the largest value, the Riemann term's 2.8e-7 (single against double:
+// 1.9e-6).
 TEST(PairPrecision, TwoParticlesARegisterMatchOne) {
   if (!twin_lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: one particle a register only";
-  for (ViscosityKind v : {ViscosityKind::Artificial, ViscosityKind::Laminar, ViscosityKind::LaminarSps})
-    for (DiffusionKind d : {DiffusionKind::None, DiffusionKind::Molteni, DiffusionKind::Fourtakas}) {
-      const CaseConfig c = variant(v, d, PairPrecision::Single);
-      const SphRates one(c, kDx, SphRates::FluidLanes::One), two(c, kDx);
-      ASSERT_FALSE(one.twin_lanes());
-      ASSERT_TRUE(two.twin_lanes());
-      const Worst w = compare(one, two);
-      EXPECT_LT(w.a, 2e-6) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
-      EXPECT_LT(w.drho, 2e-6) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
-      EXPECT_GT(w.a, 0.0);  // and the sums' order shows
-    }
+  for (const Variant& v : every_variant()) expect_two_a_register_match_one(v, 2);
 }
 
-// The same in 3D (the twin pass walks the five forward ranges of two particles of a row). Measured:
-// at most 2.7e-7 of the largest value.
+// Measured: at most 2.8e-7 of the largest value (the Riemann term's).
 TEST(PairPrecision, TwoParticlesARegisterMatchOneIn3D) {
   if (!twin_lanes_available()) GTEST_SKIP() << "this CPU has no AVX-512: one particle a register only";
-  for (ViscosityKind v : {ViscosityKind::Artificial, ViscosityKind::Laminar})
-    for (DiffusionKind d : {DiffusionKind::None, DiffusionKind::Molteni, DiffusionKind::Fourtakas}) {
-      CaseConfig c = variant(v, d, PairPrecision::Single);
-      c.dimension = 3, c.tank.width = 0.2;
-      const SphRates one(c, kDx, SphRates::FluidLanes::One), two(c, kDx);
-      ASSERT_FALSE(one.twin_lanes());
-      ASSERT_TRUE(two.twin_lanes());
-      const Worst w = compare_3d(one, two);
-      EXPECT_LT(w.a, 2e-6) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
-      EXPECT_LT(w.drho, 2e-6) << "viscosity " << static_cast<int>(v) << " diffusion " << static_cast<int>(d);
-      EXPECT_GT(w.a, 0.0);  // and the sums' order shows
-    }
+  for (const Variant& v : every_variant(true)) expect_two_a_register_match_one(v, 3);
 }
 
 // The bar for the single-precision lever: the protocol errors move by under 1 % of
