@@ -96,8 +96,10 @@ TEST(SphericTest2, PressureRecordsAndTheirFirstLoads) {
 
 // The preset at a coarse spacing for its first second: every gauge scored on the records the run
 // covers, the reservoir's H4 falling from 0.55 m and the front reaching H3 and H2 but not yet H1.
-// Measured at this dx (0.08 m, 7 particles deep), on the kernel water level: RMS 0.018 / 0.102 /
-// 0.081 / 0.032 m (the column depth: 0.018 / 0.129 / 0.084 / 0.037), H2 and H3 0.13 and 0.09 s late; the bounds say the comparison is wired, the preset's figures are in docs/three-d.md.
+// Measured at this dx (0.08 m, 7 particles deep; the preset's Riemann term), on the kernel water
+// level: RMS 0.018 / 0.129 / 0.077 / 0.028 m (the column depth: 0.018 / 0.139 / 0.076 / 0.032), H2
+// and H3 0.10 and 0.08 s late; the bounds say the comparison is wired, the preset's figures are in
+// docs/three-d.md.
 TEST(SphericTest2, PresetComparesItsGaugesInThreeDimensions) {
   Simulation sim(test::preset_case("spheric-test2", {{"resolution.dx", "0.08"}, {"time.end", "1.0"}}));
   const RunResult r = sim.run();
@@ -122,7 +124,7 @@ TEST(SphericTest2, PresetComparesItsGaugesInThreeDimensions) {
   EXPECT_TRUE(std::isnan(v.gauge_fits[0].arrival_sim));                          // H1: the front arrives there at 0.92 s, past the box
   EXPECT_EQ(r.stats.particles_lost, 0u);
   // The pressures every 1 ms, read 2h upstream of the front face and above the top: the flow
-  // loads P1 (measured at this dx: 0.15 s after the records, as the front is late at H2); the top
+  // loads P1 (measured at this dx: 0.16 s after the records, as the front is late at H2); the top
   // stays dry before 1 s.
   ASSERT_EQ(v.load_fits.size(), 8u);
   ASSERT_EQ(v.load_series[0].size(), 1001u);
