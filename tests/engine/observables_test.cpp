@@ -93,17 +93,17 @@ TEST(Observables, BuchnerWallPressure) {
 }
 
 // The preset's load at each of the converged 2D solution's heights (De Courcy et al. 2024, H/400,
-// 8.4 mm sensors on the face), at dx 0.02 m, means over T in [3, 4] / [4, 5], the mean of three runs
-// with dx moved by k 1e-7 of itself (k = 0, 1, 2): the impact is chaotic, and one run's 6 mm mean
-// over [3, 4] moves by 0.04 under such a change (five runs: 0.070-0.108 over the reference, before
-// and after the twin-lane Riemann pass). Measured, the three runs' means against the reference:
-// 6 mm +0.092 / +0.063, 30 mm +0.061 / +0.056, 60 mm +0.057 / +0.059, 160 mm +0.043 / +0.060
-// (reference 1.119 / 0.941, 1.037 / 0.879, 0.888 / 0.795, 0.251 / 0.410): 5-17 % over it at H/30
-// (at H/60 and H/120, docs/paper-reproduction.md). Each run: near the floor above the experiment's
-// level, at 0.16 m under it (over T in [3, 5]: the 2D limit there).
+// 8.4 mm sensors on the face), at dx 0.02 m, means over T in [3, 4] / [4, 5], the mean of five runs
+// with dx moved by k 1e-7 of itself (k = 0 .. 4): the impact is chaotic, and one run's 6 mm mean
+// over [3, 4] ranges over 0.070-0.108 above the reference under such a change, before and after the
+// twin-lane Riemann pass (a single run once passed 0.085 by that luck). Measured, the five runs' means
+// against the reference: 6 mm +0.087 / +0.065, 30 mm +0.056 / +0.058, 60 mm +0.056 / +0.058, 160 mm
+// +0.043 / +0.059 (reference 1.119 / 0.941, 1.037 / 0.879, 0.888 / 0.795, 0.251 / 0.410): 5-17 %
+// over it at H/30 (at H/60 and H/120, docs/paper-reproduction.md). Each run: near the floor above the
+// experiment's level, at 0.16 m under it (over T in [3, 5]: the 2D limit there).
 TEST(Observables, BuchnerLoadMatchesAFinePublishedSolutionAtEachHeight) {
-  constexpr int kRuns = 3;
-  std::vector<WallLoadComparison> sum;
+  constexpr int kRuns = 5;
+  std::vector<WallLoadComparison> mean(4);  // of the runs, at each height
   for (int k = 0; k < kRuns; ++k) {
     SCOPED_TRACE(k);
     std::ostringstream dx;
@@ -112,26 +112,21 @@ TEST(Observables, BuchnerLoadMatchesAFinePublishedSolutionAtEachHeight) {
     const RunResult r = sim.run();
     ASSERT_EQ(r.status, RunStatus::Completed) << r.message;
     ASSERT_EQ(r.validation->wall_load.size(), 4u);
+    EXPECT_DOUBLE_EQ(r.validation->wall_load.back().y, 0.16);
     const double data_mean = r.validation->pressure_fit->mean_exp;  // over T in [3, 5]
-    for (const WallLoadComparison& c : r.validation->wall_load) {
+    for (std::size_t s = 0; s < 4; ++s) {
+      const WallLoadComparison& c = r.validation->wall_load[s];
       SCOPED_TRACE(c.y);
       if (c.y < 0.1) EXPECT_GT(std::min(c.sim_T3_4, c.sim_T4_5), data_mean);
       else EXPECT_LT(0.5 * (c.sim_T3_4 + c.sim_T4_5), 0.8 * data_mean);  // the 2D limit
-    }
-    EXPECT_DOUBLE_EQ(r.validation->wall_load.back().y, 0.16);
-    if (sum.empty()) sum.assign(4, WallLoadComparison{});
-    for (std::size_t s = 0; s < 4; ++s) {
-      const WallLoadComparison& c = r.validation->wall_load[s];
-      sum[s].y = c.y, sum[s].ref_T3_4 = c.ref_T3_4, sum[s].ref_T4_5 = c.ref_T4_5;
-      sum[s].sim_T3_4 += c.sim_T3_4 / kRuns, sum[s].sim_T4_5 += c.sim_T4_5 / kRuns;
+      mean[s].y = c.y, mean[s].ref_T3_4 = c.ref_T3_4, mean[s].ref_T4_5 = c.ref_T4_5;
+      mean[s].sim_T3_4 += c.sim_T3_4 / kRuns, mean[s].sim_T4_5 += c.sim_T4_5 / kRuns;
     }
   }
-  for (const WallLoadComparison& c : sum) {
+  for (const WallLoadComparison& c : mean) {
     SCOPED_TRACE(c.y);
-    // Measured at most 0.092 over it; the bound lies above the largest single run of the ten
-    // (0.108): another vector path (a CPU without AVX-512) is another draw of the same spread.
-    EXPECT_NEAR(c.sim_T3_4, c.ref_T3_4, 0.11);
-    EXPECT_NEAR(c.sim_T4_5, c.ref_T4_5, 0.11);
+    EXPECT_NEAR(c.sim_T3_4, c.ref_T3_4, 0.1);  // measured at most 0.087 over it
+    EXPECT_NEAR(c.sim_T4_5, c.ref_T4_5, 0.1);
   }
 }
 
