@@ -171,7 +171,8 @@ DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2Kernel<D>& k, cons
     if constexpr (kRiemann) {  // 2 P* / (rho_i rho_j), 2 P* = p_i + p_j + rho0 c0 beta U
       p_j = _mm512_mul_ps(load_twice(s.p_rho2 + first), _mm512_mul_ps(rho_j, rho_j));
       const __m512 closing = _mm512_div_ps(_mm512_sub_ps(zero, vr), _mm512_max_ps(r, _mm512_set1_ps(pc.eta)));
-      const __m512 limiter = _mm512_min_ps(one, _mm512_mul_ps(_mm512_mul_ps(_mm512_set1_ps(3.0f), _mm512_max_ps(closing, zero)), _mm512_set1_ps(pc.inv_c0)));
+      const __m512 limiter =
+          _mm512_min_ps(one, _mm512_mul_ps(_mm512_mul_ps(_mm512_set1_ps(3.0f), _mm512_max_ps(closing, zero)), _mm512_set1_ps(pc.inv_c0)));
       const __m512 p_star2 = _mm512_fmadd_ps(_mm512_mul_ps(_mm512_set1_ps(pc.rho0_c0), limiter), closing, _mm512_add_ps(p_i, p_j));
       force = _mm512_mul_ps(_mm512_div_ps(p_star2, _mm512_mul_ps(pi.rho, rho_j)), f);
     } else {
@@ -194,8 +195,8 @@ DAMBREAK_TWIN_INLINE void add_twin_pair_terms(const WendlandC2Kernel<D>& k, cons
     __m512 drho_j = _mm512_mul_ps(_mm512_mul_ps(rho_j, pi.volume), fvr);
     out.mu_max = _mm512_max_ps(out.mu_max, _mm512_maskz_mov_ps(inside, _mm512_abs_ps(mu)));
     if constexpr (kRiemann) {  // the pressure jump, less its hydrostatic part, times rho V of the other particle
-      const __m512 jump = _mm512_mul_ps(_mm512_mul_ps(_mm512_fmadd_ps(_mm512_set1_ps(pc.rho0_g), dy, _mm512_sub_ps(p_i, p_j)), _mm512_set1_ps(pc.inv_rho0_c0)),
-                                        _mm512_mul_ps(f, r));
+      const __m512 dp = _mm512_fmadd_ps(_mm512_set1_ps(pc.rho0_g), dy, _mm512_sub_ps(p_i, p_j));  // p_i - p_j - p^H_ij
+      const __m512 jump = _mm512_mul_ps(_mm512_mul_ps(dp, _mm512_set1_ps(pc.inv_rho0_c0)), _mm512_mul_ps(f, r));
       out.drho = _mm512_fmadd_ps(_mm512_mul_ps(pi.rho, vol_j), jump, out.drho);
       drho_j = _mm512_fnmadd_ps(_mm512_mul_ps(rho_j, pi.volume), jump, drho_j);
     } else if constexpr (kDiffusion != Diffusion::Off) {

@@ -1,6 +1,6 @@
 // Single-precision pair sums (engine/physics/pair_source.hpp) against the double-precision ones
-// they round: the rates of one disordered scene for every viscosity, diffusion and pressure variant, and
-// the protocol errors of a dam break against its closed form.
+// they round: the rates of one disordered scene for every viscosity, diffusion and pressure
+// variant, and the protocol errors of a dam break against its closed form.
 #include <gtest/gtest.h>
 
 #include <cmath>
